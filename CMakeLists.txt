@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+
+# ESP-IDF: the repository root is an IDF component exporting the header-only library.
+if(ESP_PLATFORM)
+  idf_component_register(INCLUDE_DIRS "src")
+  return()
+endif()
+
+# The version lives in src/tsk/version.hpp; read it instead of repeating it.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/src/tsk/version.hpp" _tsk_version_line
+     REGEX "#define TSK_VERSION_STRING")
+string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" TSK_VERSION "${_tsk_version_line}")
+
+project(bicopter-tsk VERSION ${TSK_VERSION} LANGUAGES CXX)
+
+set(BICOPTER_TOP_LEVEL OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(BICOPTER_TOP_LEVEL ON)
+endif()
+
+option(BICOPTER_BUILD_TESTS "Build the test suite" ${BICOPTER_TOP_LEVEL})
+option(BICOPTER_BUILD_BENCH "Build the benchmarks in bench/" ${BICOPTER_TOP_LEVEL})
+option(BICOPTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# ---- the embedded library: header-only, usable as tsk::tsk ---------------------------------
+add_library(tsk INTERFACE)
+add_library(tsk::tsk ALIAS tsk)
+target_include_directories(tsk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+target_compile_features(tsk INTERFACE cxx_std_17)
+
+if(NOT BICOPTER_TOP_LEVEL)
+  return()
+endif()
+
+# Cross builds (the arm-cm4 preset) compile only the embedded checks.
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(tests/cross)
+  return()
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(ProjectWarnings)
+
+if(BICOPTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(TARGETS tsk EXPORT tskTargets)
+install(EXPORT tskTargets NAMESPACE tsk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tsk)
+
+if(BICOPTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BICOPTER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

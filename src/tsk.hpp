@@ -1,0 +1,19 @@
+// tsk.hpp — embedded-grade Takagi–Sugeno–Kang fuzzy inference.
+//
+// Header-only C++17: no heap, no exceptions, no RTTI, float or double. Include this one header.
+//   tsk::Engine          general engine: N inputs, M outputs, R rules (tsk/engine.hpp)
+//   tsk::PartitionEngine fast path for one input and an ordered partition (tsk/partition.hpp)
+//   tsk::membership      the membership functions and their formulas (tsk/membership.hpp)
+// Do not compile with -ffast-math or -ffinite-math-only: the library's NaN guards need IEEE
+// comparisons.
+#ifndef TSK_HPP
+#define TSK_HPP
+
+#include "tsk/engine.hpp"
+#include "tsk/membership.hpp"
+#include "tsk/options.hpp"
+#include "tsk/partition.hpp"
+#include "tsk/status.hpp"
+#include "tsk/version.hpp"
+
+#endif  // TSK_HPP

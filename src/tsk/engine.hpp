@@ -1,0 +1,301 @@
+// tsk/engine.hpp — the general Takagi–Sugeno–Kang engine.
+//
+// Inputs x_1..x_N, outputs y_1..y_M, rules r = 1..R of the form
+//   IF x_i is [not] A AND x_j is [not] B ... THEN y_o = c_o0 + c_o1 x_1 + ... + c_oN x_N  (WITH w_r)
+// A rule's degree is w_r times the conjunction (minimum or product) of its conditions, where
+// "is not A" has degree 1 - mu_A(x). Rules fire when their degree is > 0 and >= the firing
+// threshold. Each output is the weighted average (or weighted sum) of the consequents of the
+// rules that conclude on it.
+//
+// Capacities are template parameters; storage is inline (no heap); every call is noexcept.
+// Build with add_*/set_*, then validate(); evaluate() before a successful validate() returns
+// Status::NotValidated. Builder calls that fail return kNoIndex or a Status and record the first
+// error, which validate() reports.
+//
+// Fallbacks: when an input is NaN or infinite every output takes its fallback value
+// (Status::NonFiniteInput); when no rule fires for an output, or its value is not finite
+// because a consequent overflowed, that output takes its fallback and the call reports
+// NoRuleFired or NonFiniteOutput. Outputs are therefore always finite.
+#ifndef TSK_ENGINE_HPP
+#define TSK_ENGINE_HPP
+
+#include <cstddef>
+#include <initializer_list>
+
+#include "tsk/membership.hpp"
+#include "tsk/options.hpp"
+#include "tsk/status.hpp"
+
+namespace tsk {
+
+/// "input is [not] term" — the input is the one the term belongs to.
+struct Condition {
+  Index term = kNoIndex;
+  bool negated = false;
+};
+
+template <typename T, std::size_t MaxInputs, std::size_t MaxOutputs>
+struct Rule {
+  T weight = 1;
+  std::uint8_t num_conditions = 0;
+  Condition conditions[MaxInputs] = {};
+  bool concludes[MaxOutputs] = {};            ///< does the rule give a value for output o?
+  T coefficients[MaxOutputs][MaxInputs + 1] = {};  ///< [o][0] constant, [o][1 + i] for x_i
+};
+
+template <typename T, std::size_t MaxInputs, std::size_t MaxOutputs, std::size_t MaxTerms,
+          std::size_t MaxRules>
+class Engine {
+  static_assert(MaxInputs > 0 && MaxOutputs > 0 && MaxTerms > 0 && MaxRules > 0,
+                "capacities must be positive");
+  static_assert(MaxInputs < 256 && MaxOutputs < kNoIndex && MaxTerms < kNoIndex &&
+                    MaxRules < kNoIndex,
+                "capacities must fit the index types");
+
+ public:
+  using value_type = T;
+  using RuleType = Rule<T, MaxInputs, MaxOutputs>;
+  static constexpr std::size_t max_inputs = MaxInputs;
+  static constexpr std::size_t max_outputs = MaxOutputs;
+  static constexpr std::size_t max_terms = MaxTerms;
+  static constexpr std::size_t max_rules = MaxRules;
+
+  // ---- building ---------------------------------------------------------------------------
+
+  Index add_input(const InputOptions<T>& options = {}) noexcept {
+    if (num_inputs_ >= MaxInputs) return fail(Status::CapacityExceeded);
+    changed();
+    inputs_[num_inputs_] = options;
+    return static_cast<Index>(num_inputs_++);
+  }
+
+  /// Adds a term on `input`; its index names it in rule conditions.
+  Index add_term(Index input, const Term<T>& term) noexcept {
+    if (input >= num_inputs_) return fail(Status::IndexOutOfRange);
+    if (num_terms_ >= MaxTerms) return fail(Status::CapacityExceeded);
+    changed();
+    terms_[num_terms_] = term;
+    term_input_[num_terms_] = input;
+    return static_cast<Index>(num_terms_++);
+  }
+
+  Index add_output(const OutputOptions<T>& options = {}) noexcept {
+    if (num_outputs_ >= MaxOutputs) return fail(Status::CapacityExceeded);
+    changed();
+    outputs_[num_outputs_] = options;
+    return static_cast<Index>(num_outputs_++);
+  }
+
+  /// Adds an empty rule with weight w in [0, 1]; give it conditions and consequents next.
+  Index add_rule(T weight = 1) noexcept {
+    if (num_rules_ >= MaxRules) return fail(Status::CapacityExceeded);
+    changed();
+    rules_[num_rules_] = RuleType{};
+    rules_[num_rules_].weight = weight;
+    return static_cast<Index>(num_rules_++);
+  }
+
+  /// Adds "input is [not] term" to the rule's conjunction.
+  Status add_condition(Index rule, Index term, bool negated = false) noexcept {
+    if (rule >= num_rules_ || term >= num_terms_) return fail_status(Status::IndexOutOfRange);
+    RuleType& r = rules_[rule];
+    if (r.num_conditions >= MaxInputs) return fail_status(Status::CapacityExceeded);
+    changed();
+    r.conditions[r.num_conditions++] = Condition{term, negated};
+    return Status::Ok;
+  }
+
+  /// Zero-order consequent: y_output = value.
+  Status set_constant(Index rule, Index output, T value) noexcept {
+    return set_linear(rule, output, nullptr, 0, value);
+  }
+
+  /// First-order consequent: y_output = constant + sum_i coefficients[i] * x_i, one coefficient
+  /// per input in the order the inputs were added (fewer means the rest are 0).
+  Status set_linear(Index rule, Index output, std::initializer_list<T> coefficients,
+                    T constant) noexcept {
+    return set_linear(rule, output, coefficients.begin(), coefficients.size(), constant);
+  }
+
+  Status set_linear(Index rule, Index output, const T* coefficients, std::size_t count,
+                    T constant) noexcept {
+    if (rule >= num_rules_ || output >= num_outputs_) return fail_status(Status::IndexOutOfRange);
+    if (count > num_inputs_) return fail_status(Status::IndexOutOfRange);
+    changed();
+    RuleType& r = rules_[rule];
+    r.concludes[output] = true;
+    T* c = r.coefficients[output];
+    c[0] = constant;
+    for (std::size_t i = 0; i < MaxInputs; ++i) c[1 + i] = i < count ? coefficients[i] : T(0);
+    return Status::Ok;
+  }
+
+  void set_conjunction(Conjunction c) noexcept {
+    changed();
+    conjunction_ = c;
+  }
+
+  /// Rules whose degree is below this do not fire (0 by default; fuzzylite uses 1e-6).
+  void set_firing_threshold(T threshold) noexcept {
+    changed();
+    firing_threshold_ = threshold;
+  }
+
+  /// Checks the whole definition; evaluation is possible only after it returned Ok.
+  Status validate() noexcept {
+    valid_ = false;
+    if (build_status_ != Status::Ok) return build_status_;
+    if (num_inputs_ == 0 || num_outputs_ == 0 || num_terms_ == 0) return Status::EmptyDefinition;
+    if (num_rules_ == 0) return Status::EmptyRuleBase;
+    if (!(firing_threshold_ >= T(0) && firing_threshold_ <= T(1))) return Status::InvalidParameter;
+    if (conjunction_ != Conjunction::Minimum && conjunction_ != Conjunction::Product) {
+      return Status::InvalidParameter;
+    }
+    for (std::size_t i = 0; i < num_inputs_; ++i) {
+      const Status s = detail::validate_range(inputs_[i].min, inputs_[i].max);
+      if (s != Status::Ok) return s;
+    }
+    for (std::size_t o = 0; o < num_outputs_; ++o) {
+      const Status s = detail::validate_output(outputs_[o]);
+      if (s != Status::Ok) return s;
+    }
+    for (std::size_t t = 0; t < num_terms_; ++t) {
+      const Status s = validate_term(terms_[t]);
+      if (s != Status::Ok) return s;
+    }
+    for (std::size_t r = 0; r < num_rules_; ++r) {
+      const Status s = validate_rule(rules_[r]);
+      if (s != Status::Ok) return s;
+    }
+    valid_ = true;
+    return Status::Ok;
+  }
+
+  // ---- evaluation -------------------------------------------------------------------------
+
+  /// Evaluates the engine: `inputs` holds num_inputs() values, `outputs` receives num_outputs().
+  Status evaluate(const T* inputs, T* outputs) const noexcept {
+    if (!valid_) return fall_back(outputs, Status::NotValidated);
+    T x[MaxInputs] = {};
+    for (std::size_t i = 0; i < num_inputs_; ++i) {
+      if (!detail::finite(inputs[i])) return fall_back(outputs, Status::NonFiniteInput);
+      const InputOptions<T>& in = inputs_[i];
+      x[i] = in.clamp ? detail::clamp(inputs[i], in.min, in.max) : inputs[i];
+    }
+    T mu[MaxTerms] = {};
+    for (std::size_t t = 0; t < num_terms_; ++t) mu[t] = membership(terms_[t], x[term_input_[t]]);
+
+    T weights[MaxOutputs] = {};
+    T sums[MaxOutputs] = {};
+    for (std::size_t r = 0; r < num_rules_; ++r) {
+      const RuleType& rule = rules_[r];
+      const T w = rule.weight * antecedent(rule, mu);
+      if (!detail::fires(w, firing_threshold_)) continue;
+      for (std::size_t o = 0; o < num_outputs_; ++o) {
+        if (!rule.concludes[o]) continue;
+        const T* c = rule.coefficients[o];
+        T z = c[0];
+        for (std::size_t i = 0; i < num_inputs_; ++i) z += c[1 + i] * x[i];
+        weights[o] += w;
+        sums[o] += w * z;
+      }
+    }
+
+    Status status = Status::Ok;
+    for (std::size_t o = 0; o < num_outputs_; ++o) {
+      const OutputOptions<T>& out = outputs_[o];
+      if (!(weights[o] > T(0))) {
+        outputs[o] = out.fallback;
+        status = worse(status, Status::NoRuleFired);
+        continue;
+      }
+      T y = out.defuzzifier == Defuzzifier::WeightedAverage ? sums[o] / weights[o] : sums[o];
+      if (!detail::finite(y)) {
+        outputs[o] = out.fallback;
+        status = worse(status, Status::NonFiniteOutput);
+        continue;
+      }
+      outputs[o] = out.clamp ? detail::clamp(y, out.min, out.max) : y;
+    }
+    return status;
+  }
+
+  // ---- inspection (for exporters, code generators and tests) -------------------------------
+
+  Status build_status() const noexcept { return build_status_; }
+  bool valid() const noexcept { return valid_; }
+  std::size_t num_inputs() const noexcept { return num_inputs_; }
+  std::size_t num_outputs() const noexcept { return num_outputs_; }
+  std::size_t num_terms() const noexcept { return num_terms_; }
+  std::size_t num_rules() const noexcept { return num_rules_; }
+  const InputOptions<T>& input(Index i) const noexcept { return inputs_[i]; }
+  const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
+  const Term<T>& term(Index t) const noexcept { return terms_[t]; }
+  Index term_input(Index t) const noexcept { return term_input_[t]; }
+  const RuleType& rule(Index r) const noexcept { return rules_[r]; }
+  Conjunction conjunction() const noexcept { return conjunction_; }
+  T firing_threshold() const noexcept { return firing_threshold_; }
+
+ private:
+  T antecedent(const RuleType& rule, const T* mu) const noexcept {
+    T degree = T(1);
+    for (std::size_t k = 0; k < rule.num_conditions; ++k) {
+      const Condition& c = rule.conditions[k];
+      const T m = c.negated ? T(1) - mu[c.term] : mu[c.term];
+      if (conjunction_ == Conjunction::Product) {
+        degree *= m;
+      } else if (m < degree) {
+        degree = m;
+      }
+    }
+    return degree;
+  }
+
+  Status validate_rule(const RuleType& r) const noexcept {
+    if (!(r.weight >= T(0) && r.weight <= T(1))) return Status::InvalidParameter;
+    if (r.num_conditions == 0) return Status::EmptyRuleBase;
+    bool any = false;
+    for (std::size_t o = 0; o < num_outputs_; ++o) {
+      if (!r.concludes[o]) continue;
+      any = true;
+      for (std::size_t i = 0; i <= num_inputs_; ++i) {
+        if (!detail::finite(r.coefficients[o][i])) return Status::InvalidParameter;
+      }
+    }
+    return any ? Status::Ok : Status::EmptyRuleBase;
+  }
+
+  Status fall_back(T* outputs, Status why) const noexcept {
+    for (std::size_t o = 0; o < num_outputs_; ++o) outputs[o] = outputs_[o].fallback;
+    return why;
+  }
+
+  // Keeps the more severe of two evaluation statuses (the enum orders them).
+  static Status worse(Status a, Status b) noexcept { return b > a ? b : a; }
+
+  void changed() noexcept { valid_ = false; }
+  Index fail(Status s) noexcept {
+    fail_status(s);
+    return kNoIndex;
+  }
+  Status fail_status(Status s) noexcept {
+    if (build_status_ == Status::Ok) build_status_ = s;
+    valid_ = false;
+    return s;
+  }
+
+  InputOptions<T> inputs_[MaxInputs] = {};
+  OutputOptions<T> outputs_[MaxOutputs] = {};
+  Term<T> terms_[MaxTerms] = {};
+  Index term_input_[MaxTerms] = {};
+  RuleType rules_[MaxRules] = {};
+  std::size_t num_inputs_ = 0, num_outputs_ = 0, num_terms_ = 0, num_rules_ = 0;
+  Conjunction conjunction_ = Conjunction::Minimum;
+  T firing_threshold_ = 0;
+  Status build_status_ = Status::Ok;
+  bool valid_ = false;
+};
+
+}  // namespace tsk
+
+#endif  // TSK_ENGINE_HPP

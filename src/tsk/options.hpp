@@ -1,0 +1,75 @@
+// tsk/options.hpp — the small value types shared by both engines.
+#ifndef TSK_OPTIONS_HPP
+#define TSK_OPTIONS_HPP
+
+#include <cstdint>
+
+#include "tsk/membership.hpp"
+
+namespace tsk {
+
+/// Index of an input, output, term or rule inside one engine.
+using Index = std::uint16_t;
+/// Returned by a builder call that failed (the engine's build status says why).
+constexpr Index kNoIndex = 0xFFFF;
+
+/// How the degrees of a rule's conditions combine ("and").
+enum class Conjunction : std::uint8_t {
+  Minimum,  ///< min(mu1, mu2, ...)
+  Product,  ///< mu1 * mu2 * ...
+};
+
+/// How the fired rules' consequents z_r with degrees w_r make an output.
+enum class Defuzzifier : std::uint8_t {
+  WeightedAverage,  ///< sum(w_r z_r) / sum(w_r)
+  WeightedSum,      ///< sum(w_r z_r)
+};
+
+template <typename T>
+struct InputOptions {
+  T min = -infinity<T>();  ///< range, used when clamp is set
+  T max = infinity<T>();
+  bool clamp = false;  ///< clamp the input into [min, max] before evaluation
+};
+
+template <typename T>
+struct OutputOptions {
+  Defuzzifier defuzzifier = Defuzzifier::WeightedAverage;
+  T fallback = 0;          ///< value when no rule fires or the input is unusable; finite
+  bool clamp = false;      ///< clamp the defuzzified value into [min, max]
+  T min = -infinity<T>();  ///< range, used when clamp is set
+  T max = infinity<T>();
+};
+
+namespace detail {
+
+template <typename T>
+inline Status validate_range(T min, T max) noexcept {
+  if (nan(min) || nan(max)) return Status::InvalidParameter;
+  return min <= max ? Status::Ok : Status::UnsortedParameters;
+}
+
+template <typename T>
+inline Status validate_output(const OutputOptions<T>& o) noexcept {
+  if (!finite(o.fallback)) return Status::InvalidParameter;
+  if (o.defuzzifier != Defuzzifier::WeightedAverage && o.defuzzifier != Defuzzifier::WeightedSum) {
+    return Status::InvalidParameter;
+  }
+  return validate_range(o.min, o.max);
+}
+
+template <typename T>
+inline T clamp(T x, T lo, T hi) noexcept {
+  return x < lo ? lo : (x > hi ? hi : x);
+}
+
+/// Rule degree w fires when w > 0 and w >= threshold (fuzzylite uses threshold 1e-6).
+template <typename T>
+inline bool fires(T w, T threshold) noexcept {
+  return w > T(0) && w >= threshold;
+}
+
+}  // namespace detail
+}  // namespace tsk
+
+#endif  // TSK_OPTIONS_HPP

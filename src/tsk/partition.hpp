@@ -1,0 +1,242 @@
+// tsk/partition.hpp — the fast path: one input, an ordered partition, one rule per term.
+//
+// The paper's controller has this shape: one input e covered left to right by piecewise-linear
+// terms, rule i reads "IF e is A_i THEN y_o = a_io e + b_io" for every output o, and each output
+// is the weighted average (or sum) of the fired rules. At any e only the few terms whose support
+// contains e can fire, so evaluation finds the first of them by binary search over the supports'
+// right edges and stops at the first term that starts right of e: for a partition where
+// neighbours overlap, that is two terms, two linear functions per output and one division.
+//
+// Terms must be piecewise linear (Triangle, Trapezoid with or without open shoulders,
+// Rectangle) and ordered: their supports' left edges and right edges must both be
+// non-decreasing. The results equal the general Engine's for the same rules (up to rounding:
+// slopes are precomputed as reciprocals, so no division happens per term).
+//
+// Fallbacks and statuses are the general Engine's (see tsk/engine.hpp).
+#ifndef TSK_PARTITION_HPP
+#define TSK_PARTITION_HPP
+
+#include <cstddef>
+#include <limits>
+
+#include "tsk/membership.hpp"
+#include "tsk/options.hpp"
+#include "tsk/status.hpp"
+
+namespace tsk {
+
+template <typename T, std::size_t MaxTerms, std::size_t MaxOutputs>
+class PartitionEngine {
+  static_assert(MaxTerms > 0 && MaxOutputs > 0, "capacities must be positive");
+  static_assert(MaxTerms < kNoIndex && MaxOutputs < kNoIndex, "capacities must fit Index");
+
+ public:
+  using value_type = T;
+  static constexpr std::size_t max_terms = MaxTerms;
+  static constexpr std::size_t max_outputs = MaxOutputs;
+
+  // ---- building ---------------------------------------------------------------------------
+
+  void set_input(const InputOptions<T>& options) noexcept {
+    changed();
+    input_ = options;
+  }
+
+  Index add_output(const OutputOptions<T>& options = {}) noexcept {
+    if (num_outputs_ >= MaxOutputs) return fail(Status::CapacityExceeded);
+    changed();
+    outputs_[num_outputs_] = options;
+    return static_cast<Index>(num_outputs_++);
+  }
+
+  /// Adds term i and with it rule i, of weight w in [0, 1]; its consequents start at 0.
+  /// Terms must be added left to right.
+  Index add_term(const Term<T>& term, T weight = 1) noexcept {
+    if (num_terms_ >= MaxTerms) return fail(Status::CapacityExceeded);
+    changed();
+    terms_[num_terms_] = term;
+    weights_[num_terms_] = weight;
+    for (std::size_t o = 0; o < MaxOutputs; ++o) slope_[num_terms_][o] = offset_[num_terms_][o] = 0;
+    return static_cast<Index>(num_terms_++);
+  }
+
+  /// Rule `term`'s consequent for `output`: y = slope * x + offset.
+  Status set_linear(Index term, Index output, T slope, T offset) noexcept {
+    if (term >= num_terms_ || output >= num_outputs_) return fail_status(Status::IndexOutOfRange);
+    changed();
+    slope_[term][output] = slope;
+    offset_[term][output] = offset;
+    return Status::Ok;
+  }
+
+  Status set_constant(Index term, Index output, T value) noexcept {
+    return set_linear(term, output, T(0), value);
+  }
+
+  /// Rules whose degree is below this do not fire (0 by default; fuzzylite uses 1e-6).
+  void set_firing_threshold(T threshold) noexcept {
+    changed();
+    firing_threshold_ = threshold;
+  }
+
+  /// Checks the definition and precomputes the evaluation tables.
+  Status validate() noexcept {
+    valid_ = false;
+    if (build_status_ != Status::Ok) return build_status_;
+    if (num_terms_ == 0 || num_outputs_ == 0) return Status::EmptyDefinition;
+    if (!(firing_threshold_ >= T(0) && firing_threshold_ <= T(1))) return Status::InvalidParameter;
+    Status s = detail::validate_range(input_.min, input_.max);
+    if (s != Status::Ok) return s;
+    for (std::size_t o = 0; o < num_outputs_; ++o) {
+      s = detail::validate_output(outputs_[o]);
+      if (s != Status::Ok) return s;
+    }
+    for (std::size_t t = 0; t < num_terms_; ++t) {
+      s = validate_term(terms_[t]);
+      if (s != Status::Ok) return s;
+      if (!piecewise_linear(terms_[t].shape)) return Status::UnsupportedTerm;
+      if (!(weights_[t] >= T(0) && weights_[t] <= T(1))) return Status::InvalidParameter;
+      for (std::size_t o = 0; o < num_outputs_; ++o) {
+        if (!detail::finite(slope_[t][o]) || !detail::finite(offset_[t][o])) {
+          return Status::InvalidParameter;
+        }
+      }
+      const Support<T> sup = support(terms_[t]);
+      if (t > 0 && (sup.lo < lo_[t - 1] || sup.hi < hi_[t - 1])) return Status::NotAPartition;
+      lo_[t] = sup.lo;
+      hi_[t] = sup.hi;
+      pieces_[t] = make_piece(terms_[t], weights_[t]);
+    }
+    // "degree > 0 and degree >= threshold" as one comparison (degrees below the smallest normal
+    // number are negligible, and flush-to-zero FPUs would not see them anyway).
+    fire_at_ = firing_threshold_ > T(0) ? firing_threshold_ : std::numeric_limits<T>::min();
+    valid_ = true;
+    return Status::Ok;
+  }
+
+  // ---- evaluation -------------------------------------------------------------------------
+
+  /// Evaluates all outputs at x; `outputs` receives num_outputs() values.
+  Status evaluate(T x, T* outputs) const noexcept {
+    if (!valid_) return fall_back(outputs, Status::NotValidated);
+    if (!detail::finite(x)) return fall_back(outputs, Status::NonFiniteInput);
+    if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
+
+    T total = 0;
+    T acc[MaxOutputs] = {};
+    for (std::size_t i = first_candidate(x); i < num_terms_ && lo_[i] <= x; ++i) {
+      const Piece& p = pieces_[i];
+      const T mu = x < p.b ? (x - p.a) * p.rise : (x <= p.c ? p.scale : (p.d - x) * p.fall);
+      if (!(mu >= fire_at_)) continue;
+      total += mu;
+      for (std::size_t o = 0; o < MaxOutputs; ++o) acc[o] += mu * (slope_[i][o] * x + offset_[i][o]);
+    }
+    if (!(total > T(0))) return fall_back(outputs, Status::NoRuleFired);
+
+    const T inv = T(1) / total;
+    Status status = Status::Ok;
+    for (std::size_t o = 0; o < num_outputs_; ++o) {
+      const OutputOptions<T>& out = outputs_[o];
+      const T y = out.defuzzifier == Defuzzifier::WeightedAverage ? acc[o] * inv : acc[o];
+      if (!detail::finite(y)) {
+        outputs[o] = out.fallback;
+        status = Status::NonFiniteOutput;
+      } else {
+        outputs[o] = out.clamp ? detail::clamp(y, out.min, out.max) : y;
+      }
+    }
+    return status;
+  }
+
+  // ---- inspection -------------------------------------------------------------------------
+
+  Status build_status() const noexcept { return build_status_; }
+  bool valid() const noexcept { return valid_; }
+  std::size_t num_terms() const noexcept { return num_terms_; }
+  std::size_t num_outputs() const noexcept { return num_outputs_; }
+  const InputOptions<T>& input() const noexcept { return input_; }
+  const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
+  const Term<T>& term(Index t) const noexcept { return terms_[t]; }
+  T weight(Index t) const noexcept { return weights_[t]; }
+  T slope(Index t, Index o) const noexcept { return slope_[t][o]; }
+  T offset(Index t, Index o) const noexcept { return offset_[t][o]; }
+  T firing_threshold() const noexcept { return firing_threshold_; }
+
+ private:
+  // A term as trapezoid (a, b, c, d) scaled by height * weight: rising edge (x - a) * rise,
+  // plateau `scale`, falling edge (d - x) * fall. Open sides become infinite a, b or c, d.
+  struct Piece {
+    T a, b, c, d, rise, fall, scale;
+  };
+
+  static constexpr bool piecewise_linear(Shape s) noexcept {
+    return s == Shape::Triangle || s == Shape::Trapezoid || s == Shape::Rectangle;
+  }
+
+  static Piece make_piece(const Term<T>& t, T weight) noexcept {
+    const T inf = infinity<T>();
+    T a = t.a, b = t.b, c = t.c, d = t.d;
+    if (t.shape == Shape::Triangle) {
+      d = t.c;
+      c = t.b;
+    } else if (t.shape == Shape::Rectangle) {
+      d = c = t.b;
+      b = t.a;
+    }
+    if (a == -inf) b = -inf;  // constant 1 on the left
+    if (d == inf) c = inf;    // constant 1 on the right
+    const T scale = t.height * weight;
+    // An edge of zero width is never evaluated (x < b and x >= a cannot both hold when a == b).
+    const T rise = (b > a && b != inf) ? scale / (b - a) : T(0);
+    const T fall = (d > c && c != -inf) ? scale / (d - c) : T(0);
+    return Piece{a, b, c, d, rise, fall, scale};
+  }
+
+  // Index of the first term whose support's right edge is >= x (branch-free lower bound).
+  std::size_t first_candidate(T x) const noexcept {
+    const T* base = hi_;
+    std::size_t n = num_terms_;
+    while (n > 1) {
+      const std::size_t half = n / 2;
+      base = base[half - 1] < x ? base + half : base;
+      n -= half;
+    }
+    return static_cast<std::size_t>(base - hi_) + (*base < x ? 1 : 0);
+  }
+
+  Status fall_back(T* outputs, Status why) const noexcept {
+    for (std::size_t o = 0; o < num_outputs_; ++o) outputs[o] = outputs_[o].fallback;
+    return why;
+  }
+
+  void changed() noexcept { valid_ = false; }
+  Index fail(Status s) noexcept {
+    fail_status(s);
+    return kNoIndex;
+  }
+  Status fail_status(Status s) noexcept {
+    if (build_status_ == Status::Ok) build_status_ = s;
+    valid_ = false;
+    return s;
+  }
+
+  InputOptions<T> input_ = {};
+  OutputOptions<T> outputs_[MaxOutputs] = {};
+  Term<T> terms_[MaxTerms] = {};
+  T weights_[MaxTerms] = {};
+  T slope_[MaxTerms][MaxOutputs] = {};
+  T offset_[MaxTerms][MaxOutputs] = {};
+  // Evaluation tables, filled by validate().
+  T lo_[MaxTerms] = {};
+  T hi_[MaxTerms] = {};
+  Piece pieces_[MaxTerms] = {};
+  T fire_at_ = 0;
+  std::size_t num_terms_ = 0, num_outputs_ = 0;
+  T firing_threshold_ = 0;
+  Status build_status_ = Status::Ok;
+  bool valid_ = false;
+};
+
+}  // namespace tsk
+
+#endif  // TSK_PARTITION_HPP

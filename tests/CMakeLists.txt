@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Library unit tests, one file per behaviour.
+set(TSK_UNIT_TESTS
+  tsk/test_membership.cpp
+  tsk/test_engine.cpp
+  tsk/test_partition.cpp
+  tsk/test_precision.cpp)
+
+add_executable(tsk_unit_tests ${TSK_UNIT_TESTS})
+target_link_libraries(tsk_unit_tests PRIVATE tsk::tsk project_warnings GTest::gtest_main)
+target_include_directories(tsk_unit_tests PRIVATE support)
+gtest_discover_tests(tsk_unit_tests PROPERTIES LABELS unit)
+
+# The same tests built the way firmware builds: no exceptions, no RTTI.
+add_executable(tsk_unit_tests_noexcept ${TSK_UNIT_TESTS})
+target_link_libraries(tsk_unit_tests_noexcept PRIVATE tsk::tsk project_warnings GTest::gtest_main)
+target_include_directories(tsk_unit_tests_noexcept PRIVATE support)
+target_compile_options(tsk_unit_tests_noexcept PRIVATE -fno-exceptions -fno-rtti)
+gtest_discover_tests(tsk_unit_tests_noexcept TEST_PREFIX "noexcept." PROPERTIES LABELS unit)
+
+# Allocation counting (replaces the global allocator, so it is its own executable).
+add_executable(tsk_no_alloc_test tsk/test_no_alloc.cpp)
+target_link_libraries(tsk_no_alloc_test PRIVATE tsk::tsk project_warnings GTest::gtest)
+target_include_directories(tsk_no_alloc_test PRIVATE support)
+gtest_discover_tests(tsk_no_alloc_test PROPERTIES LABELS unit)
+
+add_subdirectory(fuzzylite)  # cross-check against fuzzylite 6.0 (tests only)
+add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check

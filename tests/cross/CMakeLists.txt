@@ -1,0 +1,1 @@
+# filled in by the Cortex-M4F check
