@@ -56,6 +56,9 @@ install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PA
 install(TARGETS tsk EXPORT tskTargets)
 install(EXPORT tskTargets NAMESPACE tsk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tsk)
 
+add_subdirectory(sim)
+add_subdirectory(apps/bicopter)
+
 if(BICOPTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -28,3 +28,4 @@ gtest_discover_tests(tsk_no_alloc_test PROPERTIES LABELS unit)
 
 add_subdirectory(fuzzylite)  # cross-check against fuzzylite 6.0 (tests only)
 add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check
+add_subdirectory(sim)        # simulator

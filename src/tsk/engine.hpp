@@ -1,7 +1,8 @@
 // tsk/engine.hpp — the general Takagi–Sugeno–Kang engine.
 //
 // Inputs x_1..x_N, outputs y_1..y_M, rules r = 1..R of the form
-//   IF x_i is [not] A AND x_j is [not] B ... THEN y_o = c_o0 + c_o1 x_1 + ... + c_oN x_N  (WITH w_r)
+//   IF x_i is [not] A AND x_j is [not] B ... THEN y_o = c_o0 + c_o1 x_1 + ... + c_oN x_N  (WITH
+//   w_r)
 // A rule's degree is w_r times the conjunction (minimum or product) of its conditions, where
 // "is not A" has degree 1 - mu_A(x). Rules fire when their degree is > 0 and >= the firing
 // threshold. Each output is the weighted average (or weighted sum) of the consequents of the
@@ -39,7 +40,7 @@ struct Rule {
   T weight = 1;
   std::uint8_t num_conditions = 0;
   Condition conditions[MaxInputs] = {};
-  bool concludes[MaxOutputs] = {};            ///< does the rule give a value for output o?
+  bool concludes[MaxOutputs] = {};                 ///< does the rule give a value for output o?
   T coefficients[MaxOutputs][MaxInputs + 1] = {};  ///< [o][0] constant, [o][1 + i] for x_i
 };
 

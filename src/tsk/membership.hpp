@@ -182,8 +182,7 @@ inline T membership(const Term<T>& t, T x) noexcept {
       if (x <= t.c) return h;
       if (x < t.d) return t.d == infinity<T>() ? h : h * ((t.d - x) / (t.d - t.c));
       return T(0);  // x == d (a finite right edge) with c < d
-    case Shape::Rectangle:
-      return (x >= t.a && x <= t.b) ? h : T(0);
+    case Shape::Rectangle: return (x >= t.a && x <= t.b) ? h : T(0);
     case Shape::Gaussian: {
       if (t.b == T(0)) return x == t.a ? h : T(0);
       const T z = (x - t.a) / t.b;
@@ -197,10 +196,8 @@ inline T membership(const Term<T>& t, T x) noexcept {
     case Shape::Sigmoid:
       if (t.b == T(0)) return h / T(2);  // avoids 0 * inf when x - i overflows
       return h * (T(1) / (T(1) + std::exp(-t.b * (x - t.a))));
-    case Shape::SShape:
-      return h * detail::s_curve(x, t.a, t.b);
-    case Shape::ZShape:
-      return h * (T(1) - detail::s_curve(x, t.a, t.b));
+    case Shape::SShape: return h * detail::s_curve(x, t.a, t.b);
+    case Shape::ZShape: return h * (T(1) - detail::s_curve(x, t.a, t.b));
     case Shape::PiShape:
       return h * detail::s_curve(x, t.a, t.b) * (T(1) - detail::s_curve(x, t.c, t.d));
     case Shape::Ramp:
@@ -253,8 +250,7 @@ inline Status validate_term(const Term<T>& t) noexcept {
       }
       return t.b >= T(0) ? Status::Ok : Status::InvalidParameter;
     case Shape::Sigmoid:
-    case Shape::Ramp:
-      return (finite(t.a) && finite(t.b)) ? Status::Ok : Status::InvalidParameter;
+    case Shape::Ramp: return (finite(t.a) && finite(t.b)) ? Status::Ok : Status::InvalidParameter;
   }
   return Status::UnsupportedTerm;
 }

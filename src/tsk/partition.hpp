@@ -129,7 +129,8 @@ class PartitionEngine {
       const T mu = x < p.b ? (x - p.a) * p.rise : (x <= p.c ? p.scale : (p.d - x) * p.fall);
       if (!(mu >= fire_at_)) continue;
       total += mu;
-      for (std::size_t o = 0; o < MaxOutputs; ++o) acc[o] += mu * (slope_[i][o] * x + offset_[i][o]);
+      for (std::size_t o = 0; o < MaxOutputs; ++o)
+        acc[o] += mu * (slope_[i][o] * x + offset_[i][o]);
     }
     if (!(total > T(0))) return fall_back(outputs, Status::NoRuleFired);
 

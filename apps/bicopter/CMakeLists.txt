@@ -1,0 +1,1 @@
+# bicopter program (issue 3)
