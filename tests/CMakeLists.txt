@@ -29,3 +29,15 @@ gtest_discover_tests(tsk_no_alloc_test PROPERTIES LABELS unit)
 add_subdirectory(fuzzylite)  # cross-check against fuzzylite 6.0 (tests only)
 add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check
 add_subdirectory(sim)        # simulator
+
+# The Arduino example, compiled on the host against a small Arduino stand-in.
+add_executable(tsk_sketch_tests arduino/test_sketches.cpp)
+target_link_libraries(tsk_sketch_tests PRIVATE tsk::tsk project_warnings GTest::gtest_main)
+target_include_directories(tsk_sketch_tests PRIVATE arduino
+  ${PROJECT_SOURCE_DIR}/examples/PaperController)
+gtest_discover_tests(tsk_sketch_tests PROPERTIES LABELS unit)
+
+add_test(NAME manifests.version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_manifests.cmake)
+set_tests_properties(manifests.version PROPERTIES LABELS unit)

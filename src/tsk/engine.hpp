@@ -91,8 +91,7 @@ class Engine {
   Index add_rule(T weight = 1) noexcept {
     if (num_rules_ >= MaxRules) return fail(Status::CapacityExceeded);
     changed();
-    rules_[num_rules_] = RuleType{};
-    rules_[num_rules_].weight = weight;
+    rules_[num_rules_].weight = weight;  // slots are only ever appended, so the rest is pristine
     return static_cast<Index>(num_rules_++);
   }
 

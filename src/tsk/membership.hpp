@@ -153,13 +153,22 @@ inline bool nan(T x) noexcept {
   return std::isnan(x);
 }
 
+// True when the rising edge [a, b] and the falling edge [c, d] have finite widths wherever both
+// ends are finite, so (x - a) / (b - a) can neither overflow nor become inf / inf.
+template <typename T>
+inline bool edges_ok(T a, T b, T c, T d) noexcept {
+  const bool rise = !(finite(a) && finite(b)) || finite(b - a);
+  const bool fall = !(finite(c) && finite(d)) || finite(d - c);
+  return rise && fall;
+}
+
 // S-curve from 0 at s to 1 at e; s == e is a step without any division.
 template <typename T>
 inline T s_curve(T x, T s, T e) noexcept {
   if (x <= s) return T(0);
   if (x >= e) return T(1);
-  const T t = (x - s) / (e - s);  // s < x < e, so e - s > 0
-  if (x <= (s + e) / T(2)) return T(2) * t * t;
+  const T t = (x - s) / (e - s);  // s < x < e, so e - s > 0 (finite: validate_term checks)
+  if (x <= s + (e - s) / T(2)) return T(2) * t * t;
   const T u = T(1) - t;
   return T(1) - T(2) * u * u;
 }
@@ -230,18 +239,23 @@ inline Status validate_term(const Term<T>& t) noexcept {
   switch (t.shape) {
     case Shape::Triangle:
       if (!finite(t.b)) return Status::InvalidParameter;  // the peak must be a real point
-      return (t.a <= t.b && t.b <= t.c) ? Status::Ok : Status::UnsortedParameters;
+      if (!(t.a <= t.b && t.b <= t.c)) return Status::UnsortedParameters;
+      return detail::edges_ok(t.a, t.b, t.b, t.c) ? Status::Ok : Status::InvalidParameter;
     case Shape::Trapezoid:
-      return (t.a <= t.b && t.b <= t.c && t.c <= t.d) ? Status::Ok : Status::UnsortedParameters;
+      if (!(t.a <= t.b && t.b <= t.c && t.c <= t.d)) return Status::UnsortedParameters;
+      // Inner corners are infinite only as open shoulders (b = a = -inf, c = d = +inf).
+      if (t.b == infinity<T>() || t.c == -infinity<T>()) return Status::InvalidParameter;
+      return detail::edges_ok(t.a, t.b, t.c, t.d) ? Status::Ok : Status::InvalidParameter;
     case Shape::Rectangle:
-    case Shape::SShape:
-    case Shape::ZShape:
       if (!finite(t.a) || !finite(t.b)) return Status::InvalidParameter;
       return t.a <= t.b ? Status::Ok : Status::UnsortedParameters;
+    case Shape::SShape:
+    case Shape::ZShape:
+      // The S-curve needs a finite span e - s: an overflowing one would bend it below 0.
+      if (!finite(t.b - t.a)) return Status::InvalidParameter;
+      return t.a <= t.b ? Status::Ok : Status::UnsortedParameters;
     case Shape::PiShape:
-      for (int i = 0; i < 4; ++i) {
-        if (!finite(p[i])) return Status::InvalidParameter;
-      }
+      if (!finite(t.b - t.a) || !finite(t.d - t.c)) return Status::InvalidParameter;
       return (t.a <= t.b && t.c <= t.d) ? Status::Ok : Status::UnsortedParameters;
     case Shape::Gaussian:
     case Shape::Bell:
@@ -250,7 +264,10 @@ inline Status validate_term(const Term<T>& t) noexcept {
       }
       return t.b >= T(0) ? Status::Ok : Status::InvalidParameter;
     case Shape::Sigmoid:
-    case Shape::Ramp: return (finite(t.a) && finite(t.b)) ? Status::Ok : Status::InvalidParameter;
+      return (finite(t.a) && finite(t.b)) ? Status::Ok : Status::InvalidParameter;
+    case Shape::Ramp:
+      return (finite(t.a) && finite(t.b) && finite(t.b - t.a)) ? Status::Ok
+                                                               : Status::InvalidParameter;
   }
   return Status::UnsupportedTerm;
 }

@@ -56,7 +56,6 @@ class PartitionEngine {
     changed();
     terms_[num_terms_] = term;
     weights_[num_terms_] = weight;
-    for (std::size_t o = 0; o < MaxOutputs; ++o) slope_[num_terms_][o] = offset_[num_terms_][o] = 0;
     return static_cast<Index>(num_terms_++);
   }
 
@@ -64,8 +63,8 @@ class PartitionEngine {
   Status set_linear(Index term, Index output, T slope, T offset) noexcept {
     if (term >= num_terms_ || output >= num_outputs_) return fail_status(Status::IndexOutOfRange);
     changed();
-    slope_[term][output] = slope;
-    offset_[term][output] = offset;
+    rows_[term].slope[output] = slope;
+    rows_[term].offset[output] = offset;
     return Status::Ok;
   }
 
@@ -97,16 +96,17 @@ class PartitionEngine {
       if (!piecewise_linear(terms_[t].shape)) return Status::UnsupportedTerm;
       if (!(weights_[t] >= T(0) && weights_[t] <= T(1))) return Status::InvalidParameter;
       for (std::size_t o = 0; o < num_outputs_; ++o) {
-        if (!detail::finite(slope_[t][o]) || !detail::finite(offset_[t][o])) {
+        if (!detail::finite(rows_[t].slope[o]) || !detail::finite(rows_[t].offset[o])) {
           return Status::InvalidParameter;
         }
       }
       const Support<T> sup = support(terms_[t]);
-      if (t > 0 && (sup.lo < lo_[t - 1] || sup.hi < hi_[t - 1])) return Status::NotAPartition;
-      lo_[t] = sup.lo;
+      if (t > 0 && (sup.lo < rows_[t - 1].lo || sup.hi < hi_[t - 1])) return Status::NotAPartition;
+      rows_[t].lo = sup.lo;
       hi_[t] = sup.hi;
-      pieces_[t] = make_piece(terms_[t], weights_[t]);
+      set_piece(rows_[t], terms_[t], weights_[t]);
     }
+    for (std::size_t t = num_terms_; t < MaxTerms; ++t) hi_[t] = infinity<T>();  // search pads
     // "degree > 0 and degree >= threshold" as one comparison (degrees below the smallest normal
     // number are negligible, and flush-to-zero FPUs would not see them anyway).
     fire_at_ = firing_threshold_ > T(0) ? firing_threshold_ : std::numeric_limits<T>::min();
@@ -124,13 +124,12 @@ class PartitionEngine {
 
     T total = 0;
     T acc[MaxOutputs] = {};
-    for (std::size_t i = first_candidate(x); i < num_terms_ && lo_[i] <= x; ++i) {
-      const Piece& p = pieces_[i];
+    for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
+      const Row& p = rows_[i];
       const T mu = x < p.b ? (x - p.a) * p.rise : (x <= p.c ? p.scale : (p.d - x) * p.fall);
       if (!(mu >= fire_at_)) continue;
       total += mu;
-      for (std::size_t o = 0; o < MaxOutputs; ++o)
-        acc[o] += mu * (slope_[i][o] * x + offset_[i][o]);
+      for (std::size_t o = 0; o < MaxOutputs; ++o) acc[o] += mu * (p.slope[o] * x + p.offset[o]);
     }
     if (!(total > T(0))) return fall_back(outputs, Status::NoRuleFired);
 
@@ -159,22 +158,26 @@ class PartitionEngine {
   const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
   const Term<T>& term(Index t) const noexcept { return terms_[t]; }
   T weight(Index t) const noexcept { return weights_[t]; }
-  T slope(Index t, Index o) const noexcept { return slope_[t][o]; }
-  T offset(Index t, Index o) const noexcept { return offset_[t][o]; }
+  T slope(Index t, Index o) const noexcept { return rows_[t].slope[o]; }
+  T offset(Index t, Index o) const noexcept { return rows_[t].offset[o]; }
   T firing_threshold() const noexcept { return firing_threshold_; }
 
  private:
-  // A term as trapezoid (a, b, c, d) scaled by height * weight: rising edge (x - a) * rise,
-  // plateau `scale`, falling edge (d - x) * fall. Open sides become infinite a, b or c, d.
-  struct Piece {
-    T a, b, c, d, rise, fall, scale;
+  // Everything evaluation reads about term i, in one record: the support's left edge, the term
+  // as trapezoid (a, b, c, d) scaled by height * weight (rising edge (x - a) * rise, plateau
+  // `scale`, falling edge (d - x) * fall; open sides are infinite a, b or c, d) and rule i's
+  // consequents.
+  struct Row {
+    T lo, a, b, c, d, rise, fall, scale;
+    T slope[MaxOutputs];
+    T offset[MaxOutputs];
   };
 
   static constexpr bool piecewise_linear(Shape s) noexcept {
     return s == Shape::Triangle || s == Shape::Trapezoid || s == Shape::Rectangle;
   }
 
-  static Piece make_piece(const Term<T>& t, T weight) noexcept {
+  static void set_piece(Row& row, const Term<T>& t, T weight) noexcept {
     const T inf = infinity<T>();
     T a = t.a, b = t.b, c = t.c, d = t.d;
     if (t.shape == Shape::Triangle) {
@@ -186,22 +189,30 @@ class PartitionEngine {
     }
     if (a == -inf) b = -inf;  // constant 1 on the left
     if (d == inf) c = inf;    // constant 1 on the right
-    const T scale = t.height * weight;
+    row.a = a;
+    row.b = b;
+    row.c = c;
+    row.d = d;
+    row.scale = t.height * weight;
     // An edge of zero width is never evaluated (x < b and x >= a cannot both hold when a == b).
-    const T rise = (b > a && b != inf) ? scale / (b - a) : T(0);
-    const T fall = (d > c && c != -inf) ? scale / (d - c) : T(0);
-    return Piece{a, b, c, d, rise, fall, scale};
+    row.rise = (b > a && b != inf) ? row.scale / (b - a) : T(0);
+    row.fall = (d > c && c != -inf) ? row.scale / (d - c) : T(0);
   }
 
-  // Index of the first term whose support's right edge is >= x (branch-free lower bound).
-  std::size_t first_candidate(T x) const noexcept {
-    const T* base = hi_;
-    std::size_t n = num_terms_;
-    while (n > 1) {
-      const std::size_t half = n / 2;
-      base = base[half - 1] < x ? base + half : base;
-      n -= half;
+  // Index of the first term whose support's right edge is >= x: a branch-free lower bound over
+  // the whole capacity (unused slots hold +inf), unrolled at compile time into
+  // ceil(log2(MaxTerms)) compare-and-select steps.
+  template <std::size_t N>
+  static const T* lower_bound_step(const T* base, T x) noexcept {
+    if constexpr (N <= 1) {
+      return base;
+    } else {
+      constexpr std::size_t half = N / 2;
+      return lower_bound_step<N - half>(base[half - 1] < x ? base + half : base, x);
     }
+  }
+  std::size_t first_candidate(T x) const noexcept {
+    const T* base = lower_bound_step<MaxTerms>(hi_, x);
     return static_cast<std::size_t>(base - hi_) + (*base < x ? 1 : 0);
   }
 
@@ -225,12 +236,8 @@ class PartitionEngine {
   OutputOptions<T> outputs_[MaxOutputs] = {};
   Term<T> terms_[MaxTerms] = {};
   T weights_[MaxTerms] = {};
-  T slope_[MaxTerms][MaxOutputs] = {};
-  T offset_[MaxTerms][MaxOutputs] = {};
-  // Evaluation tables, filled by validate().
-  T lo_[MaxTerms] = {};
-  T hi_[MaxTerms] = {};
-  Piece pieces_[MaxTerms] = {};
+  Row rows_[MaxTerms] = {};  // consequents from the builders, the rest filled by validate()
+  T hi_[MaxTerms] = {};      // support right edges, for the search; filled by validate()
   T fire_at_ = 0;
   std::size_t num_terms_ = 0, num_outputs_ = 0;
   T firing_threshold_ = 0;

@@ -25,21 +25,45 @@ constexpr const char* kNames[kTerms] = {"VLN", "LN", "MLN", "MN", "MSN", "SN", "
                                         "VSP", "SP", "MSP", "MP", "MLP", "LP", "VLP"};
 
 // Consequent of rule i for output o: slope (duty-% per degree) and offset (duty-%).
-inline double slope(std::size_t i, std::size_t o) {
+constexpr double slope(std::size_t i, std::size_t o) {
   const double s = 2.0 - 4.0 * static_cast<double>(i) / (kTerms - 1);  // +2 .. -2
   return o == 0 ? s : -0.9 * s;
 }
-inline double offset(std::size_t i, std::size_t o) {
-  const double e = kPeaks[i];
-  return o == 0 ? 50.0 + 1.5 * e : 48.0 - 1.4 * e;
+constexpr double offset(std::size_t i, std::size_t o) {
+  return o == 0 ? 50.0 + 1.5 * kPeaks[i] : 48.0 - 1.4 * kPeaks[i];
+}
+
+// The numbers above in T, computed at compile time: a float build does no double arithmetic
+// (on a single-precision FPU that would pull in software double helpers).
+template <typename T>
+struct Table {
+  T peak[kTerms];
+  T slope[kTerms][kOutputs];
+  T offset[kTerms][kOutputs];
+};
+
+template <typename T>
+constexpr Table<T> make_table() {
+  Table<T> t{};
+  for (std::size_t i = 0; i < kTerms; ++i) {
+    t.peak[i] = static_cast<T>(kPeaks[i]);
+    for (std::size_t o = 0; o < kOutputs; ++o) {
+      t.slope[i][o] = static_cast<T>(slope(i, o));
+      t.offset[i][o] = static_cast<T>(offset(i, o));
+    }
+  }
+  return t;
 }
 
 template <typename T>
+inline constexpr Table<T> kTable = make_table<T>();
+
+template <typename T>
 tsk::Term<T> term(std::size_t i) {
-  const T p = static_cast<T>(kPeaks[i]);
-  if (i == 0) return tsk::left_shoulder(p, static_cast<T>(kPeaks[1]));
-  if (i == kTerms - 1) return tsk::right_shoulder(static_cast<T>(kPeaks[kTerms - 2]), p);
-  return tsk::triangle(static_cast<T>(kPeaks[i - 1]), p, static_cast<T>(kPeaks[i + 1]));
+  const T* p = kTable<T>.peak;
+  if (i == 0) return tsk::left_shoulder(p[0], p[1]);
+  if (i == kTerms - 1) return tsk::right_shoulder(p[kTerms - 2], p[kTerms - 1]);
+  return tsk::triangle(p[i - 1], p[i], p[i + 1]);
 }
 
 template <typename T>
@@ -54,8 +78,7 @@ tsk::Status build(Fast<T>& e) {
   for (std::size_t i = 0; i < kTerms; ++i) {
     const tsk::Index t = e.add_term(term<T>(i));
     for (std::size_t o = 0; o < kOutputs; ++o) {
-      e.set_linear(t, static_cast<tsk::Index>(o), static_cast<T>(slope(i, o)),
-                   static_cast<T>(offset(i, o)));
+      e.set_linear(t, static_cast<tsk::Index>(o), kTable<T>.slope[i][o], kTable<T>.offset[i][o]);
     }
   }
   return e.validate();
@@ -70,8 +93,7 @@ tsk::Status build(General<T>& e) {
     const tsk::Index r = e.add_rule();
     e.add_condition(r, t);
     for (std::size_t o = 0; o < kOutputs; ++o) {
-      e.set_linear(r, static_cast<tsk::Index>(o), {static_cast<T>(slope(i, o))},
-                   static_cast<T>(offset(i, o)));
+      e.set_linear(r, static_cast<tsk::Index>(o), {kTable<T>.slope[i][o]}, kTable<T>.offset[i][o]);
     }
   }
   return e.validate();

@@ -1,0 +1,119 @@
+// bench_tsk — the paper-shaped controller (tests/support/paper_shaped.hpp), both outputs per
+// evaluation, in tsk (fast path, general engine, float) and in fuzzylite 6.0.
+//
+// Every case cycles through the same 4096 precomputed errors in [-30, 30] degrees; engines are
+// built once, outside the timed loop. Run on demand, e.g.
+//   build/bench/bench/bench_tsk --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzzylite_paper.hpp"
+#include "paper_inputs.hpp"
+#include "paper_shaped.hpp"
+#include "tsk.hpp"
+
+namespace {
+
+const std::array<double, paper_inputs::kCount>& inputs() {
+  static const std::array<double, paper_inputs::kCount> x = paper_inputs::make();
+  return x;
+}
+
+const std::array<float, paper_inputs::kCount>& inputs_float() {
+  static const std::array<float, paper_inputs::kCount> x = paper_inputs::as<float>(inputs());
+  return x;
+}
+
+template <typename EngineType>
+const EngineType& built() {
+  static const EngineType engine = [] {
+    EngineType e;
+    if (paper_shaped::build(e) != tsk::Status::Ok) {
+      std::fprintf(stderr, "paper-shaped tsk engine did not validate\n");
+      std::abort();
+    }
+    return e;
+  }();
+  return engine;
+}
+
+void BM_Tsk_PaperController(benchmark::State& state) {
+  const auto& engine = built<paper_shaped::Fast<double>>();
+  const auto& x = inputs();
+  std::size_t i = 0;
+  double out[paper_shaped::kOutputs] = {};
+  for (auto _ : state) {
+    const tsk::Status s = engine.evaluate(x[i++ & paper_inputs::kMask], out);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(out[0]);
+    benchmark::DoNotOptimize(out[1]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Tsk_PaperController);
+
+void BM_Tsk_PaperController_Float(benchmark::State& state) {
+  const auto& engine = built<paper_shaped::Fast<float>>();
+  const auto& x = inputs_float();
+  std::size_t i = 0;
+  float out[paper_shaped::kOutputs] = {};
+  for (auto _ : state) {
+    const tsk::Status s = engine.evaluate(x[i++ & paper_inputs::kMask], out);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(out[0]);
+    benchmark::DoNotOptimize(out[1]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Tsk_PaperController_Float);
+
+void BM_TskGeneral_PaperController(benchmark::State& state) {
+  const auto& engine = built<paper_shaped::General<double>>();
+  const auto& x = inputs();
+  std::size_t i = 0;
+  double out[paper_shaped::kOutputs] = {};
+  for (auto _ : state) {
+    const tsk::Status s = engine.evaluate(&x[i++ & paper_inputs::kMask], out);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(out[0]);
+    benchmark::DoNotOptimize(out[1]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TskGeneral_PaperController);
+
+void BM_Fuzzylite_PaperController(benchmark::State& state) {
+  fuzzylite_paper::System fl = fuzzylite_paper::make();
+  const auto& x = inputs();
+  double out[paper_shaped::kOutputs] = {};
+  // Same system: fuzzylite must agree with tsk on every input before it is timed.
+  const auto& engine = built<paper_shaped::Fast<double>>();
+  for (const double e : x) {
+    double ref[paper_shaped::kOutputs] = {};
+    (void)engine.evaluate(e, ref);
+    fl.evaluate(e, out);
+    for (std::size_t o = 0; o < paper_shaped::kOutputs; ++o) {
+      if (!(std::fabs(out[o] - ref[o]) <= 1e-9 * (1.0 + std::fabs(ref[o])))) {
+        state.SkipWithError("fuzzylite and tsk disagree on the paper-shaped system");
+        return;
+      }
+    }
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    fl.evaluate(x[i++ & paper_inputs::kMask], out);
+    benchmark::DoNotOptimize(out[0]);
+    benchmark::DoNotOptimize(out[1]);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Fuzzylite_PaperController);
+
+}  // namespace
+
+BENCHMARK_MAIN();
