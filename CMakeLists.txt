@@ -11,6 +11,10 @@ file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/src/tsk/version.hpp" _tsk_version_line
      REGEX "#define TSK_VERSION_STRING")
 string(REGEX MATCH "[0-9]+\\.[0-9]+\\.[0-9]+" TSK_VERSION "${_tsk_version_line}")
 
+# Release at -O2: GCC 12 at -O3 reports false "maybe-uninitialized" warnings inside std::string
+# (GCC PR 105562), which -Werror turns into errors. Set before project() so it is the default.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags for Release builds")
+
 project(bicopter-tsk VERSION ${TSK_VERSION} LANGUAGES CXX)
 
 set(BICOPTER_TOP_LEVEL OFF)

@@ -8,26 +8,8 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 
-# fuzzylite 6.0: pkg-config first, then a plain search. An imported target, so its headers are
-# SYSTEM includes and the project's -Werror warnings never apply to them.
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(BICOPTER_BENCH_FL QUIET IMPORTED_TARGET fuzzylite)
-endif()
-if(TARGET PkgConfig::BICOPTER_BENCH_FL)
-  set(_bench_fuzzylite PkgConfig::BICOPTER_BENCH_FL)
-else()
-  find_path(BICOPTER_FUZZYLITE_INCLUDE_DIR fl/Headers.h)
-  find_library(BICOPTER_FUZZYLITE_LIBRARY fuzzylite)
-  if(BICOPTER_FUZZYLITE_INCLUDE_DIR AND BICOPTER_FUZZYLITE_LIBRARY)
-    add_library(bicopter_bench_fuzzylite UNKNOWN IMPORTED)
-    set_target_properties(bicopter_bench_fuzzylite PROPERTIES
-      IMPORTED_LOCATION "${BICOPTER_FUZZYLITE_LIBRARY}"
-      INTERFACE_INCLUDE_DIRECTORIES "${BICOPTER_FUZZYLITE_INCLUDE_DIR}")
-    set(_bench_fuzzylite bicopter_bench_fuzzylite)
-  endif()
-endif()
-if(NOT _bench_fuzzylite)
+find_package(Fuzzylite QUIET)
+if(NOT Fuzzylite_FOUND)
   message(STATUS "fuzzylite not found: bench/ skipped")
   return()
 endif()
@@ -36,9 +18,9 @@ set(_bench_support "${PROJECT_SOURCE_DIR}/tests/support")
 
 add_executable(bench_tsk bench_tsk.cpp)
 target_link_libraries(bench_tsk PRIVATE tsk::tsk project_warnings benchmark::benchmark
-                                        ${_bench_fuzzylite})
+                                        fuzzylite::fuzzylite)
 target_include_directories(bench_tsk PRIVATE ${_bench_support})
 
 add_executable(instructions_driver instructions_driver.cpp)
-target_link_libraries(instructions_driver PRIVATE tsk::tsk project_warnings ${_bench_fuzzylite})
+target_link_libraries(instructions_driver PRIVATE tsk::tsk project_warnings fuzzylite::fuzzylite)
 target_include_directories(instructions_driver PRIVATE ${_bench_support})

@@ -49,7 +49,7 @@ void setup() {
   Serial.println("e_deg u1_pct u2_pct");
   for (int k = -6; k <= 6; ++k) {
     const float e = 5.0f * static_cast<float>(k);
-    float u[2];
+    float u[2] = {};
     controller.evaluate(e, u);
     Serial.print(e);
     Serial.print(' ');
@@ -60,7 +60,7 @@ void setup() {
 }
 
 void loop() {
-  float u[2];
+  float u[2] = {};
   const unsigned long start = micros();
   const tsk::Status s = controller.evaluate(0.7f, u);
   const unsigned long took = micros() - start;

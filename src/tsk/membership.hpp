@@ -13,7 +13,8 @@
 //                       c<x<d. Open shoulders: a=b=-inf (left) or c=d=+inf (right).
 //   Rectangle s e       1 for s<=x<=e, else 0.
 //   Gaussian  m sd      exp(-((x-m)/sd)^2 / 2); sd=0: 1 at x=m, else 0.
-//   Bell      c w s     1 / (1 + |(x-c)/w|^(2s)); w=0: 1 at x=c, else 0.
+//   Bell      c w s     1 / (1 + |(x-c)/w|^(2s)); w=0 takes |(x-c)/w| as 0 at x=c, inf elsewhere
+//                       (for s>0: 1 at the centre, 0 elsewhere).
 //   Sigmoid   i s       1 / (1 + exp(-s(x-i))).
 //   SShape    s e       0 for x<=s; 2t^2 up to the midpoint; 1-2(1-t)^2 up to e; 1 beyond,
 //                       with t=(x-s)/(e-s); s=e is a step (0 at x<=s, 1 above).
@@ -198,8 +199,8 @@ inline T membership(const Term<T>& t, T x) noexcept {
       return h * std::exp(T(-0.5) * z * z);
     }
     case Shape::Bell: {
-      if (t.b == T(0)) return x == t.a ? h : T(0);
-      const T z = std::fabs((x - t.a) / t.b);
+      // Zero width is the limit w -> 0: |x - c| / w is 0 at the centre and inf elsewhere.
+      const T z = t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : std::fabs((x - t.a) / t.b);
       return h * (T(1) / (T(1) + std::pow(z, T(2) * t.c)));
     }
     case Shape::Sigmoid:
@@ -285,8 +286,9 @@ inline Support<T> support(const Term<T>& t) noexcept {
     case Shape::Triangle: return {t.a, t.c};
     case Shape::Trapezoid: return {t.a, t.d};
     case Shape::Rectangle: return {t.a, t.b};
-    case Shape::Gaussian:
-    case Shape::Bell: return t.b == T(0) ? Support<T>{t.a, t.a} : Support<T>{-inf, inf};
+    case Shape::Gaussian: return t.b == T(0) ? Support<T>{t.a, t.a} : Support<T>{-inf, inf};
+    case Shape::Bell:
+      return (t.b == T(0) && t.c > T(0)) ? Support<T>{t.a, t.a} : Support<T>{-inf, inf};
     case Shape::Sigmoid: return {-inf, inf};
     case Shape::SShape: return {t.a, inf};
     case Shape::ZShape: return {-inf, t.b};

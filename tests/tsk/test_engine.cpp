@@ -40,7 +40,7 @@ Demo make_demo() {
 TEST(Engine, WorkedExampleMatchesReference) {
   Demo e = make_demo();
   ASSERT_EQ(e.validate(), tsk::Status::Ok);
-  double y[2];
+  double y[2] = {};
   double x = 4.0;
   ASSERT_EQ(e.evaluate(&x, y), tsk::Status::Ok);
   EXPECT_NEAR(y[0], 0.615, 1e-12);  // (0.6*0.58 + 0.2*0.72) / 0.8
@@ -137,7 +137,7 @@ TEST(Engine, OutputWithoutConcludingRuleFallsBackAlone) {
   e.add_condition(r, e.add_term(x, tsk::rectangle(-1.0, 1.0)));
   e.set_constant(r, 0, 2.0);  // the rule says nothing about output 1
   ASSERT_EQ(e.validate(), tsk::Status::Ok);
-  double in = 0.0, out[2];
+  double in = 0.0, out[2] = {};
   EXPECT_EQ(e.evaluate(&in, out), tsk::Status::NoRuleFired);
   EXPECT_EQ(out[0], 2.0);
   EXPECT_EQ(out[1], 7.0);

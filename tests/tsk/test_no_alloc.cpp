@@ -99,13 +99,13 @@ void build_and_run() {
   T sink = 0;
   for (int k = -4000; k <= 4000; ++k) {
     const T x = static_cast<T>(k) / T(100);
-    T y[2];
+    T y[2] = {};
     fast.evaluate(x, y);
     sink += y[0];
     general.evaluate(&x, y);
     sink += y[1];
   }
-  T bad = std::numeric_limits<T>::quiet_NaN(), y[2];
+  T bad = std::numeric_limits<T>::quiet_NaN(), y[2] = {};
   EXPECT_EQ(fast.evaluate(bad, y), tsk::Status::NonFiniteInput);
   EXPECT_EQ(general.evaluate(&bad, y), tsk::Status::NonFiniteInput);
   EXPECT_NE(sink, T(0));
@@ -145,7 +145,7 @@ TEST(NoAlloc, GeneralEngineWithEveryShape) {
       e.set_constant(r, 1, static_cast<double>(i));
     }
     ASSERT_EQ(e.validate(), tsk::Status::Ok);
-    double x[2] = {0.3, -0.2}, y[2];
+    double x[2] = {0.3, -0.2}, y[2] = {};
     for (int k = 0; k < 1000; ++k) {
       x[0] = -2.0 + k * 0.004;
       e.evaluate(x, y);

@@ -19,7 +19,7 @@ TEST(Partition, MatchesGeneralEngineOnPaperShapedSystem) {
   ASSERT_EQ(paper_shaped::build(general), tsk::Status::Ok);
   double worst = 0;
   auto check = [&](double x) {
-    double a[2], b[2];
+    double a[2] = {}, b[2] = {};
     ASSERT_EQ(fast.evaluate(x, a), general.evaluate(&x, b)) << x;
     for (int o = 0; o < 2; ++o) worst = std::fmax(worst, std::fabs(a[o] - b[o]));
   };
@@ -36,7 +36,7 @@ TEST(Partition, HandComputedValue) {
   // e = 0.3 lies between VSP's peak 0.25 and SP's peak 0.5 (Z ends at 0.25): VSP = 0.8, SP = 0.2.
   Fast<double> e;
   ASSERT_EQ(paper_shaped::build(e), tsk::Status::Ok);
-  double y[2];
+  double y[2] = {};
   ASSERT_EQ(e.evaluate(0.3, y), tsk::Status::Ok);
   const double z8 = paper_shaped::slope(8, 0) * 0.3 + paper_shaped::offset(8, 0);
   const double z9 = paper_shaped::slope(9, 0) * 0.3 + paper_shaped::offset(9, 0);
@@ -46,7 +46,7 @@ TEST(Partition, HandComputedValue) {
 TEST(Partition, ShouldersHoldBeyondTheRange) {
   Fast<double> e;
   ASSERT_EQ(paper_shaped::build(e), tsk::Status::Ok);
-  double y[2];
+  double y[2] = {};
   ASSERT_EQ(e.evaluate(-1e6, y), tsk::Status::Ok);  // only VLN fires: y = a_1 e + b_1
   EXPECT_NEAR(y[0], paper_shaped::slope(0, 0) * -1e6 + paper_shaped::offset(0, 0), 1e-6);
   ASSERT_EQ(e.evaluate(1e6, y), tsk::Status::Ok);
@@ -58,7 +58,7 @@ TEST(Partition, InputClampHoldsTheEdgeValue) {
   ASSERT_EQ(paper_shaped::build(e), tsk::Status::Ok);
   e.set_input({-30.0, 30.0, true});
   ASSERT_EQ(e.validate(), tsk::Status::Ok);
-  double edge[2], beyond[2];
+  double edge[2], beyond[2] = {};
   ASSERT_EQ(e.evaluate(30.0, edge), tsk::Status::Ok);
   ASSERT_EQ(e.evaluate(500.0, beyond), tsk::Status::Ok);
   EXPECT_EQ(edge[0], beyond[0]);
@@ -92,7 +92,7 @@ TEST(Partition, WeightsAndWeightedSum) {
     e.set_linear(b, o, 2.0, 20.0);
   }
   ASSERT_EQ(e.validate(), tsk::Status::Ok);
-  double y[2];
+  double y[2] = {};
   ASSERT_EQ(e.evaluate(0.25, y), tsk::Status::Ok);  // degrees 0.5 * 0.75 and 0.25
   const double wa = 0.375, wb = 0.25, zb = 20.5;
   EXPECT_NEAR(y[0], (wa * 10.0 + wb * zb) / (wa + wb), 1e-12);

@@ -17,8 +17,8 @@ TEST(Precision, FloatAgreesWithDouble) {
   double worst = 0;
   for (int k = -35000; k <= 35000; ++k) {
     const float x = static_cast<float>(k) * 1e-3f;
-    float yf[2], yg[2];
-    double yd[2];
+    float yf[2] = {}, yg[2] = {};
+    double yd[2] = {};
     ASSERT_EQ(f.evaluate(x, yf), tsk::Status::Ok);
     ASSERT_EQ(gf.evaluate(&x, yg), tsk::Status::Ok);
     ASSERT_EQ(d.evaluate(static_cast<double>(x), yd), tsk::Status::Ok);
