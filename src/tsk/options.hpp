@@ -63,6 +63,12 @@ inline T clamp(T x, T lo, T hi) noexcept {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
+template <typename T>
+inline T min3(T a, T b, T c) noexcept {
+  const T m = b < a ? b : a;
+  return c < m ? c : m;
+}
+
 /// Rule degree w fires when w > 0 and w >= threshold (fuzzylite uses threshold 1e-6).
 template <typename T>
 inline bool fires(T w, T threshold) noexcept {

@@ -126,7 +126,10 @@ class PartitionEngine {
     T acc[MaxOutputs] = {};
     for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
       const Row& p = rows_[i];
-      const T mu = x < p.b ? (x - p.a) * p.rise : (x <= p.c ? p.scale : (p.d - x) * p.fall);
+      // Inside the support a trapezoid is min(plateau, rising line, falling line): no branches.
+      const T rising = p.scale + (x - p.b) * p.rise;
+      const T falling = p.scale + (p.c - x) * p.fall;
+      const T mu = detail::min3(p.scale, rising, falling);
       if (!(mu >= fire_at_)) continue;
       total += mu;
       for (std::size_t o = 0; o < MaxOutputs; ++o) acc[o] += mu * (p.slope[o] * x + p.offset[o]);
@@ -163,12 +166,11 @@ class PartitionEngine {
   T firing_threshold() const noexcept { return firing_threshold_; }
 
  private:
-  // Everything evaluation reads about term i, in one record: the support's left edge, the term
-  // as trapezoid (a, b, c, d) scaled by height * weight (rising edge (x - a) * rise, plateau
-  // `scale`, falling edge (d - x) * fall; open sides are infinite a, b or c, d) and rule i's
-  // consequents.
+  // Everything evaluation reads about term i, in one record: the support's left edge; the term
+  // as trapezoid scaled by s = height * weight, i.e. min(s, s + (x - b) rise, s + (c - x) fall)
+  // inside its support; and rule i's consequents.
   struct Row {
-    T lo, a, b, c, d, rise, fall, scale;
+    T lo, b, c, rise, fall, scale;
     T slope[MaxOutputs];
     T offset[MaxOutputs];
   };
@@ -187,16 +189,15 @@ class PartitionEngine {
       d = c = t.b;
       b = t.a;
     }
-    if (a == -inf) b = -inf;  // constant 1 on the left
-    if (d == inf) c = inf;    // constant 1 on the right
-    row.a = a;
-    row.b = b;
-    row.c = c;
-    row.d = d;
     row.scale = t.height * weight;
-    // An edge of zero width is never evaluated (x < b and x >= a cannot both hold when a == b).
-    row.rise = (b > a && b != inf) ? row.scale / (b - a) : T(0);
-    row.fall = (d > c && c != -inf) ? row.scale / (d - c) : T(0);
+    // Open sides (a = -inf or d = +inf) and vertical edges (a = b or c = d) impose nothing
+    // inside the support: a flat edge (slope 0 anchored at 0) keeps the min at the plateau.
+    const bool rises = a != -inf && a < b;
+    const bool falls = d != inf && c < d;
+    row.b = rises ? b : T(0);
+    row.c = falls ? c : T(0);
+    row.rise = rises ? row.scale / (b - a) : T(0);
+    row.fall = falls ? row.scale / (d - c) : T(0);
   }
 
   // Index of the first term whose support's right edge is >= x: a branch-free lower bound over
