@@ -9,8 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev valgrind
   # cross-checks against independent tools
   libfuzzylite-dev fuzzylite
-  # Cortex-M4F cross build
-  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  # Cortex-M4F cross build and its emulator
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # simulator and the bicopter program
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libeigen3-dev gnuplot-nox
 )

@@ -29,6 +29,7 @@ gtest_discover_tests(tsk_no_alloc_test PROPERTIES LABELS unit)
 add_subdirectory(fuzzylite)  # cross-check against fuzzylite 6.0 (tests only)
 add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check
 add_subdirectory(sim)        # simulator
+add_subdirectory(firmware)   # rig firmware
 
 # The Arduino example, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)

@@ -1,0 +1,32 @@
+# Host builds of the firmware's portable parts (the ESP32 build is PlatformIO, esp32/; the
+# Cortex-M4F measurement is measure.sh, qemu/):
+#   bicopter::link       the link codec: telemetry frames, command lines (bicopter rig uses it)
+#   bicopter::fw_core    loop logic + drivers over abstract ports (also what runs in SIL)
+#   bicopter::fw_sim_hw  host stand-ins for the ports: simulated MPU6050 registers, PWM, ...
+set(BICOPTER_FIRMWARE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE INTERNAL "firmware sources")
+
+add_library(bicopter_link STATIC
+  link/telemetry.cpp
+  link/command.cpp)
+add_library(bicopter::link ALIAS bicopter_link)
+target_include_directories(bicopter_link PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(bicopter_link PUBLIC cxx_std_17)
+target_link_libraries(bicopter_link PRIVATE project_warnings)
+
+add_library(bicopter_fw_core STATIC
+  core/control_cycle.cpp
+  core/flight_computer.cpp
+  core/imu_monitor.cpp
+  core/params.cpp
+  core/supervisor.cpp
+  drivers/calibration_store.cpp
+  drivers/esc.cpp
+  drivers/esc_calibration.cpp
+  drivers/mpu6050.cpp)
+add_library(bicopter::fw_core ALIAS bicopter_fw_core)
+target_include_directories(bicopter_fw_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(bicopter_fw_core PUBLIC bicopter::link tsk::tsk PRIVATE project_warnings)
+
+add_library(bicopter_fw_sim_hw STATIC sim_hw/mpu6050_model.cpp)
+add_library(bicopter::fw_sim_hw ALIAS bicopter_fw_sim_hw)
+target_link_libraries(bicopter_fw_sim_hw PUBLIC bicopter::fw_core PRIVATE project_warnings)

@@ -1,0 +1,58 @@
+// core/calibrator.hpp — gyro-bias and level calibration, collected one loop cycle at a time.
+//
+// Calibrations run inside the 50 Hz loop instead of blocking it, so telemetry keeps flowing and
+// the outputs stay at idle. Gyro bias: the mean rate over `samples` cycles, refused if the bar
+// moved (spread above a limit). Level: the mean accelerometer tilt, which becomes the zero.
+#ifndef FW_CORE_CALIBRATOR_HPP
+#define FW_CORE_CALIBRATOR_HPP
+
+#include <cstdint>
+
+namespace fw {
+
+class Calibrator {
+ public:
+  enum class Kind : std::uint8_t { None, Gyro, Level };
+  enum class Outcome : std::uint8_t { Running, Done, Moved };
+
+  void start(Kind kind, std::uint32_t samples) noexcept {
+    kind_ = kind;
+    target_ = samples == 0 ? 1 : samples;
+    count_ = 0;
+    for (int i = 0; i < 3; ++i) {
+      sum_[i] = 0.0f;
+      lo_[i] = 1e30f;
+      hi_[i] = -1e30f;
+    }
+  }
+  void cancel() noexcept { kind_ = Kind::None; }
+  Kind kind() const noexcept { return kind_; }
+  bool active() const noexcept { return kind_ != Kind::None; }
+
+  /// Adds one sample (three gyro rates, or the tilt in v[0]); spread_limit bounds max - min.
+  Outcome add(const float (&v)[3], float spread_limit) noexcept {
+    for (int i = 0; i < 3; ++i) {
+      sum_[i] += v[i];
+      lo_[i] = v[i] < lo_[i] ? v[i] : lo_[i];
+      hi_[i] = v[i] > hi_[i] ? v[i] : hi_[i];
+      if (hi_[i] - lo_[i] > spread_limit) {
+        kind_ = Kind::None;
+        return Outcome::Moved;
+      }
+    }
+    if (++count_ < target_) return Outcome::Running;
+    kind_ = Kind::None;
+    return Outcome::Done;
+  }
+
+  float mean(int i) const noexcept { return sum_[i] / static_cast<float>(count_); }
+
+ private:
+  Kind kind_ = Kind::None;
+  std::uint32_t target_ = 1, count_ = 0;
+  float sum_[3] = {}, lo_[3] = {}, hi_[3] = {};
+};
+
+}  // namespace fw
+
+#endif  // FW_CORE_CALIBRATOR_HPP

@@ -1,0 +1,321 @@
+#include "flight_computer.hpp"
+
+#include <cstring>
+
+#include "units.hpp"
+
+namespace fw {
+
+FlightComputer::FlightComputer(const Ports& ports) noexcept
+    : ports_(ports), esc_calibration_(ports.esc1, ports.esc2) {}
+
+bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) noexcept {
+  config_ = config;
+  timer_ = LoopTimer(config.period_us);
+  bool ok = ports_.esc1.begin(config.esc);  // idle pulses before anything else
+  ok = ports_.esc2.begin(config.esc) && ok;
+  esc_calibration_.set_durations_ms(config.esc_cal_high_ms, config.esc_cal_low_ms);
+
+  imu_ready_ = ports_.imu.begin(config.imu) == Mpu6050Error::Ok;
+  ok = ok && imu_ready_;
+  cycle_.set_mounting(config.mounting);
+  ok = cycle_.configure(model) == tsk::Status::Ok && ok;
+
+  calibration_loaded_ = load_calibration(ports_.storage, calibration_);
+  if (!calibration_loaded_) calibration_ = Calibration{};
+  ports_.imu.set_gyro_bias(calibration_.gyro_bias_rad_s);
+  cycle_.set_level_offset_rad(calibration_.level_offset_rad);
+  apply_params();
+  return ok;
+}
+
+void FlightComputer::apply_params() noexcept {
+  cycle_.set_alpha(params_.alpha);
+  cycle_.select(params_.controller == 1.0f ? ControllerKind::Pid : ControllerKind::Tsk);
+  PidGains g;
+  g.kp = params_.kp;
+  g.ki = params_.ki;
+  g.kd = params_.kd;
+  g.base_pct = params_.pid_base_pct;
+  g.limit_pct = params_.pid_limit_pct;
+  cycle_.set_pid_gains(g);
+  PulseMap map;
+  map.zero_us = params_.pulse_zero_us;
+  map.us_per_pct = params_.us_per_pct;
+  map.min_us = params_.pulse_min_us;
+  map.max_us = params_.pulse_max_us;
+  cycle_.set_pulse_map(map);
+  monitor_.configure(static_cast<std::uint32_t>(params_.stuck_cycles), params_.accel_min_g,
+                     params_.accel_max_g);
+  supervisor_.set_arm_level_deg(params_.arm_level_deg);
+}
+
+bool FlightComputer::poll() noexcept {
+  if (!timer_.due(ports_.clock.micros())) return false;
+  run_cycle();
+  return true;
+}
+
+void FlightComputer::run_cycle() noexcept {
+  const std::uint32_t start = ports_.clock.micros();
+  const bool on_time = timer_.start_cycle(start);
+  if (started_) elapsed_us_ += start - last_start_us_;
+  started_ = true;
+  last_start_us_ = start;
+  const float dt = static_cast<float>(config_.period_us) * 1e-6f;
+
+  ImuSample s;
+  const bool read_ok = imu_ready_ && ports_.imu.read(s);
+  health_ = monitor_.check(read_ok, s);
+  CycleOutput out = last_out_;
+  if (health_ == ImuHealth::Ok) {
+    out = cycle_.run(s, dt);  // a bad sample never reaches the estimator
+    last_out_ = out;
+  }
+  if (calibrator_.active()) calibration_step(s);
+
+  check_faults(out, !on_time, start);
+  drive_outputs(out);
+
+  // The period's budget covers sensing, control and output; telemetry (a buffered UART write)
+  // goes last so its frame already shows this cycle's time and any overrun failsafe.
+  const std::uint32_t took = ports_.clock.micros() - start;
+  cycle_us_ = static_cast<std::uint16_t>(took > 0xFFFFu ? 0xFFFFu : took);
+  if (took > config_.period_us) {
+    supervisor_.trip(Fault::LoopOverrun);
+    if (!supervisor_.motors_enabled() && !esc_calibration_.active()) idle_outputs();
+  }
+  send_telemetry(out);
+}
+
+void FlightComputer::check_faults(const CycleOutput& out, bool late,
+                                  std::uint32_t now_us) noexcept {
+  if (health_ == ImuHealth::ReadError) {
+    supervisor_.trip(Fault::ImuRead);
+  } else if (health_ != ImuHealth::Ok) {
+    supervisor_.trip(Fault::ImuImplausible);
+  } else {
+    const float theta_deg = rad_to_deg(out.theta_rad);
+    if (!finite(theta_deg)) {
+      supervisor_.trip(Fault::ImuImplausible);
+    } else if (theta_deg > params_.angle_limit_deg || theta_deg < -params_.angle_limit_deg) {
+      supervisor_.trip(Fault::AngleLimit);
+    }
+    if (out.command.status != 0) supervisor_.trip(Fault::Controller);
+  }
+  if (late) supervisor_.trip(Fault::LoopOverrun);
+  if (supervisor_.motors_enabled() && cycle_.move_running()) {
+    const auto timeout_us = static_cast<std::uint32_t>(params_.link_timeout_s * 1e6f);
+    if (now_us - last_command_us_ > timeout_us) supervisor_.trip(Fault::LinkTimeout);
+  }
+  if (!supervisor_.motors_enabled() && cycle_.move_running()) cycle_.hold(0.0f);
+}
+
+void FlightComputer::drive_outputs(const CycleOutput& out) noexcept {
+  if (supervisor_.motors_enabled()) {
+    ports_.esc1.write_us(out.pulse_us[0]);
+    ports_.esc2.write_us(out.pulse_us[1]);
+  } else if (esc_calibration_.active()) {
+    if (esc_calibration_.tick(now_ms()) == EscCalibration::Phase::Done) {
+      finish_calibration(CommandCode::CalEsc, Result::Ok);
+    }
+  } else {
+    idle_outputs();
+  }
+}
+
+void FlightComputer::idle_outputs() noexcept {
+  ports_.esc1.idle();
+  ports_.esc2.idle();
+}
+
+void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
+  Telemetry& t = telemetry_;
+  t.time_ms = now_ms();
+  t.seq = seq_++;
+  t.ref_deg = rad_to_deg(out.ref_rad);
+  t.theta_deg = rad_to_deg(out.theta_rad);
+  t.rate_dps = rad_to_deg(out.rate_rad_s);
+  t.u1_pct = out.command.u1_pct;
+  t.u2_pct = out.command.u2_pct;
+  t.pulse1_us = ports_.esc1.last_us();
+  t.pulse2_us = ports_.esc2.last_us();
+  t.state = static_cast<std::uint8_t>(supervisor_.state());
+  t.fault = static_cast<std::uint8_t>(supervisor_.fault());
+  t.controller = static_cast<std::uint8_t>(cycle_.controller());
+  t.law_status = out.command.status;
+  t.imu_health = static_cast<std::uint8_t>(health_);
+  std::uint8_t f = 0;
+  if (cycle_.move_running()) f |= kFlagMoveRunning;
+  if (calibration_loaded_) f |= kFlagCalibrationLoaded;
+  if (esc_calibration_.active()) f |= kFlagEscCalibration;
+  if (imu_ready_) f |= kFlagImuReady;
+  if (calibrator_.kind() == Calibrator::Kind::Gyro) f |= kFlagGyroCalibration;
+  if (calibrator_.kind() == Calibrator::Kind::Level) f |= kFlagLevelCalibration;
+  t.flags = f;
+  t.cycle_us = cycle_us_;
+  const std::uint32_t rejected = reader_.stats().rejected_total();
+  t.rejected = static_cast<std::uint16_t>(rejected > 0xFFFFu ? 0xFFFFu : rejected);
+  std::uint8_t frame[kTelemetryFrameSize];
+  ports_.link.write(frame, encode_telemetry(t, frame));
+}
+
+// ---- commands -----------------------------------------------------------------------------------
+
+void FlightComputer::on_byte(std::uint8_t byte) noexcept {
+  if (!reader_.feed(byte)) return;
+  if (reader_.error() != ParseError::Ok) {
+    send_ack(CommandCode::None, static_cast<std::uint8_t>(100 + static_cast<int>(reader_.error())));
+    return;
+  }
+  last_command_us_ = ports_.clock.micros();  // any valid line keeps the link alive
+  const Command& c = reader_.command();
+  last_result_ = execute(c);
+  send_ack(c.code, static_cast<std::uint8_t>(last_result_));
+}
+
+Result FlightComputer::execute(const Command& c) noexcept {
+  switch (c.code) {
+    case CommandCode::Arm: return arm();
+    case CommandCode::Disarm: disarm(); return Result::Ok;
+    case CommandCode::Stop:
+      if (cycle_.move_running()) cycle_.hold(cycle_.last_ref_rad());
+      if (supervisor_.state() == State::Calibrating) {
+        esc_calibration_.abort();
+        calibrator_.cancel();
+        supervisor_.end_calibration();
+        idle_outputs();
+      }
+      return Result::Ok;
+    case CommandCode::Ping: return Result::Ok;
+    case CommandCode::CalGyro: return start_calibration(Calibrator::Kind::Gyro);
+    case CommandCode::CalLevel: return start_calibration(Calibrator::Kind::Level);
+    case CommandCode::CalEsc: return start_esc_calibration(c.name);
+    case CommandCode::Set: {
+      const Result r =
+          set_param(params_, c.name, c.value[0], supervisor_.state() != State::Disarmed);
+      if (r == Result::Ok) apply_params();
+      return r;
+    }
+    case CommandCode::Traj: return start_move(c);
+    case CommandCode::None: break;
+  }
+  return Result::WrongState;
+}
+
+Result FlightComputer::arm() noexcept {
+  ArmCheck check;
+  check.theta_deg = rad_to_deg(last_out_.theta_rad);
+  check.estimate_valid = health_ == ImuHealth::Ok;
+  check.outputs_idle = ports_.esc1.at_idle() && ports_.esc2.at_idle() && !esc_calibration_.active();
+  check.controller_valid = cycle_.controller_valid();
+  const Result r = supervisor_.request_arm(check);
+  if (r == Result::Ok) {
+    cycle_.reset_law();
+    cycle_.hold(0.0f);
+  }
+  return r;
+}
+
+void FlightComputer::disarm() noexcept {
+  supervisor_.disarm();
+  esc_calibration_.abort();
+  calibrator_.cancel();
+  idle_outputs();
+  cycle_.hold(0.0f);
+  cycle_.reset_law();
+}
+
+Result FlightComputer::start_move(const Command& c) noexcept {
+  if (supervisor_.state() != State::Armed) return Result::WrongState;
+  float limit = config_.max_move_deg;
+  if (params_.angle_limit_deg < limit) limit = params_.angle_limit_deg;
+  for (int i = 0; i < 2; ++i) {
+    if (!(c.value[i] >= -limit && c.value[i] <= limit)) return Result::OutOfRange;
+  }
+  if (!(c.value[2] >= 0.0f && c.value[2] <= config_.max_move_time_s)) return Result::OutOfRange;
+  cycle_.start_move(deg_to_rad(c.value[0]), deg_to_rad(c.value[1]), c.value[2]);
+  return Result::Ok;
+}
+
+Result FlightComputer::start_calibration(Calibrator::Kind kind) noexcept {
+  if (supervisor_.state() == State::Disarmed && health_ != ImuHealth::Ok) {
+    return Result::ImuUnhealthy;
+  }
+  const Result r = supervisor_.begin_calibration();
+  if (r != Result::Ok) return r;
+  calibrator_.start(
+      kind, kind == Calibrator::Kind::Gyro ? config_.gyro_cal_samples : config_.level_cal_samples);
+  return Result::Ok;
+}
+
+Result FlightComputer::start_esc_calibration(const char* token) noexcept {
+  if (supervisor_.state() != State::Disarmed) {
+    return supervisor_.state() == State::Calibrating ? Result::Busy : Result::WrongState;
+  }
+  if (std::strcmp(token, kEscCalibrationToken) != 0) return Result::NotConfirmed;
+  if (supervisor_.begin_calibration() != Result::Ok) return Result::WrongState;
+  if (!esc_calibration_.start(token, now_ms())) {
+    supervisor_.end_calibration();
+    return Result::NotIdle;
+  }
+  return Result::Ok;
+}
+
+void FlightComputer::calibration_step(const ImuSample& s) noexcept {
+  const Calibrator::Kind kind = calibrator_.kind();
+  const CommandCode code =
+      kind == Calibrator::Kind::Gyro ? CommandCode::CalGyro : CommandCode::CalLevel;
+  if (health_ != ImuHealth::Ok) {
+    calibrator_.cancel();
+    finish_calibration(code, Result::ImuUnhealthy);
+    return;
+  }
+  float v[3] = {0.0f, 0.0f, 0.0f};
+  float spread = 0.0f;
+  if (kind == Calibrator::Kind::Gyro) {
+    for (int i = 0; i < 3; ++i)
+      v[i] = rad_to_deg(s.gyro_rad_s[i] + calibration_.gyro_bias_rad_s[i]);
+    spread = config_.gyro_cal_spread_dps;
+  } else {
+    v[0] = rad_to_deg(cycle_.accel_angle_rad(s) + calibration_.level_offset_rad);
+    spread = config_.level_cal_spread_deg;
+  }
+  const Calibrator::Outcome o = calibrator_.add(v, spread);
+  if (o == Calibrator::Outcome::Running) return;
+  if (o == Calibrator::Outcome::Moved) {
+    finish_calibration(code, Result::Moved);
+    return;
+  }
+  Calibration next = calibration_;
+  if (kind == Calibrator::Kind::Gyro) {
+    for (int i = 0; i < 3; ++i) next.gyro_bias_rad_s[i] = deg_to_rad(calibrator_.mean(i));
+  } else {
+    next.level_offset_rad = deg_to_rad(calibrator_.mean(0));
+  }
+  calibration_ = next;  // in use even if the store fails; the ack says whether it persisted
+  ports_.imu.set_gyro_bias(calibration_.gyro_bias_rad_s);
+  cycle_.set_level_offset_rad(calibration_.level_offset_rad);
+  cycle_.reset_estimator();
+  const bool saved = save_calibration(ports_.storage, calibration_);
+  calibration_loaded_ = calibration_loaded_ || saved;
+  finish_calibration(code, saved ? Result::Ok : Result::StorageError);
+}
+
+void FlightComputer::finish_calibration(CommandCode code, Result r) noexcept {
+  supervisor_.end_calibration();
+  last_result_ = r;
+  send_ack(code, static_cast<std::uint8_t>(r));
+}
+
+void FlightComputer::send_ack(CommandCode code, std::uint8_t result) noexcept {
+  Ack a;
+  a.command = static_cast<std::uint8_t>(code);
+  a.result = result;
+  const std::uint32_t rejected = reader_.stats().rejected_total();
+  a.rejected = static_cast<std::uint16_t>(rejected > 0xFFFFu ? 0xFFFFu : rejected);
+  std::uint8_t frame[kAckFrameSize];
+  ports_.link.write(frame, encode_ack(a, frame));
+}
+
+}  // namespace fw

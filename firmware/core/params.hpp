@@ -1,0 +1,46 @@
+// core/params.hpp — the run-time parameters and their valid ranges, in one place.
+//
+// `set NAME VALUE` on the link goes through set_param(), which refuses unknown names, values
+// outside the range (NaN included) and, while the motors run, parameters marked disarmed-only.
+// Compile-time configuration (loop period, pins) lives in firmware/esp32/src/config.hpp.
+#ifndef FW_CORE_PARAMS_HPP
+#define FW_CORE_PARAMS_HPP
+
+#include <cstddef>
+
+#include "result.hpp"
+
+namespace fw {
+
+struct Params {
+  float alpha = 0.98f;            // complementary filter weight
+  float angle_limit_deg = 35.0f;  // failsafe: |theta| beyond this cuts the motors
+  float arm_level_deg = 5.0f;     // arming needs |theta| below this
+  float link_timeout_s = 0.5f;    // failsafe while a trajectory runs without valid commands
+  float controller = 0.0f;        // 0 = TSK, 1 = PID (ControllerKind)
+  float kp = 15.0f, ki = 7.5f, kd = 3.0f;  // PID, duty-% per degree (see pid_law.hpp)
+  float pid_base_pct = 50.0f, pid_limit_pct = 50.0f;
+  float pulse_zero_us = 1280.0f, us_per_pct = 0.4f;  // pulse map (see pulse_map.hpp)
+  float pulse_min_us = 1280.0f, pulse_max_us = 1320.0f;
+  float stuck_cycles = 10.0f;  // identical raw IMU samples in a row that count as stuck
+  float accel_min_g = 0.3f, accel_max_g = 2.5f;  // plausible |a| band
+};
+
+struct ParamInfo {
+  const char* name;
+  float Params::*field;
+  float min, max;
+  bool disarmed_only;
+};
+
+/// The table of settable parameters (name, field, range, disarmed-only).
+const ParamInfo* param_table(std::size_t& count) noexcept;
+const ParamInfo* find_param(const char* name) noexcept;
+
+/// Sets a parameter if the name exists, the value is in range and the state allows it; also
+/// refuses combinations that break an invariant (pulse_min_us >= pulse_max_us).
+Result set_param(Params& p, const char* name, float value, bool armed) noexcept;
+
+}  // namespace fw
+
+#endif  // FW_CORE_PARAMS_HPP

@@ -1,0 +1,18 @@
+// core_api.hpp — the measured control core as two C-linkage calls.
+//
+// core_init() configures one ControlCycle with the default TSK model (static storage, no heap);
+// core_step() is one control cycle: estimator + reference + TSK + pulse mapping, exactly the
+// ControlCycle::run() the firmware calls every 20 ms. core_start_move() starts the paper's
+// −10° → 10° move so the reference is a running trajectory, not a constant.
+#ifndef FW_QEMU_CORE_API_HPP
+#define FW_QEMU_CORE_API_HPP
+
+#include "core/imu_sample.hpp"
+
+extern "C" {
+int core_init();
+void core_start_move();
+void core_step(const fw::ImuSample* sample, float* pulses_us);
+}
+
+#endif  // FW_QEMU_CORE_API_HPP

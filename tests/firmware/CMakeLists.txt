@@ -1,0 +1,53 @@
+# Firmware tests: host unit tests of the portable logic, drivers and link codec (label unit),
+# and the Cortex-M4F measurement under QEMU (label cross; fails when the toolchain or
+# qemu-system-arm is missing, since CI installs them).
+add_executable(firmware_unit_tests
+  test_mpu6050_driver.cpp
+  test_esc.cpp
+  test_calibration_store.cpp
+  test_telemetry_codec.cpp
+  test_command_codec.cpp
+  test_params.cpp
+  test_control_cycle.cpp
+  test_arming.cpp
+  test_failsafes.cpp
+  test_calibration_flow.cpp
+  test_loop_telemetry.cpp
+  test_imu_monitor.cpp
+  test_supervisor.cpp)
+target_link_libraries(firmware_unit_tests PRIVATE bicopter::fw_sim_hw project_warnings
+                                                  GTest::gtest_main)
+# tests/support: the paper-shaped system (a reference shape for the TSK law's tests).
+target_include_directories(firmware_unit_tests PRIVATE "${BICOPTER_FIRMWARE_DIR}/../tests/support")
+gtest_discover_tests(firmware_unit_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+
+# Builds firmware/qemu for Cortex-M4F, checks the control core for heap, exception and
+# double-precision symbols, runs it under qemu-system-arm and checks the budgets; the last line
+# is cycle_instructions=<n> code_bytes=<n> ram_bytes=<n>.
+add_test(NAME firmware.qemu_cycle
+         COMMAND bash "${BICOPTER_FIRMWARE_DIR}/measure.sh" "${CMAKE_BINARY_DIR}/fw-qemu")
+# Pass/fail is measure.sh's exit code (a PASS_REGULAR_EXPRESSION would ignore it).
+set_tests_properties(firmware.qemu_cycle PROPERTIES LABELS cross TIMEOUT 300)
+
+# The ESP32 application (platform layer + the unity file PlatformIO compiles) built on the host
+# against declaration stand-ins: catches signature slips and name clashes between the portable
+# files; it does not replace a PlatformIO build on real hardware.
+add_executable(firmware_esp32_host_build
+  "${BICOPTER_FIRMWARE_DIR}/esp32/src/main.cpp"
+  "${BICOPTER_FIRMWARE_DIR}/esp32/src/portable.cpp"
+  esp32_shim/host_main.cpp)
+target_include_directories(firmware_esp32_host_build PRIVATE esp32_shim "${BICOPTER_FIRMWARE_DIR}")
+target_link_libraries(firmware_esp32_host_build PRIVATE tsk::tsk project_warnings)
+add_test(NAME firmware.esp32_host_boot COMMAND firmware_esp32_host_build)
+set_tests_properties(firmware.esp32_host_boot PROPERTIES LABELS unit)
+
+# The firmware's TSK against the simulator's, on the shipped model file (needs the simulator
+# library, so only where it is part of the build).
+if(TARGET bicopter::sim)
+  add_executable(firmware_sim_parity_tests test_sim_parity.cpp)
+  target_link_libraries(firmware_sim_parity_tests PRIVATE bicopter::fw_core bicopter::sim
+                                                          project_warnings GTest::gtest_main)
+  target_compile_definitions(firmware_sim_parity_tests PRIVATE
+    BICOPTER_MODELS_DIR="${BICOPTER_FIRMWARE_DIR}/../models")
+  gtest_discover_tests(firmware_sim_parity_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+endif()
