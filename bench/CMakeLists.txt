@@ -8,6 +8,8 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 
+add_subdirectory(sim)  # simulator benchmarks
+
 find_package(Fuzzylite QUIET)
 if(NOT Fuzzylite_FOUND)
   message(STATUS "fuzzylite not found: bench/ skipped")

@@ -1,1 +1,37 @@
-# simulator library (issue 3)
+# simulator library (issue 3): plant, rotors/ESCs, MPU6050, estimator, trajectories, metrics,
+# disturbances, controllers, the closed loop, scenarios (TOML), Monte Carlo and outputs.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(bicopter_sim STATIC
+  src/issue.cpp
+  src/rng.cpp
+  src/plant.cpp
+  src/rotor.cpp
+  src/esc.cpp
+  src/imu.cpp
+  src/estimator.cpp
+  src/trajectory.cpp
+  src/metrics.cpp
+  src/disturbance.cpp
+  src/pid_controller.cpp
+  src/tsk_controller.cpp
+  src/config.cpp
+  src/trace.cpp
+  src/loop.cpp
+  src/diagnostics.cpp
+  src/fields.cpp
+  src/config_fields.cpp
+  src/scenario.cpp
+  src/tsk_model_io.cpp
+  src/randomise.cpp
+  src/montecarlo.cpp
+  src/output.cpp)
+add_library(bicopter::sim ALIAS bicopter_sim)
+target_include_directories(bicopter_sim PUBLIC include)
+target_compile_features(bicopter_sim PUBLIC cxx_std_17)
+target_link_libraries(bicopter_sim
+  PUBLIC tsk::tsk tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE project_warnings)
+target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,1 +1,15 @@
-# bicopter program (issue 3)
+# bicopter program (issue 3): thin command line over the simulator library.
+find_package(CLI11 REQUIRED)
+
+# The revision is read once at configure time (re-run cmake to refresh it).
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE BICOPTER_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_result)
+if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
+  set(BICOPTER_GIT_REVISION "unknown")
+endif()
+
+add_executable(bicopter main.cpp run_command.cpp)
+target_link_libraries(bicopter PRIVATE bicopter::sim CLI11::CLI11 project_warnings)
+target_compile_definitions(bicopter PRIVATE
+  BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")

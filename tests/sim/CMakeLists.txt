@@ -1,1 +1,24 @@
-# simulator tests (issue 3)
+# simulator tests (issue 3), one file per behaviour.
+set(SIM_UNIT_TESTS
+  test_plant_analytic.cpp
+  test_rk4.cpp
+  test_rotor.cpp
+  test_trajectory.cpp
+  test_metrics.cpp
+  test_imu_estimator.cpp
+  test_validation.cpp
+  test_scenario_errors.cpp
+  test_determinism.cpp
+  test_loop_timing.cpp
+  test_batch_summary.cpp)
+
+add_executable(sim_unit_tests ${SIM_UNIT_TESTS})
+target_link_libraries(sim_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
+gtest_discover_tests(sim_unit_tests TEST_PREFIX "sim." PROPERTIES LABELS unit)
+
+add_executable(sim_integration_tests test_closed_loop.cpp test_cli.cpp)
+target_link_libraries(sim_integration_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
+target_compile_definitions(sim_integration_tests PRIVATE
+  BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BICOPTER_EXE="$<TARGET_FILE:bicopter>")
+add_dependencies(sim_integration_tests bicopter)
+gtest_discover_tests(sim_integration_tests TEST_PREFIX "sim." PROPERTIES LABELS integration)

@@ -1,0 +1,76 @@
+// bicopter — the command line of the bicopter-tsk simulator (thin: parses, calls sim/).
+//   bicopter run SCENARIO [--set key=value]... [--out DIR] [--threads N] [--no-plots] [--quiet]
+//   bicopter keys        every scenario key with its type and default value
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "run_command.hpp"
+#include "sim/scenario.hpp"
+
+namespace {
+
+int keys_command() {
+  sim::SimConfig c;
+  for (const sim::Field& f : sim::config_fields(c)) {
+    std::printf("%-44s %-28s default %s\n", f.key.c_str(), f.kind.c_str(), f.get().dump().c_str());
+  }
+  std::printf("%-44s %s\n", "[[trajectory.move]]", "start_s, target_deg, duration_s, shape");
+  std::printf(
+      "%-44s %s\n", "[[disturbance.forced_rotors]]",
+      "start_s, period_s, duration_s, count, rotor1_duty_pct, rotor2_duty_pct, swap_each_time");
+  std::printf("%-44s %s\n", "[[disturbance.torque_impulse]]", "start_s, duration_s, torque_n_m");
+  std::printf("%-44s %s\n", "[[disturbance.payload_step]]", "start_s, mass_kg, position_m");
+  std::printf("%-44s %s\n", "[[disturbance.sensor_dropout]]", "start_s, duration_s, mode");
+  std::printf("\nRanges, units and meanings: docs/simulator.md\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "bicopter: simulate the 1-DOF bicopter bench (plant, rotors, MPU6050, estimator) "
+      "under a TSK or PID controller, and write traces, metrics and plots."};
+  app.set_version_flag("--version", std::string(BICOPTER_VERSION) + " (" BICOPTER_GIT_REVISION ")");
+  app.require_subcommand(1);
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand(
+      "run",
+      "Run one scenario (or its Monte Carlo batch) and write trace.csv, metrics.json, "
+      "manifest.json and plots into the output directory, atomically.");
+  run_cmd
+      ->add_option("scenario", run.scenario, "scenario file (TOML), e.g. scenarios/track_10.toml")
+      ->required();
+  run_cmd
+      ->add_option("--set", run.overrides,
+                   "override a scenario key, e.g. --set plant.inertia_kg_m2=0.02 "
+                   "(value in TOML syntax; repeatable; see `bicopter keys`)")
+      ->allow_extra_args(false);
+  run_cmd->add_option("--out", run.out_dir,
+                      "output directory (default runs/<scenario name>); "
+                      "replaced only when the run is complete");
+  run_cmd->add_option("--threads", run.threads, "worker threads for Monte Carlo (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag_callback(
+      "--no-plots", [&run] { run.plots = false; }, "do not run gnuplot");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress or summary");
+
+  CLI::App* keys_cmd =
+      app.add_subcommand("keys", "List every scenario key with its type and default.");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  if (keys_cmd->parsed()) return keys_command();
+  return run_command(run);
+}

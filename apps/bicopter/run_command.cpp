@@ -1,0 +1,123 @@
+#include "run_command.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "sim/diagnostics.hpp"
+#include "sim/loop.hpp"
+#include "sim/montecarlo.hpp"
+#include "sim/output.hpp"
+#include "sim/scenario.hpp"
+#include "tsk/version.hpp"
+
+namespace {
+
+nlohmann::json manifest(const sim::Scenario& s, const RunOptions& o, int trials, double seconds) {
+  return {{"program", "bicopter"},
+          {"version", BICOPTER_VERSION},
+          {"tsk_version", TSK_VERSION_STRING},
+          {"git_revision", BICOPTER_GIT_REVISION},
+          {"scenario_file", s.file},
+          {"overrides", o.overrides},
+          {"model_file", s.model_file},
+          {"seed", s.config.seed},
+          {"trials", trials},
+          {"wall_time_s", seconds},
+          {"config", sim::resolved_config(s.config)}};
+}
+
+// Prints "trials done/total" to stderr while the batch runs (only on long batches).
+void show_progress(const std::atomic<int>& done, int total, const std::atomic<bool>& finished) {
+  int shown = -1;
+  while (!finished.load()) {
+    const int d = done.load();
+    if (d != shown) {
+      std::fprintf(stderr, "\r  trials %d/%d", d, total);
+      std::fflush(stderr);
+      shown = d;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  std::fprintf(stderr, "\r  trials %d/%d\n", done.load(), total);
+}
+
+void print_summary(const nlohmann::json& m, const std::string& dir) {
+  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
+  std::printf(
+      "true angle: RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
+      "ST(2%%) %.3f s\n",
+      num(m["rmse_deg"]), num(m["iae_deg_s"]), num(m["max_abs_error_deg"]),
+      num(m["steady_state_error_deg"]), num(m["overshoot_pct"]), num(m["settling_time_s"]));
+  const nlohmann::json& e = m["estimate"];
+  std::printf(
+      "estimate:   RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
+      "ST(2%%) %.3f s\n",
+      num(e["rmse_deg"]), num(e["iae_deg_s"]), num(e["max_abs_error_deg"]),
+      num(e["steady_state_error_deg"]), num(e["overshoot_pct"]), num(e["settling_time_s"]));
+  std::printf("written to %s\n", dir.c_str());
+}
+
+}  // namespace
+
+int run_command(const RunOptions& o) {
+  sim::Scenario s;
+  std::unique_ptr<sim::Controller> controller;
+  try {
+    s = sim::load_scenario(o.scenario, o.overrides);
+    if (o.threads >= 0) s.config.montecarlo.threads = o.threads;
+    controller = sim::make_controller(s);
+  } catch (const sim::InputError& e) {
+    for (const sim::Diagnostic& d : e.diagnostics())
+      std::fprintf(stderr, "%s\n", d.format().c_str());
+    return 2;
+  }
+
+  try {
+    const std::string out = o.out_dir.empty() ? "runs/" + s.config.name : o.out_dir;
+    sim::AtomicDirectory dir(out);
+    const auto start = std::chrono::steady_clock::now();
+    const sim::MetricsWindow window = sim::metrics_window(s.config);
+    const int trials = s.config.montecarlo.trials;
+    nlohmann::json metrics;
+    sim::Trace first;
+    if (trials > 0) {
+      std::atomic<int> done{0};
+      std::atomic<bool> finished{false};
+      std::thread progress;
+      if (!o.quiet)
+        progress = std::thread(show_progress, std::cref(done), trials, std::cref(finished));
+      sim::BatchResult b =
+          sim::run_batch(s.config, *controller, trials, s.config.montecarlo.threads, &done);
+      finished = true;
+      if (progress.joinable()) progress.join();
+      metrics = sim::batch_metrics_json(b, window);
+      dir.write("trials.csv", sim::trials_csv(b));
+      first = std::move(b.first.trace);
+    } else {
+      sim::TrialResult r = sim::run_trial(s.config, *controller);
+      metrics = sim::trial_metrics_json(r, window);
+      first = std::move(r.trace);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    dir.write("trace.csv", sim::trace_csv(first));
+    dir.write("metrics.json", metrics.dump(2) + "\n");
+    dir.write("manifest.json", manifest(s, o, trials, seconds).dump(2) + "\n");
+    dir.write("plot.gp", sim::gnuplot_script(s.config.name + (trials > 0 ? " (trial 0)" : "")));
+    if (o.plots) {
+      std::string message;
+      if (!sim::render_plots(dir.path(), message))
+        std::fprintf(stderr, "warning: %s\n", message.c_str());
+    }
+    dir.commit();
+    if (!o.quiet) print_summary(metrics, out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

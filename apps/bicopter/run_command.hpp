@@ -1,0 +1,20 @@
+// run_command.hpp — `bicopter run`: one scenario or a Monte Carlo batch, written atomically.
+#ifndef BICOPTER_RUN_COMMAND_HPP
+#define BICOPTER_RUN_COMMAND_HPP
+
+#include <string>
+#include <vector>
+
+struct RunOptions {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string out_dir;  ///< "" → runs/<scenario name>
+  int threads = -1;     ///< −1: the scenario's montecarlo.threads
+  bool plots = true;
+  bool quiet = false;
+};
+
+/// Returns the process exit code (0 ok, 2 bad input, 1 internal failure).
+int run_command(const RunOptions& options);
+
+#endif  // BICOPTER_RUN_COMMAND_HPP

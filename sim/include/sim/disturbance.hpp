@@ -1,0 +1,69 @@
+// sim/disturbance.hpp — scheduled disturbances, all optional (plant-model.md; the paper's §5).
+//
+//   forced rotors   the paper's robustness test: from start_s on, every period_s, rotor 1 is
+//                   forced to rotor1_duty_pct and rotor 2 to rotor2_duty_pct for duration_s
+//                   (the controller's command is overridden; it keeps running and sees the
+//                   result). swap_each_time alternates which rotor gets the high duty.
+//   torque impulse  a rectangular torque pulse on the bar
+//   payload step    from start_s on a mass sits at a signed position on the bar
+//   sensor dropout  the IMU read fails: the estimator sees the last good sample ("hold") or
+//                   zeros ("zero", what a frozen I²C bus returns)
+#ifndef SIM_DISTURBANCE_HPP
+#define SIM_DISTURBANCE_HPP
+
+#include <string>
+#include <vector>
+
+#include "sim/issue.hpp"
+
+namespace sim {
+
+struct ForcedRotors {
+  double start_s = 4.0;
+  double period_s = 8.0;
+  double duration_s = 0.5;
+  int count = 0;  ///< number of events; 0 = until the end of the run
+  double rotor1_duty_pct = 90.0;
+  double rotor2_duty_pct = 10.0;
+  bool swap_each_time = false;
+};
+
+struct TorqueImpulse {
+  double start_s = 0.0;
+  double duration_s = 0.1;
+  double torque_n_m = 0.0;
+};
+
+struct PayloadStep {
+  double start_s = 0.0;
+  double mass_kg = 0.0;
+  double position_m = 0.0;
+};
+
+enum class DropoutMode { Hold, Zero };
+
+struct SensorDropout {
+  double start_s = 0.0;
+  double duration_s = 0.1;
+  DropoutMode mode = DropoutMode::Hold;
+};
+
+struct DisturbanceSpec {
+  std::vector<ForcedRotors> forced_rotors;
+  std::vector<TorqueImpulse> torque_impulses;
+  std::vector<PayloadStep> payload_steps;
+  std::vector<SensorDropout> sensor_dropouts;
+};
+
+/// Duties forced at time t, if any (returns false when the controller is in charge).
+bool forced_duties(const DisturbanceSpec& d, double t_s, double duty_pct[2]) noexcept;
+double disturbance_torque_n_m(const DisturbanceSpec& d, double t_s) noexcept;
+/// The payload in place at t (the latest step that has started), or nullptr.
+const PayloadStep* active_payload(const DisturbanceSpec& d, double t_s) noexcept;
+const SensorDropout* active_dropout(const DisturbanceSpec& d, double t_s) noexcept;
+
+void validate(const DisturbanceSpec& d, Issues& issues, const std::string& prefix = "disturbance");
+
+}  // namespace sim
+
+#endif  // SIM_DISTURBANCE_HPP

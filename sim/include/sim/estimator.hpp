@@ -1,0 +1,46 @@
+// sim/estimator.hpp — the on-board angle estimate the controller sees (plant-model.md §5.4).
+//
+//   complementary (default): θ̂_k = α·(θ̂_{k−1} + ω_gyro·Ts) + (1 − α)·θ_acc
+//   kalman (1 state):        predict θ̂ += ω_gyro·Ts, P += (σ_gyro·Ts)²;
+//                            gain K = P/(P + σ_acc²), θ̂ += K·(θ_acc − θ̂), P = (1 − K)·P
+// Both start from the first accelerometer angle.
+#ifndef SIM_ESTIMATOR_HPP
+#define SIM_ESTIMATOR_HPP
+
+#include <string>
+
+#include "sim/imu.hpp"
+#include "sim/issue.hpp"
+
+namespace sim {
+
+enum class EstimatorKind { Complementary, Kalman };
+
+struct EstimatorParams {
+  EstimatorKind kind = EstimatorKind::Complementary;
+  double alpha = 0.98;                  ///< complementary weight of the gyro path, [0.5, 0.9999]
+  double kalman_gyro_sigma_dps = 4.0;   ///< process noise, [0.01, 100]
+  double kalman_accel_sigma_deg = 3.0;  ///< measurement noise, [0.01, 100]
+};
+
+class Estimator {
+ public:
+  Estimator(const EstimatorParams& p, double period_s) : p_(p), period_s_(period_s) {}
+  /// Fuses one sample; returns θ̂ [rad].
+  double update(const ImuSample& s) noexcept;
+  double angle_rad() const noexcept { return angle_; }
+
+ private:
+  EstimatorParams p_;
+  double period_s_;
+  double angle_ = 0.0;
+  double variance_ = 0.0;
+  bool started_ = false;
+};
+
+void validate(const EstimatorParams& p, Issues& issues, const std::string& prefix = "estimator");
+const char* to_string(EstimatorKind k) noexcept;
+
+}  // namespace sim
+
+#endif  // SIM_ESTIMATOR_HPP

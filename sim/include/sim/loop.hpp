@@ -1,0 +1,33 @@
+// sim/loop.hpp — one closed-loop trial: RK4 plant + rotors at 1 ms under a ZOH controller.
+//
+// Per control period k (t_k = k·Ts): sample the IMU (truth delayed by the DLPF), fuse it into
+// θ̂, call the controller with r(t_k) and θ̂, let a forced-rotor disturbance override it, turn the
+// duties into quantised pulses and hand them to the ESCs after the computation delay. Each ESC
+// latches the requested pulse at its own frame instants; between latches the pulse is held.
+// The state (θ, θ', ω1, ω2) is integrated by RK4 with inputs held over each plant step.
+#ifndef SIM_LOOP_HPP
+#define SIM_LOOP_HPP
+
+#include "sim/config.hpp"
+#include "sim/controller.hpp"
+#include "sim/metrics.hpp"
+#include "sim/trace.hpp"
+
+namespace sim {
+
+struct TrialResult {
+  Trace trace;
+  Metrics truth;     ///< metrics on the true angle
+  Metrics estimate;  ///< metrics on the estimate (what the paper could measure)
+};
+
+/// Runs one trial; the config must have passed validate(). The controller is reset first.
+/// Deterministic: the same config (seed included) gives bit-identical results.
+TrialResult run_trial(const SimConfig& config, Controller& controller);
+
+/// The metrics window of a config (t0, θ0, θf from the last move of its trajectory).
+MetricsWindow metrics_window(const SimConfig& config);
+
+}  // namespace sim
+
+#endif  // SIM_LOOP_HPP

@@ -1,0 +1,54 @@
+// sim/metrics.hpp — tracking and step metrics exactly as plant-model.md §8 defines them.
+//
+// Input: samples k = 0..N−1 at the control period Ts, reference r_k and output y_k in degrees,
+// e_k = r_k − y_k. Definitions (all on the samples, rectangle rule):
+//   error window     samples with t_k ≥ eval_start_s; ITAE's time is measured from eval_start_s
+//   RMSE             √(mean e_k²)                           [deg]
+//   IAE, ISE, ITAE   Σ|e_k|·Ts, Σe_k²·Ts, Σ(t_k − t_eval)·|e_k|·Ts   [deg·s, deg²·s, deg·s²]
+//   max |e|          max_k |e_k|                             [deg]
+//   move             the last move: t0 = its start, Δ = θf − θ0 of the reference
+//   SE               θf − mean(y over the last steady_window_s), signed; |SE| reported too
+//   overshoot        100·max(0, sign(Δ)·(y_peak − θf))/|Δ|, y_peak = extreme y for t ≥ t0
+//                    (relative to the final reference, the control-text convention)
+//   settling 2 %/5 % first t − t0 after which |y − θf| ≤ δ·|Δ| for every later sample; 0 if
+//                    never violated after t0; NaN if the last sample violates
+//   rise time        first t at which y reaches θ0 + 0.9Δ minus first t it reaches θ0 + 0.1Δ
+//                    (both searched from t0); NaN if not reached
+// Metrics that need a move (overshoot, settling, rise) are NaN when Δ = 0.
+#ifndef SIM_METRICS_HPP
+#define SIM_METRICS_HPP
+
+#include <vector>
+
+namespace sim {
+
+struct MetricsWindow {
+  double sample_period_s = 0.02;
+  double eval_start_s = 0.0;
+  double move_start_s = 0.0;     ///< t0
+  double move_from_deg = 0.0;    ///< θ0
+  double move_to_deg = 0.0;      ///< θf
+  double steady_window_s = 1.0;  ///< W for the steady-state error
+};
+
+struct Metrics {
+  double rmse_deg = 0;
+  double iae_deg_s = 0;
+  double ise_deg2_s = 0;
+  double itae_deg_s2 = 0;
+  double max_abs_error_deg = 0;
+  double steady_state_error_deg = 0;         ///< |SE|
+  double steady_state_error_signed_deg = 0;  ///< θf − mean(y)
+  double overshoot_pct = 0;
+  double settling_time_2pct_s = 0;
+  double settling_time_5pct_s = 0;
+  double rise_time_s = 0;
+};
+
+/// t, r and y have equal length; t in seconds from the trial start, r and y in degrees.
+Metrics compute_metrics(const std::vector<double>& t_s, const std::vector<double>& r_deg,
+                        const std::vector<double>& y_deg, const MetricsWindow& w);
+
+}  // namespace sim
+
+#endif  // SIM_METRICS_HPP

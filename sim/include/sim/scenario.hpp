@@ -1,0 +1,54 @@
+// sim/scenario.hpp — scenarios as TOML files, --set overrides, and the resolved config.
+//
+// A scenario file sets any subset of the keys listed by config_fields() (tables [plant],
+// [rotor1], [rotor2], [esc], [command_window], [imu], [estimator], [loop], [trajectory],
+// [controller], [controller.pid], [metrics], [montecarlo]) plus arrays of tables for the moves
+// ([[trajectory.move]]) and the disturbances ([[disturbance.forced_rotors]],
+// [[disturbance.torque_impulse]], [[disturbance.payload_step]], [[disturbance.sensor_dropout]]).
+// Unknown keys, wrong types, out-of-range values and malformed TOML raise InputError with the
+// file, line and column of the offending value.
+#ifndef SIM_SCENARIO_HPP
+#define SIM_SCENARIO_HPP
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/config.hpp"
+#include "sim/controller.hpp"
+#include "sim/fields.hpp"
+#include "sim/tsk_controller.hpp"
+
+namespace sim {
+
+/// The scalar keys of a config, bound to its members.
+Fields config_fields(SimConfig& c);
+
+struct Scenario {
+  SimConfig config;
+  std::string file;        ///< the scenario file as given
+  std::string model_file;  ///< resolved TSK model path ("" for other controllers)
+  TskModel model;          ///< loaded when the controller is TSK
+};
+
+/// Loads, applies overrides ("key=value", value in TOML syntax), validates. Throws InputError.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Same from TOML text (tests); `name` stands in for the file name in diagnostics.
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides = {});
+
+/// The controller a scenario asks for, configured and validated (throws InputError).
+std::unique_ptr<Controller> make_controller(const Scenario& s);
+
+/// The resolved configuration as JSON (every key, edge units), for manifest.json.
+nlohmann::json resolved_config(const SimConfig& c);
+
+/// Loads a TSK model file (see models/initial_tsk.toml). Throws InputError.
+TskModel load_tsk_model(const std::string& path);
+TskModel load_tsk_model_text(const std::string& text, const std::string& name);
+
+}  // namespace sim
+
+#endif  // SIM_SCENARIO_HPP

@@ -1,0 +1,35 @@
+// sim/trace.hpp — every signal of a trial, one entry per control period (struct of arrays).
+#ifndef SIM_TRACE_HPP
+#define SIM_TRACE_HPP
+
+#include <cstddef>
+#include <vector>
+
+namespace sim {
+
+struct Trace {
+  std::vector<double> t_s;
+  std::vector<double> reference_deg;
+  std::vector<double> theta_deg;        ///< true bar angle
+  std::vector<double> theta_est_deg;    ///< what the controller saw
+  std::vector<double> rate_deg_s;       ///< true rate
+  std::vector<double> gyro_dps;         ///< gyro reading used by the estimator
+  std::vector<double> accel_angle_deg;  ///< accelerometer angle used by the estimator
+  std::vector<double> duty_pct[2];      ///< command applied (controller or forced)
+  std::vector<double> pulse_us[2];      ///< quantised pulse requested from each ESC
+  std::vector<double> speed_rad_s[2];   ///< rotor speeds at the sample
+  std::vector<double> thrust_n[2];
+  std::vector<double> disturbance_torque_n_m;
+  std::vector<double> ctrl_error_rate_deg_s;      ///< the controller's ė (its status)
+  std::vector<double> ctrl_error_integral_deg_s;  ///< the controller's ∫e (its status)
+  std::vector<int> ctrl_saturated;                ///< 1 when an output hit 0 % or 100 %
+  std::vector<int> forced;   ///< 1 while the forced-rotor disturbance overrides the controller
+  std::vector<int> dropout;  ///< 1 while the IMU read fails
+
+  std::size_t size() const noexcept { return t_s.size(); }
+  void reserve(std::size_t n);
+};
+
+}  // namespace sim
+
+#endif  // SIM_TRACE_HPP

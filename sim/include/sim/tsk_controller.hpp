@@ -1,0 +1,65 @@
+// sim/tsk_controller.hpp — the first controller: a TSK rule base on the tsk library.
+//
+// Premises on the error e = r − θ̂ [deg] only (the paper's one-input structure: one term per
+// rule, an ordered partition). Each rule's consequent for rotor j is first order,
+//   u_j = offset + a_e·e + a_d·ė + a_i·∫e        [duty-%]
+// where the paper's design uses a_d = a_i = 0; the extra inputs let an initial hand design add
+// damping and remove the gravity offset. Inference: tsk::Engine, weighted average.
+#ifndef SIM_TSK_CONTROLLER_HPP
+#define SIM_TSK_CONTROLLER_HPP
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/controller.hpp"
+#include "sim/error_signals.hpp"
+#include "sim/issue.hpp"
+#include "tsk.hpp"
+
+namespace sim {
+
+struct TskRule {
+  std::string name;
+  tsk::Term<double> term;  ///< membership of e, in degrees
+  /// [rotor][0] offset %, [1] % per deg, [2] % per deg/s, [3] % per deg·s
+  double consequent[2][4] = {};
+};
+
+struct TskModel {
+  std::string name;
+  std::string description;
+  double input_min_deg = -30.0;  ///< e is clamped into [min, max] before inference
+  double input_max_deg = 30.0;
+  double rate_filter_s = 0.0;
+  double integral_limit_deg_s = 20.0;
+  double integral_band_deg = 1e9;  ///< ∫e accumulates only while |e| < band (bench practice)
+  double fallback_duty_pct[2] = {50.0, 50.0};
+  std::vector<TskRule> rules;
+};
+
+constexpr std::size_t kMaxTskRules = 31;
+using TskEngine = tsk::Engine<double, 3, 2, kMaxTskRules, kMaxTskRules>;
+
+class TskController final : public Controller {
+ public:
+  /// Builds and validates the engine; nullptr and issues when the model is unusable.
+  static std::unique_ptr<TskController> create(const TskModel& model, Issues& issues);
+  const char* name() const noexcept override { return "tsk"; }
+  void reset() noexcept override;
+  RotorCommand update(double reference_rad, double measurement_rad, double dt_s) noexcept override;
+  ControllerStatus status() const noexcept override { return status_; }
+  std::unique_ptr<Controller> clone() const override;
+  const TskModel& model() const noexcept { return model_; }
+
+ private:
+  explicit TskController(const TskModel& m) : model_(m) {}
+  TskModel model_;
+  TskEngine engine_;
+  ErrorSignals signals_;
+  ControllerStatus status_;
+};
+
+}  // namespace sim
+
+#endif  // SIM_TSK_CONTROLLER_HPP

@@ -1,0 +1,50 @@
+#include "sim/config.hpp"
+
+#include <cmath>
+
+namespace sim {
+
+Issues validate(const SimConfig& c) {
+  Issues issues;
+  validate(c.plant, issues);
+  validate(c.rotor[0], issues, "rotor1");
+  validate(c.rotor[1], issues, "rotor2");
+  validate(c.esc, issues);
+  validate(c.window, issues);
+  validate(c.imu, issues);
+  validate(c.estimator, issues);
+  validate(c.trajectory, issues);
+  validate(c.disturbance, issues);
+  if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
+
+  const LoopParams& l = c.loop;
+  check_range(issues, "loop.duration_s", l.duration_s, 0.1, 3600.0, "s");
+  check_range(issues, "loop.plant_step_s", l.plant_step_s, 1e-5, 0.005, "s");
+  check_range(issues, "loop.control_period_s", l.control_period_s, 0.001, 0.1, "s");
+  const double ratio = l.control_period_s / l.plant_step_s;
+  if (std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    issues.push_back({"loop.control_period_s", "must be a whole multiple of loop.plant_step_s"});
+  }
+  if (!(l.compute_delay_s >= 0.0 && l.compute_delay_s < l.control_period_s)) {
+    issues.push_back({"loop.compute_delay_s", "must be in [0, loop.control_period_s)"});
+  }
+  if (!std::isnan(l.initial_theta_rad)) {
+    check_range(issues, "loop.initial_theta_deg", l.initial_theta_rad * 57.29577951308232, -45.0,
+                45.0, "deg");
+  }
+  check_range(issues, "loop.settle_s", l.settle_s, 0.0, 600.0, "s");
+  check_range(issues, "loop.base_duty1_pct", l.base_duty_pct[0], 0.0, 100.0, "%");
+  check_range(issues, "loop.base_duty2_pct", l.base_duty_pct[1], 0.0, 100.0, "%");
+  check_range(issues, "metrics.eval_start_s", c.metrics.eval_start_s, 0.0, l.duration_s, "s");
+  check_range(issues, "metrics.steady_window_s", c.metrics.steady_window_s, l.control_period_s,
+              l.duration_s, "s");
+  check_range(issues, "montecarlo.trials", c.montecarlo.trials, 0, 100000, "");
+  check_range(issues, "montecarlo.threads", c.montecarlo.threads, 0, 1024, "");
+  return issues;
+}
+
+const char* to_string(ControllerKind k) noexcept {
+  return k == ControllerKind::Pid ? "pid" : "tsk";
+}
+
+}  // namespace sim

@@ -1,0 +1,111 @@
+// The scenario keys: one line per parameter, edge units in the names (see docs/simulator.md).
+#include "sim/scenario.hpp"
+#include "sim/units.hpp"
+
+namespace sim {
+
+namespace {
+constexpr double kDeg = kPi / 180.0;  // file holds degrees, member holds radians
+
+void add_rotor(Fields& f, const std::string& p, RotorParams& r) {
+  f.push_back(real_field(p + ".thrust_coeff_n_s2", r.thrust_coeff_n_s2));
+  f.push_back(real_field(p + ".max_thrust_n", r.max_thrust_n));
+  f.push_back(real_field(p + ".thrust_expo", r.thrust_expo));
+  f.push_back(real_field(p + ".start_pulse_us", r.start_pulse_us));
+  f.push_back(real_field(p + ".full_pulse_us", r.full_pulse_us));
+  f.push_back(real_field(p + ".tau_up_s", r.tau_up_s));
+  f.push_back(real_field(p + ".tau_down_s", r.tau_down_s));
+}
+}  // namespace
+
+Fields config_fields(SimConfig& c) {
+  Fields f;
+  f.push_back(string_field("name", c.name));
+  f.push_back(seed_field("seed", c.seed));
+
+  PlantParams& p = c.plant;
+  f.push_back(choice_field<PlantModel>(
+      "plant.model", p.model,
+      {{"nonlinear", PlantModel::Nonlinear}, {"linear", PlantModel::Linear}}));
+  f.push_back(real_field("plant.inertia_kg_m2", p.inertia_kg_m2));
+  f.push_back(real_field("plant.arm_m", p.arm_m));
+  f.push_back(real_field("plant.restoring_n_m_per_rad", p.restoring_n_m_per_rad));
+  f.push_back(real_field("plant.bearing_damping_n_m_s_per_rad", p.bearing_damping_n_m_s_per_rad));
+  f.push_back(boolean_field("plant.aero_damping", p.aero_damping));
+  f.push_back(real_field("plant.aero_damping_scale", p.aero_damping_scale));
+  f.push_back(real_field("plant.heave_factor", p.heave_factor));
+  f.push_back(real_field("plant.prop_diameter_m", p.prop_diameter_m));
+  f.push_back(real_field("plant.air_density_kg_m3", p.air_density_kg_m3));
+  f.push_back(real_field("plant.coulomb_torque_n_m", p.coulomb_torque_n_m));
+  f.push_back(real_field("plant.coulomb_smoothing_rad_s", p.coulomb_smoothing_rad_s));
+  f.push_back(real_field("plant.stop_angle_deg", p.stop_angle_rad, kDeg));
+  f.push_back(real_field("plant.stop_stiffness_n_m_per_rad", p.stop_stiffness_n_m_per_rad));
+  f.push_back(real_field("plant.stop_damping_n_m_s_per_rad", p.stop_damping_n_m_s_per_rad));
+  f.push_back(real_field("plant.payload_mass_kg", p.payload_mass_kg));
+  f.push_back(real_field("plant.payload_position_m", p.payload_position_m));
+
+  add_rotor(f, "rotor1", c.rotor[0]);
+  add_rotor(f, "rotor2", c.rotor[1]);
+
+  f.push_back(real_field("esc.frame_rate_hz", c.esc.frame_rate_hz));
+  f.push_back(real_field("esc.pulse_quantum_us", c.esc.pulse_quantum_us));
+  f.push_back(boolean_field("esc.random_frame_phase", c.esc.random_frame_phase));
+  f.push_back(real_field("command_window.low_us", c.window.low_us));
+  f.push_back(real_field("command_window.high_us", c.window.high_us));
+
+  ImuParams& i = c.imu;
+  f.push_back(integer_field("imu.dlpf_cfg", i.dlpf_cfg));
+  f.push_back(real_field("imu.gyro_range_dps", i.gyro_range_dps));
+  f.push_back(real_field("imu.accel_range_g", i.accel_range_g));
+  f.push_back(real_field("imu.gyro_noise_density_dps_rthz", i.gyro_noise_density_dps_rthz));
+  f.push_back(real_field("imu.gyro_bias_dps", i.gyro_bias_dps));
+  f.push_back(real_field("imu.gyro_bias_walk_dps_rts", i.gyro_bias_walk_dps_rts));
+  f.push_back(real_field("imu.accel_noise_density_ug_rthz", i.accel_noise_density_ug_rthz));
+  f.push_back(real_field("imu.accel_offset_deg", i.accel_offset_deg));
+  f.push_back(real_field("imu.vibration_g_rms", i.vibration_g_rms));
+  f.push_back(real_field("imu.vibration_ref_speed_rad_s", i.vibration_ref_speed_rad_s));
+  f.push_back(real_field("imu.lever_arm_m", i.lever_arm_m));
+
+  EstimatorParams& e = c.estimator;
+  f.push_back(choice_field<EstimatorKind>(
+      "estimator.kind", e.kind,
+      {{"complementary", EstimatorKind::Complementary}, {"kalman", EstimatorKind::Kalman}}));
+  f.push_back(real_field("estimator.alpha", e.alpha));
+  f.push_back(real_field("estimator.kalman_gyro_sigma_dps", e.kalman_gyro_sigma_dps));
+  f.push_back(real_field("estimator.kalman_accel_sigma_deg", e.kalman_accel_sigma_deg));
+
+  LoopParams& l = c.loop;
+  f.push_back(real_field("loop.duration_s", l.duration_s));
+  f.push_back(real_field("loop.plant_step_s", l.plant_step_s));
+  f.push_back(real_field("loop.control_period_s", l.control_period_s));
+  f.push_back(real_field("loop.compute_delay_s", l.compute_delay_s));
+  f.push_back(real_field("loop.settle_s", l.settle_s));
+  f.push_back(real_field("loop.initial_theta_deg", l.initial_theta_rad, kDeg));
+  f.push_back(boolean_field("loop.start_rotors_at_base", l.start_rotors_at_base));
+  f.push_back(real_field("loop.base_duty1_pct", l.base_duty_pct[0]));
+  f.push_back(real_field("loop.base_duty2_pct", l.base_duty_pct[1]));
+
+  f.push_back(real_field("trajectory.initial_deg", c.trajectory.initial_rad, kDeg));
+
+  ControllerSpec& k = c.controller;
+  f.push_back(choice_field<ControllerKind>(
+      "controller.kind", k.kind, {{"tsk", ControllerKind::Tsk}, {"pid", ControllerKind::Pid}}));
+  f.push_back(string_field("controller.model", k.model_path));
+  f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
+  f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));
+  f.push_back(real_field("controller.pid.kd_us_s_per_deg", k.pid.kd_us_s_per_deg));
+  f.push_back(real_field("controller.pid.limit_us", k.pid.limit_us));
+  f.push_back(real_field("controller.pid.integral_limit_deg_s", k.pid.integral_limit_deg_s));
+  f.push_back(real_field("controller.pid.rate_filter_s", k.pid.rate_filter_s));
+  f.push_back(real_field("controller.pid.base_duty1_pct", k.pid.base_duty_pct[0]));
+  f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
+
+  f.push_back(real_field("metrics.eval_start_s", c.metrics.eval_start_s));
+  f.push_back(real_field("metrics.steady_window_s", c.metrics.steady_window_s));
+  f.push_back(integer_field("montecarlo.trials", c.montecarlo.trials));
+  f.push_back(boolean_field("montecarlo.randomise", c.montecarlo.randomise));
+  f.push_back(integer_field("montecarlo.threads", c.montecarlo.threads));
+  return f;
+}
+
+}  // namespace sim

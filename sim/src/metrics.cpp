@@ -1,0 +1,95 @@
+#include "sim/metrics.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace sim {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double settling_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
+                     double target, double band, double t0) {
+  std::size_t last_violation = first;
+  bool violated = false;
+  for (std::size_t k = first; k < y.size(); ++k) {
+    if (std::fabs(y[k] - target) > band) {
+      last_violation = k;
+      violated = true;
+    }
+  }
+  if (!violated) return 0.0;
+  if (last_violation + 1 >= y.size()) return kNaN;
+  return t[last_violation + 1] - t0;
+}
+
+double first_reach(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
+                   double level, double sign) {
+  for (std::size_t k = first; k < y.size(); ++k) {
+    if (sign * (y[k] - level) >= 0.0) return t[k];
+  }
+  return kNaN;
+}
+
+}  // namespace
+
+Metrics compute_metrics(const std::vector<double>& t, const std::vector<double>& r,
+                        const std::vector<double>& y, const MetricsWindow& w) {
+  Metrics m;
+  const double ts = w.sample_period_s;
+  // A sample belongs to a window when t_k ≥ start (half a sample of slack against rounding).
+  const double slack = 0.5 * ts * 1e-6;
+  std::size_t n = 0;
+  double sum_sq = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] + slack < w.eval_start_s) continue;
+    const double e = r[k] - y[k];
+    const double a = std::fabs(e);
+    ++n;
+    sum_sq += e * e;
+    m.iae_deg_s += a * ts;
+    m.ise_deg2_s += e * e * ts;
+    m.itae_deg_s2 += (t[k] - w.eval_start_s) * a * ts;
+    if (a > m.max_abs_error_deg) m.max_abs_error_deg = a;
+  }
+  m.rmse_deg = n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : kNaN;
+
+  const double t_end = t.empty() ? 0.0 : t.back();
+  double sum_y = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] + slack < t_end - w.steady_window_s + ts) continue;  // the last W/Ts samples
+    sum_y += y[k];
+    ++count;
+  }
+  m.steady_state_error_signed_deg =
+      count > 0 ? w.move_to_deg - sum_y / static_cast<double>(count) : kNaN;
+  m.steady_state_error_deg = std::fabs(m.steady_state_error_signed_deg);
+
+  const double delta = w.move_to_deg - w.move_from_deg;
+  if (delta == 0.0 || t.empty()) {
+    m.overshoot_pct = m.settling_time_2pct_s = m.settling_time_5pct_s = m.rise_time_s = kNaN;
+    return m;
+  }
+  std::size_t first = 0;
+  while (first < t.size() && t[first] + slack < w.move_start_s) ++first;
+  const double sign = delta > 0.0 ? 1.0 : -1.0;
+  double peak_excess = 0.0;
+  for (std::size_t k = first; k < y.size(); ++k) {
+    const double excess = sign * (y[k] - w.move_to_deg);
+    if (excess > peak_excess) peak_excess = excess;
+  }
+  m.overshoot_pct = 100.0 * peak_excess / std::fabs(delta);
+  m.settling_time_2pct_s =
+      settling_time(t, y, first, w.move_to_deg, 0.02 * std::fabs(delta), w.move_start_s);
+  m.settling_time_5pct_s =
+      settling_time(t, y, first, w.move_to_deg, 0.05 * std::fabs(delta), w.move_start_s);
+  const double t10 = first_reach(t, y, first, w.move_from_deg + 0.1 * delta, sign);
+  const double t90 = first_reach(t, y, first, w.move_from_deg + 0.9 * delta, sign);
+  m.rise_time_s = t90 - t10;
+  return m;
+}
+
+}  // namespace sim

@@ -1,0 +1,70 @@
+#include "sim/montecarlo.hpp"
+
+#include <cmath>
+#include <thread>
+
+#include "sim/rng.hpp"
+
+namespace sim {
+
+SimConfig trial_config(const SimConfig& base, int index) {
+  SimConfig c = base;
+  c.seed = mix_seed(base.seed + static_cast<std::uint64_t>(index));
+  if (base.montecarlo.randomise) {
+    Rng rng(c.seed ^ 0x5EEDC0FFEEull);  // parameter draws: their own stream, same trial seed
+    randomise(c, rng);
+  }
+  return c;
+}
+
+BatchResult run_batch(const SimConfig& base, const Controller& prototype, int trials, int threads,
+                      std::atomic<int>* done) {
+  BatchResult b;
+  const auto n = static_cast<std::size_t>(trials);
+  b.configs.resize(n);
+  b.truth.resize(n);
+  b.estimate.resize(n);
+  for (int i = 0; i < trials; ++i) b.configs[static_cast<std::size_t>(i)] = trial_config(base, i);
+
+  unsigned workers =
+      threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
+  if (workers == 0) workers = 1;
+  if (workers > n) workers = static_cast<unsigned>(n > 0 ? n : 1);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    std::unique_ptr<Controller> controller = prototype.clone();
+    for (std::size_t i = next++; i < n; i = next++) {
+      TrialResult r = run_trial(b.configs[i], *controller);
+      b.truth[i] = r.truth;
+      b.estimate[i] = r.estimate;
+      if (i == 0) b.first = std::move(r);
+      if (done != nullptr) ++*done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return b;
+}
+
+Summary summarise(const std::vector<Metrics>& m, double Metrics::*field) {
+  Summary s;
+  double sum = 0.0;
+  for (const Metrics& x : m) {
+    if (std::isfinite(x.*field)) {
+      sum += x.*field;
+      ++s.count;
+    }
+  }
+  if (s.count == 0) return {std::nan(""), std::nan(""), 0};
+  s.mean = sum / s.count;
+  double sq = 0.0;
+  for (const Metrics& x : m) {
+    if (std::isfinite(x.*field)) sq += (x.*field - s.mean) * (x.*field - s.mean);
+  }
+  s.std = s.count > 1 ? std::sqrt(sq / (s.count - 1)) : 0.0;
+  return s;
+}
+
+}  // namespace sim

@@ -1,0 +1,53 @@
+// plant-model.md §10 randomisation ranges, uniform draws (see docs/simulator.md for the table).
+#include "sim/montecarlo.hpp"
+#include "sim/rng.hpp"
+
+namespace sim {
+
+namespace {
+double signed_uniform(Rng& rng, double magnitude_hi) {
+  const double m = rng.uniform(0.0, magnitude_hi);
+  return rng.uniform() < 0.5 ? -m : m;
+}
+}  // namespace
+
+void randomise(SimConfig& c, Rng& rng) {
+  c.loop.plant_step_s = rng.uniform() < 0.5 ? 0.0005 : 0.001;
+  PlantParams& p = c.plant;
+  p.arm_m = rng.uniform(0.20, 0.30);
+  p.inertia_kg_m2 = rng.uniform(0.008, 0.030);
+  p.restoring_n_m_per_rad = rng.uniform(0.02, 0.12);
+  p.bearing_damping_n_m_s_per_rad = rng.uniform(0.003, 0.010);
+  p.aero_damping_scale = rng.uniform(0.5, 1.5);
+  p.coulomb_torque_n_m = rng.uniform(0.0, 0.003);
+
+  RotorParams& r1 = c.rotor[0];
+  const RotorParams nominal;
+  r1.thrust_coeff_n_s2 = nominal.thrust_coeff_n_s2 * rng.uniform(0.85, 1.15);
+  r1.max_thrust_n = rng.uniform(7.0, 9.5);
+  r1.thrust_expo = rng.uniform(0.3, 1.0);
+  r1.start_pulse_us = rng.uniform(1050.0, 1150.0);
+  // Spin-down stays 1.5× slower than spin-up (the default ratio); both land in 0.03–0.17 s.
+  r1.tau_up_s = rng.uniform(0.03, 0.17 / 1.5);
+  r1.tau_down_s = 1.5 * r1.tau_up_s;
+  RotorParams& r2 = c.rotor[1];
+  r2 = r1;
+  r2.thrust_coeff_n_s2 = r1.thrust_coeff_n_s2 * rng.uniform(0.9, 1.1);
+  r2.max_thrust_n = r1.max_thrust_n * rng.uniform(0.9, 1.1);
+  r2.start_pulse_us = r1.start_pulse_us + rng.uniform(-30.0, 30.0);
+  r2.tau_up_s = r1.tau_up_s * rng.uniform(0.9, 1.1);
+  r2.tau_down_s = 1.5 * r2.tau_up_s;
+
+  c.esc.frame_rate_hz = rng.uniform(50.0, 490.0);
+  c.esc.pulse_quantum_us = rng.uniform(0.3, 4.0);
+
+  ImuParams& i = c.imu;
+  i.dlpf_cfg = 1 + static_cast<int>(rng.uniform() * 6.0);  // 1..6
+  i.gyro_bias_dps = signed_uniform(rng, 0.5);
+  i.accel_offset_deg = signed_uniform(rng, 3.0);
+  i.vibration_g_rms = rng.uniform(0.0, 0.1);
+  i.lever_arm_m = rng.uniform(0.0, 0.05);
+  c.estimator.alpha = rng.uniform(0.9, 0.995);
+}
+
+}  // namespace sim

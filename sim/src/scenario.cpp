@@ -1,0 +1,334 @@
+#include "sim/scenario.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "sim/diagnostics.hpp"
+#include "sim/units.hpp"
+
+#ifndef BICOPTER_SOURCE_DIR
+#define BICOPTER_SOURCE_DIR "."
+#endif
+
+namespace sim {
+
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+// ---- arrays of tables: moves and disturbances --------------------------------------------------
+
+Fields move_fields(Move& m) {
+  return {real_field("start_s", m.start_s), real_field("target_deg", m.target_rad, kDeg),
+          real_field("duration_s", m.duration_s),
+          choice_field<MoveShape>("shape", m.shape,
+                                  {{"parabolic", MoveShape::Parabolic},
+                                   {"cubic", MoveShape::Cubic},
+                                   {"step", MoveShape::Step}})};
+}
+Fields forced_fields(ForcedRotors& f) {
+  return {real_field("start_s", f.start_s),
+          real_field("period_s", f.period_s),
+          real_field("duration_s", f.duration_s),
+          integer_field("count", f.count),
+          real_field("rotor1_duty_pct", f.rotor1_duty_pct),
+          real_field("rotor2_duty_pct", f.rotor2_duty_pct),
+          boolean_field("swap_each_time", f.swap_each_time)};
+}
+Fields torque_fields(TorqueImpulse& t) {
+  return {real_field("start_s", t.start_s), real_field("duration_s", t.duration_s),
+          real_field("torque_n_m", t.torque_n_m)};
+}
+Fields payload_fields(PayloadStep& p) {
+  return {real_field("start_s", p.start_s), real_field("mass_kg", p.mass_kg),
+          real_field("position_m", p.position_m)};
+}
+Fields dropout_fields(SensorDropout& s) {
+  return {real_field("start_s", s.start_s), real_field("duration_s", s.duration_s),
+          choice_field<DropoutMode>("mode", s.mode,
+                                    {{"hold", DropoutMode::Hold}, {"zero", DropoutMode::Zero}})};
+}
+
+// An array key, how many elements it has, and fields bound to element i (append when i == size).
+struct ArrayKey {
+  std::string key;
+  std::function<std::size_t()> size;
+  std::function<Fields(std::size_t)> element;
+};
+
+template <typename T>
+ArrayKey array_key(std::string key, std::vector<T>& v, Fields (*fields)(T&)) {
+  return {std::move(key), [&v] { return v.size(); },
+          [&v, fields](std::size_t i) {
+            if (i == v.size()) v.emplace_back();
+            return fields(v[i]);
+          }};
+}
+
+std::vector<ArrayKey> array_keys(SimConfig& c) {
+  return {array_key("trajectory.move", c.trajectory.moves, &move_fields),
+          array_key("disturbance.forced_rotors", c.disturbance.forced_rotors, &forced_fields),
+          array_key("disturbance.torque_impulse", c.disturbance.torque_impulses, &torque_fields),
+          array_key("disturbance.payload_step", c.disturbance.payload_steps, &payload_fields),
+          array_key("disturbance.sensor_dropout", c.disturbance.sensor_dropouts, &dropout_fields)};
+}
+
+// ---- the loader ---------------------------------------------------------------------------------
+
+SourcePlace place_of(const toml::node& n, const std::string& file) {
+  const toml::source_region& r = n.source();
+  return {file, static_cast<long>(r.begin.line), static_cast<long>(r.begin.column)};
+}
+
+class Loader {
+ public:
+  Loader(SimConfig& c, std::string file)
+      : config_(c), file_(std::move(file)), fields_(config_fields(c)) {
+    for (Field& f : fields_) by_key_[f.key] = &f;
+  }
+
+  void load_table(const toml::table& t, const std::string& prefix) {
+    for (auto&& [k, node] : t) {
+      const std::string key =
+          prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (auto it = by_key_.find(key); it != by_key_.end()) {
+        apply(*it->second, node, key, place_of(node, file_));
+      } else if (const ArrayKey* a = find_array(key)) {
+        load_array(*a, node, key);
+      } else if (const auto* sub = node.as_table()) {
+        load_table(*sub, key);
+      } else {
+        error(place_of(node, file_), "unknown key '" + key + "'" + suggestion(key));
+      }
+    }
+  }
+
+  void apply_override(const std::string& text, std::size_t index) {
+    const SourcePlace where{"--set " + std::to_string(index + 1), 1, 1};
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      error(where, "expected key=value, got '" + text + "'");
+      return;
+    }
+    const std::string key = trim(text.substr(0, eq));
+    const std::string value = trim(text.substr(eq + 1));
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + value);
+    } catch (const toml::parse_error&) {
+      parsed = toml::table{{"v", value}};  // a bare word is taken as a string
+    }
+    const toml::node& node = *parsed.get("v");
+    const SourcePlace at{where.file, 1, static_cast<long>(eq + 2)};
+    if (auto it = by_key_.find(key); it != by_key_.end()) {
+      apply(*it->second, node, key, at);
+      return;
+    }
+    // An element of an array of tables: "trajectory.move.0.target_deg".
+    for (const ArrayKey& a : arrays_) {
+      if (key.rfind(a.key + ".", 0) != 0) continue;
+      std::istringstream rest(key.substr(a.key.size() + 1));
+      std::size_t i = 0;
+      char dot = 0;
+      std::string field;
+      if ((rest >> i) && rest.get(dot) && dot == '.' && std::getline(rest, field) && i < a.size()) {
+        Fields fs = a.element(i);
+        for (Field& f : fs) {
+          if (f.key == field) {
+            apply(f, node, key, at);
+            return;
+          }
+        }
+      }
+      error({where.file, 1, 1}, "unknown key '" + key + "' (" + a.key + " has " +
+                                    std::to_string(a.size()) + " element(s), numbered from 0)");
+      return;
+    }
+    error({where.file, 1, 1}, "unknown key '" + key + "'" + suggestion(key));
+  }
+
+  void report_issues(const Issues& issues) {
+    for (const Issue& i : issues) {
+      auto it = origin_.find(i.key);
+      if (it != origin_.end()) {
+        error(it->second, i.key + " " + i.message);
+      } else {
+        error({file_, 1, 1},
+              i.key + " " + i.message + " (value not set in the file: check related keys)");
+      }
+    }
+  }
+
+  void error(SourcePlace p, std::string message) {
+    diagnostics_.push_back({std::move(p), std::move(message)});
+  }
+  void throw_if_errors() const {
+    if (!diagnostics_.empty()) throw InputError(diagnostics_);
+  }
+  const std::map<std::string, SourcePlace>& origin() const { return origin_; }
+
+ private:
+  void apply(const Field& f, const toml::node& n, const std::string& key, const SourcePlace& at) {
+    const std::string why = f.set(n);
+    if (!why.empty()) error(at, key + ": " + why);
+    origin_[key] = at;
+  }
+
+  const ArrayKey* find_array(const std::string& key) const {
+    for (const ArrayKey& a : arrays_) {
+      if (a.key == key) return &a;
+    }
+    return nullptr;
+  }
+
+  void load_array(const ArrayKey& a, const toml::node& node, const std::string& key) {
+    const auto* arr = node.as_array();
+    if (arr == nullptr || !arr->is_array_of_tables()) {
+      error(place_of(node, file_), key + ": expected an array of tables ([[" + key + "]])");
+      return;
+    }
+    for (const toml::node& element : *arr) {
+      const std::size_t i = a.size();
+      Fields fs = a.element(i);
+      const std::string prefix = key + "." + std::to_string(i) + ".";
+      for (auto&& [k, v] : *element.as_table()) {
+        const std::string name(k.str());
+        bool known = false;
+        for (Field& f : fs) {
+          if (f.key == name) {
+            apply(f, v, prefix + name, place_of(v, file_));
+            known = true;
+          }
+        }
+        if (!known) error(place_of(v, file_), "unknown key '" + name + "' in [[" + key + "]]");
+      }
+      origin_[prefix.substr(0, prefix.size() - 1)] = place_of(element, file_);
+    }
+  }
+
+  std::string suggestion(const std::string& key) const {
+    const auto dot = key.rfind('.');
+    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+    for (const Field& f : fields_) {
+      const auto d = f.key.rfind('.');
+      if ((d == std::string::npos ? f.key : f.key.substr(d + 1)) == leaf)
+        return " (did you mean '" + f.key + "'?)";
+    }
+    return "";
+  }
+
+  static std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+  }
+
+  SimConfig& config_;
+  std::string file_;
+  Fields fields_;
+  std::vector<ArrayKey> arrays_ = array_keys(config_);
+  std::map<std::string, Field*> by_key_;
+  std::map<std::string, SourcePlace> origin_;
+  std::vector<Diagnostic> diagnostics_;
+};
+
+std::string resolve_model_path(const std::string& model, const std::string& scenario_file) {
+  namespace fs = std::filesystem;
+  const fs::path m(model);
+  if (m.is_absolute()) return model;
+  const fs::path candidates[] = {fs::path(scenario_file).parent_path() / m, m,
+                                 fs::path(BICOPTER_SOURCE_DIR) / m};
+  for (const fs::path& c : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(c, ec)) return c.string();
+  }
+  return (fs::path(scenario_file).parent_path() / m).string();
+}
+
+void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides) {
+  for (std::size_t i = 0; i < overrides.size(); ++i) loader.apply_override(overrides[i], i);
+  loader.throw_if_errors();
+  loader.report_issues(validate(s.config));
+  loader.throw_if_errors();
+  if (s.config.controller.kind == ControllerKind::Tsk) {
+    s.model_file = resolve_model_path(s.config.controller.model_path, s.file);
+    s.model = load_tsk_model(s.model_file);
+  }
+}
+
+Scenario load_parsed(const std::string& name, const std::function<toml::table()>& parse,
+                     const std::vector<std::string>& overrides) {
+  Scenario s;
+  s.file = name;
+  toml::table table;
+  try {
+    table = parse();
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError({{{name, static_cast<long>(b.line), static_cast<long>(b.column)},
+                       "malformed TOML: " + std::string(e.description())}});
+  }
+  Loader loader(s.config, name);
+  loader.load_table(table, "");
+  finish(s, loader, overrides);
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError({{{path, 1, 1}, "cannot open scenario file"}});
+  }
+  return load_parsed(
+      path, [&] { return toml::parse_file(path); }, overrides);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& name,
+                            const std::vector<std::string>& overrides) {
+  return load_parsed(
+      name, [&] { return toml::parse(text, name); }, overrides);
+}
+
+std::unique_ptr<Controller> make_controller(const Scenario& s) {
+  Issues issues;
+  std::unique_ptr<Controller> c;
+  if (s.config.controller.kind == ControllerKind::Pid) {
+    c = PidController::create(s.config.controller.pid, s.config.window, issues);
+  } else {
+    c = TskController::create(s.model, issues);
+  }
+  if (c == nullptr) {
+    std::vector<Diagnostic> d;
+    const std::string file =
+        s.config.controller.kind == ControllerKind::Tsk ? s.model_file : s.file;
+    for (const Issue& i : issues) d.push_back({{file, 1, 1}, i.key + " " + i.message});
+    throw InputError(d);
+  }
+  return c;
+}
+
+nlohmann::json resolved_config(const SimConfig& config) {
+  SimConfig c = config;  // fields bind to a mutable config; read from a copy
+  nlohmann::json j;
+  for (const Field& f : config_fields(c)) {
+    std::string pointer = "/" + f.key;  // "plant.arm_m" → "/plant/arm_m"
+    for (char& ch : pointer) ch = ch == '.' ? '/' : ch;
+    j[nlohmann::json::json_pointer(pointer)] = f.get();
+  }
+  for (const ArrayKey& a : array_keys(c)) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      nlohmann::json e;
+      for (const Field& f : a.element(i)) e[f.key] = f.get();
+      arr.push_back(e);
+    }
+    const auto dot = a.key.find('.');
+    j[a.key.substr(0, dot)][a.key.substr(dot + 1)] = arr;
+  }
+  return j;
+}
+
+}  // namespace sim

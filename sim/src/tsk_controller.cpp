@@ -1,0 +1,93 @@
+#include "sim/tsk_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/units.hpp"
+
+namespace sim {
+
+std::unique_ptr<TskController> TskController::create(const TskModel& m, Issues& issues) {
+  if (m.rules.empty() || m.rules.size() > kMaxTskRules) {
+    issues.push_back({"rule", "a model needs 1 to " + std::to_string(kMaxTskRules) + " rules"});
+    return nullptr;
+  }
+  const std::size_t before = issues.size();
+  check_range(issues, "model.rate_filter_s", m.rate_filter_s, 0.0, 1.0, "s");
+  check_range(issues, "model.integral_limit_deg_s", m.integral_limit_deg_s, 0.0, 1e4, "deg·s");
+  check_range(issues, "model.integral_band_deg", m.integral_band_deg, 0.0, 1e9, "deg");
+  if (!(m.input_max_deg > m.input_min_deg)) {
+    issues.push_back({"model.input_range_deg", "must be [min, max] with min < max"});
+  }
+  if (issues.size() != before) return nullptr;
+
+  auto c = std::unique_ptr<TskController>(new TskController(m));
+  TskEngine& e = c->engine_;
+  const tsk::Index error = e.add_input({m.input_min_deg, m.input_max_deg, true});
+  e.add_input();  // ė, appears in consequents only
+  e.add_input();  // ∫e, appears in consequents only
+  for (int o = 0; o < 2; ++o) {
+    tsk::OutputOptions<double> out;
+    out.fallback = m.fallback_duty_pct[o];
+    e.add_output(out);
+  }
+  for (std::size_t i = 0; i < m.rules.size(); ++i) {
+    const TskRule& r = m.rules[i];
+    if (tsk::validate_term(r.term) != tsk::Status::Ok) {
+      issues.push_back(
+          {"rule." + std::to_string(i) + ".points_deg",
+           std::string("bad membership function: ") + tsk::to_string(tsk::validate_term(r.term))});
+      continue;
+    }
+    const tsk::Index t = e.add_term(error, r.term);
+    const tsk::Index rule = e.add_rule();
+    e.add_condition(rule, t);
+    for (tsk::Index o = 0; o < 2; ++o) {
+      const double* k = r.consequent[o];
+      e.set_linear(rule, o, {k[1], k[2], k[3]}, k[0]);
+    }
+  }
+  if (issues.size() != before) return nullptr;
+  const tsk::Status s = e.validate();
+  if (s != tsk::Status::Ok) {
+    issues.push_back(
+        {"rule", std::string("the rule base does not validate: ") + tsk::to_string(s)});
+    return nullptr;
+  }
+  return c;
+}
+
+void TskController::reset() noexcept {
+  signals_.reset();
+  status_ = ControllerStatus{};
+}
+
+RotorCommand TskController::update(double reference_rad, double measurement_rad,
+                                   double dt_s) noexcept {
+  const double e = rad_to_deg(reference_rad - measurement_rad);
+  const bool integrate = !status_.saturated && std::fabs(e) < model_.integral_band_deg;
+  signals_.update(e, dt_s, model_.rate_filter_s, model_.integral_limit_deg_s, integrate);
+  const double inputs[3] = {signals_.error, signals_.rate, signals_.integral};
+  double out[2] = {0.0, 0.0};
+  const tsk::Status s = engine_.evaluate(inputs, out);
+  status_.fallback = s != tsk::Status::Ok;
+  status_.error_deg = signals_.error;
+  status_.error_rate_deg_s = signals_.rate;
+  status_.error_integral_deg_s = signals_.integral;
+  status_.saturated = false;
+  RotorCommand c;
+  for (int i = 0; i < 2; ++i) {
+    status_.raw_duty_pct[i] = out[i];
+    if (out[i] < 0.0 || out[i] > 100.0) status_.saturated = true;
+    c.duty_pct[i] = std::clamp(out[i], 0.0, 100.0);
+  }
+  return c;
+}
+
+std::unique_ptr<Controller> TskController::clone() const {
+  auto copy = std::unique_ptr<TskController>(new TskController(*this));
+  copy->reset();
+  return copy;
+}
+
+}  // namespace sim

@@ -1,0 +1,138 @@
+// The bicopter program: help, good runs, and bad input → file:line:col, exit 2, no output.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(BICOPTER_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p) != nullptr) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("bicopter_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  fs::path dir_;
+};
+
+const std::string kScenarios = std::string(BICOPTER_SOURCE_DIR) + "/scenarios/";
+
+TEST_F(Cli, HelpExplainsTheCommands) {
+  const Result top = run("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.output.find("run"), std::string::npos);
+  const Result sub = run("run --help");
+  EXPECT_EQ(sub.code, 0);
+  EXPECT_NE(sub.output.find("--set"), std::string::npos);
+  EXPECT_NE(sub.output.find("--out"), std::string::npos);
+}
+
+TEST_F(Cli, RunWritesTraceMetricsManifestAndPlots) {
+  const fs::path out = dir_ / "out";
+  const Result r = run("run " + kScenarios + "track_10.toml --quiet --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"trace.csv", "metrics.json", "manifest.json", "plot.gp", "angle.png",
+                        "angle.svg", "error.png", "error.svg", "commands.png", "commands.svg"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  nlohmann::json m;
+  std::ifstream(out / "metrics.json") >> m;
+  for (const char* k : {"rmse_deg", "iae_deg_s", "max_abs_error_deg", "steady_state_error_deg",
+                        "overshoot_pct", "settling_time_s"}) {
+    EXPECT_TRUE(m.contains(k)) << k;
+    EXPECT_TRUE(m["estimate"].contains(k)) << k;
+  }
+  nlohmann::json manifest;
+  std::ifstream(out / "manifest.json") >> manifest;
+  EXPECT_EQ(manifest["seed"], 1);
+  EXPECT_TRUE(manifest.contains("git_revision"));
+  EXPECT_EQ(manifest["config"]["trajectory"]["move"][0]["target_deg"], 10.0);
+  std::ifstream trace(out / "trace.csv");
+  std::string header;
+  std::getline(trace, header);
+  EXPECT_EQ(header.rfind("t_s,reference_deg,theta_deg,theta_est_deg,", 0), 0u);
+}
+
+TEST_F(Cli, BadInputExitsTwoWithFileLineColumnAndLeavesNothing) {
+  const struct {
+    const char* text;
+    const char* expected;
+  } cases[] = {
+      {"[plant]\nmass = 1\n", ":2:8: error: unknown key 'plant.mass'"},
+      {"[plant]\narm_m = true\n", ":2:9: error: plant.arm_m: expected a number"},
+      {"[plant]\narm_m = 7\n", ":2:9: error: plant.arm_m must be in [0.05, 1] m, got 7"},
+      {"[plant]\narm_m = = 1\n", ":2:9: error: malformed TOML"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = write("bad.toml", c.text);
+    const fs::path out = dir_ / "never";
+    const Result r = run("run " + file + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << c.text;
+    EXPECT_NE(r.output.find(file + c.expected), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  std::size_t leftovers = 0;
+  for (const auto& e : fs::directory_iterator(dir_))
+    leftovers += e.path().filename().string()[0] == '.';
+  EXPECT_EQ(leftovers, 0u);
+}
+
+TEST_F(Cli, BadOverrideAndMissingFileExitTwo) {
+  Result r = run("run " + kScenarios + "track_10.toml --set imu.dlpf_cfg=8 --out " +
+                 (dir_ / "x").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--set 1:1:14: error: imu.dlpf_cfg must be an integer in [0, 6], got 8"),
+            std::string::npos)
+      << r.output;
+  r = run("run " + (dir_ / "missing.toml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("missing.toml:1:1: error: cannot open scenario file"), std::string::npos);
+  r = run("run");  // missing argument
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+TEST_F(Cli, ExistingOutputIsReplacedOnlyWhenTheRunSucceeds) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "old";
+  const std::string bad = write("bad.toml", "[plant]\narm_m = 7\n");
+  EXPECT_EQ(run("run " + bad + " --out " + out.string()).code, 2);
+  EXPECT_TRUE(fs::exists(out / "keep.txt"));
+  EXPECT_EQ(run("run " + kScenarios + "step_10.toml --quiet --no-plots --out " + out.string()).code,
+            0);
+  EXPECT_FALSE(fs::exists(out / "keep.txt"));
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+}
+
+}  // namespace
