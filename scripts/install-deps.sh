@@ -7,8 +7,8 @@ packages=(
   cmake ninja-build g++ pkg-config clang-format
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev valgrind
-  # cross-checks against independent tools
-  libfuzzylite-dev fuzzylite
+  # cross-checks against independent tools, and fuzzing
+  libfuzzylite-dev fuzzylite octave octave-fuzzy-logic-toolkit clang libclang-rt-14-dev
   # Cortex-M4F cross build and its emulator
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # simulator and the bicopter program

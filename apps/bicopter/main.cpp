@@ -1,9 +1,11 @@
-// bicopter — the command line of the bicopter-tsk simulator (thin: parses, calls sim/).
+// bicopter — the command line of bicopter-tsk (thin: parses, calls sim/ and interop/).
 //   bicopter run SCENARIO [--set key=value]... [--out DIR] [--threads N] [--no-plots] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
+//   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "fis_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -30,7 +32,8 @@ int keys_command() {
 int main(int argc, char** argv) {
   CLI::App app{
       "bicopter: simulate the 1-DOF bicopter bench (plant, rotors, MPU6050, estimator) "
-      "under a TSK or PID controller, and write traces, metrics and plots."};
+      "under a TSK or PID controller, write traces, metrics and plots; read, write, evaluate "
+      "and compile fuzzy models (FLL, FIS, FLD)."};
   app.set_version_flag("--version", std::string(BICOPTER_VERSION) + " (" BICOPTER_GIT_REVISION ")");
   app.require_subcommand(1);
 
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
 
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
+  CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
 
   try {
     app.parse(argc, argv);
@@ -72,5 +76,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (keys_cmd->parsed()) return keys_command();
+  if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
   return run_command(run);
 }

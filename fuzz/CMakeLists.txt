@@ -1,0 +1,44 @@
+# libFuzzer targets for the FLL, FIS and FLD readers (clang only):
+#   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DBICOPTER_FUZZ=ON
+# Each target is registered as a short CTest run (label fuzz, ~15 s each); run longer by hand:
+#   build/fuzz/fuzz/fuzz_fll -max_total_time=600 -dict=fuzz/fll.dict CORPUS_DIR fuzz/corpus/fll
+# A crash found becomes a regression input under tests/interop/data/regressions/.
+option(BICOPTER_FUZZ "Build the libFuzzer targets (needs clang++)" OFF)
+if(NOT BICOPTER_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "BICOPTER_FUZZ needs clang++ (libFuzzer): configure with "
+                      "-DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+set(BICOPTER_FUZZ_SECONDS 15 CACHE STRING "Length of each CTest fuzz run, in seconds")
+set(_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+
+# The interop library again, instrumented for coverage and sanitizers.
+get_target_property(_interop_sources bicopter_interop SOURCES)
+get_target_property(_interop_dir bicopter_interop SOURCE_DIR)
+list(TRANSFORM _interop_sources PREPEND "${_interop_dir}/")
+add_library(bicopter_interop_fuzzing STATIC ${_interop_sources})
+target_include_directories(bicopter_interop_fuzzing PUBLIC ${_interop_dir}/include)
+target_link_libraries(bicopter_interop_fuzzing PUBLIC tsk::tsk PRIVATE project_warnings)
+target_compile_options(bicopter_interop_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
+
+foreach(_t fll fis fld)
+  add_executable(fuzz_${_t} fuzz_${_t}.cpp)
+  target_link_libraries(fuzz_${_t} PRIVATE bicopter_interop_fuzzing project_warnings)
+  target_compile_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer ${_san})
+  target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer ${_san})
+  set(_work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${_t})
+  add_test(NAME fuzz.${_t}
+    COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+            $<TARGET_FILE:fuzz_${_t}> -max_total_time=${BICOPTER_FUZZ_SECONDS} -timeout=10
+            -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
+            -dict=${CMAKE_CURRENT_SOURCE_DIR}/${_t}.dict
+            -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${_t}-
+            ${_work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_t})
+  set_tests_properties(fuzz.${_t} PROPERTIES LABELS fuzz TIMEOUT 120
+    FIXTURES_REQUIRED fuzz_corpus_${_t})
+  add_test(NAME fuzz.${_t}.corpus COMMAND ${CMAKE_COMMAND} -E make_directory ${_work})
+  set_tests_properties(fuzz.${_t}.corpus PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_corpus_${_t})
+endforeach()

@@ -1,0 +1,161 @@
+// model.cpp — shared helpers of the interop library.
+#include "bicopter/interop/model.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "bicopter/interop/fis.hpp"
+#include "bicopter/interop/fll.hpp"
+
+namespace bicopter::interop {
+
+std::string Diagnostic::str() const {
+  std::string s = file.empty() ? std::string("<input>") : file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s + ": error: " + message;
+}
+
+const char* to_string(TermKind k) {
+  switch (k) {
+    case TermKind::Triangle: return "Triangle";
+    case TermKind::Trapezoid: return "Trapezoid";
+    case TermKind::Rectangle: return "Rectangle";
+    case TermKind::Gaussian: return "Gaussian";
+    case TermKind::Bell: return "Bell";
+    case TermKind::Sigmoid: return "Sigmoid";
+    case TermKind::SShape: return "SShape";
+    case TermKind::ZShape: return "ZShape";
+    case TermKind::PiShape: return "PiShape";
+    case TermKind::Ramp: return "Ramp";
+    case TermKind::Constant: return "Constant";
+    case TermKind::Linear: return "Linear";
+  }
+  return "Unknown";
+}
+
+int parameter_count(TermKind k) {
+  switch (k) {
+    case TermKind::Triangle: return 3;
+    case TermKind::Trapezoid: return 4;
+    case TermKind::Rectangle: return 2;
+    case TermKind::Gaussian: return 2;
+    case TermKind::Bell: return 3;
+    case TermKind::Sigmoid: return 2;
+    case TermKind::SShape: return 2;
+    case TermKind::ZShape: return 2;
+    case TermKind::PiShape: return 4;
+    case TermKind::Ramp: return 2;
+    case TermKind::Constant: return 1;
+    case TermKind::Linear: return -1;
+  }
+  return 0;
+}
+
+bool is_output_kind(TermKind k) { return k == TermKind::Constant || k == TermKind::Linear; }
+
+std::string format_number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0) return std::signbit(x) ? "-0" : "0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+bool parse_number(const std::string& token, double& out) {
+  if (token.empty()) return false;
+  const char* b = token.data();
+  const char* e = b + token.size();
+  bool negative = false;
+  if (*b == '+' || *b == '-') {
+    negative = *b == '-';
+    ++b;
+  }
+  if (b == e || *b == '+' || *b == '-') return false;
+  const std::string rest(b, e);
+  if (rest == "nan" || rest == "NaN" || rest == "NAN") {
+    out = std::nan("");
+    return true;
+  }
+  if (rest == "inf" || rest == "Inf" || rest == "INF" || rest == "infinity" || rest == "Infinity") {
+    out = negative ? -HUGE_VAL : HUGE_VAL;
+    return true;
+  }
+  double v = 0;
+  const auto r = std::from_chars(b, e, v, std::chars_format::general);
+  if (r.ec != std::errc() || r.ptr != e) return false;
+  // from_chars also reads "nan"/"inf" spellings handled above; anything else is a finite value.
+  if (!std::isfinite(v)) return false;
+  out = negative ? -v : v;
+  return true;
+}
+
+std::optional<Format> format_of(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos) return std::nullopt;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "fll") return Format::Fll;
+  if (ext == "fis") return Format::Fis;
+  return std::nullopt;
+}
+
+Expected<std::string> read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Expected<std::string>::fail({path, 0, 0, "cannot open file"});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return Expected<std::string>::fail({path, 0, 0, "cannot read file"});
+  Expected<std::string> r;
+  r.value = ss.str();
+  return r;
+}
+
+Expected<Model> read_model_file(const std::string& path) {
+  const auto fmt = format_of(path);
+  if (!fmt) {
+    return Expected<Model>::fail({path, 0, 0, "unknown model format (expected .fll or .fis)"});
+  }
+  auto text = read_text_file(path);
+  if (!text) return Expected<Model>::fail(text.error);
+  return *fmt == Format::Fll ? read_fll(*text.value, path) : read_fis(*text.value, path);
+}
+
+std::optional<Diagnostic> write_model_file(const Model& m, const std::string& path) {
+  const auto fmt = format_of(path);
+  if (!fmt) return Diagnostic{path, 0, 0, "unknown model format (expected .fll or .fis)"};
+  auto text = *fmt == Format::Fll ? write_fll(m) : write_fis(m);
+  if (!text) {
+    Diagnostic d = text.error;
+    if (d.file.empty()) d.file = path;
+    return d;
+  }
+  return write_text_file(path, *text.value);
+}
+
+std::optional<Diagnostic> write_text_file(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return Diagnostic{path, 0, 0, "cannot write file"};
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(tmp.c_str());
+      return Diagnostic{path, 0, 0, "cannot write file"};
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return Diagnostic{path, 0, 0, "cannot write file"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace bicopter::interop
