@@ -1,5 +1,5 @@
-// The bicopter program's fis commands: exit codes, diagnostics on stderr, nothing on stdout on error,
-// convert, codegen and surface.
+// The bicopter program's fis commands: exit codes, diagnostics on stderr, nothing on stdout on
+// error, convert, codegen and surface.
 #include <gtest/gtest.h>
 
 #include <filesystem>
