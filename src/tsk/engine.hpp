@@ -64,43 +64,43 @@ class Engine {
   // ---- building ---------------------------------------------------------------------------
 
   Index add_input(const InputOptions<T>& options = {}) noexcept {
-    if (num_inputs_ >= MaxInputs) return fail(Status::CapacityExceeded);
-    changed();
+    if (num_inputs_ >= MaxInputs) return build_.fail_index(Status::CapacityExceeded);
+    build_.changed();
     inputs_[num_inputs_] = options;
     return static_cast<Index>(num_inputs_++);
   }
 
   /// Adds a term on `input`; its index names it in rule conditions.
   Index add_term(Index input, const Term<T>& term) noexcept {
-    if (input >= num_inputs_) return fail(Status::IndexOutOfRange);
-    if (num_terms_ >= MaxTerms) return fail(Status::CapacityExceeded);
-    changed();
+    if (input >= num_inputs_) return build_.fail_index(Status::IndexOutOfRange);
+    if (num_terms_ >= MaxTerms) return build_.fail_index(Status::CapacityExceeded);
+    build_.changed();
     terms_[num_terms_] = term;
     term_input_[num_terms_] = input;
     return static_cast<Index>(num_terms_++);
   }
 
   Index add_output(const OutputOptions<T>& options = {}) noexcept {
-    if (num_outputs_ >= MaxOutputs) return fail(Status::CapacityExceeded);
-    changed();
+    if (num_outputs_ >= MaxOutputs) return build_.fail_index(Status::CapacityExceeded);
+    build_.changed();
     outputs_[num_outputs_] = options;
     return static_cast<Index>(num_outputs_++);
   }
 
   /// Adds an empty rule with weight w in [0, 1]; give it conditions and consequents next.
   Index add_rule(T weight = 1) noexcept {
-    if (num_rules_ >= MaxRules) return fail(Status::CapacityExceeded);
-    changed();
+    if (num_rules_ >= MaxRules) return build_.fail_index(Status::CapacityExceeded);
+    build_.changed();
     rules_[num_rules_].weight = weight;  // slots are only ever appended, so the rest is pristine
     return static_cast<Index>(num_rules_++);
   }
 
   /// Adds "input is [not] term" to the rule's conjunction.
   Status add_condition(Index rule, Index term, bool negated = false) noexcept {
-    if (rule >= num_rules_ || term >= num_terms_) return fail_status(Status::IndexOutOfRange);
+    if (rule >= num_rules_ || term >= num_terms_) return build_.fail(Status::IndexOutOfRange);
     RuleType& r = rules_[rule];
-    if (r.num_conditions >= MaxInputs) return fail_status(Status::CapacityExceeded);
-    changed();
+    if (r.num_conditions >= MaxInputs) return build_.fail(Status::CapacityExceeded);
+    build_.changed();
     r.conditions[r.num_conditions++] = Condition{term, negated};
     return Status::Ok;
   }
@@ -119,9 +119,9 @@ class Engine {
 
   Status set_linear(Index rule, Index output, const T* coefficients, std::size_t count,
                     T constant) noexcept {
-    if (rule >= num_rules_ || output >= num_outputs_) return fail_status(Status::IndexOutOfRange);
-    if (count > num_inputs_) return fail_status(Status::IndexOutOfRange);
-    changed();
+    if (rule >= num_rules_ || output >= num_outputs_) return build_.fail(Status::IndexOutOfRange);
+    if (count > num_inputs_) return build_.fail(Status::IndexOutOfRange);
+    build_.changed();
     RuleType& r = rules_[rule];
     r.concludes[output] = true;
     T* c = r.coefficients[output];
@@ -131,20 +131,20 @@ class Engine {
   }
 
   void set_conjunction(Conjunction c) noexcept {
-    changed();
+    build_.changed();
     conjunction_ = c;
   }
 
   /// Rules whose degree is below this do not fire (0 by default; fuzzylite uses 1e-6).
   void set_firing_threshold(T threshold) noexcept {
-    changed();
+    build_.changed();
     firing_threshold_ = threshold;
   }
 
   /// Checks the whole definition; evaluation is possible only after it returned Ok.
   Status validate() noexcept {
-    valid_ = false;
-    if (build_status_ != Status::Ok) return build_status_;
+    build_.valid = false;
+    if (build_.status != Status::Ok) return build_.status;
     if (num_inputs_ == 0 || num_outputs_ == 0 || num_terms_ == 0) return Status::EmptyDefinition;
     if (num_rules_ == 0) return Status::EmptyRuleBase;
     if (!(firing_threshold_ >= T(0) && firing_threshold_ <= T(1))) return Status::InvalidParameter;
@@ -167,7 +167,7 @@ class Engine {
       const Status s = validate_rule(rules_[r]);
       if (s != Status::Ok) return s;
     }
-    valid_ = true;
+    build_.valid = true;
     return Status::Ok;
   }
 
@@ -175,10 +175,12 @@ class Engine {
 
   /// Evaluates the engine: `inputs` holds num_inputs() values, `outputs` receives num_outputs().
   Status evaluate(const T* inputs, T* outputs) const noexcept {
-    if (!valid_) return fall_back(outputs, Status::NotValidated);
+    if (!build_.valid)
+      return detail::fall_back(outputs, outputs_, num_outputs_, Status::NotValidated);
     T x[MaxInputs] = {};
     for (std::size_t i = 0; i < num_inputs_; ++i) {
-      if (!detail::finite(inputs[i])) return fall_back(outputs, Status::NonFiniteInput);
+      if (!detail::finite(inputs[i]))
+        return detail::fall_back(outputs, outputs_, num_outputs_, Status::NonFiniteInput);
       const InputOptions<T>& in = inputs_[i];
       x[i] = in.clamp ? detail::clamp(inputs[i], in.min, in.max) : inputs[i];
     }
@@ -222,8 +224,8 @@ class Engine {
 
   // ---- inspection (for exporters, code generators and tests) -------------------------------
 
-  Status build_status() const noexcept { return build_status_; }
-  bool valid() const noexcept { return valid_; }
+  Status build_status() const noexcept { return build_.status; }
+  bool valid() const noexcept { return build_.valid; }
   std::size_t num_inputs() const noexcept { return num_inputs_; }
   std::size_t num_outputs() const noexcept { return num_outputs_; }
   std::size_t num_terms() const noexcept { return num_terms_; }
@@ -265,24 +267,8 @@ class Engine {
     return any ? Status::Ok : Status::EmptyRuleBase;
   }
 
-  Status fall_back(T* outputs, Status why) const noexcept {
-    for (std::size_t o = 0; o < num_outputs_; ++o) outputs[o] = outputs_[o].fallback;
-    return why;
-  }
-
   // Keeps the more severe of two evaluation statuses (the enum orders them).
   static Status worse(Status a, Status b) noexcept { return b > a ? b : a; }
-
-  void changed() noexcept { valid_ = false; }
-  Index fail(Status s) noexcept {
-    fail_status(s);
-    return kNoIndex;
-  }
-  Status fail_status(Status s) noexcept {
-    if (build_status_ == Status::Ok) build_status_ = s;
-    valid_ = false;
-    return s;
-  }
 
   InputOptions<T> inputs_[MaxInputs] = {};
   OutputOptions<T> outputs_[MaxOutputs] = {};
@@ -292,8 +278,7 @@ class Engine {
   std::size_t num_inputs_ = 0, num_outputs_ = 0, num_terms_ = 0, num_rules_ = 0;
   Conjunction conjunction_ = Conjunction::Minimum;
   T firing_threshold_ = 0;
-  Status build_status_ = Status::Ok;
-  bool valid_ = false;
+  detail::BuildState build_;
 };
 
 }  // namespace tsk

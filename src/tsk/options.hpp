@@ -2,6 +2,7 @@
 #ifndef TSK_OPTIONS_HPP
 #define TSK_OPTIONS_HPP
 
+#include <cstddef>
 #include <cstdint>
 
 #include "tsk/membership.hpp"
@@ -61,6 +62,32 @@ inline Status validate_output(const OutputOptions<T>& o) noexcept {
 template <typename T>
 inline T clamp(T x, T lo, T hi) noexcept {
   return x < lo ? lo : (x > hi ? hi : x);
+}
+
+/// What both engines' builders share: the first error seen, and whether validate() passed
+/// since the last change.
+struct BuildState {
+  Status status = Status::Ok;
+  bool valid = false;
+
+  void changed() noexcept { valid = false; }
+  Status fail(Status s) noexcept {
+    if (status == Status::Ok) status = s;
+    valid = false;
+    return s;
+  }
+  Index fail_index(Status s) noexcept {
+    fail(s);
+    return kNoIndex;
+  }
+};
+
+/// Writes every output's fallback and passes the reason on.
+template <typename T>
+inline Status fall_back(T* outputs, const OutputOptions<T>* options, std::size_t count,
+                        Status why) noexcept {
+  for (std::size_t o = 0; o < count; ++o) outputs[o] = options[o].fallback;
+  return why;
 }
 
 template <typename T>

@@ -38,13 +38,13 @@ class PartitionEngine {
   // ---- building ---------------------------------------------------------------------------
 
   void set_input(const InputOptions<T>& options) noexcept {
-    changed();
+    build_.changed();
     input_ = options;
   }
 
   Index add_output(const OutputOptions<T>& options = {}) noexcept {
-    if (num_outputs_ >= MaxOutputs) return fail(Status::CapacityExceeded);
-    changed();
+    if (num_outputs_ >= MaxOutputs) return build_.fail_index(Status::CapacityExceeded);
+    build_.changed();
     outputs_[num_outputs_] = options;
     return static_cast<Index>(num_outputs_++);
   }
@@ -52,8 +52,8 @@ class PartitionEngine {
   /// Adds term i and with it rule i, of weight w in [0, 1]; its consequents start at 0.
   /// Terms must be added left to right.
   Index add_term(const Term<T>& term, T weight = 1) noexcept {
-    if (num_terms_ >= MaxTerms) return fail(Status::CapacityExceeded);
-    changed();
+    if (num_terms_ >= MaxTerms) return build_.fail_index(Status::CapacityExceeded);
+    build_.changed();
     terms_[num_terms_] = term;
     weights_[num_terms_] = weight;
     return static_cast<Index>(num_terms_++);
@@ -61,8 +61,8 @@ class PartitionEngine {
 
   /// Rule `term`'s consequent for `output`: y = slope * x + offset.
   Status set_linear(Index term, Index output, T slope, T offset) noexcept {
-    if (term >= num_terms_ || output >= num_outputs_) return fail_status(Status::IndexOutOfRange);
-    changed();
+    if (term >= num_terms_ || output >= num_outputs_) return build_.fail(Status::IndexOutOfRange);
+    build_.changed();
     rows_[term].slope[output] = slope;
     rows_[term].offset[output] = offset;
     return Status::Ok;
@@ -74,14 +74,14 @@ class PartitionEngine {
 
   /// Rules whose degree is below this do not fire (0 by default; fuzzylite uses 1e-6).
   void set_firing_threshold(T threshold) noexcept {
-    changed();
+    build_.changed();
     firing_threshold_ = threshold;
   }
 
   /// Checks the definition and precomputes the evaluation tables.
   Status validate() noexcept {
-    valid_ = false;
-    if (build_status_ != Status::Ok) return build_status_;
+    build_.valid = false;
+    if (build_.status != Status::Ok) return build_.status;
     if (num_terms_ == 0 || num_outputs_ == 0) return Status::EmptyDefinition;
     if (!(firing_threshold_ >= T(0) && firing_threshold_ <= T(1))) return Status::InvalidParameter;
     Status s = detail::validate_range(input_.min, input_.max);
@@ -110,7 +110,7 @@ class PartitionEngine {
     // "degree > 0 and degree >= threshold" as one comparison (degrees below the smallest normal
     // number are negligible, and flush-to-zero FPUs would not see them anyway).
     fire_at_ = firing_threshold_ > T(0) ? firing_threshold_ : std::numeric_limits<T>::min();
-    valid_ = true;
+    build_.valid = true;
     return Status::Ok;
   }
 
@@ -118,8 +118,10 @@ class PartitionEngine {
 
   /// Evaluates all outputs at x; `outputs` receives num_outputs() values.
   Status evaluate(T x, T* outputs) const noexcept {
-    if (!valid_) return fall_back(outputs, Status::NotValidated);
-    if (!detail::finite(x)) return fall_back(outputs, Status::NonFiniteInput);
+    if (!build_.valid)
+      return detail::fall_back(outputs, outputs_, num_outputs_, Status::NotValidated);
+    if (!detail::finite(x))
+      return detail::fall_back(outputs, outputs_, num_outputs_, Status::NonFiniteInput);
     if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
 
     T total = 0;
@@ -134,7 +136,8 @@ class PartitionEngine {
       total += mu;
       for (std::size_t o = 0; o < MaxOutputs; ++o) acc[o] += mu * (p.slope[o] * x + p.offset[o]);
     }
-    if (!(total > T(0))) return fall_back(outputs, Status::NoRuleFired);
+    if (!(total > T(0)))
+      return detail::fall_back(outputs, outputs_, num_outputs_, Status::NoRuleFired);
 
     const T inv = T(1) / total;
     Status status = Status::Ok;
@@ -153,8 +156,8 @@ class PartitionEngine {
 
   // ---- inspection -------------------------------------------------------------------------
 
-  Status build_status() const noexcept { return build_status_; }
-  bool valid() const noexcept { return valid_; }
+  Status build_status() const noexcept { return build_.status; }
+  bool valid() const noexcept { return build_.valid; }
   std::size_t num_terms() const noexcept { return num_terms_; }
   std::size_t num_outputs() const noexcept { return num_outputs_; }
   const InputOptions<T>& input() const noexcept { return input_; }
@@ -217,22 +220,6 @@ class PartitionEngine {
     return static_cast<std::size_t>(base - hi_) + (*base < x ? 1 : 0);
   }
 
-  Status fall_back(T* outputs, Status why) const noexcept {
-    for (std::size_t o = 0; o < num_outputs_; ++o) outputs[o] = outputs_[o].fallback;
-    return why;
-  }
-
-  void changed() noexcept { valid_ = false; }
-  Index fail(Status s) noexcept {
-    fail_status(s);
-    return kNoIndex;
-  }
-  Status fail_status(Status s) noexcept {
-    if (build_status_ == Status::Ok) build_status_ = s;
-    valid_ = false;
-    return s;
-  }
-
   InputOptions<T> input_ = {};
   OutputOptions<T> outputs_[MaxOutputs] = {};
   Term<T> terms_[MaxTerms] = {};
@@ -242,8 +229,7 @@ class PartitionEngine {
   T fire_at_ = 0;
   std::size_t num_terms_ = 0, num_outputs_ = 0;
   T firing_threshold_ = 0;
-  Status build_status_ = Status::Ok;
-  bool valid_ = false;
+  detail::BuildState build_;
 };
 
 }  // namespace tsk
