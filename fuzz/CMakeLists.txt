@@ -1,4 +1,4 @@
-# libFuzzer targets for the FLL, FIS and FLD readers (clang only):
+# libFuzzer targets for the FLL, FIS and FLD readers and the scenario loader (clang only):
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DBICOPTER_FUZZ=ON
 # Each target is registered as a short CTest run (label fuzz, ~15 s each); run longer by hand:
 #   build/fuzz/fuzz/fuzz_fll -max_total_time=600 -dict=fuzz/fll.dict CORPUS_DIR fuzz/corpus/fll
@@ -24,9 +24,28 @@ target_include_directories(bicopter_interop_fuzzing PUBLIC ${_interop_dir}/inclu
 target_link_libraries(bicopter_interop_fuzzing PUBLIC tsk::tsk PRIVATE project_warnings)
 target_compile_options(bicopter_interop_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
 
-foreach(_t fll fis fld)
+# The simulator library again, instrumented the same way, for the scenario loader.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+get_target_property(_sim_sources bicopter_sim SOURCES)
+get_target_property(_sim_dir bicopter_sim SOURCE_DIR)
+list(TRANSFORM _sim_sources PREPEND "${_sim_dir}/")
+add_library(bicopter_sim_fuzzing STATIC ${_sim_sources})
+target_include_directories(bicopter_sim_fuzzing PUBLIC ${_sim_dir}/include)
+target_link_libraries(bicopter_sim_fuzzing
+  PUBLIC tsk::tsk tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE project_warnings)
+target_compile_definitions(bicopter_sim_fuzzing PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(bicopter_sim_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
+
+set(_fuzz_lib_fll bicopter_interop_fuzzing)
+set(_fuzz_lib_fis bicopter_interop_fuzzing)
+set(_fuzz_lib_fld bicopter_interop_fuzzing)
+set(_fuzz_lib_scenario bicopter_sim_fuzzing)
+foreach(_t fll fis fld scenario)
   add_executable(fuzz_${_t} fuzz_${_t}.cpp)
-  target_link_libraries(fuzz_${_t} PRIVATE bicopter_interop_fuzzing project_warnings)
+  target_link_libraries(fuzz_${_t} PRIVATE ${_fuzz_lib_${_t}} project_warnings)
   target_compile_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer ${_san})
   target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer ${_san})
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${_t})
