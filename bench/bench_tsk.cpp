@@ -42,48 +42,42 @@ const EngineType& built() {
   return engine;
 }
 
-void BM_Tsk_PaperController(benchmark::State& state) {
-  const auto& engine = built<paper_shaped::Fast<double>>();
-  const auto& x = inputs();
+template <typename T>
+tsk::Status evaluate(const paper_shaped::Fast<T>& e, const T& x, T* out) {
+  return e.evaluate(x, out);
+}
+template <typename T>
+tsk::Status evaluate(const paper_shaped::General<T>& e, const T& x, T* out) {
+  return e.evaluate(&x, out);
+}
+
+// Times one tsk engine type on the shared inputs, both outputs per evaluation.
+template <typename EngineType, typename T>
+void time_tsk(benchmark::State& state, const std::array<T, paper_inputs::kCount>& x) {
+  const auto& engine = built<EngineType>();
   std::size_t i = 0;
-  double out[paper_shaped::kOutputs] = {};
+  T out[paper_shaped::kOutputs] = {};
   for (auto _ : state) {
-    const tsk::Status s = engine.evaluate(x[i++ & paper_inputs::kMask], out);
+    const tsk::Status s = evaluate(engine, x[i++ & paper_inputs::kMask], out);
     benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(out[0]);
     benchmark::DoNotOptimize(out[1]);
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void BM_Tsk_PaperController(benchmark::State& state) {
+  time_tsk<paper_shaped::Fast<double>>(state, inputs());
 }
 BENCHMARK(BM_Tsk_PaperController);
 
 void BM_Tsk_PaperController_Float(benchmark::State& state) {
-  const auto& engine = built<paper_shaped::Fast<float>>();
-  const auto& x = inputs_float();
-  std::size_t i = 0;
-  float out[paper_shaped::kOutputs] = {};
-  for (auto _ : state) {
-    const tsk::Status s = engine.evaluate(x[i++ & paper_inputs::kMask], out);
-    benchmark::DoNotOptimize(s);
-    benchmark::DoNotOptimize(out[0]);
-    benchmark::DoNotOptimize(out[1]);
-  }
-  state.SetItemsProcessed(state.iterations());
+  time_tsk<paper_shaped::Fast<float>>(state, inputs_float());
 }
 BENCHMARK(BM_Tsk_PaperController_Float);
 
 void BM_TskGeneral_PaperController(benchmark::State& state) {
-  const auto& engine = built<paper_shaped::General<double>>();
-  const auto& x = inputs();
-  std::size_t i = 0;
-  double out[paper_shaped::kOutputs] = {};
-  for (auto _ : state) {
-    const tsk::Status s = engine.evaluate(&x[i++ & paper_inputs::kMask], out);
-    benchmark::DoNotOptimize(s);
-    benchmark::DoNotOptimize(out[0]);
-    benchmark::DoNotOptimize(out[1]);
-  }
-  state.SetItemsProcessed(state.iterations());
+  time_tsk<paper_shaped::General<double>>(state, inputs());
 }
 BENCHMARK(BM_TskGeneral_PaperController);
 
