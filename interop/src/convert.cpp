@@ -5,7 +5,6 @@
 
 namespace bicopter::interop::detail {
 
-namespace {
 tsk::Shape shape_of(TermKind k) {
   switch (k) {
     case TermKind::Triangle: return tsk::Shape::Triangle;
@@ -23,7 +22,6 @@ tsk::Shape shape_of(TermKind k) {
   }
   return tsk::Shape::Triangle;
 }
-}  // namespace
 
 tsk::Term<double> to_tsk(const Term& t) {
   tsk::Term<double> r;

@@ -10,6 +10,8 @@
 
 namespace bicopter::interop::detail {
 
+/// The tsk shape of a shape kind (Constant/Linear are not shapes: Triangle is returned).
+tsk::Shape shape_of(TermKind k);
 /// The tsk term of a shape term (Constant/Linear are not shapes).
 tsk::Term<double> to_tsk(const Term& t);
 /// Empty if the engine accepts the term, else why not.

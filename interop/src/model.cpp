@@ -1,6 +1,8 @@
 // model.cpp — shared helpers of the interop library.
 #include "bicopter/interop/model.hpp"
 
+#include "convert.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -21,40 +23,17 @@ std::string Diagnostic::str() const {
   return s + ": error: " + message;
 }
 
+// Shapes share tsk's names (fuzzylite's class names) and parameter counts.
 const char* to_string(TermKind k) {
-  switch (k) {
-    case TermKind::Triangle: return "Triangle";
-    case TermKind::Trapezoid: return "Trapezoid";
-    case TermKind::Rectangle: return "Rectangle";
-    case TermKind::Gaussian: return "Gaussian";
-    case TermKind::Bell: return "Bell";
-    case TermKind::Sigmoid: return "Sigmoid";
-    case TermKind::SShape: return "SShape";
-    case TermKind::ZShape: return "ZShape";
-    case TermKind::PiShape: return "PiShape";
-    case TermKind::Ramp: return "Ramp";
-    case TermKind::Constant: return "Constant";
-    case TermKind::Linear: return "Linear";
-  }
-  return "Unknown";
+  if (k == TermKind::Constant) return "Constant";
+  if (k == TermKind::Linear) return "Linear";
+  return tsk::to_string(detail::shape_of(k));
 }
 
 int parameter_count(TermKind k) {
-  switch (k) {
-    case TermKind::Triangle: return 3;
-    case TermKind::Trapezoid: return 4;
-    case TermKind::Rectangle: return 2;
-    case TermKind::Gaussian: return 2;
-    case TermKind::Bell: return 3;
-    case TermKind::Sigmoid: return 2;
-    case TermKind::SShape: return 2;
-    case TermKind::ZShape: return 2;
-    case TermKind::PiShape: return 4;
-    case TermKind::Ramp: return 2;
-    case TermKind::Constant: return 1;
-    case TermKind::Linear: return -1;
-  }
-  return 0;
+  if (k == TermKind::Constant) return 1;
+  if (k == TermKind::Linear) return -1;
+  return tsk::parameter_count(detail::shape_of(k));
 }
 
 bool is_output_kind(TermKind k) { return k == TermKind::Constant || k == TermKind::Linear; }
