@@ -1,5 +1,6 @@
 // bicopter — the command line of bicopter-tsk (thin: parses, calls sim/ and interop/).
-//   bicopter run SCENARIO [--set key=value]... [--out DIR] [--threads N] [--no-plots] [--quiet]
+//   bicopter run SCENARIO [--controller PROFILE]... [--set key=value]... [--out DIR]
+//                [--threads N] [--no-plots] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 #include <CLI/CLI.hpp>
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   run_cmd
       ->add_option("scenario", run.scenario, "scenario file (TOML), e.g. scenarios/track_10.toml")
       ->required();
+  run_cmd->add_option("--controller", run.profiles,
+                      "controller profile: a TOML file of [controller...] tables, e.g. "
+                      "controllers/pid.toml (repeatable; applied before --set)");
   run_cmd
       ->add_option("--set", run.overrides,
                    "override a scenario key, e.g. --set plant.inertia_kg_m2=0.02 "

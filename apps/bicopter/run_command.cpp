@@ -22,6 +22,7 @@ nlohmann::json manifest(const sim::Scenario& s, const RunOptions& o, int trials,
           {"tsk_version", TSK_VERSION_STRING},
           {"git_revision", BICOPTER_GIT_REVISION},
           {"scenario_file", s.file},
+          {"controller_profiles", o.profiles},
           {"overrides", o.overrides},
           {"model_file", s.model_file},
           {"seed", s.config.seed},
@@ -67,7 +68,7 @@ int run_command(const RunOptions& o) {
   sim::Scenario s;
   std::unique_ptr<sim::Controller> controller;
   try {
-    s = sim::load_scenario(o.scenario, o.overrides);
+    s = sim::load_scenario(o.scenario, o.overrides, o.profiles);
     if (o.threads >= 0) s.config.montecarlo.threads = o.threads;
     controller = sim::make_controller(s);
   } catch (const sim::InputError& e) {

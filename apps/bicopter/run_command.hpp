@@ -7,6 +7,7 @@
 
 struct RunOptions {
   std::string scenario;
+  std::vector<std::string> profiles;  ///< controller profiles, applied before the overrides
   std::vector<std::string> overrides;
   std::string out_dir;  ///< "" → runs/<scenario name>
   int threads = -1;     ///< −1: the scenario's montecarlo.threads

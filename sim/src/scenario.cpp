@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "sim/diagnostics.hpp"
 #include "sim/units.hpp"
@@ -103,6 +104,23 @@ class Loader {
         error(place_of(node, file_), "unknown key '" + key + "'" + suggestion(key));
       }
     }
+  }
+
+  /// A controller profile: a TOML file that may set only controller.* keys, applied after the
+  /// scenario (so one scenario runs under any controller) and before --set overrides.
+  void load_profile(const toml::table& t, const std::string& file) {
+    const std::string scenario_file = std::exchange(file_, file);
+    for (auto&& [k, node] : t) {
+      if (k.str() == "controller") {
+        if (const auto* sub = node.as_table()) {
+          load_table(*sub, "controller");
+          continue;
+        }
+      }
+      error(place_of(node, file_), "a controller profile sets only [controller...] tables, not '" +
+                                       std::string(k.str()) + "'");
+    }
+    file_ = scenario_file;
   }
 
   void apply_override(const std::string& text, std::size_t index) {
@@ -247,19 +265,40 @@ std::string resolve_model_path(const std::string& model, const std::string& scen
   return (fs::path(scenario_file).parent_path() / m).string();
 }
 
-void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides) {
+toml::table parse_toml_file(const std::string& path, const char* what) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError({{{path, 1, 1}, std::string("cannot open ") + what}});
+  }
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError({{{path, static_cast<long>(b.line), static_cast<long>(b.column)},
+                       "malformed TOML: " + std::string(e.description())}});
+  }
+}
+
+void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides,
+            const std::vector<std::string>& profiles) {
+  for (const std::string& p : profiles) loader.load_profile(parse_toml_file(p, "controller profile"), p);
   for (std::size_t i = 0; i < overrides.size(); ++i) loader.apply_override(overrides[i], i);
   loader.throw_if_errors();
   loader.report_issues(validate(s.config));
   loader.throw_if_errors();
   if (s.config.controller.kind == ControllerKind::Tsk) {
-    s.model_file = resolve_model_path(s.config.controller.model_path, s.file);
+    // A relative model path is relative to the file that named it (scenario or profile).
+    const auto set_by = loader.origin().find("controller.model");
+    const std::string base = set_by != loader.origin().end() && set_by->second.file.rfind("--set", 0) != 0
+                                 ? set_by->second.file
+                                 : s.file;
+    s.model_file = resolve_model_path(s.config.controller.model_path, base);
     s.model = load_tsk_model(s.model_file);
   }
 }
 
 Scenario load_parsed(const std::string& name, const std::function<toml::table()>& parse,
-                     const std::vector<std::string>& overrides) {
+                     const std::vector<std::string>& overrides,
+                     const std::vector<std::string>& profiles) {
   Scenario s;
   s.file = name;
   toml::table table;
@@ -272,24 +311,26 @@ Scenario load_parsed(const std::string& name, const std::function<toml::table()>
   }
   Loader loader(s.config, name);
   loader.load_table(table, "");
-  finish(s, loader, overrides);
+  finish(s, loader, overrides, profiles);
   return s;
 }
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                       const std::vector<std::string>& profiles) {
   if (!std::filesystem::is_regular_file(path)) {
     throw InputError({{{path, 1, 1}, "cannot open scenario file"}});
   }
   return load_parsed(
-      path, [&] { return toml::parse_file(path); }, overrides);
+      path, [&] { return toml::parse_file(path); }, overrides, profiles);
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& name,
-                            const std::vector<std::string>& overrides) {
+                            const std::vector<std::string>& overrides,
+                            const std::vector<std::string>& profiles) {
   return load_parsed(
-      name, [&] { return toml::parse(text, name); }, overrides);
+      name, [&] { return toml::parse(text, name); }, overrides, profiles);
 }
 
 std::unique_ptr<Controller> make_controller(const Scenario& s) {

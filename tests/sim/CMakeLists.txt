@@ -8,12 +8,14 @@ set(SIM_UNIT_TESTS
   test_imu_estimator.cpp
   test_validation.cpp
   test_scenario_errors.cpp
+  test_controller_profiles.cpp
   test_determinism.cpp
   test_loop_timing.cpp
   test_batch_summary.cpp)
 
 add_executable(sim_unit_tests ${SIM_UNIT_TESTS})
 target_link_libraries(sim_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
+target_compile_definitions(sim_unit_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_unit_tests TEST_PREFIX "sim." PROPERTIES LABELS unit)
 
 add_executable(sim_integration_tests test_closed_loop.cpp test_cli.cpp)

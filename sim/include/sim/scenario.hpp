@@ -33,11 +33,15 @@ struct Scenario {
   TskModel model;          ///< loaded when the controller is TSK
 };
 
-/// Loads, applies overrides ("key=value", value in TOML syntax), validates. Throws InputError.
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Loads, applies controller profiles (TOML files setting only [controller...] tables, e.g.
+/// controllers/pid.toml; a relative controller.model is relative to the profile), then
+/// overrides ("key=value", value in TOML syntax), validates. Throws InputError.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                       const std::vector<std::string>& profiles = {});
 /// Same from TOML text (tests); `name` stands in for the file name in diagnostics.
 Scenario load_scenario_text(const std::string& text, const std::string& name,
-                            const std::vector<std::string>& overrides = {});
+                            const std::vector<std::string>& overrides = {},
+                            const std::vector<std::string>& profiles = {});
 
 /// The controller a scenario asks for, configured and validated (throws InputError).
 std::unique_ptr<Controller> make_controller(const Scenario& s);
