@@ -280,7 +280,8 @@ toml::table parse_toml_file(const std::string& path, const char* what) {
 
 void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides,
             const std::vector<std::string>& profiles) {
-  for (const std::string& p : profiles) loader.load_profile(parse_toml_file(p, "controller profile"), p);
+  for (const std::string& p : profiles)
+    loader.load_profile(parse_toml_file(p, "controller profile"), p);
   for (std::size_t i = 0; i < overrides.size(); ++i) loader.apply_override(overrides[i], i);
   loader.throw_if_errors();
   loader.report_issues(validate(s.config));
@@ -288,9 +289,10 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
   if (s.config.controller.kind == ControllerKind::Tsk) {
     // A relative model path is relative to the file that named it (scenario or profile).
     const auto set_by = loader.origin().find("controller.model");
-    const std::string base = set_by != loader.origin().end() && set_by->second.file.rfind("--set", 0) != 0
-                                 ? set_by->second.file
-                                 : s.file;
+    const std::string base =
+        set_by != loader.origin().end() && set_by->second.file.rfind("--set", 0) != 0
+            ? set_by->second.file
+            : s.file;
     s.model_file = resolve_model_path(s.config.controller.model_path, base);
     s.model = load_tsk_model(s.model_file);
   }

@@ -15,9 +15,10 @@ namespace fs = std::filesystem;
 class Profiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("bicopter_profiles_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("bicopter_profiles_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_ / "sub");
     write("scenario.toml", "name = \"p\"\n[controller]\nkind = \"tsk\"\n");
   }
@@ -35,8 +36,8 @@ TEST_F(Profiles, ProfileSetsTheControllerAndOverridesComeLast) {
   const std::string pid = write("pid.toml",
                                 "[controller]\nkind = \"pid\"\n[controller.pid]\n"
                                 "kp_us_per_deg = 4.5\nki_us_per_deg_s = 1.5\n");
-  const sim::Scenario s = sim::load_scenario(path("scenario.toml"),
-                                             {"controller.pid.ki_us_per_deg_s=2.5"}, {pid});
+  const sim::Scenario s =
+      sim::load_scenario(path("scenario.toml"), {"controller.pid.ki_us_per_deg_s=2.5"}, {pid});
   EXPECT_EQ(s.config.controller.kind, sim::ControllerKind::Pid);
   EXPECT_DOUBLE_EQ(s.config.controller.pid.kp_us_per_deg, 4.5);
   EXPECT_DOUBLE_EQ(s.config.controller.pid.ki_us_per_deg_s, 2.5);
@@ -53,14 +54,16 @@ TEST_F(Profiles, RelativeModelIsRelativeToTheProfile) {
 }
 
 TEST_F(Profiles, NonControllerKeysAreRejectedWithTheirPlace) {
-  const std::string bad = write("bad.toml", "[controller]\nkind = \"pid\"\n\n[plant]\narm_m = 0.3\n");
+  const std::string bad =
+      write("bad.toml", "[controller]\nkind = \"pid\"\n\n[plant]\narm_m = 0.3\n");
   try {
     sim::load_scenario(path("scenario.toml"), {}, {bad});
     FAIL() << "expected InputError";
   } catch (const sim::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
-              bad + ":4:1: error: a controller profile sets only [controller...] tables, not "
-                    "'plant'");
+              bad +
+                  ":4:1: error: a controller profile sets only [controller...] tables, not "
+                  "'plant'");
   }
 }
 
