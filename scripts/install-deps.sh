@@ -12,7 +12,7 @@ packages=(
   # Cortex-M4F cross build and its emulator
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # simulator and the bicopter program
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
+  libtomlplusplus-dev libeigen3-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
 )
 
 missing=()

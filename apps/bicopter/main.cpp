@@ -3,9 +3,11 @@
 //                [--threads N] [--no-plots] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
+//   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "design_command.hpp"
 #include "fis_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
   CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
+  int design_exit = 0;
+  CLI::App* design_cmd = add_design_command(app, design_exit);
 
   try {
     app.parse(argc, argv);
@@ -81,5 +85,6 @@ int main(int argc, char** argv) {
   }
   if (keys_cmd->parsed()) return keys_command();
   if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
+  if (design_cmd->parsed()) return design_exit;
   return run_command(run);
 }

@@ -5,7 +5,10 @@
 //            points_deg = the shape's breakpoints (2, 3, 4, 2 numbers),
 //            rotor1 = { offset_pct, error_pct_per_deg, rate_pct_per_deg_s, integral_pct_per_deg_s }
 //            rotor2 = { ... }   (missing coefficients are 0)
+#include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <ostream>
 
 #include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
@@ -87,28 +90,12 @@ class ModelReader {
         set(f, key, v, "[[rule]]");
       }
     }
-    const std::size_t want = shape == "trapezoid" ? 4 : (shape == "triangle" ? 3 : 2);
-    const bool known = shape == "trapezoid" || shape == "triangle" || shape == "left_shoulder" ||
-                       shape == "right_shoulder";
     const toml::node& where =
         points_node != nullptr ? *points_node : static_cast<const toml::node&>(t);
-    if (!known) {
-      fail(t, "rule '" + r.name + "': unknown shape '" + shape +
-                  "' (left_shoulder, triangle, trapezoid, right_shoulder)");
-    } else if (points.size() != want) {
-      fail(where, "rule '" + r.name + "': shape " + shape + " needs " + std::to_string(want) +
-                      " points_deg");
-    } else if (shape == "triangle") {
-      r.term = tsk::triangle(points[0], points[1], points[2]);
-    } else if (shape == "trapezoid") {
-      r.term = tsk::trapezoid(points[0], points[1], points[2], points[3]);
-    } else if (shape == "left_shoulder") {
-      r.term = tsk::left_shoulder(points[0], points[1]);
-    } else {
-      r.term = tsk::right_shoulder(points[0], points[1]);
-    }
-    if (known && points.size() == want && tsk::validate_term(r.term) != tsk::Status::Ok) {
-      fail(where, "rule '" + r.name + "': " + tsk::to_string(tsk::validate_term(r.term)));
+    std::string why;
+    if (!make_model_term(shape, points, r.term, why)) {
+      fail(why.rfind("unknown shape", 0) == 0 ? static_cast<const toml::node&>(t) : where,
+           "rule '" + r.name + "': " + why);
     }
     return r;
   }
@@ -154,6 +141,13 @@ class ModelReader {
   std::vector<Diagnostic> diagnostics_;
 };
 
+void write_consequent(std::ostream& out, const char* rotor, const double (&c)[4]) {
+  out << rotor << " = { offset_pct = " << c[0] << ", error_pct_per_deg = " << c[1];
+  if (c[2] != 0.0) out << ", rate_pct_per_deg_s = " << c[2];
+  if (c[3] != 0.0) out << ", integral_pct_per_deg_s = " << c[3];
+  out << " }\n";
+}
+
 TskModel read_model(const std::string& name, const std::function<toml::table()>& parse) {
   toml::table root;
   try {
@@ -176,6 +170,70 @@ TskModel load_tsk_model(const std::string& path) {
 
 TskModel load_tsk_model_text(const std::string& text, const std::string& name) {
   return read_model(name, [&] { return toml::parse(text, name); });
+}
+
+}  // namespace sim
+
+namespace sim {
+
+bool make_model_term(const std::string& shape, const std::vector<double>& points,
+                     tsk::Term<double>& term, std::string& why) {
+  const bool known = shape == "trapezoid" || shape == "triangle" || shape == "left_shoulder" ||
+                     shape == "right_shoulder";
+  if (!known) {
+    why = "unknown shape '" + shape + "' (left_shoulder, triangle, trapezoid, right_shoulder)";
+    return false;
+  }
+  const std::size_t want = shape == "trapezoid" ? 4 : (shape == "triangle" ? 3 : 2);
+  if (points.size() != want) {
+    why = "shape " + shape + " needs " + std::to_string(want) + " points_deg";
+    return false;
+  }
+  if (shape == "triangle") {
+    term = tsk::triangle(points[0], points[1], points[2]);
+  } else if (shape == "trapezoid") {
+    term = tsk::trapezoid(points[0], points[1], points[2], points[3]);
+  } else if (shape == "left_shoulder") {
+    term = tsk::left_shoulder(points[0], points[1]);
+  } else {
+    term = tsk::right_shoulder(points[0], points[1]);
+  }
+  if (tsk::validate_term(term) != tsk::Status::Ok) {
+    why = tsk::to_string(tsk::validate_term(term));
+    return false;
+  }
+  return true;
+}
+
+void write_tsk_model(const TskModel& m, std::ostream& out) {
+  const auto flags = out.flags();
+  const auto precision = out.precision();
+  out << std::setprecision(12);
+  out << "[model]\nname = " << toml::value<std::string>(m.name)
+      << "\ndescription = " << toml::value<std::string>(m.description) << "\ninput_range_deg = ["
+      << m.input_min_deg << ", " << m.input_max_deg << "]\nrate_filter_s = " << m.rate_filter_s
+      << "\nintegral_limit_deg_s = " << m.integral_limit_deg_s;
+  if (m.integral_band_deg < 1e9) out << "\nintegral_band_deg = " << m.integral_band_deg;
+  out << "\nfallback_duty_pct = [" << m.fallback_duty_pct[0] << ", " << m.fallback_duty_pct[1]
+      << "]\n";
+  for (const TskRule& r : m.rules) {
+    const tsk::Term<double>& t = r.term;
+    out << "\n[[rule]]\nname = " << toml::value<std::string>(r.name) << "\n";
+    if (t.shape == tsk::Shape::Triangle) {
+      out << "shape = \"triangle\"\npoints_deg = [" << t.a << ", " << t.b << ", " << t.c << "]\n";
+    } else if (std::isinf(t.a)) {
+      out << "shape = \"left_shoulder\"\npoints_deg = [" << t.c << ", " << t.d << "]\n";
+    } else if (std::isinf(t.d)) {
+      out << "shape = \"right_shoulder\"\npoints_deg = [" << t.a << ", " << t.b << "]\n";
+    } else {
+      out << "shape = \"trapezoid\"\npoints_deg = [" << t.a << ", " << t.b << ", " << t.c << ", "
+          << t.d << "]\n";
+    }
+    write_consequent(out, "rotor1", r.consequent[0]);
+    write_consequent(out, "rotor2", r.consequent[1]);
+  }
+  out.flags(flags);
+  out.precision(precision);
 }
 
 }  // namespace sim

@@ -10,6 +10,7 @@
 #ifndef SIM_SCENARIO_HPP
 #define SIM_SCENARIO_HPP
 
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,12 @@ nlohmann::json resolved_config(const SimConfig& c);
 /// Loads a TSK model file (see models/initial_tsk.toml). Throws InputError.
 TskModel load_tsk_model(const std::string& path);
 TskModel load_tsk_model_text(const std::string& text, const std::string& name);
+/// Writes a model in the same format (12 significant digits), loadable by load_tsk_model.
+void write_tsk_model(const TskModel& m, std::ostream& out);
+/// A model file's term from its shape name ("left_shoulder", "triangle", "trapezoid",
+/// "right_shoulder") and breakpoints; false and a reason when they are unusable.
+bool make_model_term(const std::string& shape, const std::vector<double>& points,
+                     tsk::Term<double>& term, std::string& why);
 
 }  // namespace sim
 

@@ -1,0 +1,215 @@
+// Design files (TOML), documented in docs/design.md:
+//   [design]   name, description, input_range_deg = [min, max], fit = "least_squares"|"local",
+//              grid_step_deg, and the model header keys passed through: rate_filter_s,
+//              integral_limit_deg_s, integral_band_deg, fallback_duty_pct = [rotor1, rotor2]
+//   [[term]]   name, shape (left_shoulder | triangle | trapezoid | right_shoulder), points_deg
+//   [rotor1]   curve = [[error_deg, duty_pct], ...] (strictly increasing error),
+//              rate_pct_per_deg_s, integral_pct_per_deg_s (optional, common to every rule)
+//   [rotor2]   the same
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+#include "design/design.hpp"
+#include "sim/diagnostics.hpp"
+#include "sim/fields.hpp"
+#include "sim/scenario.hpp"
+
+namespace design {
+
+namespace {
+
+class DesignReader {
+ public:
+  explicit DesignReader(std::string file) : file_(std::move(file)) { d_.file = file_; }
+
+  Design read(const toml::table& root) {
+    bool seen[2] = {false, false};
+    for (auto&& [k, v] : root) {
+      const std::string key(k.str());
+      if (key == "design" && v.is_table()) {
+        read_header(*v.as_table());
+      } else if (key == "term" && v.is_array_of_tables()) {
+        for (const toml::node& t : *v.as_array()) read_term(*t.as_table());
+      } else if ((key == "rotor1" || key == "rotor2") && v.is_table()) {
+        const int j = key == "rotor1" ? 0 : 1;
+        seen[j] = true;
+        read_rotor(*v.as_table(), key, d_.rotor[j]);
+      } else {
+        fail(v, "unknown key '" + key + "' (expected [design], [[term]], [rotor1], [rotor2])");
+      }
+    }
+    if (d_.header.rules.size() < 2) fail(root, "a design needs at least two [[term]]");
+    for (int j = 0; j < 2; ++j) {
+      if (!seen[j]) fail(root, std::string("missing [rotor") + char('1' + j) + "] with its curve");
+    }
+    if (!diagnostics_.empty()) throw sim::InputError(diagnostics_);
+    return d_;
+  }
+
+ private:
+  void read_header(const toml::table& t) {
+    sim::TskModel& m = d_.header;
+    std::string fit = "least_squares";
+    const toml::node* fit_node = nullptr;
+    sim::Fields f = {sim::string_field("name", m.name),
+                     sim::string_field("description", m.description),
+                     sim::string_field("fit", fit),
+                     sim::real_field("grid_step_deg", d_.grid_step_deg),
+                     sim::real_field("rate_filter_s", m.rate_filter_s),
+                     sim::real_field("integral_limit_deg_s", m.integral_limit_deg_s),
+                     sim::real_field("integral_band_deg", m.integral_band_deg)};
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      if (key == "input_range_deg") {
+        if (read_pair(v, key, m.input_min_deg, m.input_max_deg) &&
+            !(m.input_min_deg < m.input_max_deg))
+          fail(v, "input_range_deg: expected [min, max] with min < max");
+      } else if (key == "fallback_duty_pct") {
+        read_pair(v, key, m.fallback_duty_pct[0], m.fallback_duty_pct[1]);
+      } else {
+        if (key == "fit") fit_node = &v;
+        set(f, key, v, "[design]");
+      }
+    }
+    if (fit == "local") {
+      d_.fit = FitMethod::Local;
+    } else if (fit != "least_squares") {
+      fail(*fit_node,
+           "fit: unknown value \"" + fit + "\", expected \"least_squares\" or \"local\"");
+    }
+    if (!(d_.grid_step_deg >= 1e-4 && d_.grid_step_deg <= 1.0)) {
+      fail(t, "grid_step_deg must be in [0.0001, 1]");
+    }
+  }
+
+  void read_term(const toml::table& t) {
+    sim::TskRule r;
+    std::string shape;
+    std::vector<double> points;
+    const toml::node* where = &t;
+    sim::Fields f = {sim::string_field("name", r.name), sim::string_field("shape", shape)};
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      if (key == "points_deg") {
+        where = &v;
+        points = numbers(v, key);
+      } else {
+        set(f, key, v, "[[term]]");
+      }
+    }
+    std::string why;
+    if (!sim::make_model_term(shape, points, r.term, why)) {
+      fail(*where, "term '" + r.name + "': " + why);
+    }
+    d_.header.rules.push_back(r);
+  }
+
+  void read_rotor(const toml::table& t, const std::string& name, RotorDesign& rd) {
+    sim::Fields f = {sim::real_field("rate_pct_per_deg_s", rd.rate_pct_per_deg_s),
+                     sim::real_field("integral_pct_per_deg_s", rd.integral_pct_per_deg_s)};
+    bool has_curve = false;
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      if (key != "curve") {
+        set(f, key, v, "[" + name + "]");
+        continue;
+      }
+      has_curve = true;
+      std::vector<CurvePoint> points;
+      const auto* arr = v.as_array();
+      if (arr == nullptr) {
+        fail(v, "curve: expected an array of [error_deg, duty_pct] pairs");
+        continue;
+      }
+      for (const toml::node& p : *arr) {
+        CurvePoint c;
+        if (!read_pair(p, "curve point", c.error_deg, c.duty_pct)) continue;
+        if (!points.empty() && !(c.error_deg > points.back().error_deg)) {
+          fail(p, "curve: error_deg must increase strictly from point to point");
+        }
+        points.push_back(c);
+      }
+      if (points.size() < 2) fail(v, "curve: needs at least two points");
+      rd.curve = ControlCurve(std::move(points));
+    }
+    if (!has_curve) fail(t, "[" + name + "] needs a curve = [[error_deg, duty_pct], ...]");
+  }
+
+  std::vector<double> numbers(const toml::node& v, const std::string& key) {
+    std::vector<double> out;
+    const auto* arr = v.as_array();
+    if (arr == nullptr) {
+      fail(v, key + ": expected an array of numbers");
+      return out;
+    }
+    for (const toml::node& p : *arr) {
+      if (auto x = p.value<double>(); x && std::isfinite(*x)) {
+        out.push_back(*x);
+      } else {
+        fail(p, key + ": expected a finite number");
+      }
+    }
+    return out;
+  }
+
+  bool read_pair(const toml::node& v, const std::string& key, double& a, double& b) {
+    const std::vector<double> x = numbers(v, key);
+    if (x.size() != 2) {
+      if (v.is_array()) fail(v, key + ": expected two numbers [a, b]");
+      return false;
+    }
+    a = x[0];
+    b = x[1];
+    return true;
+  }
+
+  void set(sim::Fields& fields, const std::string& key, const toml::node& v,
+           const std::string& where) {
+    for (sim::Field& f : fields) {
+      if (f.key == key) {
+        const std::string why = f.set(v);
+        if (!why.empty()) fail(v, key + ": " + why);
+        return;
+      }
+    }
+    fail(v, "unknown key '" + key + "' in " + where);
+  }
+
+  void fail(const toml::node& n, std::string message) {
+    diagnostics_.push_back({{file_, static_cast<long>(n.source().begin.line),
+                             static_cast<long>(n.source().begin.column)},
+                            std::move(message)});
+  }
+
+  std::string file_;
+  Design d_;
+  std::vector<sim::Diagnostic> diagnostics_;
+};
+
+Design read_design(const std::string& name, const std::function<toml::table()>& parse) {
+  toml::table root;
+  try {
+    root = parse();
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw sim::InputError({{{name, static_cast<long>(b.line), static_cast<long>(b.column)},
+                            "malformed TOML: " + std::string(e.description())}});
+  }
+  return DesignReader(name).read(root);
+}
+
+}  // namespace
+
+Design load_design(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw sim::InputError({{{path, 1, 1}, "cannot open design file"}});
+  }
+  return read_design(path, [&] { return toml::parse_file(path); });
+}
+
+Design load_design_text(const std::string& text, const std::string& name) {
+  return read_design(name, [&] { return toml::parse(text, name); });
+}
+
+}  // namespace design

@@ -1,0 +1,163 @@
+// The two consequent fits of design.hpp and the curve gap.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "design/design.hpp"
+#include "sim/diagnostics.hpp"
+
+namespace design {
+
+namespace {
+
+// The stretch of the curve a rule stands for, in the local rule: a triangle's line passes
+// through the curve at its peak with the curve's mean slope over its support; a trapezoid's or
+// shoulder's line joins the curve's values at the two ends of its plateau (inside the range).
+struct TermSpan {
+  double core = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+TermSpan span_of(const tsk::Term<double>& t, double min_deg, double max_deg) {
+  if (t.shape == tsk::Shape::Triangle) return {t.b, std::max(t.a, min_deg), std::min(t.c, max_deg)};
+  const double lo = std::clamp(t.b, min_deg, max_deg);
+  const double hi = std::clamp(t.c, min_deg, max_deg);
+  return {0.5 * (lo + hi), lo, hi};
+}
+
+void set_line(sim::TskRule& r, int rotor, double slope, double offset, const RotorDesign& rd) {
+  r.consequent[rotor][0] = offset;
+  r.consequent[rotor][1] = slope;
+  r.consequent[rotor][2] = rd.rate_pct_per_deg_s;
+  r.consequent[rotor][3] = rd.integral_pct_per_deg_s;
+}
+
+sim::TskModel local_fit(const Design& d) {
+  sim::TskModel m = d.header;
+  for (sim::TskRule& r : m.rules) {
+    const TermSpan s = span_of(r.term, m.input_min_deg, m.input_max_deg);
+    for (int j = 0; j < 2; ++j) {
+      const ControlCurve& c = d.rotor[j].curve;
+      const double slope = c.secant_slope(s.lo, s.hi);  // 0 for a spike plateau
+      set_line(r, j, slope, c.value(s.core) - slope * s.core, d.rotor[j]);
+    }
+  }
+  return m;
+}
+
+// Normalised firing weights of every rule at every grid point (rows sum to 1).
+Eigen::MatrixXd weights(const sim::TskModel& m, const std::vector<double>& grid,
+                        const std::string& file) {
+  const auto n = static_cast<Eigen::Index>(m.rules.size());
+  Eigen::MatrixXd w(static_cast<Eigen::Index>(grid.size()), n);
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double mu = tsk::membership(m.rules[static_cast<std::size_t>(i)].term, grid[k]);
+      w(static_cast<Eigen::Index>(k), i) = mu;
+      sum += mu;
+    }
+    if (!(sum > 0.0)) {
+      throw sim::InputError({{{file, 1, 1},
+                              "no term covers e = " + std::to_string(grid[k]) +
+                                  " deg: the layout must cover the whole input_range_deg"}});
+    }
+    w.row(static_cast<Eigen::Index>(k)) /= sum;
+  }
+  return w;
+}
+
+sim::TskModel least_squares_fit(const Design& d, const sim::TskModel& local,
+                                const std::vector<double>& grid) {
+  const Eigen::MatrixXd w = weights(local, grid, d.file);
+  const Eigen::Index n = w.cols();
+  const auto rows = static_cast<Eigen::Index>(grid.size());
+  Eigen::MatrixXd a(rows + 2 * n, 2 * n);
+  a.setZero();
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    a.block(k, 0, 1, n) = w.row(k) * grid[static_cast<std::size_t>(k)];
+    a.block(k, n, 1, n) = w.row(k);
+  }
+  const double lambda = 1e-10 * a.topRows(rows).squaredNorm() / static_cast<double>(2 * n);
+  a.bottomRows(2 * n) = std::sqrt(lambda) * Eigen::MatrixXd::Identity(2 * n, 2 * n);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  sim::TskModel m = local;
+  for (int j = 0; j < 2; ++j) {
+    Eigen::VectorXd rhs(rows + 2 * n);
+    for (Eigen::Index k = 0; k < rows; ++k)
+      rhs(k) = d.rotor[j].curve.value(grid[static_cast<std::size_t>(k)]);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto& c = local.rules[static_cast<std::size_t>(i)].consequent[j];
+      rhs(rows + i) = std::sqrt(lambda) * c[1];
+      rhs(rows + n + i) = std::sqrt(lambda) * c[0];
+    }
+    const Eigen::VectorXd x = qr.solve(rhs);
+    for (Eigen::Index i = 0; i < n; ++i)
+      set_line(m.rules[static_cast<std::size_t>(i)], j, x(i), x(n + i), d.rotor[j]);
+  }
+  return m;
+}
+
+}  // namespace
+
+const char* to_string(FitMethod m) noexcept {
+  return m == FitMethod::Local ? "local" : "least_squares";
+}
+
+double realised(const sim::TskModel& m, int rotor, double e) noexcept {
+  double num = 0.0;
+  double den = 0.0;
+  for (const sim::TskRule& r : m.rules) {
+    const double mu = tsk::membership(r.term, e);
+    num += mu * (r.consequent[rotor][0] + r.consequent[rotor][1] * e);
+    den += mu;
+  }
+  return den > 0.0 ? num / den : 0.0;
+}
+
+std::vector<double> design_grid(const Design& d) {
+  const double lo = d.header.input_min_deg;
+  const double hi = d.header.input_max_deg;
+  const auto steps = static_cast<std::size_t>(std::ceil((hi - lo) / d.grid_step_deg - 1e-9));
+  std::vector<double> g;
+  g.reserve(steps + 1);
+  for (std::size_t k = 0; k < steps; ++k)
+    g.push_back(lo + static_cast<double>(k) * d.grid_step_deg);
+  g.push_back(hi);
+  return g;
+}
+
+CurveGap curve_gap(const sim::TskModel& m, int rotor, const ControlCurve& c,
+                   const std::vector<double>& grid) {
+  CurveGap gap;
+  double sum = 0.0;
+  for (double e : grid) {
+    const double diff = std::abs(realised(m, rotor, e) - c.value(e));
+    sum += diff * diff;
+    if (diff > gap.max_pct) {
+      gap.max_pct = diff;
+      gap.max_at_deg = e;
+    }
+  }
+  gap.rms_pct = grid.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(grid.size()));
+  return gap;
+}
+
+DesignResult run_design(const Design& d) {
+  const std::vector<double> grid = design_grid(d);
+  const sim::TskModel local = local_fit(d);
+  const sim::TskModel fitted = least_squares_fit(d, local, grid);
+  DesignResult r;
+  r.model = d.fit == FitMethod::Local ? local : fitted;
+  r.local_model = local;
+  r.least_squares_model = fitted;
+  for (int j = 0; j < 2; ++j) {
+    r.local_gap[j] = curve_gap(local, j, d.rotor[j].curve, grid);
+    r.least_squares_gap[j] = curve_gap(fitted, j, d.rotor[j].curve, grid);
+    r.gap[j] = d.fit == FitMethod::Local ? r.local_gap[j] : r.least_squares_gap[j];
+  }
+  return r;
+}
+
+}  // namespace design
