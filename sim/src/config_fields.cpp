@@ -67,12 +67,16 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("imu.lever_arm_m", i.lever_arm_m));
 
   EstimatorParams& e = c.estimator;
-  f.push_back(choice_field<EstimatorKind>(
-      "estimator.kind", e.kind,
-      {{"complementary", EstimatorKind::Complementary}, {"kalman", EstimatorKind::Kalman}}));
+  f.push_back(choice_field<EstimatorKind>("estimator.kind", e.kind,
+                                          {{"complementary", EstimatorKind::Complementary},
+                                           {"kalman", EstimatorKind::Kalman},
+                                           {"kalman_bias", EstimatorKind::KalmanBias}}));
   f.push_back(real_field("estimator.alpha", e.alpha));
   f.push_back(real_field("estimator.kalman_gyro_sigma_dps", e.kalman_gyro_sigma_dps));
   f.push_back(real_field("estimator.kalman_accel_sigma_deg", e.kalman_accel_sigma_deg));
+  f.push_back(real_field("estimator.kalman_bias_walk_dps_rts", e.kalman_bias_walk_dps_rts));
+  f.push_back(
+      real_field("estimator.kalman_initial_bias_sigma_dps", e.kalman_initial_bias_sigma_dps));
 
   LoopParams& l = c.loop;
   f.push_back(real_field("loop.duration_s", l.duration_s));

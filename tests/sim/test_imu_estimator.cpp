@@ -109,4 +109,25 @@ TEST(Estimator, KalmanConvergesToAConstantAngle) {
   EXPECT_NEAR(angle, 0.2, 1e-3);
 }
 
+TEST(Estimator, KalmanBiasLearnsTheGyroBiasTheComplementaryFilterKeeps) {
+  // Bar still at 0.2 rad, gyro reading a constant 0.5 °/s bias, noiseless accelerometer.
+  const double bias = sim::deg_to_rad(0.5);
+  sim::EstimatorParams p;
+  p.kind = sim::EstimatorKind::KalmanBias;
+  p.kalman_gyro_sigma_dps = 0.3;
+  sim::Estimator kalman(p, 0.02);
+  sim::Estimator complementary(sim::EstimatorParams{}, 0.02);
+  sim::ImuSample s;
+  s.accel_angle_rad = 0.2;
+  s.gyro_rad_s = bias;
+  for (int k = 0; k < 3000; ++k) {  // 60 s
+    kalman.update(s);
+    complementary.update(s);
+  }
+  EXPECT_NEAR(kalman.gyro_bias_rad_s(), bias, 1e-3 * bias);
+  EXPECT_NEAR(kalman.angle_rad(), 0.2, 1e-6);
+  // α/(1 − α)·bias·Ts = 49·0.5 °/s·0.02 s = 0.49°: the offset the bias leaves in the other filter.
+  EXPECT_NEAR(complementary.angle_rad() - 0.2, sim::deg_to_rad(0.49), 1e-6);
+}
+
 }  // namespace
