@@ -30,3 +30,14 @@ target_link_libraries(bicopter_fw_core PUBLIC bicopter::link tsk::tsk PRIVATE pr
 add_library(bicopter_fw_sim_hw STATIC sim_hw/mpu6050_model.cpp)
 add_library(bicopter::fw_sim_hw ALIAS bicopter_fw_sim_hw)
 target_link_libraries(bicopter_fw_sim_hw PUBLIC bicopter::fw_core PRIVATE project_warnings)
+
+# Software in the loop (needs the simulator library): the firmware above flying the
+# simulator's plant, rotors and ESCs through a simulated MPU6050 and simulated ESC inputs.
+#   bicopter::fw_sil     the library (tests and bicopter-sil use it)
+#   bicopter-sil         the firmware over a pseudo-terminal, for `bicopter rig`
+if(TARGET bicopter::sim)
+  add_library(bicopter_fw_sil STATIC sil/world.cpp sil/bench.cpp sil/trial.cpp)
+  add_library(bicopter::fw_sil ALIAS bicopter_fw_sil)
+  target_link_libraries(bicopter_fw_sil PUBLIC bicopter::fw_sim_hw bicopter::sim
+                                        PRIVATE project_warnings)
+endif()

@@ -51,3 +51,14 @@ if(TARGET bicopter::sim)
     BICOPTER_MODELS_DIR="${BICOPTER_FIRMWARE_DIR}/../models")
   gtest_discover_tests(firmware_sim_parity_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
+
+# Software in the loop: the firmware against the simulator's plant through its own drivers,
+# compared with the pure simulation on the paper's cases, and flights driven by command lines.
+if(TARGET bicopter::fw_sil)
+  add_executable(firmware_sil_tests test_sil.cpp)
+  target_link_libraries(firmware_sil_tests PRIVATE bicopter::fw_sil project_warnings
+                                                   GTest::gtest_main)
+  target_compile_definitions(firmware_sil_tests PRIVATE
+    BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios")
+  gtest_discover_tests(firmware_sil_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+endif()

@@ -1,0 +1,64 @@
+// sil/bench.hpp — the whole firmware (FlightComputer, MPU6050 driver, ESC outputs) wired to
+// the simulated bench: what runs on the ESP32, compiled for the host, flying the simulator.
+//
+// cycle() is one control period: the sensor registers get this instant's reading, the
+// firmware's own scheduler (poll()) runs its cycle, then the plant integrates one period under
+// the pulses the firmware wrote. Command lines go in through the firmware's byte input, framed
+// with the link's CRC-8 exactly as `bicopter rig` frames them; telemetry and acknowledgements
+// come out of the firmware's ByteSink, which the caller provides (a buffer, a pseudo-terminal).
+#ifndef FW_SIL_BENCH_HPP
+#define FW_SIL_BENCH_HPP
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/flight_computer.hpp"
+#include "core/ports.hpp"
+#include "core/tsk_model.hpp"
+#include "sil/world.hpp"
+
+namespace fw::sil {
+
+/// What one cycle looked like: the truth at the sampling instant and what the firmware did.
+struct CycleRecord {
+  double t_s = 0.0;
+  double theta_deg = 0.0;  ///< true angle
+  double rate_deg_s = 0.0;
+  double speed_rad_s[2] = {0.0, 0.0};
+  Telemetry telemetry{};  ///< the firmware's frame of this cycle (before fixed-point encoding)
+};
+
+class Bench {
+ public:
+  Bench(const ::sim::SimConfig& config, const WorldStart& start, ByteSink& link,
+        const FlightConfig& firmware = {});
+
+  /// The firmware's begin(); false if a part failed (the loop still runs, disarmed).
+  bool begin(const TskModel& model) noexcept { return fc_.begin(firmware_, model); }
+  /// One control period; false if the firmware's scheduler did not run a cycle (a bug).
+  bool cycle();
+  /// Frames `body` as a command line (BODY*HH\n) and feeds it byte by byte; false if the body
+  /// cannot be framed (empty or too long).
+  bool send(const char* body) noexcept;
+  /// Raw bytes into the firmware's command input (a line, noise, corruption).
+  void feed(const std::uint8_t* data, std::size_t size) noexcept;
+
+  World& world() noexcept { return world_; }
+  FlightComputer& firmware() noexcept { return fc_; }
+  const CycleRecord& last() const noexcept { return last_; }
+  bool motors_idle() const noexcept { return esc1_.at_idle() && esc2_.at_idle(); }
+
+ private:
+  World world_;
+  fw::sim::NoDelay delay_;
+  fw::sim::MemoryStorage storage_;
+  Mpu6050 imu_;
+  Esc esc1_, esc2_;
+  FlightConfig firmware_;
+  FlightComputer fc_;
+  CycleRecord last_{};
+};
+
+}  // namespace fw::sil
+
+#endif  // FW_SIL_BENCH_HPP

@@ -1,0 +1,135 @@
+// sil/world.hpp — the simulated bench behind the firmware's ports, for software in the loop.
+//
+// The bar, rotors and ESCs are the simulator's own models (sim::RigModel integrated by RK4 at
+// the plant step, sim::steady_speed_rad_s behind each ESC's frame latch); the firmware reaches
+// them only through its hardware interfaces: an MPU6050 register file on the I²C bus
+// (fw::sim::Mpu6050Model, filled each period from the true motion delayed by the DLPF plus the
+// simulator's sensor model: noise, bias walk, offset, vibration, quantisation) and two PWM
+// channels whose pulses the ESCs latch at their own frame instants. Time is a manual clock the
+// world advances one plant step at a time. Host only.
+#ifndef FW_SIL_WORLD_HPP
+#define FW_SIL_WORLD_HPP
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/imu_sample.hpp"
+#include "drivers/pwm_channel.hpp"
+#include "sim/config.hpp"
+#include "sim/imu.hpp"
+#include "sim/rig.hpp"
+#include "sim_hw/fakes.hpp"
+#include "sim_hw/mpu6050_model.hpp"
+
+namespace fw::sil {
+
+/// An ESC input as the firmware sees it: it takes pulses; the world decides when the ESC
+/// latches them (frame instants at the rate the firmware configured).
+class SimPwmChannel final : public PwmChannel {
+ public:
+  bool configure(std::uint32_t frame_hz) noexcept override {
+    frame_hz_ = frame_hz;
+    return frame_hz > 0;
+  }
+  void write_pulse_us(std::uint16_t pulse_us) noexcept override {
+    pending_us_ = pulse_us;
+    ++writes_;
+  }
+  std::uint32_t frame_hz() const noexcept { return frame_hz_; }
+  std::uint16_t pending_us() const noexcept { return pending_us_; }
+  std::uint64_t writes() const noexcept { return writes_; }
+
+ private:
+  std::uint32_t frame_hz_ = 0;
+  std::uint16_t pending_us_ = 0;  // 0 until the firmware writes: no pulse, motor stopped
+  std::uint64_t writes_ = 0;
+};
+
+struct WorldStart {
+  double time_s = 0.0;          ///< world time of the first step (t = 0 is the trial's start)
+  double theta_rad = 0.0;       ///< bar at rest here (0: hanging level under its restoring torque)
+  double rotor_pulse_us = 0.0;  ///< rotors spinning at this held pulse's speed (0: stopped)
+  std::uint64_t imu_seed = 1;   ///< the sensor model's noise stream
+};
+
+/// Recent true motion at every plant step so the IMU can read it one DLPF delay late (the same
+/// linear interpolation as sim::run_trial).
+struct TruthSample {
+  double theta, rate, accel, mean_speed;
+};
+
+class World {
+ public:
+  /// `config` must have passed sim::validate(); its plant, rotors, ESC frame phase, IMU and
+  /// loop step are used (its controller, estimator and trajectory are the firmware's business).
+  World(const ::sim::SimConfig& config, const WorldStart& start);
+
+  // ---- the ports the firmware is wired to ----------------------------------------------------
+  fw::sim::Mpu6050Model& mpu() noexcept { return mpu_; }
+  SimPwmChannel& pwm(int i) noexcept { return pwm_[i]; }
+  fw::sim::ManualClock& clock() noexcept { return clock_; }
+  /// How the IMU sits on the bar (must be the firmware's FlightConfig::mounting).
+  void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
+
+  /// Writes this instant's reading into the MPU6050's data registers (call once per control
+  /// period, before the firmware's cycle: the simulator's sensor model is per period).
+  void sample_sensor();
+  /// Integrates one control period (ESC frames latch the pulses the firmware wrote).
+  void advance_period();
+  /// Restarts the sensor model's noise stream (and its bias) from `seed`.
+  void restart_imu_noise(std::uint64_t seed);
+
+  // ---- truth (for traces and metrics; the firmware never sees these) ------------------------
+  double time_s() const noexcept { return static_cast<double>(step_) * h_; }
+  const ::sim::RigState& state() const noexcept { return x_; }
+  double latched_pulse_us(int i) const noexcept { return esc_[i].latched_us; }
+  const ::sim::ImuSample& last_imu() const noexcept { return last_imu_; }
+
+ private:
+  struct EscLatch {
+    double next_frame_s;
+    double latched_us;
+    double requested_us;
+    double phase;               // fraction of a frame (the trial's draw)
+    std::uint32_t frame_hz = 0;  // the rate the schedule was made for
+  };
+  TruthSample truth_of(const ::sim::RigState& s) const noexcept;
+  TruthSample delayed_truth() const noexcept;
+  void latch(int i, double t_s) noexcept;
+
+  ::sim::SimConfig c_;
+  ::sim::PlantParams plant_;
+  ::sim::RigModel model_;
+  ::sim::RigState x_;
+  ::sim::RigHold hold_;
+  EscLatch esc_[2];
+  std::unique_ptr<::sim::Imu> imu_;
+  ::sim::ImuSample last_imu_{};
+  double imu_delay_s_;
+  double h_;
+  int substeps_;
+  int delay_steps_;
+  std::int64_t step_;
+  std::vector<TruthSample> history_;
+  std::size_t head_ = 0;
+  const ::sim::PayloadStep* payload_ = nullptr;
+
+  fw::sim::Mpu6050Model mpu_;
+  SimPwmChannel pwm_[2];
+  fw::sim::ManualClock clock_;
+  ImuMounting mounting_{};
+};
+
+/// The draws sim::run_trial makes from the trial seed, in its order: each ESC's frame phase
+/// (when random) and the IMU's noise seed. Sharing them lets SIL and the pure simulation see
+/// the same ESC phases and the same sensor noise.
+struct TrialDraws {
+  double esc_phase[2] = {0.0, 0.0};
+  std::uint64_t imu_seed = 0;
+};
+TrialDraws trial_draws(const ::sim::SimConfig& config);
+
+}  // namespace fw::sil
+
+#endif  // FW_SIL_WORLD_HPP
