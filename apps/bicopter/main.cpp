@@ -2,10 +2,12 @@
 //   bicopter run SCENARIO [--set key=value]... [--out DIR] [--threads N] [--no-plots] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
+//   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "fis_command.hpp"
+#include "rig_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -62,6 +64,8 @@ int main(int argc, char** argv) {
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
   CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
+  bicopter::RigOptions rig;
+  CLI::App* rig_cmd = bicopter::add_rig_command(app, rig);
 
   try {
     app.parse(argc, argv);
@@ -77,5 +81,6 @@ int main(int argc, char** argv) {
   }
   if (keys_cmd->parsed()) return keys_command();
   if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
+  if (rig_cmd->parsed()) return bicopter::rig_command(rig);
   return run_command(run);
 }

@@ -1,0 +1,302 @@
+#include "rig_command.hpp"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "core/result.hpp"
+#include "core/supervisor.hpp"
+#include "link/command.hpp"
+#include "link/telemetry.hpp"
+#include "serial_port.hpp"
+
+namespace bicopter {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+const char* state_name(std::uint8_t s) {
+  static const char* const kNames[] = {"disarmed", "armed", "failsafe", "calibrating"};
+  return s < 4 ? kNames[s] : "state?";
+}
+
+const char* command_name(std::uint8_t c) {
+  static const char* const kNames[] = {"(not understood)", "arm",       "disarm",  "stop", "ping",
+                                       "cal gyro",         "cal level", "cal esc", "set",  "traj"};
+  return c < 10 ? kNames[c] : "command?";
+}
+
+std::string result_text(std::uint8_t r) {
+  static const char* const kParse[] = {"ok",           "line too long", "non-printable byte",
+                                       "no checksum",  "bad checksum",  "unknown command",
+                                       "bad arguments"};
+  if (r >= 100 && r <= 106) return std::string("rejected: ") + kParse[r - 100];
+  return fw::to_string(static_cast<fw::Result>(r));
+}
+
+// The CSV log: rows go to PATH.tmp, which replaces PATH only when the session ends, so a
+// reader never sees a half-written log under the final name.
+class CsvLog {
+ public:
+  ~CsvLog() {
+    if (file_ != nullptr) {
+      std::fclose(file_);
+      std::remove(tmp_.c_str());
+    }
+  }
+  bool open(const std::string& path, std::string& error) {
+    path_ = path;
+    tmp_ = path + ".tmp";
+    file_ = std::fopen(tmp_.c_str(), "w");
+    if (file_ == nullptr) {
+      error = tmp_ + ": " + std::strerror(errno);
+      return false;
+    }
+    std::fputs(
+        "host_time_s,time_s,seq,ref_deg,theta_est_deg,rate_deg_s,u1_pct,u2_pct,pulse1_us,"
+        "pulse2_us,state,fault,controller,law_status,imu_health,flags,cycle_us,"
+        "rejected_commands\n",
+        file_);
+    return true;
+  }
+  void row(double host_s, const fw::Telemetry& t) {
+    if (file_ == nullptr) return;
+    std::fprintf(file_, "%.4f,%.3f,%u,%.2f,%.2f,%.1f,%.2f,%.2f,%u,%u,%u,%u,%u,%u,%u,%u,%u,%u\n",
+                 host_s, t.time_ms * 1e-3, t.seq, static_cast<double>(t.ref_deg),
+                 static_cast<double>(t.theta_deg), static_cast<double>(t.rate_dps),
+                 static_cast<double>(t.u1_pct), static_cast<double>(t.u2_pct), t.pulse1_us,
+                 t.pulse2_us, t.state, t.fault, t.controller, t.law_status, t.imu_health, t.flags,
+                 t.cycle_us, t.rejected);
+  }
+  bool commit(std::string& error) {
+    if (file_ == nullptr) return true;
+    const bool written = std::fflush(file_) == 0 && std::ferror(file_) == 0;
+    std::fclose(file_);
+    file_ = nullptr;
+    if (!written || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+      error = path_ + ": " + std::strerror(errno);
+      std::remove(tmp_.c_str());
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* file_ = nullptr;
+};
+
+struct Session {
+  Session(const RigOptions& options, SerialPort& p, CsvLog& log) : o(options), port(p), csv(log) {}
+  const RigOptions& o;
+  SerialPort& port;
+  CsvLog& csv;
+  fw::FrameDecoder decoder;
+  Clock::time_point start = Clock::now();
+  bool have_frame = false;
+  Clock::time_point first_frame{};
+  fw::Telemetry last{};
+  std::uint32_t lost = 0, acks = 0, sent = 0, send_errors = 0;
+  bool status_shown = false;
+
+  double since_start() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+  void clear_status() {
+    if (status_shown) std::fputs("\r\033[K", stderr);
+    status_shown = false;
+  }
+  void send(const std::string& body) {
+    char line[fw::kMaxLine + 8];
+    const std::size_t n = fw::frame_command(body.c_str(), line, sizeof line);
+    if (n == 0) {
+      clear_status();
+      std::fprintf(stderr, "rig: not sent (empty or longer than %zu characters): %s\n",
+                   fw::kMaxLine - 3, body.c_str());
+      return;
+    }
+    if (port.write_all(line, n)) {
+      ++sent;
+    } else {
+      ++send_errors;
+    }
+  }
+  void on_frame(const fw::Frame& f) {
+    fw::Telemetry t;
+    fw::Ack a;
+    if (fw::decode_telemetry(f, t)) {
+      if (have_frame && t.seq != static_cast<std::uint16_t>(last.seq + 1)) {
+        lost += static_cast<std::uint16_t>(t.seq - last.seq - 1);
+      }
+      if (!have_frame) first_frame = Clock::now();
+      have_frame = true;
+      last = t;
+      csv.row(since_start(), t);
+    } else if (fw::decode_ack(f, a)) {
+      ++acks;
+      if (!o.quiet && a.command != static_cast<std::uint8_t>(fw::CommandCode::Ping)) {
+        clear_status();
+        std::fprintf(stderr, "ack %s: %s\n", command_name(a.command),
+                     result_text(a.result).c_str());
+      }
+    }
+  }
+  void show_status() {
+    const fw::DecoderStats& s = decoder.stats();
+    std::fprintf(stderr,
+                 "\r\033[Kt %8.2f s  ref %7.2f  est %7.2f deg  u %6.2f/%6.2f %%  pulse %4u/%4u "
+                 "us  %-11s fault %u  frames %u ok / %u rejected",
+                 last.time_ms * 1e-3, static_cast<double>(last.ref_deg),
+                 static_cast<double>(last.theta_deg), static_cast<double>(last.u1_pct),
+                 static_cast<double>(last.u2_pct), last.pulse1_us, last.pulse2_us,
+                 have_frame ? state_name(last.state) : "waiting", last.fault, s.frames,
+                 s.rejected());
+    std::fflush(stderr);
+    status_shown = true;
+  }
+};
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+CLI::App* add_rig_command(CLI::App& parent, RigOptions& o) {
+  CLI::App* rig = parent.add_subcommand(
+      "rig",
+      "Talk to the rig firmware over a serial port: log its telemetry to CSV, show it live, "
+      "send command lines (from --send and stdin); corrupted frames are counted, not used.");
+  rig->add_option("--port", o.port, "serial device, e.g. /dev/ttyUSB0 or a pseudo-terminal")
+      ->required();
+  rig->add_option("--baud", o.baud, "baud rate (default 115200)")->check([](const std::string& v) {
+    try {
+      return SerialPort::supported_baud(std::stoi(v)) ? std::string()
+                                                      : "unsupported baud rate " + v;
+    } catch (const std::exception&) {
+      return "not a baud rate: " + v;
+    }
+  });
+  rig->add_option("--csv", o.csv,
+                  "write the telemetry to this CSV file (replaced when the session ends)");
+  rig->add_option("--send", o.send,
+                  "a command line body to send, e.g. \"arm\" or \"traj 0 10 1.7\" (repeatable, "
+                  "sent in order, the first once telemetry flows)")
+      ->allow_extra_args(false)
+      ->check([](const std::string& body) {
+        char line[fw::kMaxLine + 8];
+        return fw::frame_command(body.c_str(), line, sizeof line) > 0
+                   ? std::string()
+                   : "empty or too long (at most 61 characters): " + body;
+      });
+  rig->add_option("--interval", o.interval_s, "seconds between --send commands (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  rig->add_option("--heartbeat", o.heartbeat_s,
+                  "seconds between `ping` lines that keep the firmware's link timeout from "
+                  "tripping during a trajectory (default 0.2; 0 = none)")
+      ->check(CLI::NonNegativeNumber);
+  rig->add_option("--duration", o.duration_s, "stop after this many seconds (default: Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  rig->add_flag("--quiet", o.quiet, "no live status and no acknowledgement lines");
+  return rig;
+}
+
+int rig_command(const RigOptions& o) {
+  SerialPort port;
+  std::string error;
+  if (!port.open(o.port, o.baud, error)) {
+    std::fprintf(stderr, "bicopter rig: cannot open %s: %s\n", o.port.c_str(), error.c_str());
+    return 1;
+  }
+  if (!port.is_terminal() && !o.send.empty()) {
+    std::fprintf(stderr, "bicopter rig: %s is not a terminal: reading only, nothing is sent\n",
+                 o.port.c_str());
+  }
+  CsvLog csv;
+  if (!o.csv.empty() && !csv.open(o.csv, error)) {
+    std::fprintf(stderr, "bicopter rig: cannot write %s\n", error.c_str());
+    return 1;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;  // no SA_RESTART: poll() returns at once
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  Session s{o, port, csv};
+  bool stdin_open = port.is_terminal();
+  std::string typed;
+  std::size_t next_send = 0;
+  double next_ping = o.heartbeat_s, next_status = 0.0;
+  bool closed = false;
+  std::uint8_t buf[4096];
+
+  while (g_stop == 0 && !closed) {
+    if (o.duration_s > 0.0 && s.since_start() >= o.duration_s) break;
+    pollfd fds[2] = {{port.fd(), POLLIN, 0}, {STDIN_FILENO, POLLIN, 0}};
+    const int ready = ::poll(fds, stdin_open ? 2 : 1, 10);
+    if (ready < 0 && errno != EINTR) break;
+
+    if (ready > 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
+      long n = 0;
+      while ((n = port.read_some(buf, sizeof buf)) > 0) {
+        for (long i = 0; i < n; ++i) {
+          s.decoder.feed(buf[i]);
+          fw::Frame f;
+          while (s.decoder.take(f)) s.on_frame(f);
+        }
+      }
+      closed = n < 0 || ((fds[0].revents & POLLIN) == 0 && (fds[0].revents & POLLHUP) != 0);
+    }
+    if (stdin_open && ready > 0 && (fds[1].revents & (POLLIN | POLLHUP)) != 0) {
+      const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+      if (n <= 0) stdin_open = false;
+      for (ssize_t i = 0; i < n; ++i) {
+        const char ch = static_cast<char>(buf[i]);
+        if (ch == '\n') {
+          if (!typed.empty() && typed.back() == '\r') typed.pop_back();
+          if (!typed.empty()) s.send(typed);
+          typed.clear();
+        } else {
+          typed += ch;
+        }
+      }
+    }
+    if (s.have_frame && port.is_terminal()) {
+      const double since_first = seconds_between(s.first_frame, Clock::now());
+      while (next_send < o.send.size() &&
+             since_first >= static_cast<double>(next_send) * o.interval_s) {
+        s.send(o.send[next_send++]);
+      }
+      if (o.heartbeat_s > 0.0 && since_first >= next_ping) {
+        s.send("ping");
+        while (next_ping <= since_first) next_ping += o.heartbeat_s;
+      }
+    }
+    if (!o.quiet && s.since_start() >= next_status) {
+      s.show_status();
+      next_status = s.since_start() + 0.1;
+    }
+  }
+  if (!o.quiet) {
+    s.show_status();
+    std::fputc('\n', stderr);
+  }
+  const bool saved = csv.commit(error);
+  if (!saved) std::fprintf(stderr, "bicopter rig: cannot write %s\n", error.c_str());
+  const fw::DecoderStats& d = s.decoder.stats();
+  std::printf(
+      "rig: frames_ok=%u frames_rejected=%u bad_crc=%u bad_length=%u unknown_type=%u "
+      "skipped_bytes=%u lost_frames=%u acks=%u sent=%u send_errors=%u%s\n",
+      d.frames, d.rejected(), d.bad_crc, d.bad_length, d.unknown_type, d.skipped_bytes, s.lost,
+      s.acks, s.sent, s.send_errors, closed ? " (port closed)" : "");
+  return saved && s.send_errors == 0 ? 0 : 1;
+}
+
+}  // namespace bicopter
