@@ -40,4 +40,11 @@ if(TARGET bicopter::sim)
   add_library(bicopter::fw_sil ALIAS bicopter_fw_sil)
   target_link_libraries(bicopter_fw_sil PUBLIC bicopter::fw_sim_hw bicopter::sim
                                         PRIVATE project_warnings)
+
+  find_package(CLI11 REQUIRED)
+  add_library(bicopter_fw_sil_pty STATIC sil/pty_link.cpp)
+  target_link_libraries(bicopter_fw_sil_pty PUBLIC bicopter::fw_core PRIVATE project_warnings)
+  add_executable(bicopter-sil sil/pty_main.cpp)
+  target_link_libraries(bicopter-sil PRIVATE bicopter_fw_sil bicopter_fw_sil_pty CLI11::CLI11
+                                             project_warnings)
 endif()

@@ -82,11 +82,11 @@ std::vector<std::string> sil_unsupported(const ::sim::SimConfig& c) {
 
 namespace {
 
-constexpr double kBootS = 0.5;       // disarmed cycles before `arm` (estimator running)
-constexpr double kPositionS = 2.0;   // `traj 0 θ0 2`: from level to the initial angle
-constexpr double kPreHoldS = 1.0;    // hold at θ0 before the settle phase
-constexpr int kHeartbeatCycles = 10; // `ping` every 0.2 s while armed
-constexpr int kAfterDisarm = 5;      // cycles after the final `disarm`
+constexpr double kBootS = 0.5;        // disarmed cycles before `arm` (estimator running)
+constexpr double kPositionS = 2.0;    // `traj 0 θ0 2`: from level to the initial angle
+constexpr double kPreHoldS = 1.0;     // hold at θ0 before the settle phase
+constexpr int kHeartbeatCycles = 10;  // `ping` every 0.2 s while armed
+constexpr int kAfterDisarm = 5;       // cycles after the final `disarm`
 
 long periods(double seconds, double ts) { return std::lround(seconds / ts); }
 
@@ -123,10 +123,10 @@ SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model) {
     const std::size_t before = link.acks().size();
     bench.send(body.c_str());
     if (link.acks().size() != before + 1 || link.acks().back().result != 0) {
-      out.problems.push_back("'" + body + "' at t = " + std::to_string(static_cast<double>(k) * ts) +
-                             " s was refused (result " +
-                             std::to_string(link.acks().empty() ? -1 : link.acks().back().result) +
-                             ")");
+      out.problems.push_back(
+          "'" + body + "' at t = " + std::to_string(static_cast<double>(k) * ts) +
+          " s was refused (result " +
+          std::to_string(link.acks().empty() ? -1 : link.acks().back().result) + ")");
     }
   };
 

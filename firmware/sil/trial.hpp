@@ -37,9 +37,9 @@ namespace fw::sil {
 std::vector<std::string> sil_unsupported(const ::sim::SimConfig& config);
 
 struct SilTrial {
-  std::vector<CycleRecord> records;  ///< t ≥ 0, one per control period
-  ::sim::Metrics truth;              ///< on the true angle
-  ::sim::Metrics estimate;           ///< on the firmware's estimate
+  std::vector<CycleRecord> records;   ///< t ≥ 0, one per control period
+  ::sim::Metrics truth;               ///< on the true angle
+  ::sim::Metrics estimate;            ///< on the firmware's estimate
   std::vector<std::string> problems;  ///< anything that went wrong (refused command, fault, ...)
   bool idle_after_disarm = false;     ///< both ESC outputs at idle after the final disarm
   std::size_t telemetry_frames = 0;   ///< decoded from the firmware's link output

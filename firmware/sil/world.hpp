@@ -91,7 +91,7 @@ class World {
     double next_frame_s;
     double latched_us;
     double requested_us;
-    double phase;               // fraction of a frame (the trial's draw)
+    double phase;                // fraction of a frame (the trial's draw)
     std::uint32_t frame_hz = 0;  // the rate the schedule was made for
   };
   TruthSample truth_of(const ::sim::RigState& s) const noexcept;

@@ -62,3 +62,23 @@ if(TARGET bicopter::fw_sil)
     BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios")
   gtest_discover_tests(firmware_sil_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
+
+# The chain over a pseudo-terminal: bicopter-sil and `bicopter rig` as separate processes.
+if(TARGET bicopter-sil AND TARGET bicopter)
+  add_executable(firmware_sil_pty_tests test_sil_pty.cpp)
+  target_link_libraries(firmware_sil_pty_tests PRIVATE bicopter::link project_warnings
+                                                       GTest::gtest_main)
+  target_compile_definitions(firmware_sil_pty_tests PRIVATE
+    BICOPTER_EXE="$<TARGET_FILE:bicopter>" BICOPTER_SIL_EXE="$<TARGET_FILE:bicopter-sil>")
+  add_dependencies(firmware_sil_pty_tests bicopter bicopter-sil)
+  gtest_discover_tests(firmware_sil_pty_tests TEST_PREFIX "firmware."
+                       PROPERTIES LABELS unit TIMEOUT 30)
+endif()
+
+# `bicopter rig` on a port that does not exist: a message and exit code 1.
+if(TARGET bicopter)
+  add_test(NAME firmware.rig_cannot_open_port
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bicopter>
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake")
+  set_tests_properties(firmware.rig_cannot_open_port PROPERTIES LABELS unit)
+endif()
