@@ -29,6 +29,9 @@ World::World(const ::sim::SimConfig& c, const WorldStart& start)
   const ::sim::RotorAero aero{{c_.rotor[0].thrust_coeff_n_s2, c_.rotor[1].thrust_coeff_n_s2}};
   model_.bar = ::sim::bar_constants(plant_, aero);
   const TrialDraws draws = trial_draws(c);
+  // sim::run_trial starts its frame grid at the start of the settle phase.
+  frame_anchor_s_ = -static_cast<double>(std::lround(c.loop.settle_s / c.loop.control_period_s)) *
+                    c.loop.control_period_s;
   x_.theta_rad = start.theta_rad;
   for (int i = 0; i < 2; ++i) {
     esc_[i] = EscLatch{0.0, start.rotor_pulse_us, start.rotor_pulse_us, draws.esc_phase[i], 0};
@@ -82,9 +85,11 @@ void World::latch(int i, double t_s) noexcept {
   const std::uint32_t hz = pwm_[i].frame_hz();
   if (hz == 0) return;  // not configured yet: the ESC sees no frames
   const double period = 1.0 / static_cast<double>(hz);
-  if (e.frame_hz != hz) {  // (re)build the schedule: frames at (phase + n)·period
+  if (e.frame_hz != hz) {  // (re)build the schedule: frames at anchor + (phase + n)·period
     e.frame_hz = hz;
-    e.next_frame_s = (e.phase + std::ceil((t_s - 1e-12) / period - e.phase)) * period;
+    e.next_frame_s =
+        frame_anchor_s_ +
+        (e.phase + std::ceil((t_s - frame_anchor_s_ - 1e-12) / period - e.phase)) * period;
   }
   if (t_s + 1e-12 >= e.next_frame_s) {
     e.latched_us = e.requested_us;

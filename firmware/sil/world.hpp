@@ -108,6 +108,7 @@ class World {
   ::sim::ImuSample last_imu_{};
   double imu_delay_s_;
   double h_;
+  double frame_anchor_s_ = 0.0;  // ESC frames at anchor + (phase + n)·period, as the simulator
   int substeps_;
   int delay_steps_;
   std::int64_t step_;

@@ -79,6 +79,6 @@ endif()
 if(TARGET bicopter)
   add_test(NAME firmware.rig_cannot_open_port
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bicopter>
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake")
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/rig_cannot_open_port.cmake")
   set_tests_properties(firmware.rig_cannot_open_port PROPERTIES LABELS unit)
 endif()
