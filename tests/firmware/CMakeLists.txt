@@ -72,7 +72,7 @@ if(TARGET bicopter-sil AND TARGET bicopter)
     BICOPTER_EXE="$<TARGET_FILE:bicopter>" BICOPTER_SIL_EXE="$<TARGET_FILE:bicopter-sil>")
   add_dependencies(firmware_sil_pty_tests bicopter bicopter-sil)
   gtest_discover_tests(firmware_sil_pty_tests TEST_PREFIX "firmware."
-                       PROPERTIES LABELS unit TIMEOUT 30)
+                       PROPERTIES LABELS integration TIMEOUT 30)
 endif()
 
 # `bicopter rig` on a port that does not exist: a message and exit code 1.
@@ -80,5 +80,5 @@ if(TARGET bicopter)
   add_test(NAME firmware.rig_cannot_open_port
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bicopter>
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/rig_cannot_open_port.cmake")
-  set_tests_properties(firmware.rig_cannot_open_port PROPERTIES LABELS unit)
+  set_tests_properties(firmware.rig_cannot_open_port PROPERTIES LABELS integration)
 endif()
