@@ -3,6 +3,7 @@
 // Header-only C++17: no heap, no exceptions, no RTTI, float or double. Include this one header.
 //   tsk::Engine          general engine: N inputs, M outputs, R rules (tsk/engine.hpp)
 //   tsk::PartitionEngine fast path for one input and an ordered partition (tsk/partition.hpp)
+//   tsk::MamdaniEngine   Mamdani rules with fuzzy consequents and centroid output (tsk/mamdani.hpp)
 //   tsk::membership      the membership functions and their formulas (tsk/membership.hpp)
 // Do not compile with -ffast-math or -ffinite-math-only: the library's NaN guards need IEEE
 // comparisons.
@@ -10,6 +11,7 @@
 #define TSK_HPP
 
 #include "tsk/engine.hpp"
+#include "tsk/mamdani.hpp"
 #include "tsk/membership.hpp"
 #include "tsk/options.hpp"
 #include "tsk/partition.hpp"

@@ -5,6 +5,7 @@ include(GoogleTest)
 set(TSK_UNIT_TESTS
   tsk/test_membership.cpp
   tsk/test_engine.cpp
+  tsk/test_mamdani.cpp
   tsk/test_partition.cpp
   tsk/test_precision.cpp)
 
