@@ -16,6 +16,7 @@ add_library(bicopter_sim STATIC
   src/metrics.cpp
   src/disturbance.cpp
   src/pid_controller.cpp
+  src/mamdani_controller.cpp
   src/tsk_controller.cpp
   src/config.cpp
   src/trace.cpp

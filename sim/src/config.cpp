@@ -16,6 +16,7 @@ Issues validate(const SimConfig& c) {
   validate(c.trajectory, issues);
   validate(c.disturbance, issues);
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
+  if (c.controller.kind == ControllerKind::Mamdani) validate(c.controller.mamdani, issues);
 
   const LoopParams& l = c.loop;
   check_range(issues, "loop.duration_s", l.duration_s, 0.1, 3600.0, "s");
@@ -44,7 +45,12 @@ Issues validate(const SimConfig& c) {
 }
 
 const char* to_string(ControllerKind k) noexcept {
-  return k == ControllerKind::Pid ? "pid" : "tsk";
+  switch (k) {
+    case ControllerKind::Tsk: return "tsk";
+    case ControllerKind::Pid: return "pid";
+    case ControllerKind::Mamdani: return "mamdani";
+  }
+  return "unknown";
 }
 
 }  // namespace sim

@@ -88,8 +88,10 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("trajectory.initial_deg", c.trajectory.initial_rad, kDeg));
 
   ControllerSpec& k = c.controller;
-  f.push_back(choice_field<ControllerKind>(
-      "controller.kind", k.kind, {{"tsk", ControllerKind::Tsk}, {"pid", ControllerKind::Pid}}));
+  f.push_back(choice_field<ControllerKind>("controller.kind", k.kind,
+                                           {{"tsk", ControllerKind::Tsk},
+                                            {"pid", ControllerKind::Pid},
+                                            {"mamdani", ControllerKind::Mamdani}}));
   f.push_back(string_field("controller.model", k.model_path));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
   f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));
@@ -99,6 +101,15 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("controller.pid.rate_filter_s", k.pid.rate_filter_s));
   f.push_back(real_field("controller.pid.base_duty1_pct", k.pid.base_duty_pct[0]));
   f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
+  MamdaniParams& m = k.mamdani;
+  f.push_back(real_field("controller.mamdani.error_range_deg", m.error_range_deg));
+  f.push_back(real_field("controller.mamdani.rate_range_deg_s", m.rate_range_deg_s));
+  f.push_back(real_field("controller.mamdani.output_range_us", m.output_range_us));
+  f.push_back(real_field("controller.mamdani.ki_us_per_deg_s", m.ki_us_per_deg_s));
+  f.push_back(real_field("controller.mamdani.integral_limit_deg_s", m.integral_limit_deg_s));
+  f.push_back(real_field("controller.mamdani.rate_filter_s", m.rate_filter_s));
+  f.push_back(real_field("controller.mamdani.base_duty1_pct", m.base_duty_pct[0]));
+  f.push_back(real_field("controller.mamdani.base_duty2_pct", m.base_duty_pct[1]));
 
   f.push_back(real_field("metrics.eval_start_s", c.metrics.eval_start_s));
   f.push_back(real_field("metrics.steady_window_s", c.metrics.steady_window_s));

@@ -297,6 +297,8 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   std::unique_ptr<Controller> c;
   if (s.config.controller.kind == ControllerKind::Pid) {
     c = PidController::create(s.config.controller.pid, s.config.window, issues);
+  } else if (s.config.controller.kind == ControllerKind::Mamdani) {
+    c = MamdaniController::create(s.config.controller.mamdani, s.config.window, issues);
   } else {
     c = TskController::create(s.model, issues);
   }

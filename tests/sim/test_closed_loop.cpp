@@ -1,6 +1,7 @@
 // The closed loop with the shipped TSK model and the disturbances (integration).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/loop.hpp"
@@ -40,6 +41,29 @@ TEST(ClosedLoop, TskTracksTheParabolicMoveInThePapersBallpark) {
   // The true angle carries the sensor's offset and bias: worse than the estimate says.
   EXPECT_GT(r.truth.rmse_deg, r.estimate.rmse_deg);
   EXPECT_LT(r.truth.rmse_deg, 1.5);
+}
+
+// The Mamdani baseline with its default scalings, on the default plant: no hard-stop contact,
+// and the bar ends within 1 deg of the target (the crisp integral removes the offset).
+TEST(ClosedLoop, MamdaniTracksBothMovesWithoutTouchingTheStops) {
+  for (const char* name : {"track_10.toml", "track_20.toml"}) {
+    SCOPED_TRACE(name);
+    const sim::Scenario s = scenario(name, {"controller.kind=\"mamdani\""});
+    auto c = sim::make_controller(s);
+    ASSERT_STREQ(c->name(), "mamdani");
+    const sim::TrialResult r = sim::run_trial(s.config, *c);
+    const double stop_deg = sim::rad_to_deg(s.config.plant.stop_angle_rad);
+    double max_abs_theta = 0.0;
+    for (std::size_t k = 0; k < r.trace.size(); ++k)
+      max_abs_theta = std::max(max_abs_theta, std::fabs(r.trace.theta_deg[k]));
+    EXPECT_LT(max_abs_theta, stop_deg - 5.0);
+    const std::size_t last = r.trace.size() - 1;
+    EXPECT_LT(std::fabs(r.trace.reference_deg[last] - r.trace.theta_deg[last]), 1.0);
+    EXPECT_LT(std::fabs(r.trace.reference_deg[last] - r.trace.theta_est_deg[last]), 1.0);
+    EXPECT_LT(r.truth.steady_state_error_deg, 1.0);
+    EXPECT_LT(r.estimate.rmse_deg, 1.0);
+    EXPECT_LT(r.estimate.overshoot_pct, 10.0);
+  }
 }
 
 TEST(ClosedLoop, ControllerSeesOnlyTheEstimate) {

@@ -11,6 +11,7 @@
 #include "sim/estimator.hpp"
 #include "sim/imu.hpp"
 #include "sim/issue.hpp"
+#include "sim/mamdani_controller.hpp"
 #include "sim/pid_controller.hpp"
 #include "sim/plant.hpp"
 #include "sim/rotor.hpp"
@@ -29,12 +30,13 @@ struct LoopParams {
   double base_duty_pct[2] = {50.0, 50.0};  ///< duties used for that initial spin
 };
 
-enum class ControllerKind { Tsk, Pid };
+enum class ControllerKind { Tsk, Pid, Mamdani };
 
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
   std::string model_path = "models/initial_tsk.toml";  ///< TSK model (relative to the scenario)
   PidParams pid;
+  MamdaniParams mamdani;
 };
 
 struct MetricsParams {
