@@ -15,3 +15,11 @@ target_link_libraries(tsk_fuzzylite_crosscheck PRIVATE
   tsk::tsk project_warnings GTest::gtest_main fuzzylite::fuzzylite)
 target_include_directories(tsk_fuzzylite_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 gtest_discover_tests(tsk_fuzzylite_crosscheck NO_PRETTY_VALUES PROPERTIES LABELS integration)
+
+# tsk::MamdaniEngine, and the simulator's 9×9 Mamdani controller, against fuzzylite's Mamdani
+# inference and Centroid (its own executable: it also links the simulator).
+add_executable(mamdani_fuzzylite_crosscheck test_mamdani.cpp)
+target_link_libraries(mamdani_fuzzylite_crosscheck PRIVATE
+  tsk::tsk bicopter::sim project_warnings GTest::gtest_main fuzzylite::fuzzylite)
+target_include_directories(mamdani_fuzzylite_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+gtest_discover_tests(mamdani_fuzzylite_crosscheck NO_PRETTY_VALUES PROPERTIES LABELS integration)
