@@ -154,6 +154,40 @@ TEST(NoAlloc, GeneralEngineWithEveryShape) {
   EXPECT_EQ(n, 0u);
 }
 
+TEST(NoAlloc, MamdaniEngineNineByNine) {
+  const std::size_t n = allocations_during([] {
+    tsk::MamdaniEngine<double, 2, 1, 18, 9, 81> e;
+    const tsk::Index x0 = e.add_input();
+    const tsk::Index x1 = e.add_input();
+    const tsk::Index y = e.add_output({-9.0, 9.0, 0.0, tsk::Aggregation::ProbabilisticSum});
+    tsk::Index in[18], out[9];
+    for (int k = 0; k < 9; ++k) {
+      const double c = k - 4.0;
+      in[k] = e.add_input_term(x0, tsk::triangle(c - 1.0, c, c + 1.0));
+      in[9 + k] = e.add_input_term(x1, tsk::gaussian(c, 0.7));
+      out[k] = e.add_output_term(y, tsk::triangle(2.0 * c - 2.0, 2.0 * c, 2.0 * c + 2.0));
+    }
+    for (int i = 0; i < 9; ++i) {
+      for (int j = 0; j < 9; ++j) {
+        const tsk::Index r = e.add_rule();
+        e.add_condition(r, in[i]);
+        e.add_condition(r, in[9 + j], j == 8);
+        e.add_conclusion(r, out[(i + j) / 2]);
+      }
+    }
+    e.set_implication(tsk::Implication::Product);
+    ASSERT_EQ(e.validate(), tsk::Status::Ok);
+    double x[2] = {0.0, 0.3}, u = 0.0, sink = 0.0;
+    for (int k = 0; k < 500; ++k) {
+      x[0] = -5.0 + k * 0.02;
+      e.evaluate(x, &u);
+      sink += u;
+    }
+    EXPECT_NE(sink, 0.0);
+  });
+  EXPECT_EQ(n, 0u);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
