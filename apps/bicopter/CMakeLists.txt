@@ -9,7 +9,7 @@ if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
   set(BICOPTER_GIT_REVISION "unknown")
 endif()
 
-add_executable(bicopter main.cpp run_command.cpp)
+add_executable(bicopter main.cpp run_command.cpp mamdani_fll_command.cpp)
 target_link_libraries(bicopter PRIVATE bicopter::sim bicopter::interop_cli CLI11::CLI11
                                        project_warnings)
 target_compile_definitions(bicopter PRIVATE

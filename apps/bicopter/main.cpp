@@ -2,10 +2,12 @@
 //   bicopter run SCENARIO [--set key=value]... [--out DIR] [--threads N] [--no-plots] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
+//   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "fis_command.hpp"
+#include "mamdani_fll_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -62,6 +64,15 @@ int main(int argc, char** argv) {
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
   CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
+  MamdaniFllOptions fll;
+  CLI::App* fll_cmd = app.add_subcommand(
+      "mamdani-fll",
+      "Write the scenario's Mamdani controller (controller.kind = \"mamdani\") as a fuzzylite "
+      "FLL file, to standard output or --out.");
+  fll_cmd->add_option("scenario", fll.scenario, "scenario file (TOML)")->required();
+  fll_cmd->add_option("--set", fll.overrides, "override a scenario key (as for run)")
+      ->allow_extra_args(false);
+  fll_cmd->add_option("--out", fll.out, "FLL file to write (default: standard output)");
 
   try {
     app.parse(argc, argv);
@@ -77,5 +88,6 @@ int main(int argc, char** argv) {
   }
   if (keys_cmd->parsed()) return keys_command();
   if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
+  if (fll_cmd->parsed()) return mamdani_fll_command(fll);
   return run_command(run);
 }

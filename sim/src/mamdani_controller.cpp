@@ -29,8 +29,9 @@ tsk::Term<double> scaled_term(std::size_t k, double range, bool shoulders) noexc
 }  // namespace
 
 tsk::Status build_mamdani_engine(const MamdaniParams& p, MamdaniEngine& e) noexcept {
-  const tsk::Index error = e.add_input();
-  const tsk::Index rate = e.add_input();
+  // The ranges only inform an FLL export (no clamping: the shoulders saturate).
+  const tsk::Index error = e.add_input({-p.error_range_deg, p.error_range_deg, false});
+  const tsk::Index rate = e.add_input({-p.rate_range_deg_s, p.rate_range_deg_s, false});
   tsk::MamdaniOutputOptions<double> out;
   out.min = -p.output_range_us;
   out.max = p.output_range_us;
@@ -53,6 +54,7 @@ tsk::Status build_mamdani_engine(const MamdaniParams& p, MamdaniEngine& e) noexc
   }
   e.set_conjunction(tsk::Conjunction::Minimum);
   e.set_implication(tsk::Implication::Minimum);
+  e.set_firing_threshold(1e-6);  // fuzzylite's, so an FLL export of it is the same controller
   return e.validate();
 }
 

@@ -20,6 +20,6 @@ gtest_discover_tests(tsk_fuzzylite_crosscheck NO_PRETTY_VALUES PROPERTIES LABELS
 # inference and Centroid (its own executable: it also links the simulator).
 add_executable(mamdani_fuzzylite_crosscheck test_mamdani.cpp)
 target_link_libraries(mamdani_fuzzylite_crosscheck PRIVATE
-  tsk::tsk bicopter::sim project_warnings GTest::gtest_main fuzzylite::fuzzylite)
+  tsk::tsk bicopter::sim bicopter::interop project_warnings GTest::gtest_main fuzzylite::fuzzylite)
 target_include_directories(mamdani_fuzzylite_crosscheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 gtest_discover_tests(mamdani_fuzzylite_crosscheck NO_PRETTY_VALUES PROPERTIES LABELS integration)

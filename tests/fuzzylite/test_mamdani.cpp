@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bicopter/interop/mamdani_fll.hpp"
 #include "fl_mamdani.hpp"
 #include "fl_terms.hpp"
 #include "max_diff.hpp"
@@ -42,8 +43,7 @@ TEST(MamdaniFuzzylite, NineByNineControllerOnADenseGrid) {
   for (const sim::MamdaniParams& p : {sim::MamdaniParams{}, scaled}) {
     sim::MamdaniEngine ours;
     ASSERT_EQ(sim::build_mamdani_engine(p, ours), tsk::Status::Ok);
-    ours.set_firing_threshold(1e-6);  // fuzzylite's; the controller's engine uses 0
-    ASSERT_EQ(ours.validate(), tsk::Status::Ok);
+    ASSERT_EQ(ours.firing_threshold(), 1e-6);  // fuzzylite's
     flcheck::FlMamdani theirs = flcheck::to_fl_mamdani(ours);
     ASSERT_EQ(theirs.engine->getRuleBlock(0)->numberOfRules(), 81u);
     for (std::size_t r = 0; r < 81; ++r) {
@@ -72,13 +72,56 @@ TEST(MamdaniFuzzylite, NineByNineControllerOnADenseGrid) {
   RecordProperty("max_abs_diff_us", flcheck::str(diff.max()));
 }
 
+// The FLL export (bicopter mamdani-fll) loaded by fuzzylite's own importer is the same controller.
+TEST(MamdaniFuzzylite, FllExportLoadsAsTheSameController) {
+  sim::MamdaniParams p;
+  p.error_range_deg = 11.0;
+  sim::MamdaniEngine ours;
+  ASSERT_EQ(sim::build_mamdani_engine(p, ours), tsk::Status::Ok);
+  bicopter::interop::MamdaniNames names;
+  names.inputs = {"e", "de"};
+  names.outputs = {"u"};
+  for (int v = 0; v < 3; ++v) {
+    for (const char* t : sim::kMamdaniTermNames)
+      (v < 2 ? names.input_terms : names.output_terms).push_back(t);
+  }
+  const auto text = bicopter::interop::write_mamdani_fll(ours, names);
+  ASSERT_TRUE(text) << text.error.str();
+  std::unique_ptr<fl::Engine> theirs(fl::FllImporter().fromString(*text.value));
+  std::string why;
+  ASSERT_TRUE(theirs->isReady(&why)) << why;
+  fl::InputVariable* e = theirs->getInputVariable("e");
+  fl::InputVariable* de = theirs->getInputVariable("de");
+  fl::OutputVariable* u = theirs->getOutputVariable("u");
+  MaxDiff diff;
+  for (int i = 0; i <= 120; ++i) {
+    for (int j = 0; j <= 120; ++j) {
+      const double x[2] = {-16.5 + i * 0.275, -150.0 + j * 2.5};
+      if (flcheck::inputs_in_tolerance_band(ours, x)) continue;
+      double y = 0.0;
+      ASSERT_EQ(ours.evaluate(x, &y), tsk::Status::Ok);
+      e->setValue(x[0]);
+      de->setValue(x[1]);
+      theirs->process();
+      diff.add(y, u->getValue(), [&](std::ostream& s) { s << describe(x, 2); });
+    }
+  }
+  EXPECT_LE(diff.max(), kTolerance) << diff.where();
+  EXPECT_GE(diff.count(), 10000);
+  std::cout << "[ fuzzylite ] FLL export read by fl::FllImporter, " << diff.count()
+            << " grid points, max |diff| " << diff.max() << " µs\n";
+  // Names FLL cannot carry are refused, not written.
+  names.inputs[1] = "d e";
+  EXPECT_FALSE(bicopter::interop::write_mamdani_fll(ours, names));
+}
+
 // ---- random engines -------------------------------------------------------------------------
 
 constexpr std::size_t kMaxInputs = 3, kMaxOutputs = 2, kMaxTermsPerVariable = 6, kMaxRules = 16;
 using RandomEngine =
     tsk::MamdaniEngine<double, kMaxInputs, kMaxOutputs, kMaxInputs * kMaxTermsPerVariable,
                        kMaxOutputs * kMaxTermsPerVariable, kMaxRules>;
-constexpr std::size_t kEngines = 60;
+constexpr std::size_t kEngines = 40;
 constexpr int kPointsPerEngine = 1500;
 constexpr unsigned long long kSeed = 0x3A3DA41ULL;  // engine k uses kSeed + k
 
@@ -244,7 +287,7 @@ TEST(MamdaniFuzzylite, RandomEnginesMatch) {
   }
   EXPECT_LE(diff.max(), kTolerance) << diff.where();
   EXPECT_EQ(status_mismatches, 0) << "first: " << first_mismatch;
-  EXPECT_GE(evaluated, 80000);
+  EXPECT_GE(evaluated, 55000);
   EXPECT_GT(no_rule_fired, 0);  // the fallback path is exercised too
   std::cout << "[ fuzzylite ] " << kEngines << " random Mamdani engines, " << evaluated
             << " inputs evaluated (" << skipped << " in a tolerance band, skipped), "

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -133,6 +134,30 @@ TEST_F(Cli, ExistingOutputIsReplacedOnlyWhenTheRunSucceeds) {
             0);
   EXPECT_FALSE(fs::exists(out / "keep.txt"));
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
+}
+
+TEST_F(Cli, MamdaniFllWritesTheScenariosController) {
+  const fs::path out = dir_ / "m.fll";
+  const Result r = run("mamdani-fll " + kScenarios +
+                       "track_10.toml --set controller.kind=mamdani "
+                       "--set controller.mamdani.output_range_us=80 --out " +
+                       out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::stringstream file;
+  file << std::ifstream(out).rdbuf();
+  const std::string text = file.str();
+  EXPECT_NE(text.find("  range: -80 80\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  defuzzifier: Centroid 100\n"), std::string::npos);
+  EXPECT_NE(text.find("  rule: if e is NVB and de is PVB then u is ZE\n"), std::string::npos);
+  std::size_t rules = 0;
+  for (std::size_t at = text.find("rule: "); at != std::string::npos;
+       at = text.find("rule: ", at + 1))
+    ++rules;
+  EXPECT_EQ(rules, 81u);
+  // Only a Mamdani scenario has a Mamdani controller to write.
+  const Result pid = run("mamdani-fll " + kScenarios + "track_10.toml --set controller.kind=pid");
+  EXPECT_EQ(pid.code, 2);
+  EXPECT_NE(pid.output.find("not \"mamdani\""), std::string::npos) << pid.output;
 }
 
 }  // namespace

@@ -50,7 +50,8 @@ using MamdaniEngine = tsk::MamdaniEngine<double, 2, 1, 2 * kMamdaniTerms, kMamda
                                          kMamdaniTerms * kMamdaniTerms>;
 
 /// Builds the engine of the parameters' scalings (input terms of e first, then of ė; rule
-/// i·9 + j is "e is term i and ė is term j"); returns validate()'s status.
+/// i·9 + j is "e is term i and ė is term j"; firing threshold 1e-6 like fuzzylite); returns
+/// validate()'s status.
 tsk::Status build_mamdani_engine(const MamdaniParams& p, MamdaniEngine& e) noexcept;
 
 class MamdaniController final : public Controller {
