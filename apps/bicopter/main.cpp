@@ -34,7 +34,8 @@ int keys_command() {
 int main(int argc, char** argv) {
   CLI::App app{
       "bicopter: simulate the 1-DOF bicopter bench (plant, rotors, MPU6050, estimator) "
-      "under a TSK or PID controller, write traces, metrics and plots; read, write, evaluate "
+      "under a TSK, PID or Mamdani controller, write traces, metrics and plots; read, write, "
+      "evaluate "
       "and compile fuzzy models (FLL, FIS, FLD)."};
   app.set_version_flag("--version", std::string(BICOPTER_VERSION) + " (" BICOPTER_GIT_REVISION ")");
   app.require_subcommand(1);
