@@ -11,7 +11,7 @@ endif()
 
 # rig_command + serial_port: `bicopter rig`, over the firmware's link codec (bicopter::link).
 add_executable(bicopter main.cpp run_command.cpp design_command.cpp rig_command.cpp
-                        serial_port.cpp)
+                        serial_port.cpp mamdani_fll_command.cpp)
 target_link_libraries(bicopter PRIVATE bicopter::sim bicopter::design bicopter::interop_cli
                                        bicopter::link CLI11::CLI11 project_warnings)
 target_compile_definitions(bicopter PRIVATE

@@ -5,12 +5,14 @@
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 //   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
 //   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
+//   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "design_command.hpp"
 #include "fis_command.hpp"
 #include "rig_command.hpp"
+#include "mamdani_fll_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -37,7 +39,8 @@ int keys_command() {
 int main(int argc, char** argv) {
   CLI::App app{
       "bicopter: simulate the 1-DOF bicopter bench (plant, rotors, MPU6050, estimator) "
-      "under a TSK or PID controller, write traces, metrics and plots; read, write, evaluate "
+      "under a TSK, PID or Mamdani controller, write traces, metrics and plots; read, write, "
+      "evaluate "
       "and compile fuzzy models (FLL, FIS, FLD)."};
   app.set_version_flag("--version", std::string(BICOPTER_VERSION) + " (" BICOPTER_GIT_REVISION ")");
   app.require_subcommand(1);
@@ -74,6 +77,15 @@ int main(int argc, char** argv) {
   CLI::App* design_cmd = add_design_command(app, design_exit);
   bicopter::RigOptions rig;
   CLI::App* rig_cmd = bicopter::add_rig_command(app, rig);
+  MamdaniFllOptions fll;
+  CLI::App* fll_cmd = app.add_subcommand(
+      "mamdani-fll",
+      "Write the scenario's Mamdani controller (controller.kind = \"mamdani\") as a fuzzylite "
+      "FLL file, to standard output or --out.");
+  fll_cmd->add_option("scenario", fll.scenario, "scenario file (TOML)")->required();
+  fll_cmd->add_option("--set", fll.overrides, "override a scenario key (as for run)")
+      ->allow_extra_args(false);
+  fll_cmd->add_option("--out", fll.out, "FLL file to write (default: standard output)");
 
   try {
     app.parse(argc, argv);
@@ -91,5 +103,6 @@ int main(int argc, char** argv) {
   if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
   if (design_cmd->parsed()) return design_exit;
   if (rig_cmd->parsed()) return bicopter::rig_command(rig);
+  if (fll_cmd->parsed()) return mamdani_fll_command(fll);
   return run_command(run);
 }
