@@ -3,6 +3,7 @@
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # linear baselines: c2d, Riccati, Ackermann
 
 add_library(bicopter_sim STATIC
   src/issue.cpp
@@ -16,6 +17,10 @@ add_library(bicopter_sim STATIC
   src/metrics.cpp
   src/disturbance.cpp
   src/pid_controller.cpp
+  src/linear_design.cpp
+  src/observer_feedback.cpp
+  src/lqr_controller.cpp
+  src/state_feedback_controller.cpp
   src/tsk_controller.cpp
   src/config.cpp
   src/trace.cpp
@@ -33,5 +38,10 @@ target_include_directories(bicopter_sim PUBLIC include)
 target_compile_features(bicopter_sim PUBLIC cxx_std_17)
 target_link_libraries(bicopter_sim
   PUBLIC tsk::tsk tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+    Eigen3::Eigen
   PRIVATE project_warnings)
 target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GCC's -Wnull-dereference misfires inside inlined Eigen allocations (dynamic-size matrices that
+# are never empty here); only the files that do the matrix algebra opt out of that one warning.
+set_source_files_properties(src/linear_design.cpp src/observer_feedback.cpp src/lqr_controller.cpp
+  src/state_feedback_controller.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

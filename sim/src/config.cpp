@@ -16,6 +16,11 @@ Issues validate(const SimConfig& c) {
   validate(c.trajectory, issues);
   validate(c.disturbance, issues);
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
+  if (c.controller.kind == ControllerKind::Lqr) validate(c.controller.lqr, issues);
+  if (c.controller.kind == ControllerKind::StateFeedback)
+    validate(c.controller.state_feedback, issues);
+  if (c.controller.kind == ControllerKind::Lqr || c.controller.kind == ControllerKind::StateFeedback)
+    validate(c.controller.design, issues);
 
   const LoopParams& l = c.loop;
   check_range(issues, "loop.duration_s", l.duration_s, 0.1, 3600.0, "s");
@@ -44,7 +49,17 @@ Issues validate(const SimConfig& c) {
 }
 
 const char* to_string(ControllerKind k) noexcept {
-  return k == ControllerKind::Pid ? "pid" : "tsk";
+  switch (k) {
+    case ControllerKind::Pid:
+      return "pid";
+    case ControllerKind::Lqr:
+      return "lqr";
+    case ControllerKind::StateFeedback:
+      return "state_feedback";
+    case ControllerKind::Tsk:
+      break;
+  }
+  return "tsk";
 }
 
 }  // namespace sim

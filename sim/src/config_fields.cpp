@@ -16,6 +16,16 @@ void add_rotor(Fields& f, const std::string& p, RotorParams& r) {
   f.push_back(real_field(p + ".tau_up_s", r.tau_up_s));
   f.push_back(real_field(p + ".tau_down_s", r.tau_down_s));
 }
+
+// The observer, limits and base duties shared by the linear baselines.
+void add_law(Fields& f, const std::string& p, ObserverLawParams& l) {
+  f.push_back(real_field(p + ".observer_natural_freq_rad_s", l.observer_natural_freq_rad_s));
+  f.push_back(real_field(p + ".observer_damping", l.observer_damping));
+  f.push_back(real_field(p + ".limit_us", l.limit_us));
+  f.push_back(real_field(p + ".integral_limit_deg_s", l.integral_limit_deg_s));
+  f.push_back(real_field(p + ".base_duty1_pct", l.base_duty_pct[0]));
+  f.push_back(real_field(p + ".base_duty2_pct", l.base_duty_pct[1]));
+}
 }  // namespace
 
 Fields config_fields(SimConfig& c) {
@@ -89,7 +99,11 @@ Fields config_fields(SimConfig& c) {
 
   ControllerSpec& k = c.controller;
   f.push_back(choice_field<ControllerKind>(
-      "controller.kind", k.kind, {{"tsk", ControllerKind::Tsk}, {"pid", ControllerKind::Pid}}));
+      "controller.kind", k.kind,
+      {{"tsk", ControllerKind::Tsk},
+       {"pid", ControllerKind::Pid},
+       {"lqr", ControllerKind::Lqr},
+       {"state_feedback", ControllerKind::StateFeedback}}));
   f.push_back(string_field("controller.model", k.model_path));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
   f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));
@@ -97,8 +111,39 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("controller.pid.limit_us", k.pid.limit_us));
   f.push_back(real_field("controller.pid.integral_limit_deg_s", k.pid.integral_limit_deg_s));
   f.push_back(real_field("controller.pid.rate_filter_s", k.pid.rate_filter_s));
+  f.push_back(choice_field<AntiWindup>("controller.pid.antiwindup", k.pid.antiwindup,
+                                       {{"clamp", AntiWindup::Clamp},
+                                        {"backcalc", AntiWindup::BackCalculation},
+                                        {"none", AntiWindup::None}}));
+  f.push_back(real_field("controller.pid.tracking_time_s", k.pid.tracking_time_s));
+  f.push_back(choice_field<DerivativeOn>(
+      "controller.pid.derivative_on", k.pid.derivative_on,
+      {{"error", DerivativeOn::Error}, {"measurement", DerivativeOn::Measurement}}));
   f.push_back(real_field("controller.pid.base_duty1_pct", k.pid.base_duty_pct[0]));
   f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
+
+  LqrParams& q = k.lqr;
+  f.push_back(real_field("controller.lqr.q_angle_per_deg2", q.q_angle_per_deg2));
+  f.push_back(real_field("controller.lqr.q_rate_s2_per_deg2", q.q_rate_s2_per_deg2));
+  f.push_back(real_field("controller.lqr.q_lag_per_us2", q.q_lag_per_us2));
+  f.push_back(real_field("controller.lqr.q_integral_per_deg2_s2", q.q_integral_per_deg2_s2));
+  f.push_back(real_field("controller.lqr.r_per_us2", q.r_per_us2));
+  add_law(f, "controller.lqr", q.law);
+
+  StateFeedbackParams& s = k.state_feedback;
+  f.push_back(real_field("controller.state_feedback.natural_freq_rad_s", s.natural_freq_rad_s));
+  f.push_back(real_field("controller.state_feedback.damping", s.damping));
+  f.push_back(real_field("controller.state_feedback.lag_pole_rad_s", s.lag_pole_rad_s));
+  f.push_back(real_field("controller.state_feedback.integral_pole_rad_s", s.integral_pole_rad_s));
+  add_law(f, "controller.state_feedback", s.law);
+
+  DesignPlantParams& d = k.design;
+  f.push_back(real_field("controller.design.inertia_kg_m2", d.inertia_kg_m2));
+  f.push_back(real_field("controller.design.restoring_n_m_per_rad", d.restoring_n_m_per_rad));
+  f.push_back(real_field("controller.design.damping_n_m_s_per_rad", d.damping_n_m_s_per_rad));
+  f.push_back(real_field("controller.design.torque_gain_n_m_per_us", d.torque_gain_n_m_per_us));
+  f.push_back(real_field("controller.design.rotor_lag_s", d.rotor_lag_s));
+  f.push_back(boolean_field("controller.design.model_rotor_lag", d.model_rotor_lag));
 
   f.push_back(real_field("metrics.eval_start_s", c.metrics.eval_start_s));
   f.push_back(real_field("metrics.steady_window_s", c.metrics.steady_window_s));

@@ -295,8 +295,20 @@ Scenario load_scenario_text(const std::string& text, const std::string& name,
 std::unique_ptr<Controller> make_controller(const Scenario& s) {
   Issues issues;
   std::unique_ptr<Controller> c;
-  if (s.config.controller.kind == ControllerKind::Pid) {
-    c = PidController::create(s.config.controller.pid, s.config.window, issues);
+  const SimConfig& cfg = s.config;
+  const ControllerSpec& spec = cfg.controller;
+  const double ts = cfg.loop.control_period_s;
+  if (spec.kind == ControllerKind::Pid) {
+    c = PidController::create(spec.pid, cfg.window, issues);
+  } else if (spec.kind == ControllerKind::Lqr) {
+    // The design uses the scenario's own (nominal) plant: Monte Carlo clones this controller.
+    const DesignPlant plant = resolve_design_plant(spec.design, cfg.plant, cfg.rotor, cfg.window,
+                                                   spec.lqr.law.base_duty_pct);
+    c = LqrController::create(spec.lqr, plant, cfg.window, ts, issues);
+  } else if (spec.kind == ControllerKind::StateFeedback) {
+    const DesignPlant plant = resolve_design_plant(spec.design, cfg.plant, cfg.rotor, cfg.window,
+                                                   spec.state_feedback.law.base_duty_pct);
+    c = StateFeedbackController::create(spec.state_feedback, plant, cfg.window, ts, issues);
   } else {
     c = TskController::create(s.model, issues);
   }

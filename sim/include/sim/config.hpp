@@ -11,9 +11,11 @@
 #include "sim/estimator.hpp"
 #include "sim/imu.hpp"
 #include "sim/issue.hpp"
+#include "sim/lqr_controller.hpp"
 #include "sim/pid_controller.hpp"
 #include "sim/plant.hpp"
 #include "sim/rotor.hpp"
+#include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
 
 namespace sim {
@@ -29,12 +31,15 @@ struct LoopParams {
   double base_duty_pct[2] = {50.0, 50.0};  ///< duties used for that initial spin
 };
 
-enum class ControllerKind { Tsk, Pid };
+enum class ControllerKind { Tsk, Pid, Lqr, StateFeedback };
 
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
   std::string model_path = "models/initial_tsk.toml";  ///< TSK model (relative to the scenario)
   PidParams pid;
+  LqrParams lqr;
+  StateFeedbackParams state_feedback;
+  DesignPlantParams design;  ///< the nominal model lqr and state_feedback design on
 };
 
 struct MetricsParams {
