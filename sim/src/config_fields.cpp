@@ -25,6 +25,7 @@ void add_law(Fields& f, const std::string& p, ObserverLawParams& l) {
   f.push_back(real_field(p + ".integral_limit_deg_s", l.integral_limit_deg_s));
   f.push_back(real_field(p + ".base_duty1_pct", l.base_duty_pct[0]));
   f.push_back(real_field(p + ".base_duty2_pct", l.base_duty_pct[1]));
+  f.push_back(boolean_field(p + ".reference_rate_feedforward", l.reference_rate_feedforward));
 }
 }  // namespace
 

@@ -40,6 +40,7 @@ ObserverFeedback::ObserverFeedback(const LinearGains& g, const ObserverLawParams
                                    const CommandWindow& w)
     : n_(static_cast<int>(g.plant.a.rows())),
       integral_limit_(p.integral_limit_deg_s),
+      rate_feedforward_(p.reference_rate_feedforward),
       range_(differential_range(p.base_duty_pct, p.limit_us, w)) {
   for (int i = 0; i < n_; ++i) {
     for (int j = 0; j < n_; ++j) phi_[i][j] = g.plant.a(i, j);
@@ -53,7 +54,7 @@ ObserverFeedback::ObserverFeedback(const LinearGains& g, const ObserverLawParams
 
 void ObserverFeedback::reset() noexcept {
   for (double& x : x_) x = 0.0;
-  z_ = u_ = 0.0;
+  z_ = u_ = previous_r_ = 0.0;
   started_ = false;
   status_ = ControllerStatus{};
 }
@@ -67,10 +68,12 @@ RotorCommand ObserverFeedback::update(double reference_rad, double measurement_r
     return differential_command(base_, u_, range_);
   }
   status_.fallback = false;
+  double reference_rate = 0.0;
   if (!started_) {
     x_[0] = y;
     started_ = true;
   } else {
+    if (rate_feedforward_) reference_rate = (r - previous_r_) / dt_s;
     double predicted[kMax] = {};
     for (int i = 0; i < n_; ++i) {
       predicted[i] = gamma_[i] * u_;
@@ -80,8 +83,9 @@ RotorCommand ObserverFeedback::update(double reference_rad, double measurement_r
     for (int i = 0; i < n_; ++i) x_[i] = predicted[i] + l_[i] * innovation;
   }
 
-  double v = -k_[0] * (x_[0] - r) - k_[n_] * z_;
-  for (int i = 1; i < n_; ++i) v -= k_[i] * x_[i];
+  previous_r_ = r;
+  double v = -k_[0] * (x_[0] - r) - k_[1] * (x_[1] - reference_rate) - k_[n_] * z_;
+  for (int i = 2; i < n_; ++i) v -= k_[i] * x_[i];
   u_ = std::clamp(v, range_.lo_us, range_.hi_us);
   double dz = dt_s * (y - r);
   if (v != u_ && -k_[n_] * dz * (v - u_) > 0.0) dz = 0.0;  // would deepen the saturation

@@ -21,7 +21,7 @@ struct LqrParams {
   double q_rate_s2_per_deg2 = 0.0;
   double q_lag_per_us2 = 0.0;
   double q_integral_per_deg2_s2 = 1.0;
-  double r_per_us2 = 0.01;
+  double r_per_us2 = 0.0025;  ///< Bryson: 1/(20 µs)², the default window's half-width
   ObserverLawParams law;
 };
 

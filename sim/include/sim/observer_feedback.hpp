@@ -5,7 +5,9 @@
 //   predict   x̄_k = Φ·x̂_{k−1} + Γ·u_{k−1}                 (x̂_0 = [y_0, 0, 0])
 //   correct   x̂_k = x̄_k + L·(y_k − x̄_k,0)                 current-estimator form: the error
 //                                                           decays as (I − L·C)·Φ, C = [1 0 0]
-//   law       v_k = −K·[x̂_k,0 − r_k, x̂_k,1, x̂_k,2, z_k],  u_k = sat(v_k) (see pid_controller.hpp)
+//   law       v_k = −K·[x̂_k,0 − r_k, x̂_k,1 − ṙ_k, x̂_k,2, z_k],  u_k = sat(v_k) (pid_controller.hpp)
+//             ṙ_k = (r_k − r_{k−1})/T when reference_rate_feedforward (0 at the first sample),
+//             else 0: the rate is then damped absolutely, as with a PID's derivative on y
 //   integral  z_{k+1} = z_k + T·(y_k − r_k), skipped while v_k is saturated and the step would
 //             push further into it (conditional integration), |z| ≤ integral_limit.
 // The observer is fed the saturated u_k (what the rotors were asked for). The integral acts on the
@@ -28,6 +30,7 @@ struct ObserverLawParams {
   double limit_us = 300.0;             ///< bound on the differential pulse
   double integral_limit_deg_s = 30.0;  ///< bound on |z|
   double base_duty_pct[2] = {50.0, 50.0};
+  bool reference_rate_feedforward = true;  ///< track ṙ as well as r
 };
 
 void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix);
@@ -65,11 +68,13 @@ class ObserverFeedback {
   double k_[kMax + 1] = {};
   double base_[2] = {50.0, 50.0};
   double integral_limit_ = 0.0;
+  bool rate_feedforward_ = true;
   DifferentialRange range_;
 
   double x_[kMax] = {};
   double z_ = 0.0;
   double u_ = 0.0;
+  double previous_r_ = 0.0;
   bool started_ = false;
   ControllerStatus status_;
 };

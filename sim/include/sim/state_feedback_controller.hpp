@@ -16,10 +16,10 @@
 namespace sim {
 
 struct StateFeedbackParams {
-  double natural_freq_rad_s = 8.0;
+  double natural_freq_rad_s = 10.0;
   double damping = 0.8;
   double lag_pole_rad_s = 15.0;
-  double integral_pole_rad_s = 2.0;
+  double integral_pole_rad_s = 3.0;
   ObserverLawParams law;
 };
 
