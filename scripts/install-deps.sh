@@ -8,11 +8,11 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev valgrind
   # cross-checks against independent tools, and fuzzing
-  libfuzzylite-dev fuzzylite octave octave-fuzzy-logic-toolkit clang libclang-rt-14-dev
+  libfuzzylite-dev fuzzylite octave octave-fuzzy-logic-toolkit octave-control clang libclang-rt-14-dev
   # Cortex-M4F cross build and its emulator
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # simulator and the bicopter program
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libeigen3-dev gnuplot-nox jq
 )
 
 missing=()

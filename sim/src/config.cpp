@@ -4,6 +4,40 @@
 
 namespace sim {
 
+namespace {
+
+// The linear baselines' keys, then (when those are in range) the design itself, so a failed
+// Riccati solution or an uncontrollable model is reported when the scenario is loaded.
+void validate_linear_design(const SimConfig& c, Issues& issues) {
+  const std::size_t before = issues.size();
+  const ControllerSpec& k = c.controller;
+  validate(k.design, issues);
+  const bool lqr = k.kind == ControllerKind::Lqr;
+  if (lqr) {
+    validate(k.lqr, issues);
+  } else {
+    validate(k.state_feedback, issues);
+  }
+  Issues elsewhere;  // reported by their own validate(); here they only prevent the design
+  validate(c.window, elsewhere);
+  validate(c.plant, elsewhere);
+  validate(c.rotor[0], elsewhere, "rotor1");
+  validate(c.rotor[1], elsewhere, "rotor2");
+  check_range(elsewhere, "loop.control_period_s", c.loop.control_period_s, 0.001, 0.1, "s");
+  if (issues.size() != before || !elsewhere.empty()) return;
+  const double* base = lqr ? k.lqr.law.base_duty_pct : k.state_feedback.law.base_duty_pct;
+  const DesignPlant plant = resolve_design_plant(k.design, c.plant, c.rotor, c.window, base);
+  Issues design;
+  if (lqr) {
+    design_lqr(k.lqr, plant, c.loop.control_period_s, design);
+  } else {
+    design_state_feedback(k.state_feedback, plant, c.loop.control_period_s, design);
+  }
+  issues.insert(issues.end(), design.begin(), design.end());
+}
+
+}  // namespace
+
 Issues validate(const SimConfig& c) {
   Issues issues;
   validate(c.plant, issues);
@@ -16,11 +50,9 @@ Issues validate(const SimConfig& c) {
   validate(c.trajectory, issues);
   validate(c.disturbance, issues);
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
-  if (c.controller.kind == ControllerKind::Lqr) validate(c.controller.lqr, issues);
-  if (c.controller.kind == ControllerKind::StateFeedback)
-    validate(c.controller.state_feedback, issues);
-  if (c.controller.kind == ControllerKind::Lqr || c.controller.kind == ControllerKind::StateFeedback)
-    validate(c.controller.design, issues);
+  if (c.controller.kind == ControllerKind::Lqr ||
+      c.controller.kind == ControllerKind::StateFeedback)
+    validate_linear_design(c, issues);
 
   const LoopParams& l = c.loop;
   check_range(issues, "loop.duration_s", l.duration_s, 0.1, 3600.0, "s");
@@ -50,14 +82,10 @@ Issues validate(const SimConfig& c) {
 
 const char* to_string(ControllerKind k) noexcept {
   switch (k) {
-    case ControllerKind::Pid:
-      return "pid";
-    case ControllerKind::Lqr:
-      return "lqr";
-    case ControllerKind::StateFeedback:
-      return "state_feedback";
-    case ControllerKind::Tsk:
-      break;
+    case ControllerKind::Pid: return "pid";
+    case ControllerKind::Lqr: return "lqr";
+    case ControllerKind::StateFeedback: return "state_feedback";
+    case ControllerKind::Tsk: break;
   }
   return "tsk";
 }

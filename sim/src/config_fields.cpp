@@ -99,12 +99,11 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("trajectory.initial_deg", c.trajectory.initial_rad, kDeg));
 
   ControllerSpec& k = c.controller;
-  f.push_back(choice_field<ControllerKind>(
-      "controller.kind", k.kind,
-      {{"tsk", ControllerKind::Tsk},
-       {"pid", ControllerKind::Pid},
-       {"lqr", ControllerKind::Lqr},
-       {"state_feedback", ControllerKind::StateFeedback}}));
+  f.push_back(choice_field<ControllerKind>("controller.kind", k.kind,
+                                           {{"tsk", ControllerKind::Tsk},
+                                            {"pid", ControllerKind::Pid},
+                                            {"lqr", ControllerKind::Lqr},
+                                            {"state_feedback", ControllerKind::StateFeedback}}));
   f.push_back(string_field("controller.model", k.model_path));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
   f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));

@@ -40,13 +40,12 @@ DesignPlant resolve_design_plant(const DesignPlantParams& d, const PlantParams& 
   p.model_rotor_lag = d.model_rotor_lag;
   p.inertia_kg_m2 = or_default(d.inertia_kg_m2, 1.0 / bar.inv_inertia);
   p.restoring_n_m_per_rad = or_default(d.restoring_n_m_per_rad, plant.restoring_n_m_per_rad);
-  p.damping_n_m_s_per_rad = or_default(
-      d.damping_n_m_s_per_rad,
-      plant.bearing_damping_n_m_s_per_rad + aero_damping(at_base, plant, bar));
-  p.torque_gain_n_m_per_us =
-      or_default(d.torque_gain_n_m_per_us,
-                 plant.arm_m * (thrust_slope_n_per_us(pulse[0], rotors[0]) +
-                                thrust_slope_n_per_us(pulse[1], rotors[1])));
+  p.damping_n_m_s_per_rad =
+      or_default(d.damping_n_m_s_per_rad,
+                 plant.bearing_damping_n_m_s_per_rad + aero_damping(at_base, plant, bar));
+  p.torque_gain_n_m_per_us = or_default(d.torque_gain_n_m_per_us,
+                                        plant.arm_m * (thrust_slope_n_per_us(pulse[0], rotors[0]) +
+                                                       thrust_slope_n_per_us(pulse[1], rotors[1])));
   p.rotor_lag_s = or_default(d.rotor_lag_s, 0.25 * (rotors[0].tau_up_s + rotors[0].tau_down_s +
                                                     rotors[1].tau_up_s + rotors[1].tau_down_s));
   return p;
@@ -113,8 +112,8 @@ DareSolution solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   DareSolution s;
   for (s.iterations = 1; s.iterations <= 200; ++s.iterations) {
     const Eigen::PartialPivLU<Eigen::MatrixXd> w(identity + gk * hk);
-    const Eigen::MatrixXd w_a = w.solve(ak);                     // W⁻¹A
-    const Eigen::MatrixXd w_g = w.solve(gk);                     // W⁻¹G
+    const Eigen::MatrixXd w_a = w.solve(ak);  // W⁻¹A
+    const Eigen::MatrixXd w_g = w.solve(gk);  // W⁻¹G
     const Eigen::MatrixXd h_next = hk + ak.transpose() * hk * w_a;
     gk = gk + ak * w_g * ak.transpose();
     ak = ak * w_a;
@@ -130,8 +129,8 @@ DareSolution solve_dare(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const Eigen::MatrixXd bt_p = b.transpose() * s.p;
   const double denominator = r + (bt_p * b)(0, 0);
   s.k = (bt_p * a) / denominator;
-  const Eigen::MatrixXd residual = a.transpose() * s.p * a - s.p -
-                                   a.transpose() * s.p * b * s.k + q;
+  const Eigen::MatrixXd residual =
+      a.transpose() * s.p * a - s.p - a.transpose() * s.p * b * s.k + q;
   s.relative_residual = residual.norm() / s.p.norm();
   if (!s.p.allFinite() || !s.k.allFinite() || !std::isfinite(s.relative_residual))
     s.converged = false;
@@ -156,7 +155,8 @@ Eigen::RowVectorXd ackermann(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
     for (std::size_t j = c.size() - 1; j > 0; --j) c[j] -= p * c[j - 1];
   }
   Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(n, n);
-  for (const std::complex<double>& ci : c) phi = phi * a + ci.real() * Eigen::MatrixXd::Identity(n, n);
+  for (const std::complex<double>& ci : c)
+    phi = phi * a + ci.real() * Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd last = Eigen::VectorXd::Zero(n);
   last(n - 1) = 1.0;
   const Eigen::VectorXd w = ctrb.transpose().fullPivLu().solve(last);

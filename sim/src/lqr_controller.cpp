@@ -6,9 +6,7 @@ namespace sim {
 
 namespace {
 
-double spectral_radius(const Eigen::MatrixXd& m) {
-  return m.eigenvalues().cwiseAbs().maxCoeff();
-}
+double spectral_radius(const Eigen::MatrixXd& m) { return m.eigenvalues().cwiseAbs().maxCoeff(); }
 
 }  // namespace
 
@@ -39,8 +37,8 @@ LqrDesign design_lqr(const LqrParams& p, const DesignPlant& plant, double ts_s, 
   std::ostringstream why;
   why.precision(3);
   if (!d.dare.converged) {
-    why << "design failed: the discrete Riccati equation did not converge in "
-        << d.dare.iterations << " doublings (q_angle and q_integral must be > 0)";
+    why << "design failed: the discrete Riccati equation did not converge in " << d.dare.iterations
+        << " doublings (q_angle and q_integral must be > 0)";
   } else if (!(d.dare.relative_residual < 1e-9)) {
     why << "design failed: Riccati residual " << d.dare.relative_residual << " > 1e-9";
   } else {
@@ -49,8 +47,8 @@ LqrDesign design_lqr(const LqrParams& p, const DesignPlant& plant, double ts_s, 
   }
   if (!why.str().empty()) issues.push_back({"controller.lqr", why.str()});
 
-  d.gains.l = observer_gain(
-      d.gains.plant, to_discrete(observer_poles(p.law, plant.states()), ts_s));
+  d.gains.l =
+      observer_gain(d.gains.plant, to_discrete(observer_poles(p.law, plant.states()), ts_s));
   if (d.gains.l.size() == 0) {
     issues.push_back({"controller.lqr.observer_natural_freq_rad_s",
                       "design failed: the observer's poles cannot be placed (not observable)"});

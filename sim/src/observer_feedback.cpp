@@ -9,8 +9,8 @@ namespace sim {
 
 void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix) {
   const std::string k = prefix + ".";
-  check_range(issues, k + "observer_natural_freq_rad_s", p.observer_natural_freq_rad_s, 0.1,
-              1000.0, "rad/s");
+  check_range(issues, k + "observer_natural_freq_rad_s", p.observer_natural_freq_rad_s, 0.1, 1000.0,
+              "rad/s");
   check_range(issues, k + "observer_damping", p.observer_damping, 0.05, 5.0, "");
   check_range(issues, k + "limit_us", p.limit_us, 0.0, 1000.0, "µs");
   check_range(issues, k + "integral_limit_deg_s", p.integral_limit_deg_s, 0.0, 1e4, "deg·s");
@@ -19,18 +19,17 @@ void validate(const ObserverLawParams& p, Issues& issues, const std::string& pre
 }
 
 std::vector<std::complex<double>> observer_poles(const ObserverLawParams& p, int states) {
-  std::vector<std::complex<double>> s = pole_pair(p.observer_natural_freq_rad_s, p.observer_damping);
+  std::vector<std::complex<double>> s =
+      pole_pair(p.observer_natural_freq_rad_s, p.observer_damping);
   if (states == 3) s.emplace_back(-p.observer_natural_freq_rad_s, 0.0);
   return s;
 }
 
-Eigen::VectorXd observer_gain(const StateSpace& plant,
-                              const std::vector<std::complex<double>>& z) {
+Eigen::VectorXd observer_gain(const StateSpace& plant, const std::vector<std::complex<double>>& z) {
   const auto n = plant.a.rows();
   Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(n);
   c(0) = 1.0;
-  const Eigen::RowVectorXd l =
-      ackermann(plant.a.transpose(), (c * plant.a).transpose(), z);
+  const Eigen::RowVectorXd l = ackermann(plant.a.transpose(), (c * plant.a).transpose(), z);
   Eigen::VectorXd column(l.size());  // (an explicit copy: GCC's null-dereference check
   for (Eigen::Index i = 0; i < l.size(); ++i) column(i) = l(i);  // misfires on l.transpose())
   return column;

@@ -12,10 +12,10 @@ DifferentialRange differential_range(const double base_duty_pct[2], double limit
   DifferentialRange r;
   r.pct_per_us = 100.0 / (w.high_us - w.low_us);
   // Rotor 1 gets +u, rotor 2 gets −u: each bound is the tighter of the two rotors and the limit.
-  r.hi_us = std::min({limit_us, (100.0 - base_duty_pct[0]) / r.pct_per_us,
-                      base_duty_pct[1] / r.pct_per_us});
-  r.lo_us = std::max({-limit_us, -base_duty_pct[0] / r.pct_per_us,
-                      -(100.0 - base_duty_pct[1]) / r.pct_per_us});
+  r.hi_us = std::min(
+      {limit_us, (100.0 - base_duty_pct[0]) / r.pct_per_us, base_duty_pct[1] / r.pct_per_us});
+  r.lo_us = std::max(
+      {-limit_us, -base_duty_pct[0] / r.pct_per_us, -(100.0 - base_duty_pct[1]) / r.pct_per_us});
   return r;
 }
 
@@ -57,7 +57,8 @@ RotorCommand PidController::update(double reference_rad, double measurement_rad,
   const double s = p_.derivative_on == DerivativeOn::Error ? e : -y;
   if (has_previous_) {
     const double den = p_.rate_filter_s + dt_s;
-    derivative_ = p_.rate_filter_s / den * derivative_ + p_.kd_us_s_per_deg / den * (s - previous_s_);
+    derivative_ =
+        p_.rate_filter_s / den * derivative_ + p_.kd_us_s_per_deg / den * (s - previous_s_);
   }
   previous_s_ = s;
   has_previous_ = true;

@@ -30,8 +30,8 @@ StateFeedbackDesign design_state_feedback(const StateFeedbackParams& p, const De
                       "design failed: the design model is not controllable (check "
                       "controller.design.torque_gain_n_m_per_us and the base duties)"});
   }
-  d.gains.l = observer_gain(
-      d.gains.plant, to_discrete(observer_poles(p.law, plant.states()), ts_s));
+  d.gains.l =
+      observer_gain(d.gains.plant, to_discrete(observer_poles(p.law, plant.states()), ts_s));
   if (d.gains.l.size() == 0 || !d.gains.l.allFinite()) {
     issues.push_back({"controller.state_feedback.observer_natural_freq_rad_s",
                       "design failed: the observer's poles cannot be placed (not observable)"});

@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
   for (bool lag : {true, false}) {
     sim::DesignPlantParams d;
     d.model_rotor_lag = lag;
-    const sim::DesignPlant plant = sim::resolve_design_plant(
-        d, c.plant, c.rotor, c.window, c.controller.lqr.law.base_duty_pct);
+    const sim::DesignPlant plant = sim::resolve_design_plant(d, c.plant, c.rotor, c.window,
+                                                             c.controller.lqr.law.base_duty_pct);
     sim::Issues issues;
     const sim::LqrDesign lqr = sim::design_lqr(c.controller.lqr, plant, ts, issues);
     const sim::StateFeedbackDesign sf =
@@ -63,9 +63,9 @@ int main(int argc, char** argv) {
     print(f, "K", lqr.dare.k);
     print(f, "poles", sf.poles);
     print(f, "Ksf", sf.gains.k);
-    print(f, "obs_poles",
-          sim::to_discrete(sim::observer_poles(c.controller.state_feedback.law, plant.states()),
-                           ts));
+    print(
+        f, "obs_poles",
+        sim::to_discrete(sim::observer_poles(c.controller.state_feedback.law, plant.states()), ts));
     print(f, "L", sf.gains.l);
     std::fprintf(f,
                  "designs{end+1} = struct('Ts', Ts, 'Ac', Ac, 'Bc', Bc, 'Phi', Phi, 'Gam', Gam, "

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "sim/config.hpp"
+#include "sim/diagnostics.hpp"
 #include "sim/lqr_controller.hpp"
+#include "sim/scenario.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/units.hpp"
 
@@ -103,8 +105,7 @@ TEST(LinearDesign, PolePlacementPutsTheClosedLoopOnTheRequestedPoles) {
     const auto n = d.gains.plant.a.rows();
     Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(n);
     c(0) = 1.0;
-    const Eigen::MatrixXd err =
-        (Eigen::MatrixXd::Identity(n, n) - d.gains.l * c) * d.gains.plant.a;
+    const Eigen::MatrixXd err = (Eigen::MatrixXd::Identity(n, n) - d.gains.l * c) * d.gains.plant.a;
     expect_same_spectrum(err, sim::to_discrete(sim::observer_poles(p.law, plant.states()), kTs),
                          1e-9);
   }
@@ -130,17 +131,34 @@ TEST(LinearDesign, FailedDesignsAreIssuesWithTheirKey) {
   sim::StateFeedbackParams range;
   range.damping = -1.0;
   issues.clear();
-  EXPECT_EQ(sim::StateFeedbackController::create(range, nominal(), sim::CommandWindow{}, kTs,
-                                                 issues),
-            nullptr);
+  EXPECT_EQ(
+      sim::StateFeedbackController::create(range, nominal(), sim::CommandWindow{}, kTs, issues),
+      nullptr);
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].key, "controller.state_feedback.damping");
 }
 
+TEST(LinearDesign, ScenarioLoadingReportsAFailedDesign) {
+  const std::string text =
+      "[controller]\nkind = \"lqr\"\n[controller.lqr]\nq_angle_per_deg2 = 0.0\n"
+      "q_integral_per_deg2_s2 = 0.0\n";
+  try {
+    sim::load_scenario_text(text, "bad.toml");
+    FAIL() << "expected an InputError";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.lqr design failed"), std::string::npos)
+        << e.what();
+  }
+  // The same weights with a state-feedback kind are not looked at.
+  EXPECT_NO_THROW(sim::load_scenario_text(
+      "[controller]\nkind = \"state_feedback\"\n[controller.lqr]\nq_angle_per_deg2 = 0.0\n",
+      "ok.toml"));
+}
+
 TEST(LinearDesign, ClonesRunIdenticallyFromReset) {
   sim::Issues issues;
-  auto c = sim::LqrController::create(sim::LqrParams{}, nominal(), sim::CommandWindow{}, kTs,
-                                      issues);
+  auto c =
+      sim::LqrController::create(sim::LqrParams{}, nominal(), sim::CommandWindow{}, kTs, issues);
   ASSERT_NE(c, nullptr);
   c->reset();
   c->update(0.1, 0.0, kTs);

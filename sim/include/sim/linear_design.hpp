@@ -71,8 +71,8 @@ StateSpace discretise_zoh(const StateSpace& c, double ts_s);
 StateSpace augment_integral(const StateSpace& d, double ts_s);
 
 struct DareSolution {
-  Eigen::MatrixXd p;      ///< stabilising solution
-  Eigen::RowVectorXd k;   ///< u = −K·x, K = (R + BᵀPB)⁻¹ BᵀPA
+  Eigen::MatrixXd p;               ///< stabilising solution
+  Eigen::RowVectorXd k;            ///< u = −K·x, K = (R + BᵀPB)⁻¹ BᵀPA
   double relative_residual = 0.0;  ///< ‖AᵀPA − P − AᵀPB(R+BᵀPB)⁻¹BᵀPA + Q‖_F / ‖P‖_F
   int iterations = 0;
   bool converged = false;

@@ -39,8 +39,7 @@ void validate(const LqrParams& p, Issues& issues, const std::string& prefix = "c
 class LqrController final : public Controller {
  public:
   static std::unique_ptr<LqrController> create(const LqrParams& p, const DesignPlant& plant,
-                                               const CommandWindow& w, double ts_s,
-                                               Issues& issues);
+                                               const CommandWindow& w, double ts_s, Issues& issues);
   const char* name() const noexcept override { return "lqr"; }
   void reset() noexcept override { law_.reset(); }
   RotorCommand update(double reference_rad, double measurement_rad, double dt_s) noexcept override {

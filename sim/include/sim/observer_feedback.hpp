@@ -40,7 +40,7 @@ std::vector<std::complex<double>> observer_poles(const ObserverLawParams& p, int
 
 /// Gains of one design: K over [θ, θ', (u_f,) z] and the observer gain L (current form).
 struct LinearGains {
-  StateSpace plant;     ///< discrete Φ, Γ of the design model (without the integrator)
+  StateSpace plant;      ///< discrete Φ, Γ of the design model (without the integrator)
   Eigen::RowVectorXd k;  ///< n + 1 entries
   Eigen::VectorXd l;     ///< n entries
 };

@@ -75,7 +75,7 @@ class PidController final : public Controller {
   PidController(const PidParams& p, const CommandWindow& w);
   PidParams p_;
   DifferentialRange range_;
-  double integral_ = 0.0;  ///< I [deg·s]
+  double integral_ = 0.0;    ///< I [deg·s]
   double derivative_ = 0.0;  ///< D [µs]
   double previous_s_ = 0.0;
   bool has_previous_ = false;
