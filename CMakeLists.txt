@@ -62,6 +62,7 @@ install(EXPORT tskTargets NAMESPACE tsk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cm
 
 add_subdirectory(sim)
 add_subdirectory(interop)
+add_subdirectory(tune)
 add_subdirectory(apps/bicopter)
 add_subdirectory(firmware)
 

@@ -9,8 +9,8 @@ if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
   set(BICOPTER_GIT_REVISION "unknown")
 endif()
 
-add_executable(bicopter main.cpp run_command.cpp)
-target_link_libraries(bicopter PRIVATE bicopter::sim bicopter::interop_cli CLI11::CLI11
+add_executable(bicopter main.cpp run_command.cpp tune_command.cpp)
+target_link_libraries(bicopter PRIVATE bicopter::sim bicopter::interop_cli bicopter::tune CLI11::CLI11
                                        project_warnings)
 target_compile_definitions(bicopter PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")

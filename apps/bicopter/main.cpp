@@ -3,11 +3,13 @@
 //                [--threads N] [--no-plots] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
+//   bicopter tune SPEC [--out PROFILE] ...      tune a controller profile (docs/tuning.md)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "fis_command.hpp"
 #include "run_command.hpp"
+#include "tune_command.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
   CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
+  CLI::App* tune_cmd = add_tune_command(app);
 
   try {
     app.parse(argc, argv);
@@ -75,11 +78,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {  // a subcommand failed in its callback; it said why
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
   }
   if (keys_cmd->parsed()) return keys_command();
-  if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
+  if (fis_cmd->parsed() || tune_cmd->parsed()) return 0;  // they ran during parsing
   return run_command(run);
 }

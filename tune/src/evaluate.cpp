@@ -1,0 +1,187 @@
+// evaluate.cpp — one cost evaluation: load, run the trials in parallel, sum in spec order.
+#include "tune/evaluate.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "sim/loop.hpp"
+#include "sim/montecarlo.hpp"
+#include "sim/output.hpp"
+#include "sim/scenario.hpp"
+#include "sim/units.hpp"
+
+namespace tune {
+
+namespace {
+
+const double kNaN = std::nan("");
+
+MetricMap metric_map(const sim::Metrics& m) {
+  MetricMap out;
+  const nlohmann::json j = sim::metrics_json(m);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    out[it.key()] = it->is_number() ? it->get<double>() : kNaN;
+  return out;
+}
+
+// What one trial needs and leaves: its config and controller in, its metrics out.
+struct Job {
+  std::size_t scenario = 0;
+  sim::SimConfig config;
+  std::unique_ptr<sim::Controller> controller;
+  MetricMap metrics;
+};
+
+double term_value(double m, double weight, double above, double if_nan) {
+  if (std::isnan(m)) return weight * if_nan;
+  return std::isnan(above) ? weight * m : weight * std::max(0.0, m - above);
+}
+
+bool applies(const Constraint& c, const std::string& scenario) {
+  return c.scenarios.empty() ||
+         std::find(c.scenarios.begin(), c.scenarios.end(), scenario) != c.scenarios.end();
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string override_for(const std::string& key, double value) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  std::string v = buf;
+  if (v.find_first_of(".eEn") == std::string::npos) v += ".0";
+  return key + "=" + v;
+}
+
+MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sample_period_s) {
+  double max_abs = 0.0, variation = 0.0;
+  int beyond = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double a = std::abs(t.theta_deg[k]);
+    max_abs = std::max(max_abs, std::isnan(a) ? HUGE_VAL : a);
+    if (!(a < stop_angle_deg)) ++beyond;
+    if (k > 0) {
+      variation += 0.5 * (std::abs(t.duty_pct[0][k] - t.duty_pct[0][k - 1]) +
+                          std::abs(t.duty_pct[1][k] - t.duty_pct[1][k - 1]));
+    }
+  }
+  return {{"max_abs_angle_deg", max_abs},
+          {"stop_contact_s", beyond * sample_period_s},
+          {"duty_variation_pct", t.size() > 1 ? variation / static_cast<double>(t.size() - 1)
+                                              : 0.0}};
+}
+
+Evaluation Evaluator::evaluate(const std::vector<double>& x) const {
+  std::vector<std::string> overrides;
+  for (std::size_t i = 0; i < spec_.parameters.size(); ++i)
+    overrides.push_back(override_for(spec_.parameters[i].key, x[i]));
+  return run(spec_.start_profile, overrides);
+}
+
+Evaluation Evaluator::evaluate_profile(const std::string& profile) const {
+  return run(profile, {});
+}
+
+Evaluation Evaluator::run(const std::string& profile,
+                          const std::vector<std::string>& overrides) const {
+  Evaluation e;
+  e.scenarios.resize(spec_.scenarios.size());
+  std::vector<Job> jobs;
+  for (std::size_t s = 0; s < spec_.scenarios.size(); ++s) {
+    ScenarioOutcome& out = e.scenarios[s];
+    out.name = spec_.scenarios[s].name;
+    try {
+      const sim::Scenario sc = sim::load_scenario(spec_.scenarios[s].path, overrides, {profile});
+      const std::unique_ptr<sim::Controller> prototype = sim::make_controller(sc);
+      const int trials = sc.config.montecarlo.trials;
+      for (int i = 0; i < std::max(trials, 1); ++i) {
+        Job j;
+        j.scenario = s;
+        j.config = trials > 0 ? sim::trial_config(sc.config, i) : sc.config;
+        j.controller = prototype->clone();
+        jobs.push_back(std::move(j));
+      }
+    } catch (const sim::InputError& err) {
+      out.failure = err.diagnostics().front().format();
+    }
+  }
+
+  std::atomic<std::size_t> next{0};
+  const bool estimate = spec_.signal == Signal::Estimate;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      Job& j = jobs[i];
+      const sim::TrialResult r = sim::run_trial(j.config, *j.controller);
+      j.metrics = metric_map(estimate ? r.estimate : r.truth);
+      for (auto& [k, v] : trace_metrics(r.trace, sim::rad_to_deg(j.config.plant.stop_angle_rad),
+                                        j.config.loop.control_period_s))
+        j.metrics[k] = v;
+    }
+  };
+  const unsigned hw = std::max(1U, std::thread::hardware_concurrency());
+  const std::size_t n_threads = std::min<std::size_t>(
+      jobs.size(), threads_ > 0 ? static_cast<std::size_t>(threads_) : hw);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+
+  // Aggregate in job order (= scenario order, trial order): independent of the threads.
+  std::vector<int> counts(spec_.scenarios.size(), 0);
+  for (const Job& j : jobs) {
+    ScenarioOutcome& out = e.scenarios[j.scenario];
+    const int n = ++counts[j.scenario];
+    for (const auto& [k, v] : j.metrics) {
+      double& mean = out.metrics[k];
+      mean += (v - mean) / n;  // a running mean; a NaN trial makes the mean NaN (undefined)
+      // The worst trial per metric; NaN (undefined in some trial) wins, it is the worst.
+      auto extreme = [&](MetricMap& m, bool high) {
+        auto [it, inserted] = m.emplace(k, v);
+        if (inserted || std::isnan(it->second)) return;
+        if (std::isnan(v) || (high ? v > it->second : v < it->second)) it->second = v;
+      };
+      extreme(out.worst_high, true);
+      extreme(out.worst_low, false);
+    }
+  }
+
+  bool failed = false;
+  for (std::size_t s = 0; s < spec_.scenarios.size(); ++s) {
+    ScenarioOutcome& out = e.scenarios[s];
+    if (!out.failure.empty()) {
+      failed = true;
+      continue;
+    }
+    const bool in_cost = spec_.scenarios[s].weight > 0.0;  // weight 0: constraints only
+    for (const CostTerm& t : spec_.cost)
+      if (in_cost) out.cost += term_value(out.metrics.at(t.metric), t.weight, t.above, t.if_nan);
+    e.objective += spec_.scenarios[s].weight * out.cost;
+    for (const Constraint& c : spec_.constraints) {
+      if (!applies(c, out.name)) continue;
+      const bool upper = !std::isnan(c.max);
+      const double m = upper ? out.worst_high.at(c.metric) : out.worst_low.at(c.metric);
+      const double v =
+          std::isnan(m) ? c.if_nan : (upper ? std::max(0.0, m - c.max) : std::max(0.0, c.min - m));
+      if (v > 0.0) {
+        e.penalty += c.penalty * v;
+        e.violations.push_back(c.metric + " in " + out.name + ": " + number(m) +
+                               (upper ? " > max " + number(c.max) : " < min " + number(c.min)));
+      }
+    }
+  }
+  e.feasible = !failed && e.violations.empty();
+  e.cost = failed ? kFailureCost : e.objective + e.penalty;
+  if (!std::isfinite(e.cost)) e.cost = kFailureCost;
+  return e;
+}
+
+}  // namespace tune
