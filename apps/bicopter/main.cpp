@@ -9,8 +9,8 @@
 
 #include "fis_command.hpp"
 #include "run_command.hpp"
-#include "tune_command.hpp"
 #include "sim/scenario.hpp"
+#include "tune_command.hpp"
 
 namespace {
 

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 struct TuneOptions {
   std::string spec, out, start;
-  int max_evals = -1;  ///< −1: the spec's
+  int max_evals = -1;   ///< −1: the spec's
   long long seed = -1;  ///< −1: the spec's
   int threads = 0;
   bool quiet = false;
@@ -175,8 +175,9 @@ CLI::App* add_tune_command(CLI::App& parent) {
                   "worker threads per evaluation (0 = all cores; results do not depend on it)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "no progress or summary");
-  cmd->add_flag("--evaluate", o->evaluate,
-                "only print the cost of the start profile (or --start), per scenario; write nothing");
+  cmd->add_flag(
+      "--evaluate", o->evaluate,
+      "only print the cost of the start profile (or --start), per scenario; write nothing");
   cmd->callback([o] { tune_command(*o); });
   return cmd;
 }

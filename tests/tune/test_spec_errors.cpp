@@ -16,20 +16,20 @@ const std::string kData = std::string(TUNE_DATA_DIR);
 // A valid spec with `replace` substituted for `line` (1-based) of the template.
 std::string spec_text(int line = 0, const std::string& replace = "") {
   const std::string lines[] = {
-      "[tune]",                                                   // 1
-      "start = \"" + kData + "/start_pid.toml\"",                 // 2
-      "algorithm = \"LN_SBPLX\"",                                 // 3
-      "[[parameter]]",                                            // 4
-      "key = \"controller.pid.kp_us_per_deg\"",                   // 5
-      "lower = 0.5",                                              // 6
-      "upper = 20.0",                                             // 7
-      "[[scenario]]",                                             // 8
-      "path = \"" + kData + "/short_step.toml\"",                 // 9
-      "[[cost]]",                                                 // 10
-      "metric = \"iae_deg_s\"",                                   // 11
-      "[[constraint]]",                                           // 12
-      "metric = \"stop_contact_s\"",                              // 13
-      "max = 0.0",                                                // 14
+      "[tune]",                                    // 1
+      "start = \"" + kData + "/start_pid.toml\"",  // 2
+      "algorithm = \"LN_SBPLX\"",                  // 3
+      "[[parameter]]",                             // 4
+      "key = \"controller.pid.kp_us_per_deg\"",    // 5
+      "lower = 0.5",                               // 6
+      "upper = 20.0",                              // 7
+      "[[scenario]]",                              // 8
+      "path = \"" + kData + "/short_step.toml\"",  // 9
+      "[[cost]]",                                  // 10
+      "metric = \"iae_deg_s\"",                    // 11
+      "[[constraint]]",                            // 12
+      "metric = \"stop_contact_s\"",               // 13
+      "max = 0.0",                                 // 14
   };
   std::string s;
   int i = 1;
@@ -137,8 +137,7 @@ TEST_F(SpecErrors, UnknownMetricAndScenarioName) {
 
 TEST_F(SpecErrors, ConstraintNeedsOneBound) {
   const std::string e = errors(spec_text(14, "penalty = 5.0"));
-  EXPECT_NE(e.find(at(12, 1) + "[[constraint]] needs exactly one of max or min"),
-            std::string::npos)
+  EXPECT_NE(e.find(at(12, 1) + "[[constraint]] needs exactly one of max or min"), std::string::npos)
       << e;
 }
 

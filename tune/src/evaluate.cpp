@@ -74,10 +74,10 @@ MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sampl
                           std::abs(t.duty_pct[1][k] - t.duty_pct[1][k - 1]));
     }
   }
-  return {{"max_abs_angle_deg", max_abs},
-          {"stop_contact_s", beyond * sample_period_s},
-          {"duty_variation_pct", t.size() > 1 ? variation / static_cast<double>(t.size() - 1)
-                                              : 0.0}};
+  return {
+      {"max_abs_angle_deg", max_abs},
+      {"stop_contact_s", beyond * sample_period_s},
+      {"duty_variation_pct", t.size() > 1 ? variation / static_cast<double>(t.size() - 1) : 0.0}};
 }
 
 Evaluation Evaluator::evaluate(const std::vector<double>& x) const {
@@ -128,8 +128,8 @@ Evaluation Evaluator::run(const std::string& profile,
     }
   };
   const unsigned hw = std::max(1U, std::thread::hardware_concurrency());
-  const std::size_t n_threads = std::min<std::size_t>(
-      jobs.size(), threads_ > 0 ? static_cast<std::size_t>(threads_) : hw);
+  const std::size_t n_threads =
+      std::min<std::size_t>(jobs.size(), threads_ > 0 ? static_cast<std::size_t>(threads_) : hw);
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(worker);
   worker();

@@ -19,8 +19,9 @@ double to_value(const Parameter& p, double u) {
 }
 
 double to_unit(const Parameter& p, double x) {
-  const double u = p.log ? (std::log(x) - std::log(p.lower)) / (std::log(p.upper) - std::log(p.lower))
-                         : (x - p.lower) / (p.upper - p.lower);
+  const double u = p.log
+                       ? (std::log(x) - std::log(p.lower)) / (std::log(p.upper) - std::log(p.lower))
+                       : (x - p.lower) / (p.upper - p.lower);
   return std::clamp(u, 0.0, 1.0);
 }
 
@@ -46,8 +47,8 @@ class Driver {
   double evaluate(const std::vector<double>& u, const std::vector<double>& x,
                   const std::string& stage) {
     Evaluation e = evaluator_.evaluate(x);
-    LogRow row{static_cast<int>(r_.log.size()), stage, e.cost, e.objective, e.penalty, 0.0,
-               e.feasible, x};
+    LogRow row{
+        static_cast<int>(r_.log.size()), stage, e.cost, e.objective, e.penalty, 0.0, e.feasible, x};
     const bool improved = r_.log.empty() || e.cost < r_.final.cost;
     if (improved) {
       r_.best = x;

@@ -26,18 +26,26 @@ const std::vector<std::string>& local_algorithms() {
 
 const std::vector<std::string>& global_algorithms() {
   static const std::vector<std::string> names = {"GN_DIRECT_L", "GN_DIRECT", "GN_DIRECT_L_RAND",
-                                                 "GN_CRS2_LM",  "GN_ISRES", "GN_ESCH"};
+                                                 "GN_CRS2_LM",  "GN_ISRES",  "GN_ESCH"};
   return names;
 }
 
 const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> names = {
-      "rmse_deg",          "iae_deg_s",         "ise_deg2_s",
-      "itae_deg_s2",       "max_abs_error_deg", "steady_state_error_deg",
-      "steady_state_error_signed_deg",          "overshoot_pct",
-      "settling_time_s",   "settling_time_2pct_s", "settling_time_5pct_s",
-      "rise_time_s",       "max_abs_angle_deg", "stop_contact_s",
-      "duty_variation_pct"};
+  static const std::vector<std::string> names = {"rmse_deg",
+                                                 "iae_deg_s",
+                                                 "ise_deg2_s",
+                                                 "itae_deg_s2",
+                                                 "max_abs_error_deg",
+                                                 "steady_state_error_deg",
+                                                 "steady_state_error_signed_deg",
+                                                 "overshoot_pct",
+                                                 "settling_time_s",
+                                                 "settling_time_2pct_s",
+                                                 "settling_time_5pct_s",
+                                                 "rise_time_s",
+                                                 "max_abs_angle_deg",
+                                                 "stop_contact_s",
+                                                 "duty_variation_pct"};
   return names;
 }
 
@@ -140,7 +148,8 @@ class Reader {
       return;
     }
     std::size_t i = 0;
-    for (const toml::node& e : *arr) fn(*e.as_table(), std::string(key) + "." + std::to_string(i++));
+    for (const toml::node& e : *arr)
+      fn(*e.as_table(), std::string(key) + "." + std::to_string(i++));
   }
 
  private:
@@ -173,7 +182,8 @@ double number_at(const nlohmann::json& config, const std::string& key) {
   return v.is_number() ? v.get<double>() : std::nan("");
 }
 
-void read_tune_table(Reader& r, const toml::table& root, Spec& s, const std::string& start_override) {
+void read_tune_table(Reader& r, const toml::table& root, Spec& s,
+                     const std::string& start_override) {
   const toml::node* n = root.get("tune");
   const toml::table* t = n != nullptr ? n->as_table() : nullptr;
   if (t == nullptr) {
@@ -252,8 +262,7 @@ void read_parameters(Reader& r, const toml::table& root, Spec& s) {
     if (r.string(t, "key", p.key, where)) {
       const auto k = kinds.find(p.key);
       if (k == kinds.end()) {
-        r.error(r.place_of(t, "key"),
-                "unknown scenario key '" + p.key + "' (see `bicopter keys`)");
+        r.error(r.place_of(t, "key"), "unknown scenario key '" + p.key + "' (see `bicopter keys`)");
         ok = false;
       } else if (p.key.rfind("controller.", 0) != 0) {
         r.error(r.place_of(t, "key"), "'" + p.key +
@@ -369,8 +378,9 @@ void read_constraints(Reader& r, const toml::table& root, Spec& s) {
             r.error(r.place(e), "expected a scenario name (string)");
             continue;
           }
-          const bool known = std::any_of(s.scenarios.begin(), s.scenarios.end(),
-                                         [&](const ScenarioRef& x) { return x.name == name->get(); });
+          const bool known =
+              std::any_of(s.scenarios.begin(), s.scenarios.end(),
+                          [&](const ScenarioRef& x) { return x.name == name->get(); });
           if (!known) r.error(r.place(e), "no [[scenario]] is named '" + name->get() + "'");
           c.scenarios.push_back(name->get());
         }
@@ -416,7 +426,8 @@ void check_against_scenarios(Reader& r, Spec& s) {
 Spec load_spec(const std::string& path, const std::string& start_override) {
   Spec s;
   s.file = path;
-  if (!fs::is_regular_file(path)) throw sim::InputError({{{path, 1, 1}, "cannot open tuning spec"}});
+  if (!fs::is_regular_file(path))
+    throw sim::InputError({{{path, 1, 1}, "cannot open tuning spec"}});
   toml::table root;
   try {
     root = toml::parse_file(path);

@@ -23,7 +23,7 @@ using MetricMap = std::map<std::string, double>;  ///< metric name → value (Na
 
 struct ScenarioOutcome {
   std::string name;
-  MetricMap metrics;  ///< single trial: its metrics; batch: trial means
+  MetricMap metrics;                ///< single trial: its metrics; batch: trial means
   MetricMap worst_high, worst_low;  ///< the largest and smallest value over the trials
   double cost = 0.0;                ///< Σ_t c_t, before the scenario's weight
   std::string failure;              ///< why the scenario could not run ("" when it ran)

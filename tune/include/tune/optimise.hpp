@@ -29,9 +29,9 @@ struct LogRow {
 };
 
 struct TuneResult {
-  std::vector<double> start, best;  ///< parameter values (spec order)
-  Evaluation initial, final;        ///< at start and at best
-  int evals = 0;                    ///< evaluations after the start point
+  std::vector<double> start, best;        ///< parameter values (spec order)
+  Evaluation initial, final;              ///< at start and at best
+  int evals = 0;                          ///< evaluations after the start point
   std::vector<std::string> stop_reasons;  ///< one per stage, e.g. "local: XTOL_REACHED"
   std::vector<LogRow> log;
 };

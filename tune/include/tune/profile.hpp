@@ -1,4 +1,5 @@
-// tune/profile.hpp — the tuned controller profile: start profile + tuned values, written atomically.
+// tune/profile.hpp — the tuned controller profile: start profile + tuned values, written
+// atomically.
 #ifndef TUNE_PROFILE_HPP
 #define TUNE_PROFILE_HPP
 

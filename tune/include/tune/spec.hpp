@@ -18,7 +18,8 @@
 namespace tune {
 
 struct Parameter {
-  std::string key;  ///< a real-valued controller.* scenario key, e.g. "controller.pid.kp_us_per_deg"
+  std::string
+      key;  ///< a real-valued controller.* scenario key, e.g. "controller.pid.kp_us_per_deg"
   double lower = 0.0;
   double upper = 0.0;
   bool log = false;    ///< searched on a log scale (lower > 0)
@@ -27,9 +28,9 @@ struct Parameter {
 };
 
 struct ScenarioRef {
-  std::string path;    ///< as resolved against the spec file
-  std::string name;    ///< the scenario's `name`
-  double weight = 1.0; ///< 0: used by constraints only
+  std::string path;     ///< as resolved against the spec file
+  std::string name;     ///< the scenario's `name`
+  double weight = 1.0;  ///< 0: used by constraints only
   sim::SourcePlace place;
 };
 
@@ -60,7 +61,7 @@ struct Spec {
   std::string file;           ///< the spec file as given
   std::string start_profile;  ///< resolved path of the start controller profile
   std::string start_profile_as_written;
-  std::string output;         ///< default output profile ("" when the spec names none)
+  std::string output;  ///< default output profile ("" when the spec names none)
   std::string algorithm = "LN_BOBYQA";
   std::string global_algorithm;  ///< "" = no global stage
   int max_evals = 200;           ///< local stage
