@@ -78,7 +78,7 @@ std::vector<std::string> header(const tune::Spec& spec, const TuneOptions& o,
           " — a controller profile written by `bicopter tune`; do not edit it by hand, change",
       "the spec and re-run the command (the result does not depend on --threads).",
       "command:   " + command_line(o, out),
-      "spec:      " + spec.file + " (start profile " + spec.start_profile_as_written + ")",
+      "spec:      " + spec.file + ", start profile " + spec.start_profile,
       "revision:  bicopter " BICOPTER_VERSION " (" BICOPTER_GIT_REVISION ")"};
   std::string algorithm = spec.algorithm + " (max_evals " + std::to_string(spec.max_evals) + ")";
   if (!spec.global_algorithm.empty())
