@@ -126,13 +126,11 @@ void tune_command(const TuneOptions& o) {
   }
 
   try {
-    int shown = 0;
     auto progress = [&](const tune::LogRow& row, bool improved) {
       if (o.quiet || !(improved || row.eval % 25 == 0)) return;
       std::fprintf(stderr, "tune: eval %4d %-6s cost %-12.6g best %-12.6g%s %s\n", row.eval,
                    row.stage.c_str(), row.cost, row.best, improved ? " *" : "  ",
                    values_text(spec, row.x).c_str());
-      ++shown;
     };
     const tune::TuneResult r = tune::optimise(spec, evaluator, progress);
     const fs::path out_path(out);
