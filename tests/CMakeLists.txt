@@ -34,6 +34,7 @@ add_subdirectory(firmware)   # rig firmware
 add_subdirectory(interop)    # FLL, FIS, FLD and codegen
 add_subdirectory(design)     # control-curve design tool
 add_subdirectory(baselines)  # PID, LQR and pole-placement baselines
+add_subdirectory(tune)       # bicopter tune (NLopt)
 
 # The Arduino example, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)

@@ -6,6 +6,7 @@
 //   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
 //   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
 //   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
+//   bicopter tune SPEC [--out PROFILE] ...      tune a controller profile (docs/tuning.md)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -15,6 +16,7 @@
 #include "mamdani_fll_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
+#include "tune_command.hpp"
 
 namespace {
 
@@ -86,6 +88,7 @@ int main(int argc, char** argv) {
   fll_cmd->add_option("--set", fll.overrides, "override a scenario key (as for run)")
       ->allow_extra_args(false);
   fll_cmd->add_option("--out", fll.out, "FLL file to write (default: standard output)");
+  CLI::App* tune_cmd = add_tune_command(app);
 
   try {
     app.parse(argc, argv);
@@ -95,12 +98,14 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {  // a subcommand failed in its callback; it said why
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
   }
   if (keys_cmd->parsed()) return keys_command();
-  if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
+  if (fis_cmd->parsed() || tune_cmd->parsed()) return 0;  // they ran during parsing
   if (design_cmd->parsed()) return design_exit;
   if (rig_cmd->parsed()) return bicopter::rig_command(rig);
   if (fll_cmd->parsed()) return mamdani_fll_command(fll);
