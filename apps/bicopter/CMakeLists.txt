@@ -1,5 +1,6 @@
 # bicopter program (issue 3): thin command line over the simulator library.
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 # The revision is read once at configure time (re-run cmake to refresh it).
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" describe --always --dirty --abbrev=12
@@ -9,8 +10,25 @@ if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
   set(BICOPTER_GIT_REVISION "unknown")
 endif()
 
+# The experiments, the report and the comparison (issues 4 and 5), a library so tests can call
+# the pass/miss and summary code directly.
+add_library(bicopter_report STATIC
+  experiment.cpp
+  suite.cpp
+  targets.cpp
+  paper_results.cpp
+  svg_chart.cpp
+  document.cpp
+  suite_run.cpp
+  report.cpp
+  report_command.cpp)
+target_include_directories(bicopter_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplusplus PRIVATE project_warnings)
+target_compile_definitions(bicopter_report PRIVATE
+  BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")
+
 add_executable(bicopter main.cpp run_command.cpp)
-target_link_libraries(bicopter PRIVATE bicopter::sim bicopter::interop_cli CLI11::CLI11
-                                       project_warnings)
+target_link_libraries(bicopter PRIVATE bicopter_report bicopter::sim bicopter::interop_cli
+                                       CLI11::CLI11 project_warnings)
 target_compile_definitions(bicopter PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")

@@ -1,12 +1,15 @@
 // bicopter — the command line of bicopter-tsk (thin: parses, calls sim/ and interop/).
 //   bicopter run SCENARIO [--controller PROFILE]... [--set key=value]... [--out DIR]
 //                [--threads N] [--no-plots] [--quiet]
+//   bicopter reproduce [--out DIR] [--controller PROFILE] [--threads N] [--quiet]
+//   bicopter compare [--out DIR] [--controller PROFILE]... [--threads N] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "fis_command.hpp"
+#include "report_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -63,6 +66,41 @@ int main(int argc, char** argv) {
       "--no-plots", [&run] { run.plots = false; }, "do not run gnuplot");
   run_cmd->add_flag("--quiet", run.quiet, "no progress or summary");
 
+  bicopter::ReportOptions reproduce, compare;
+  auto report_options = [](CLI::App* cmd, bicopter::ReportOptions& r) {
+    cmd->add_option("--experiments", r.experiments,
+                    "run only these suite experiments (comma-separated ids, e.g. "
+                    "step_10,track_10; default: all)")
+        ->delimiter(',');
+    cmd->add_option("--root", r.root,
+                    "directory holding scenarios/, controllers/ and data/ (default: .)");
+    cmd->add_option("--paper-data", r.paper_data,
+                    "the paper's reported numbers (default: ROOT/data/paper_results.toml)");
+    cmd->add_option("--threads", r.threads, "worker threads for Monte Carlo (0 = all cores)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag_callback(
+        "--no-plots", [&r] { r.plots = false; }, "no gnuplot figures in the run directories");
+    cmd->add_flag("--quiet", r.quiet, "no progress or summary");
+  };
+  CLI::App* reproduce_cmd = app.add_subcommand(
+      "reproduce",
+      "Run every experiment of the paper in simulation (10-degree step, five tracking cases, "
+      "three robustness runs, three Monte Carlo batches) and write report.md, report.html "
+      "(self-contained), summary.json and one run directory per experiment, atomically.");
+  reproduce_cmd->add_option("--out", reproduce.out_dir, "output directory (default out)");
+  reproduce_cmd->add_option("--controller", reproduce.controllers,
+                            std::string("controller profile reported on (default ROOT/") +
+                                bicopter::kDefaultReportController + ")");
+  report_options(reproduce_cmd, reproduce);
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare",
+      "Run several controllers on the paper's experiments and write a Table 9-style "
+      "comparison (compare.md, compare.html, compare.json), atomically.");
+  compare_cmd->add_option("--out", compare.out_dir, "output directory (default runs/compare)");
+  compare_cmd->add_option("--controller", compare.controllers,
+                          "controller profile (repeatable; default: every ROOT/controllers/*.toml)");
+  report_options(compare_cmd, compare);
+
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
   CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
@@ -80,6 +118,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (keys_cmd->parsed()) return keys_command();
+  if (reproduce_cmd->parsed()) return bicopter::reproduce_command(reproduce);
+  if (compare_cmd->parsed()) return bicopter::compare_command(compare);
   if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
   return run_command(run);
 }

@@ -7,29 +7,14 @@
 #include <filesystem>
 #include <thread>
 
+#include "experiment.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/output.hpp"
 #include "sim/scenario.hpp"
-#include "tsk/version.hpp"
 
 namespace {
-
-nlohmann::json manifest(const sim::Scenario& s, const RunOptions& o, int trials, double seconds) {
-  return {{"program", "bicopter"},
-          {"version", BICOPTER_VERSION},
-          {"tsk_version", TSK_VERSION_STRING},
-          {"git_revision", BICOPTER_GIT_REVISION},
-          {"scenario_file", s.file},
-          {"controller_profiles", o.profiles},
-          {"overrides", o.overrides},
-          {"model_file", s.model_file},
-          {"seed", s.config.seed},
-          {"trials", trials},
-          {"wall_time_s", seconds},
-          {"config", sim::resolved_config(s.config)}};
-}
 
 // Prints "trials done/total" to stderr while the batch runs (only on long batches).
 void show_progress(const std::atomic<int>& done, int total, const std::atomic<bool>& finished) {
@@ -80,42 +65,21 @@ int run_command(const RunOptions& o) {
   try {
     const std::string out = o.out_dir.empty() ? "runs/" + s.config.name : o.out_dir;
     sim::AtomicDirectory dir(out);
-    const auto start = std::chrono::steady_clock::now();
-    const sim::MetricsWindow window = sim::metrics_window(s.config);
     const int trials = s.config.montecarlo.trials;
-    nlohmann::json metrics;
-    sim::Trace first;
-    if (trials > 0) {
-      std::atomic<int> done{0};
-      std::atomic<bool> finished{false};
-      std::thread progress;
-      if (!o.quiet)
-        progress = std::thread(show_progress, std::cref(done), trials, std::cref(finished));
-      sim::BatchResult b =
-          sim::run_batch(s.config, *controller, trials, s.config.montecarlo.threads, &done);
-      finished = true;
-      if (progress.joinable()) progress.join();
-      metrics = sim::batch_metrics_json(b, window);
-      dir.write("trials.csv", sim::trials_csv(b));
-      first = std::move(b.first.trace);
-    } else {
-      sim::TrialResult r = sim::run_trial(s.config, *controller);
-      metrics = sim::trial_metrics_json(r, window);
-      first = std::move(r.trace);
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    dir.write("trace.csv", sim::trace_csv(first));
-    dir.write("metrics.json", metrics.dump(2) + "\n");
-    dir.write("manifest.json", manifest(s, o, trials, seconds).dump(2) + "\n");
-    dir.write("plot.gp", sim::gnuplot_script(s.config.name + (trials > 0 ? " (trial 0)" : "")));
-    if (o.plots) {
-      std::string message;
-      if (!sim::render_plots(dir.path(), message))
-        std::fprintf(stderr, "warning: %s\n", message.c_str());
-    }
+    std::atomic<int> done{0};
+    std::atomic<bool> finished{false};
+    std::thread progress;
+    if (!o.quiet && trials > 0)
+      progress = std::thread(show_progress, std::cref(done), trials, std::cref(finished));
+    const bicopter::ExperimentResult r =
+        bicopter::run_experiment(s, *controller, s.config.montecarlo.threads, &done);
+    finished = true;
+    if (progress.joinable()) progress.join();
+    std::string message;
+    if (!bicopter::write_run_files(dir.path(), s, r, {o.profiles, o.overrides}, o.plots, message))
+      std::fprintf(stderr, "warning: %s\n", message.c_str());
     dir.commit();
-    if (!o.quiet) print_summary(metrics, out);
+    if (!o.quiet) print_summary(r.metrics, out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
     return 1;

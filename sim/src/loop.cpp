@@ -50,6 +50,23 @@ class History {
   std::size_t head_ = 0;
 };
 
+// The paper's V and V' (§2.2, Eqs. 6 and 9) on the true state. J includes a payload; b is the
+// damping the plant applies at these rotor speeds (bearing + heave; bearing only when linear).
+// On the nonlinear plant V' is the paper's expression, not the exact dV/dt (sin θ, Coulomb
+// friction and the stops are not in it).
+struct Lyapunov {
+  double value_j, rate_w;
+};
+Lyapunov lyapunov(const RigState& x, const BarInput& in, const PlantParams& p,
+                  const BarConstants& bar) noexcept {
+  const double inertia = 1.0 / bar.inv_inertia;
+  const double u = p.arm_m * (in.thrust_n[0] - in.thrust_n[1]);
+  const double b = p.bearing_damping_n_m_s_per_rad + aero_damping(in, p, bar);
+  const double w = x.rate_rad_s;
+  return {0.5 * inertia * w * w + 0.5 * p.restoring_n_m_per_rad * x.theta_rad * x.theta_rad,
+          -b * w * w + u * w};
+}
+
 struct EscChannel {
   double frame_period_s;
   double next_frame_s;
@@ -180,7 +197,11 @@ TrialResult run_trial(const SimConfig& c, Controller& controller) {
         tr.speed_rad_s[i].push_back(x.speed_rad_s[i]);
         tr.thrust_n[i].push_back(thrust_n(x.speed_rad_s[i], c.rotor[i]));
       }
-      tr.disturbance_torque_n_m.push_back(disturbance_torque_n_m(c.disturbance, t));
+      const double torque_now = disturbance_torque_n_m(c.disturbance, t);
+      tr.disturbance_torque_n_m.push_back(torque_now);
+      const Lyapunov v = lyapunov(x, model.bar_input(x, torque_now), plant, model.bar);
+      tr.energy_j.push_back(v.value_j);
+      tr.energy_rate_w.push_back(v.rate_w);
       const ControllerStatus status = controller.status();
       tr.ctrl_error_rate_deg_s.push_back(status.error_rate_deg_s);
       tr.ctrl_error_integral_deg_s.push_back(status.error_integral_deg_s);

@@ -55,6 +55,8 @@ Metrics compute_metrics(const std::vector<double>& t, const std::vector<double>&
     if (a > m.max_abs_error_deg) m.max_abs_error_deg = a;
   }
   m.rmse_deg = n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : kNaN;
+  for (const double v : y) m.max_abs_angle_deg = std::fmax(m.max_abs_angle_deg, std::fabs(v));
+  m.final_abs_error_deg = t.empty() ? kNaN : std::fabs(r.back() - y.back());
 
   const double t_end = t.empty() ? 0.0 : t.back();
   double sum_y = 0.0;

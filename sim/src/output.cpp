@@ -44,7 +44,7 @@ std::string trace_csv(const Trace& t) {
       "t_s,reference_deg,theta_deg,theta_est_deg,error_deg,error_est_deg,rate_deg_s,gyro_dps,"
       "accel_angle_deg,duty1_pct,duty2_pct,pulse1_us,pulse2_us,speed1_rad_s,speed2_rad_s,"
       "thrust1_n,thrust2_n,disturbance_torque_n_m,ctrl_error_rate_deg_s,ctrl_error_integral_deg_s,"
-      "ctrl_saturated,forced,dropout\n";
+      "ctrl_saturated,forced,dropout,lyapunov_v_j,lyapunov_vdot_w\n";
   s.reserve(s.size() + t.size() * 200);
   for (std::size_t k = 0; k < t.size(); ++k) {
     const double row[] = {t.t_s[k],
@@ -69,7 +69,9 @@ std::string trace_csv(const Trace& t) {
                           t.ctrl_error_integral_deg_s[k],
                           static_cast<double>(t.ctrl_saturated[k]),
                           static_cast<double>(t.forced[k]),
-                          static_cast<double>(t.dropout[k])};
+                          static_cast<double>(t.dropout[k]),
+                          t.energy_j[k],
+                          t.energy_rate_w[k]};
     for (std::size_t i = 0; i < std::size(row); ++i) {
       if (i > 0) s += ',';
       append_number(s, row[i]);
@@ -91,7 +93,9 @@ nlohmann::json metrics_json(const Metrics& m) {
           {"settling_time_s", number(m.settling_time_2pct_s)},
           {"settling_time_2pct_s", number(m.settling_time_2pct_s)},
           {"settling_time_5pct_s", number(m.settling_time_5pct_s)},
-          {"rise_time_s", number(m.rise_time_s)}};
+          {"rise_time_s", number(m.rise_time_s)},
+          {"max_abs_angle_deg", number(m.max_abs_angle_deg)},
+          {"final_abs_error_deg", number(m.final_abs_error_deg)}};
 }
 
 nlohmann::json trial_metrics_json(const TrialResult& r, const MetricsWindow& w) {
@@ -120,6 +124,8 @@ constexpr NamedField kFields[] = {
     {"settling_time_2pct_s", &Metrics::settling_time_2pct_s},
     {"settling_time_5pct_s", &Metrics::settling_time_5pct_s},
     {"rise_time_s", &Metrics::rise_time_s},
+    {"max_abs_angle_deg", &Metrics::max_abs_angle_deg},
+    {"final_abs_error_deg", &Metrics::final_abs_error_deg},
 };
 
 void summaries(const std::vector<Metrics>& m, nlohmann::json& mean, nlohmann::json& sd,

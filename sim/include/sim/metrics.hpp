@@ -14,6 +14,8 @@
 //                    never violated after t0; NaN if the last sample violates
 //   rise time        first t at which y reaches θ0 + 0.9Δ minus first t it reaches θ0 + 0.1Δ
 //                    (both searched from t0); NaN if not reached
+//   max |y|          max_k |y_k| over all samples (hard-stop contact checks)   [deg]
+//   final |e|        |e| of the last sample                                      [deg]
 // Metrics that need a move (overshoot, settling, rise) are NaN when Δ = 0.
 #ifndef SIM_METRICS_HPP
 #define SIM_METRICS_HPP
@@ -43,6 +45,8 @@ struct Metrics {
   double settling_time_2pct_s = 0;
   double settling_time_5pct_s = 0;
   double rise_time_s = 0;
+  double max_abs_angle_deg = 0;
+  double final_abs_error_deg = 0;
 };
 
 /// t, r and y have equal length; t in seconds from the trial start, r and y in degrees.

@@ -20,6 +20,10 @@ struct Trace {
   std::vector<double> speed_rad_s[2];   ///< rotor speeds at the sample
   std::vector<double> thrust_n[2];
   std::vector<double> disturbance_torque_n_m;
+  /// The paper's Lyapunov function (§2.2) on the true state: V = ½Jθ'² + ½kθ² [J] and
+  /// V' = −bθ'² + uθ' [W], u = L(F1 − F2), b = bearing + aero damping at the current rotor speeds.
+  std::vector<double> energy_j;
+  std::vector<double> energy_rate_w;
   std::vector<double> ctrl_error_rate_deg_s;      ///< the controller's ė (its status)
   std::vector<double> ctrl_error_integral_deg_s;  ///< the controller's ∫e (its status)
   std::vector<int> ctrl_saturated;                ///< 1 when an output hit 0 % or 100 %

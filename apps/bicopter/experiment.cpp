@@ -1,0 +1,69 @@
+#include "experiment.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <stdexcept>
+
+#include "sim/loop.hpp"
+#include "sim/output.hpp"
+#include "tsk/version.hpp"
+
+namespace bicopter {
+
+ExperimentResult run_experiment(const sim::Scenario& s, const sim::Controller& controller,
+                                int threads, std::atomic<int>* done) {
+  ExperimentResult r;
+  const auto start = std::chrono::steady_clock::now();
+  const sim::MetricsWindow window = sim::metrics_window(s.config);
+  r.trials = s.config.montecarlo.trials;
+  if (r.trials > 0) {
+    r.batch = sim::run_batch(s.config, controller, r.trials, threads, done);
+    r.metrics = sim::batch_metrics_json(r.batch, window);
+    r.trace = std::move(r.batch.first.trace);
+  } else {
+    std::unique_ptr<sim::Controller> c = controller.clone();
+    sim::TrialResult t = sim::run_trial(s.config, *c);
+    r.metrics = sim::trial_metrics_json(t, window);
+    r.trace = std::move(t.trace);
+    if (done != nullptr) ++*done;
+  }
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+nlohmann::json manifest_json(const sim::Scenario& s, const Provenance& p, int trials,
+                             double seconds) {
+  return {{"program", "bicopter"},
+          {"version", BICOPTER_VERSION},
+          {"tsk_version", TSK_VERSION_STRING},
+          {"git_revision", BICOPTER_GIT_REVISION},
+          {"scenario_file", s.file},
+          {"controller_profiles", p.profiles},
+          {"overrides", p.overrides},
+          {"model_file", s.model_file},
+          {"seed", s.config.seed},
+          {"trials", trials},
+          {"wall_time_s", seconds},
+          {"config", sim::resolved_config(s.config)}};
+}
+
+void write_text_file(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+bool write_run_files(const std::string& dir, const sim::Scenario& s, const ExperimentResult& r,
+                     const Provenance& p, bool plots, std::string& plot_message) {
+  if (r.trials > 0) write_text_file(dir + "/trials.csv", sim::trials_csv(r.batch));
+  write_text_file(dir + "/trace.csv", sim::trace_csv(r.trace));
+  write_text_file(dir + "/metrics.json", r.metrics.dump(2) + "\n");
+  write_text_file(dir + "/manifest.json",
+                  manifest_json(s, p, r.trials, r.wall_time_s).dump(2) + "\n");
+  write_text_file(dir + "/plot.gp",
+                  sim::gnuplot_script(s.config.name + (r.trials > 0 ? " (trial 0)" : "")));
+  return !plots || sim::render_plots(dir, plot_message);
+}
+
+}  // namespace bicopter

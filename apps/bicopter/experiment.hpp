@@ -1,0 +1,51 @@
+// experiment.hpp — one scenario (or its Monte Carlo batch) run in-process, and the run
+// directory `bicopter run` writes for it (trace.csv, metrics.json, manifest.json, plots).
+// Shared by `run`, `reproduce` and `compare` so all three write the same files.
+#ifndef BICOPTER_EXPERIMENT_HPP
+#define BICOPTER_EXPERIMENT_HPP
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/montecarlo.hpp"
+#include "sim/scenario.hpp"
+
+namespace bicopter {
+
+struct ExperimentResult {
+  nlohmann::json metrics;     ///< metrics.json (trial or batch form)
+  sim::Trace trace;           ///< the trial, or trial 0 of a batch
+  int trials = 0;             ///< 0 for a single trial
+  sim::BatchResult batch;     ///< per-trial configs and metrics (empty for a single trial)
+  double wall_time_s = 0.0;
+};
+
+/// Runs the scenario under `controller` (a batch when montecarlo.trials > 0, on `threads`
+/// threads, counting finished trials in `done` when given).
+ExperimentResult run_experiment(const sim::Scenario& s, const sim::Controller& controller,
+                                int threads, std::atomic<int>* done = nullptr);
+
+/// What produced a run, for manifest.json.
+struct Provenance {
+  std::vector<std::string> profiles;
+  std::vector<std::string> overrides;
+};
+
+nlohmann::json manifest_json(const sim::Scenario& s, const Provenance& p, int trials,
+                             double seconds);
+
+/// Writes trace.csv, metrics.json, manifest.json, plot.gp (and trials.csv for a batch) into the
+/// existing directory `dir`; renders the gnuplot figures when `plots`, returning false with a
+/// message if gnuplot is missing or fails (the other files are written regardless).
+bool write_run_files(const std::string& dir, const sim::Scenario& s, const ExperimentResult& r,
+                     const Provenance& p, bool plots, std::string& plot_message);
+
+/// Writes `content` to `path` (throws std::runtime_error on failure).
+void write_text_file(const std::string& path, const std::string& content);
+
+}  // namespace bicopter
+
+#endif  // BICOPTER_EXPERIMENT_HPP

@@ -1,0 +1,504 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "svg_chart.hpp"
+
+namespace bicopter {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct MetricRow {
+  const char* key;
+  const char* label;
+  const char* unit;
+  const char* format;
+};
+
+// The paper's metrics, in the order of its Table 9 plus the maximum error.
+constexpr MetricRow kRows[] = {
+    {"rmse_deg", "RMSE", "°", "%.4f"},
+    {"iae_deg_s", "IAE", "°·s", "%.4f"},
+    {"steady_state_error_deg", "SE", "°", "%.4f"},
+    {"overshoot_pct", "OS", "%", "%.3f"},
+    {"settling_time_s", "ST (2 %)", "s", "%.3f"},
+    {"max_abs_error_deg", "max |e|", "°", "%.4f"},
+};
+
+double num(const nlohmann::json& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
+}
+
+std::string fmt(const char* f, double v) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// "mean ± std" for a batch, the value for a single trial. `estimate` picks the estimate's keys.
+std::string value_cell(const ExperimentResult& r, const MetricRow& m, bool estimate) {
+  const nlohmann::json& top = estimate ? r.metrics.at("estimate") : r.metrics;
+  const std::string v = fmt(m.format, num(top, m.key));
+  if (r.trials == 0) return v;
+  const nlohmann::json& sd = r.metrics.at(estimate ? "estimate_std" : "std");
+  return v + " ± " + fmt(m.format, num(sd, m.key));
+}
+
+double metric(const ExperimentOutcome& o, const std::string& key) {
+  return num(o.result.metrics, key);
+}
+
+std::string verdict_cell(const ExperimentOutcome& o) {
+  if (o.verdict.checks.empty()) return "no target";
+  return o.verdict.pass() ? "**pass**" : "**" + o.verdict.summary() + "**";
+}
+
+Series series(std::string label, const std::vector<double>& x, const std::vector<double>& y,
+              bool dashed = false) {
+  return {std::move(label), x, y, dashed};
+}
+
+std::vector<double> difference(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> d(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
+  return d;
+}
+
+void add_figure(Document& doc, const std::string& caption, const Chart& chart,
+                const std::string& file) {
+  doc.figure(caption, render_svg(chart), "figures/" + file);
+}
+
+std::string links(const ExperimentOutcome& o, const std::string& dir) {
+  std::string s = "Files: ";
+  const char* files[] = {"trace.csv", "metrics.json", "manifest.json", "angle.svg",
+                         "angle.png", "error.svg",    "error.png",     "commands.svg",
+                         "commands.png"};
+  bool first = true;
+  for (const char* f : files) {
+    s += (first ? "" : ", ") + std::string("[") + f + "](" + dir + "/" + f + ")";
+    first = false;
+  }
+  if (o.result.trials > 0) s += ", [trials.csv](" + dir + "/trials.csv)";
+  return s + ".";
+}
+
+const char* const kCompareMetrics[] = {"rmse_deg",          "iae_deg_s",
+                                       "steady_state_error_deg", "overshoot_pct",
+                                       "settling_time_s",   "max_abs_error_deg"};
+
+}  // namespace
+
+std::string run_dir(const SuiteRun& run, const std::string& id, bool is_reference_of_report) {
+  return is_reference_of_report ? id : "compare/" + run.label + "/" + id;
+}
+
+std::string host_cpu() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown host";
+}
+
+void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResults& paper) {
+  // Summary table first.
+  doc.heading(2, "Summary");
+  doc.paragraph(
+      "Ours: true bar angle of the simulation (the estimate-based figures, what an IMU-based rig "
+      "would report, are in each experiment's table). Paper: its reported experimental "
+      "figures, in brackets; — where it reports nothing. Monte Carlo rows are mean ± std over "
+      "the trials. The last column is computed against the issue-4 targets (" +
+      paper.targets_source + ").");
+  std::vector<std::string> header = {"experiment"};
+  for (const MetricRow& m : kRows) header.push_back(std::string(m.label) + " [" + m.unit + "]");
+  header.push_back("vs targets");
+  std::vector<std::vector<std::string>> rows;
+  for (const ExperimentOutcome& o : run.outcomes) {
+    std::vector<std::string> row = {"[" + o.spec.id + "](#" + o.spec.id + ")"};
+    for (const MetricRow& m : kRows) {
+      const PaperValue* p = paper.find(o.spec.id, m.key);
+      row.push_back(value_cell(o.result, m, false) + " (" + (p ? p->display() : "—") + ")");
+    }
+    row.push_back(verdict_cell(o));
+    rows.push_back(row);
+  }
+  doc.table(header, rows);
+
+  for (const ExperimentOutcome& o : run.outcomes) {
+    const std::string& id = o.spec.id;
+    doc.heading(2, id);
+    doc.paragraph("**" + o.spec.title + "** — scenario [scenarios/" + id + ".toml](" + id +
+                  "/manifest.json) under " + run.label +
+                  (o.result.trials > 0
+                       ? "; " + std::to_string(o.result.trials) +
+                             " trials, mean ± std (figures: trial 0)"
+                       : "") +
+                  ".");
+    std::vector<std::vector<std::string>> t;
+    for (const MetricRow& m : kRows) {
+      const PaperValue* p = paper.find(id, m.key);
+      t.push_back({std::string(m.label) + " [" + m.unit + "]", p ? p->display() : "not reported",
+                   value_cell(o.result, m, false), value_cell(o.result, m, true),
+                   p ? p->source : ""});
+    }
+    doc.table({"metric", "paper (its IMU, hardware)", "ours: true angle", "ours: estimate",
+               "paper source"},
+              t);
+    if (!o.verdict.checks.empty()) {
+      std::vector<std::vector<std::string>> c;
+      for (const Check& k : o.verdict.checks)
+        c.push_back({k.criterion, fmt("%.4g", k.value), k.pass ? "pass" : "**miss**"});
+      doc.table({"target (issue 4)", "ours", "result"}, c);
+    }
+    if (o.stability) {
+      const StabilityCount& s = *o.stability;
+      doc.paragraph("Stable trials: " + std::to_string(s.stable) + "/" +
+                    std::to_string(s.trials) + " (hard-stop contact in " +
+                    std::to_string(s.stop_contacts) + ", final |e| ≥ " +
+                    fmt("%g", paper.targets.mc_final_error_deg) + "° in " +
+                    std::to_string(s.final_error_misses) + ").");
+    }
+    const auto e = paper.experiments.find(id);
+    if (e != paper.experiments.end() && !e->second.notes.empty()) {
+      std::vector<std::string> notes;
+      for (const std::string& n : e->second.notes) notes.push_back("Paper: " + n);
+      doc.bullets(notes);
+    }
+
+    const sim::Trace& tr = o.result.trace;
+    Chart angle{id + ": angle", "time [s]", "angle [deg]", {}};
+    angle.series = {series("reference", tr.t_s, tr.reference_deg, true),
+                    series("true angle", tr.t_s, tr.theta_deg),
+                    series("estimate", tr.t_s, tr.theta_est_deg)};
+    add_figure(doc, id + ": reference, true angle and estimate", angle, id + "_angle.svg");
+    Chart error{id + ": tracking error", "time [s]", "error [deg]", {}};
+    error.series = {series("true", tr.t_s, difference(tr.reference_deg, tr.theta_deg)),
+                    series("estimate", tr.t_s, difference(tr.reference_deg, tr.theta_est_deg))};
+    add_figure(doc, id + ": tracking error θd − θ", error, id + "_error.svg");
+    if (o.spec.kind == ExperimentKind::Tracking) {
+      Chart v{id + ": Lyapunov function V = ½Jθ'² + ½kθ²", "time [s]", "V [J]", {}};
+      v.series = {series("V", tr.t_s, tr.energy_j)};
+      add_figure(doc, id + ": V on the true state (paper §2.2, Eq. 6)", v, id + "_lyapunov_v.svg");
+      Chart vd{id + ": V' = −bθ'² + uθ'", "time [s]", "V' [W]", {}};
+      vd.series = {series("V'", tr.t_s, tr.energy_rate_w)};
+      add_figure(doc, id + ": V' on the true state (paper Eq. 9; u = L(F1 − F2))", vd,
+                 id + "_lyapunov_vdot.svg");
+    }
+    doc.paragraph(links(o, id));
+  }
+}
+
+std::size_t pick_reference(const std::vector<SuiteRun>& runs, const std::string& preferred) {
+  std::error_code ec;
+  const std::filesystem::path want = std::filesystem::weakly_canonical(preferred, ec);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (std::filesystem::weakly_canonical(runs[i].profile, ec) == want) return i;
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].kind == "tsk") return i;
+  }
+  return 0;
+}
+
+namespace {
+
+struct Scored {
+  const char* name;
+  const char* unit;
+  const char* format;
+  double (*get)(const ExperimentOutcome&, const char* key);
+  const char* key;
+};
+
+double from_metrics(const ExperimentOutcome& o, const char* key) { return metric(o, key); }
+double from_effort(const ExperimentOutcome& o, const char*) {
+  return o.effort.total_variation_pct;
+}
+double stable_pct(const ExperimentOutcome& o, const char*) {
+  return o.stability && o.stability->trials > 0
+             ? 100.0 * o.stability->stable / o.stability->trials
+             : kNaN;
+}
+
+const Scored kScored[] = {
+    {"RMSE", "°", "%.4f", from_metrics, "rmse_deg"},
+    {"IAE", "°·s", "%.4f", from_metrics, "iae_deg_s"},
+    {"SE", "°", "%.4f", from_metrics, "steady_state_error_deg"},
+    {"OS", "%", "%.3f", from_metrics, "overshoot_pct"},
+    {"ST", "s", "%.3f", from_metrics, "settling_time_s"},
+    {"max |e|", "°", "%.4f", from_metrics, "max_abs_error_deg"},
+    {"effort (Σ|Δu|)", "%", "%.1f", from_effort, ""},
+};
+
+double worst_if_missing(double v) { return std::isfinite(v) ? v : kInf; }
+
+}  // namespace
+
+std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
+                            const std::string& id) {
+  const ExperimentOutcome* mine = runs[ref].find(id);
+  if (mine == nullptr || runs.size() < 2) return "";
+  const std::string& me = runs[ref].label;
+  std::vector<std::string> wins, losses, ties;
+  auto judge = [&](const char* name, const char* unit, const char* format, double my_value,
+                   auto other_value, bool higher_is_better) {
+    double best = higher_is_better ? -kInf : kInf;
+    std::string best_label;
+    bool any = std::isfinite(my_value);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (i == ref) continue;
+      const ExperimentOutcome* o = runs[i].find(id);
+      if (o == nullptr) continue;
+      const double v = other_value(*o);
+      any = any || std::isfinite(v);
+      const double score = higher_is_better ? (std::isfinite(v) ? v : -kInf)
+                                            : worst_if_missing(v);
+      if (higher_is_better ? score > best : score < best) {
+        best = score;
+        best_label = runs[i].label;
+      }
+    }
+    if (!any || best_label.empty()) return;
+    const double mine_score = higher_is_better
+                                  ? (std::isfinite(my_value) ? my_value : -kInf)
+                                  : worst_if_missing(my_value);
+    const std::string detail = std::string(name) + " (" + fmt(format, my_value) + " vs " +
+                               fmt(format, best) + " " + unit + ", " + best_label + ")";
+    if (mine_score == best) {
+      ties.push_back(detail);
+    } else if (higher_is_better ? mine_score > best : mine_score < best) {
+      wins.push_back(detail);
+    } else {
+      losses.push_back(detail);
+    }
+  };
+  if (mine->spec.kind == ExperimentKind::MonteCarlo) {
+    judge("stable trials", "%", "%.0f", stable_pct(*mine, ""),
+          [](const ExperimentOutcome& o) { return stable_pct(o, ""); }, true);
+    judge("mean RMSE", "°", "%.4f", metric(*mine, "rmse_deg"),
+          [](const ExperimentOutcome& o) { return metric(o, "rmse_deg"); }, false);
+  } else {
+    for (const Scored& s : kScored) {
+      judge(s.name, s.unit, s.format, s.get(*mine, s.key),
+            [&s](const ExperimentOutcome& o) { return s.get(o, s.key); }, false);
+    }
+  }
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i == 0 ? "" : "; ") + v[i];
+    return s;
+  };
+  std::string s = "**" + id + "**: " + me;
+  s += wins.empty() ? " wins on nothing" : " wins on " + join(wins);
+  s += losses.empty() ? "; loses on nothing" : "; loses on " + join(losses);
+  if (!ties.empty()) s += "; ties on " + join(ties);
+  return s + " (each against the best of the other controllers).";
+}
+
+void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
+                             std::size_t reference, const PaperResults& paper,
+                             bool reproduce_layout) {
+  doc.heading(2, "Comparison of controllers (simulation)");
+  std::vector<std::string> names;
+  for (const SuiteRun& r : runs) names.push_back(r.label + " (" + r.kind + ", " + r.profile + ")");
+  doc.paragraph("Every controller on the same simulated plant, trajectories, disturbances, seeds "
+                "and metrics (true bar angle). Controllers: " +
+                [&] {
+                  std::string s;
+                  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? "; " : "") + names[i];
+                  return s;
+                }() +
+                ". The sentences below are about " + runs[reference].label + ".");
+  doc.bullets(
+      {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
+       "the command window (samples under a forced-rotor disturbance left out); the RMS of the "
+       "differential duty u1 − u2 is in compare.json/summary.json.",
+       "**Cost per step** = wall-clock time of one controller update() measured in-process on "
+       "this host (" +
+           host_cpu() +
+           "), replaying the controller's own (reference, estimate) sequence of the first "
+           "tracking case; median of 21 passes. It is host time, not the ESP32's (the paper "
+           "measured 387.8 µs per cycle on its ESP32)."});
+
+  std::vector<std::string> header = {"controller"};
+  for (const Scored& s : kScored) header.push_back(std::string(s.name) + " [" + s.unit + "]");
+  header.push_back("cost [ns/update]");
+  header.push_back("run");
+  for (const ExperimentOutcome& ro : runs[reference].outcomes) {
+    const std::string& id = ro.spec.id;
+    if (ro.spec.kind == ExperimentKind::MonteCarlo) continue;
+    doc.heading(3, "Comparison: " + id + (id == "track_10" ? " (Table 9-style)" : ""));
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const ExperimentOutcome* o = runs[i].find(id);
+      if (o == nullptr) continue;
+      std::vector<std::string> row = {runs[i].label};
+      for (const Scored& s : kScored) row.push_back(fmt(s.format, s.get(*o, s.key)));
+      row.push_back(fmt("%.0f", runs[i].update_ns));
+      const std::string dir = run_dir(runs[i], id, reproduce_layout && i == reference);
+      row.push_back("[" + dir + "](" + dir + "/metrics.json)");
+      rows.push_back(row);
+    }
+    doc.table(header, rows);
+    const std::string sentence = wins_and_losses(runs, reference, id);
+    if (!sentence.empty()) doc.paragraph(sentence);
+  }
+
+  // Monte Carlo stability.
+  doc.heading(3, "Comparison: Monte Carlo stability");
+  std::vector<std::vector<std::string>> mc;
+  std::vector<std::string> mc_sentences;
+  for (const ExperimentOutcome& ro : runs[reference].outcomes) {
+    if (ro.spec.kind != ExperimentKind::MonteCarlo) continue;
+    for (const SuiteRun& r : runs) {
+      const ExperimentOutcome* o = r.find(ro.spec.id);
+      if (o == nullptr || !o->stability) continue;
+      const StabilityCount& s = *o->stability;
+      mc.push_back({ro.spec.id, r.label,
+                    std::to_string(s.stable) + "/" + std::to_string(s.trials) + " (" +
+                        fmt("%.0f", stable_pct(*o, "")) + " %)",
+                    std::to_string(s.stop_contacts), std::to_string(s.final_error_misses),
+                    value_cell(o->result, kRows[0], false),
+                    value_cell(o->result, kRows[1], false)});
+    }
+    const std::string sentence = wins_and_losses(runs, reference, ro.spec.id);
+    if (!sentence.empty()) mc_sentences.push_back(sentence);
+  }
+  if (mc.empty()) {
+    doc.paragraph("No Monte Carlo batch was run.");
+  } else {
+    doc.table({"batch", "controller", "stable", "hard-stop contacts",
+               "final |e| ≥ " + fmt("%g", paper.targets.mc_final_error_deg) + "°",
+               "RMSE [°]", "IAE [°·s]"},
+              mc);
+    for (const std::string& s : mc_sentences) doc.paragraph(s);
+  }
+
+  // Overlays.
+  for (const char* id : {"track_10", "track_20", "robust_rotor1_high", "robust_rotor2_high",
+                         "robust_alternating"}) {
+    const ExperimentOutcome* ro = runs[reference].find(id);
+    if (ro == nullptr) continue;
+    Chart angle{std::string(id) + ": angle, all controllers", "time [s]", "angle [deg]", {}};
+    Chart error{std::string(id) + ": error, all controllers", "time [s]", "error [deg]", {}};
+    angle.series.push_back(
+        series("reference", ro->result.trace.t_s, ro->result.trace.reference_deg, true));
+    for (const SuiteRun& r : runs) {
+      const ExperimentOutcome* o = r.find(id);
+      if (o == nullptr) continue;
+      const sim::Trace& tr = o->result.trace;
+      angle.series.push_back(series(r.label, tr.t_s, tr.theta_deg));
+      error.series.push_back(series(r.label, tr.t_s, difference(tr.reference_deg, tr.theta_deg)));
+    }
+    add_figure(doc, std::string(id) + ": true angle of every controller", angle,
+               std::string("compare_") + id + "_angle.svg");
+    add_figure(doc, std::string(id) + ": tracking error of every controller", error,
+               std::string("compare_") + id + "_error.svg");
+  }
+
+  doc.heading(3, "The paper's Table 9 (literature values — not our results)");
+  doc.paragraph("Numbers as the paper reports them for other works, each on its own plant, "
+                "trajectory and metric conventions, mostly in simulation. They are not comparable "
+                "with each other or with the simulated tables above, and are kept apart from "
+                "them.");
+  std::vector<std::vector<std::string>> lit;
+  for (const LiteratureRow& l : paper.literature)
+    lit.push_back({l.ref, l.method, l.validation, l.rmse, l.iae, l.se, l.os, l.st, l.source});
+  doc.table({"work", "method", "validation", "RMSE", "IAE", "SE", "OS", "ST", "source"}, lit);
+}
+
+nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const ExperimentOutcome& o : run.outcomes) {
+    nlohmann::json e;
+    e["kind"] = to_string(o.spec.kind);
+    e["title"] = o.spec.title;
+    e["trials"] = o.result.trials;
+    e["metrics"] = o.result.metrics;
+    e["effort"] = {{"total_variation_pct", o.effort.total_variation_pct},
+                   {"rms_differential_pct", o.effort.rms_differential_pct}};
+    if (o.verdict.checks.empty()) {
+      e["pass"] = nullptr;
+    } else {
+      e["pass"] = o.verdict.pass();
+      for (const Check& c : o.verdict.checks) {
+        e["checks"].push_back(
+            {{"criterion", c.criterion},
+             {"value", std::isfinite(c.value) ? nlohmann::json(c.value) : nlohmann::json()},
+             {"pass", c.pass}});
+      }
+    }
+    if (o.stability) {
+      e["stability"] = {{"stable", o.stability->stable},
+                        {"trials", o.stability->trials},
+                        {"stop_contacts", o.stability->stop_contacts},
+                        {"final_error_misses", o.stability->final_error_misses}};
+    }
+    nlohmann::json p = nlohmann::json::object();
+    const auto pe = paper.experiments.find(o.spec.id);
+    if (pe != paper.experiments.end()) {
+      for (const auto& [key, v] : pe->second.metrics) {
+        nlohmann::json x = {{"source", v.source}, {"display", v.display()}};
+        if (v.value) x["value"] = *v.value;
+        if (v.std) x["std"] = *v.std;
+        p[key] = x;
+      }
+      e["paper_notes"] = pe->second.notes;
+    }
+    e["paper"] = p;
+    out[o.spec.id] = e;
+  }
+  return out;
+}
+
+nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference) {
+  nlohmann::json j;
+  j["reference"] = runs.empty() ? "" : runs[reference].label;
+  j["effort_definition"] =
+      "total_variation_pct: sum over samples of |du1| + |du2| in % of the command window, "
+      "forced-rotor samples left out; rms_differential_pct: RMS of u1 - u2";
+  j["cost_definition"] =
+      "median over 21 passes of the host wall-clock ns per controller update(), in-process";
+  j["host"] = host_cpu();
+  for (const SuiteRun& r : runs) {
+    nlohmann::json c = {{"label", r.label},
+                        {"profile", r.profile},
+                        {"kind", r.kind},
+                        {"update_ns_median", std::isfinite(r.update_ns)
+                                                 ? nlohmann::json(r.update_ns)
+                                                 : nlohmann::json()},
+                        {"timed_on", r.timed_on}};
+    for (const ExperimentOutcome& o : r.outcomes) {
+      nlohmann::json e;
+      for (const char* k : kCompareMetrics) {
+        const double v = metric(o, k);
+        e[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+      }
+      e["effort_total_variation_pct"] = o.effort.total_variation_pct;
+      e["effort_rms_differential_pct"] = o.effort.rms_differential_pct;
+      if (o.stability) {
+        e["stable"] = o.stability->stable;
+        e["trials"] = o.stability->trials;
+      }
+      c["experiments"][o.spec.id] = e;
+    }
+    j["controllers"].push_back(c);
+  }
+  return j;
+}
+
+}  // namespace bicopter

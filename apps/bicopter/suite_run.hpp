@@ -1,0 +1,72 @@
+// suite_run.hpp — one controller through the whole suite: load every scenario under its profile
+// (all input checked before anything runs), run them, and judge each run against the targets.
+// Also the two comparison figures that are not in metrics.json: control effort and the
+// measured cost of one controller update.
+#ifndef BICOPTER_SUITE_RUN_HPP
+#define BICOPTER_SUITE_RUN_HPP
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiment.hpp"
+#include "suite.hpp"
+#include "targets.hpp"
+
+namespace bicopter {
+
+/// Control effort of a trace, over the samples where the controller was in charge (a forced-
+/// rotor disturbance's samples and the steps into and out of them are left out):
+///   total_variation_pct  Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}|   [% of command window]
+///   rms_differential_pct √(mean (u1_k − u2_k)²)                       [% of command window]
+struct Effort {
+  double total_variation_pct = 0.0;
+  double rms_differential_pct = 0.0;
+};
+Effort control_effort(const sim::Trace& trace);
+
+/// Median over `repeats` passes of the wall-clock time of one update() [ns], measured on this
+/// host by replaying the (reference, estimate) sequence of `trace` through a fresh copy.
+double median_update_ns(const sim::Controller& prototype, const sim::Trace& trace,
+                        double period_s, int repeats = 21);
+
+/// A controller profile with every suite scenario loaded under it.
+struct LoadedController {
+  std::string label;    ///< the profile's file name without .toml
+  std::string profile;  ///< the profile path as given
+  std::string kind;     ///< the controller's name(): "tsk", "pid", ...
+  std::vector<ExperimentSpec> experiments;
+  std::vector<sim::Scenario> scenarios;
+  std::vector<std::unique_ptr<sim::Controller>> controllers;
+};
+
+/// Loads `root`/scenarios/<id>.toml for each experiment with `profile` applied.
+/// Throws sim::InputError.
+LoadedController load_controller(const std::string& profile, const std::string& root,
+                                 const std::vector<ExperimentSpec>& experiments);
+
+struct ExperimentOutcome {
+  ExperimentSpec spec;
+  ExperimentResult result;
+  Effort effort;
+  Verdict verdict;                        ///< empty for experiments without a target (the step)
+  std::optional<StabilityCount> stability;  ///< Monte Carlo batches
+};
+
+struct SuiteRun {
+  std::string label, profile, kind;
+  std::vector<ExperimentOutcome> outcomes;
+  double update_ns = 0.0;  ///< median_update_ns (NaN when nothing ran)
+  std::string timed_on;    ///< the experiment whose sequence was replayed
+  const ExperimentOutcome* find(const std::string& id) const;
+};
+
+/// Runs every loaded experiment; `progress` (may be empty) is called after each one.
+SuiteRun run_suite(const LoadedController& c, const Targets& targets, int threads,
+                   const std::function<void(const std::string&)>& progress);
+
+}  // namespace bicopter
+
+#endif  // BICOPTER_SUITE_RUN_HPP

@@ -1,0 +1,68 @@
+// targets.hpp — pass/miss of a run against the issue-4 targets, computed from the numbers.
+//
+//   tracking     true-angle RMSE, overshoot, |SE| and max |e| each at most its target
+//   robustness   max |θd − θ| from the first disturbance on at most the target, and after every
+//                disturbance the bar is back: |θd − θ| ≤ return_band over the last return_hold
+//                before the next disturbance (or the end of the run)
+//   Monte Carlo  every trial stable: |θ| stayed below the hard stop and the final |e| < limit
+// A missing (null/NaN) metric is a miss, never a pass.
+#ifndef BICOPTER_TARGETS_HPP
+#define BICOPTER_TARGETS_HPP
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/disturbance.hpp"
+#include "sim/metrics.hpp"
+#include "sim/trace.hpp"
+
+namespace bicopter {
+
+struct Targets {
+  double tracking_rmse_deg = 0.2049;
+  double tracking_overshoot_pct = 2.9;
+  double tracking_steady_state_error_deg = 0.415;
+  double tracking_max_abs_error_deg = 0.86;
+  double robust_max_deviation_deg = 3.81;
+  double mc_final_error_deg = 1.0;
+  double return_band_deg = 1.0;
+  double return_hold_s = 1.0;
+};
+
+struct Check {
+  std::string criterion;  ///< e.g. "RMSE ≤ 0.2049°"
+  double value = 0.0;     ///< what we got (NaN when missing)
+  bool pass = false;
+};
+
+struct Verdict {
+  std::vector<Check> checks;
+  bool pass() const noexcept;
+  std::string summary() const;  ///< "pass" or "miss: <failed criteria>"
+};
+
+/// From a metrics.json object (true-angle keys at the top level).
+Verdict check_tracking(const nlohmann::json& metrics, const Targets& t);
+
+/// The start and end of every disturbance event (forced rotors, torque impulses) in [0, end).
+struct Event {
+  double start_s, end_s;
+};
+std::vector<Event> disturbance_events(const sim::DisturbanceSpec& d, double end_s);
+
+Verdict check_robustness(const sim::Trace& trace, const std::vector<Event>& events,
+                         const Targets& t);
+
+/// Per-trial metrics (true angle) and each trial's hard-stop angle in degrees.
+struct StabilityCount {
+  int stable = 0, trials = 0, stop_contacts = 0, final_error_misses = 0;
+};
+StabilityCount count_stable(const std::vector<sim::Metrics>& truth,
+                            const std::vector<double>& stop_angle_deg, const Targets& t);
+Verdict check_monte_carlo(const StabilityCount& c);
+
+}  // namespace bicopter
+
+#endif  // BICOPTER_TARGETS_HPP
