@@ -31,6 +31,7 @@ add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check
 add_subdirectory(sim)        # simulator
 add_subdirectory(firmware)   # rig firmware
 add_subdirectory(interop)    # FLL, FIS, FLD and codegen
+add_subdirectory(report)     # reproduce and compare
 
 # The Arduino example, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)

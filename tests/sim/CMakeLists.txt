@@ -11,7 +11,8 @@ set(SIM_UNIT_TESTS
   test_controller_profiles.cpp
   test_determinism.cpp
   test_loop_timing.cpp
-  test_batch_summary.cpp)
+  test_batch_summary.cpp
+  test_lyapunov.cpp)
 
 add_executable(sim_unit_tests ${SIM_UNIT_TESTS})
 target_link_libraries(sim_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)

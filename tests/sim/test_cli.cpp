@@ -81,6 +81,9 @@ TEST_F(Cli, RunWritesTraceMetricsManifestAndPlots) {
   std::string header;
   std::getline(trace, header);
   EXPECT_EQ(header.rfind("t_s,reference_deg,theta_deg,theta_est_deg,", 0), 0u);
+  const std::string lyapunov = ",lyapunov_v_j,lyapunov_vdot_w";
+  ASSERT_GE(header.size(), lyapunov.size());
+  EXPECT_EQ(header.substr(header.size() - lyapunov.size()), lyapunov);
 }
 
 TEST_F(Cli, BadInputExitsTwoWithFileLineColumnAndLeavesNothing) {

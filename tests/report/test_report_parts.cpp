@@ -1,0 +1,118 @@
+// The report's parts: Markdown/HTML rendering, SVG charts, control effort, the update timing
+// and the computed win/lose sentences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "document.hpp"
+#include "report.hpp"
+#include "svg_chart.hpp"
+#include "suite.hpp"
+#include "suite_run.hpp"
+
+namespace {
+
+TEST(Document, InlineLinksBoldAndEscaping) {
+  EXPECT_EQ(bicopter::inline_html("see [trace.csv](a/trace.csv) & **x < y**"),
+            "see <a href=\"a/trace.csv\">trace.csv</a> &amp; <strong>x &lt; y</strong>");
+  bicopter::Document d;
+  d.heading(2, "track_10");
+  d.table({"a", "b|c"}, {{"1", "2"}});
+  d.figure("cap", "<svg xmlns=\"http://www.w3.org/2000/svg\"></svg>\n", "figures/f.svg");
+  EXPECT_EQ(d.markdown(), "## track_10\n\n| a | b\\|c |\n| --- | --- |\n| 1 | 2 |\n\n"
+                          "![cap](figures/f.svg)\n\n");
+  const std::string html = d.html("t");
+  EXPECT_NE(html.find("<h2 id=\"track_10\">track_10</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<figure>\n<svg"), std::string::npos);  // inline, not an external file
+  EXPECT_NE(html.find("<a href=\"figures/f.svg\">"), std::string::npos);
+}
+
+TEST(SvgChart, OnePolylinePerUnbrokenRunAndLengthsChecked) {
+  bicopter::Chart c{"t", "x", "y", {}};
+  c.series.push_back({"a", {0, 1, 2, 3}, {0, 1, std::nan(""), 3}, false});
+  const std::string svg = bicopter::render_svg(c);
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  std::size_t lines = 0;
+  for (std::size_t p = svg.find("<polyline"); p != std::string::npos;
+       p = svg.find("<polyline", p + 1))
+    ++lines;
+  EXPECT_EQ(lines, 2u);  // the NaN splits the line
+  c.series.push_back({"b", {0, 1}, {0}, false});
+  EXPECT_THROW(bicopter::render_svg(c), std::invalid_argument);
+}
+
+sim::Trace duties(const std::vector<double>& u1, const std::vector<double>& u2,
+                  const std::vector<int>& forced) {
+  sim::Trace t;
+  for (std::size_t k = 0; k < u1.size(); ++k) {
+    t.t_s.push_back(0.02 * static_cast<double>(k));
+    t.reference_deg.push_back(0.0);
+    t.theta_est_deg.push_back(0.0);
+    t.duty_pct[0].push_back(u1[k]);
+    t.duty_pct[1].push_back(u2[k]);
+    t.forced.push_back(forced[k]);
+  }
+  return t;
+}
+
+TEST(Effort, TotalVariationAndRmsDifferentialSkipForcedSamples) {
+  const bicopter::Effort e =
+      bicopter::control_effort(duties({50, 52, 49, 90, 51}, {50, 48, 50, 10, 50}, {0, 0, 0, 1, 0}));
+  // |Δ| over 0→1 and 1→2 only: (2 + 2) + (3 + 2) = 9; samples 0, 1, 2, 4 enter the RMS.
+  EXPECT_DOUBLE_EQ(e.total_variation_pct, 9.0);
+  EXPECT_DOUBLE_EQ(e.rms_differential_pct, std::sqrt((0.0 + 16.0 + 1.0 + 1.0) / 4.0));
+}
+
+class Constant final : public sim::Controller {
+ public:
+  const char* name() const noexcept override { return "constant"; }
+  void reset() noexcept override {}
+  sim::RotorCommand update(double r, double y, double) noexcept override {
+    return {{50.0 + r - y, 50.0}};
+  }
+  sim::ControllerStatus status() const noexcept override { return {}; }
+  std::unique_ptr<sim::Controller> clone() const override {
+    return std::make_unique<Constant>();
+  }
+};
+
+TEST(Effort, UpdateTimingIsAPositiveFiniteMedian) {
+  const sim::Trace t = duties(std::vector<double>(200, 50.0), std::vector<double>(200, 50.0),
+                              std::vector<int>(200, 0));
+  const double ns = bicopter::median_update_ns(Constant{}, t, 0.02, 5);
+  EXPECT_TRUE(std::isfinite(ns));
+  EXPECT_GT(ns, 0.0);
+  EXPECT_LT(ns, 1e6);
+  EXPECT_TRUE(std::isnan(bicopter::median_update_ns(Constant{}, sim::Trace{}, 0.02)));
+}
+
+bicopter::SuiteRun run(const std::string& label, const std::string& kind, double rmse,
+                       double os) {
+  bicopter::SuiteRun r;
+  r.label = label;
+  r.kind = kind;
+  r.profile = label + ".toml";
+  bicopter::ExperimentOutcome o;
+  o.spec = bicopter::paper_suite()[1];  // track_10
+  o.result.metrics = {{"rmse_deg", rmse},          {"iae_deg_s", 1.0},
+                      {"steady_state_error_deg", 0.1}, {"overshoot_pct", os},
+                      {"settling_time_s", nullptr}, {"max_abs_error_deg", 0.5}};
+  o.effort.total_variation_pct = 10.0;
+  r.outcomes.push_back(o);
+  return r;
+}
+
+TEST(Comparison, SentencesAreComputedFromTheNumbers) {
+  const std::vector<bicopter::SuiteRun> runs = {run("pid", "pid", 0.3, 1.0),
+                                                run("tsk_a", "tsk", 0.2, 2.0)};
+  const std::size_t ref = bicopter::pick_reference(runs, "none.toml");
+  EXPECT_EQ(ref, 1u);  // the first TSK controller
+  const std::string s = bicopter::wins_and_losses(runs, ref, "track_10");
+  EXPECT_NE(s.find("tsk_a wins on RMSE (0.2000 vs 0.3000 °, pid)"), std::string::npos) << s;
+  EXPECT_NE(s.find("loses on OS (2.000 vs 1.000 %, pid)"), std::string::npos) << s;
+  EXPECT_NE(s.find("ties on IAE"), std::string::npos) << s;
+  EXPECT_EQ(s.find("ST"), std::string::npos) << s;  // no controller has a value: not judged
+  EXPECT_EQ(bicopter::wins_and_losses({runs[1]}, 0, "track_10"), "");  // nothing to compare
+}
+
+}  // namespace
