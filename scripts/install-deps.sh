@@ -13,6 +13,8 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # simulator and the bicopter program
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
+  # the report's HTML check (headless rendering)
+  chromium
 )
 
 missing=()
