@@ -64,8 +64,7 @@ std::string inline_html(const std::string& text) {
     if (t[i] == '[') {
       const std::size_t close = t.find("](", i);
       const std::size_t end = close == std::string::npos ? close : t.find(')', close);
-      if (close != std::string::npos && end != std::string::npos &&
-          t.find('[', i + 1) > close) {
+      if (close != std::string::npos && end != std::string::npos && t.find('[', i + 1) > close) {
         out += "<a href=\"" + t.substr(close + 2, end - close - 2) + "\">" +
                t.substr(i + 1, close - i - 1) + "</a>";
         i = end + 1;

@@ -16,10 +16,10 @@
 namespace bicopter {
 
 struct ExperimentResult {
-  nlohmann::json metrics;     ///< metrics.json (trial or batch form)
-  sim::Trace trace;           ///< the trial, or trial 0 of a batch
-  int trials = 0;             ///< 0 for a single trial
-  sim::BatchResult batch;     ///< per-trial configs and metrics (empty for a single trial)
+  nlohmann::json metrics;  ///< metrics.json (trial or batch form)
+  sim::Trace trace;        ///< the trial, or trial 0 of a batch
+  int trials = 0;          ///< 0 for a single trial
+  sim::BatchResult batch;  ///< per-trial configs and metrics (empty for a single trial)
   double wall_time_s = 0.0;
 };
 

@@ -97,8 +97,9 @@ int main(int argc, char** argv) {
       "Run several controllers on the paper's experiments and write a Table 9-style "
       "comparison (compare.md, compare.html, compare.json), atomically.");
   compare_cmd->add_option("--out", compare.out_dir, "output directory (default runs/compare)");
-  compare_cmd->add_option("--controller", compare.controllers,
-                          "controller profile (repeatable; default: every ROOT/controllers/*.toml)");
+  compare_cmd->add_option(
+      "--controller", compare.controllers,
+      "controller profile (repeatable; default: every ROOT/controllers/*.toml)");
   report_options(compare_cmd, compare);
 
   CLI::App* keys_cmd =

@@ -13,9 +13,9 @@ namespace bicopter {
 namespace {
 
 // The metrics.json keys a reported number may be attached to.
-const std::set<std::string> kMetricKeys = {"rmse_deg",          "iae_deg_s",
-                                           "steady_state_error_deg", "overshoot_pct",
-                                           "settling_time_s",   "max_abs_error_deg"};
+const std::set<std::string> kMetricKeys = {
+    "rmse_deg",      "iae_deg_s",       "steady_state_error_deg",
+    "overshoot_pct", "settling_time_s", "max_abs_error_deg"};
 
 class Reader {
  public:
@@ -83,9 +83,9 @@ class Reader {
   LiteratureRow literature(const toml::node& n) const {
     LiteratureRow r;
     std::pair<const char*, std::string*> fields[] = {
-        {"ref", &r.ref}, {"method", &r.method}, {"validation", &r.validation},
-        {"rmse", &r.rmse}, {"iae", &r.iae},     {"se", &r.se},
-        {"os", &r.os},   {"st", &r.st},         {"source", &r.source}};
+        {"ref", &r.ref},   {"method", &r.method}, {"validation", &r.validation},
+        {"rmse", &r.rmse}, {"iae", &r.iae},       {"se", &r.se},
+        {"os", &r.os},     {"st", &r.st},         {"source", &r.source}};
     const toml::table& t = table(n, "literature");
     for (const auto& [k, node] : t) {
       bool known = false;

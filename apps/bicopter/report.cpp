@@ -80,9 +80,8 @@ void add_figure(Document& doc, const std::string& caption, const Chart& chart,
 
 std::string links(const ExperimentOutcome& o, const std::string& dir) {
   std::string s = "Files: ";
-  const char* files[] = {"trace.csv", "metrics.json", "manifest.json", "angle.svg",
-                         "angle.png", "error.svg",    "error.png",     "commands.svg",
-                         "commands.png"};
+  const char* files[] = {"trace.csv", "metrics.json", "manifest.json", "angle.svg",   "angle.png",
+                         "error.svg", "error.png",    "commands.svg",  "commands.png"};
   bool first = true;
   for (const char* f : files) {
     s += (first ? "" : ", ") + std::string("[") + f + "](" + dir + "/" + f + ")";
@@ -92,9 +91,8 @@ std::string links(const ExperimentOutcome& o, const std::string& dir) {
   return s + ".";
 }
 
-const char* const kCompareMetrics[] = {"rmse_deg",          "iae_deg_s",
-                                       "steady_state_error_deg", "overshoot_pct",
-                                       "settling_time_s",   "max_abs_error_deg"};
+const char* const kCompareMetrics[] = {"rmse_deg",      "iae_deg_s",       "steady_state_error_deg",
+                                       "overshoot_pct", "settling_time_s", "max_abs_error_deg"};
 
 }  // namespace
 
@@ -143,10 +141,9 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
     doc.heading(2, id);
     doc.paragraph("**" + o.spec.title + "** — scenario [scenarios/" + id + ".toml](" + id +
                   "/manifest.json) under " + run.label +
-                  (o.result.trials > 0
-                       ? "; " + std::to_string(o.result.trials) +
-                             " trials, mean ± std (figures: trial 0)"
-                       : "") +
+                  (o.result.trials > 0 ? "; " + std::to_string(o.result.trials) +
+                                             " trials, mean ± std (figures: trial 0)"
+                                       : "") +
                   ".");
     std::vector<std::vector<std::string>> t;
     for (const MetricRow& m : kRows) {
@@ -166,9 +163,8 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
     }
     if (o.stability) {
       const StabilityCount& s = *o.stability;
-      doc.paragraph("Stable trials: " + std::to_string(s.stable) + "/" +
-                    std::to_string(s.trials) + " (hard-stop contact in " +
-                    std::to_string(s.stop_contacts) + ", final |e| ≥ " +
+      doc.paragraph("Stable trials: " + std::to_string(s.stable) + "/" + std::to_string(s.trials) +
+                    " (hard-stop contact in " + std::to_string(s.stop_contacts) + ", final |e| ≥ " +
                     fmt("%g", paper.targets.mc_final_error_deg) + "° in " +
                     std::to_string(s.final_error_misses) + ").");
     }
@@ -225,13 +221,10 @@ struct Scored {
 };
 
 double from_metrics(const ExperimentOutcome& o, const char* key) { return metric(o, key); }
-double from_effort(const ExperimentOutcome& o, const char*) {
-  return o.effort.total_variation_pct;
-}
+double from_effort(const ExperimentOutcome& o, const char*) { return o.effort.total_variation_pct; }
 double stable_pct(const ExperimentOutcome& o, const char*) {
-  return o.stability && o.stability->trials > 0
-             ? 100.0 * o.stability->stable / o.stability->trials
-             : kNaN;
+  return o.stability && o.stability->trials > 0 ? 100.0 * o.stability->stable / o.stability->trials
+                                                : kNaN;
 }
 
 const Scored kScored[] = {
@@ -265,17 +258,15 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
       if (o == nullptr) continue;
       const double v = other_value(*o);
       any = any || std::isfinite(v);
-      const double score = higher_is_better ? (std::isfinite(v) ? v : -kInf)
-                                            : worst_if_missing(v);
+      const double score = higher_is_better ? (std::isfinite(v) ? v : -kInf) : worst_if_missing(v);
       if (higher_is_better ? score > best : score < best) {
         best = score;
         best_label = runs[i].label;
       }
     }
     if (!any || best_label.empty()) return;
-    const double mine_score = higher_is_better
-                                  ? (std::isfinite(my_value) ? my_value : -kInf)
-                                  : worst_if_missing(my_value);
+    const double mine_score = higher_is_better ? (std::isfinite(my_value) ? my_value : -kInf)
+                                               : worst_if_missing(my_value);
     const std::string detail = std::string(name) + " (" + fmt(format, my_value) + " vs " +
                                fmt(format, best) + " " + unit + ", " + best_label + ")";
     if (mine_score == best) {
@@ -287,14 +278,17 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
     }
   };
   if (mine->spec.kind == ExperimentKind::MonteCarlo) {
-    judge("stable trials", "%", "%.0f", stable_pct(*mine, ""),
-          [](const ExperimentOutcome& o) { return stable_pct(o, ""); }, true);
-    judge("mean RMSE", "°", "%.4f", metric(*mine, "rmse_deg"),
-          [](const ExperimentOutcome& o) { return metric(o, "rmse_deg"); }, false);
+    judge(
+        "stable trials", "%", "%.0f", stable_pct(*mine, ""),
+        [](const ExperimentOutcome& o) { return stable_pct(o, ""); }, true);
+    judge(
+        "mean RMSE", "°", "%.4f", metric(*mine, "rmse_deg"),
+        [](const ExperimentOutcome& o) { return metric(o, "rmse_deg"); }, false);
   } else {
     for (const Scored& s : kScored) {
-      judge(s.name, s.unit, s.format, s.get(*mine, s.key),
-            [&s](const ExperimentOutcome& o) { return s.get(o, s.key); }, false);
+      judge(
+          s.name, s.unit, s.format, s.get(*mine, s.key),
+          [&s](const ExperimentOutcome& o) { return s.get(o, s.key); }, false);
     }
   }
   auto join = [](const std::vector<std::string>& v) {
@@ -315,14 +309,15 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
   doc.heading(2, "Comparison of controllers (simulation)");
   std::vector<std::string> names;
   for (const SuiteRun& r : runs) names.push_back(r.label + " (" + r.kind + ", " + r.profile + ")");
-  doc.paragraph("Every controller on the same simulated plant, trajectories, disturbances, seeds "
-                "and metrics (true bar angle). Controllers: " +
-                [&] {
-                  std::string s;
-                  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? "; " : "") + names[i];
-                  return s;
-                }() +
-                ". The sentences below are about " + runs[reference].label + ".");
+  doc.paragraph(
+      "Every controller on the same simulated plant, trajectories, disturbances, seeds "
+      "and metrics (true bar angle). Controllers: " +
+      [&] {
+        std::string s;
+        for (std::size_t i = 0; i < names.size(); ++i) s += (i ? "; " : "") + names[i];
+        return s;
+      }() +
+      ". The sentences below are about " + runs[reference].label + ".");
   doc.bullets(
       {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
        "the command window (samples under a forced-rotor disturbance left out); the RMS of the "
@@ -334,6 +329,22 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
            "tracking case; median of 21 passes. It is host time, not the ESP32's (the paper "
            "measured 387.8 µs per cycle on its ESP32)."});
 
+  if (runs.size() > 1) {
+    // The cost sentence: the reference against the cheapest other controller.
+    std::size_t cheapest = reference == 0 ? 1 : 0;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (i != reference &&
+          worst_if_missing(runs[i].update_ns) < worst_if_missing(runs[cheapest].update_ns))
+        cheapest = i;
+    }
+    const double mine = runs[reference].update_ns, best = runs[cheapest].update_ns;
+    const char* verdict = worst_if_missing(mine) < worst_if_missing(best)   ? "wins"
+                          : worst_if_missing(mine) > worst_if_missing(best) ? "loses"
+                                                                            : "ties";
+    doc.paragraph("**Cost per step**: " + runs[reference].label + " " + verdict + " (" +
+                  fmt("%.0f", mine) + " ns vs " + fmt("%.0f", best) + " ns per update, " +
+                  runs[cheapest].label + ").");
+  }
   std::vector<std::string> header = {"controller"};
   for (const Scored& s : kScored) header.push_back(std::string(s.name) + " [" + s.unit + "]");
   header.push_back("cost [ns/update]");
@@ -382,15 +393,15 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
     doc.paragraph("No Monte Carlo batch was run.");
   } else {
     doc.table({"batch", "controller", "stable", "hard-stop contacts",
-               "final |e| ≥ " + fmt("%g", paper.targets.mc_final_error_deg) + "°",
-               "RMSE [°]", "IAE [°·s]"},
+               "final |e| ≥ " + fmt("%g", paper.targets.mc_final_error_deg) + "°", "RMSE [°]",
+               "IAE [°·s]"},
               mc);
     for (const std::string& s : mc_sentences) doc.paragraph(s);
   }
 
   // Overlays.
-  for (const char* id : {"track_10", "track_20", "robust_rotor1_high", "robust_rotor2_high",
-                         "robust_alternating"}) {
+  for (const char* id :
+       {"track_10", "track_20", "robust_rotor1_high", "robust_rotor2_high", "robust_alternating"}) {
     const ExperimentOutcome* ro = runs[reference].find(id);
     if (ro == nullptr) continue;
     Chart angle{std::string(id) + ": angle, all controllers", "time [s]", "angle [deg]", {}};
@@ -411,10 +422,11 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
   }
 
   doc.heading(3, "The paper's Table 9 (literature values — not our results)");
-  doc.paragraph("Numbers as the paper reports them for other works, each on its own plant, "
-                "trajectory and metric conventions, mostly in simulation. They are not comparable "
-                "with each other or with the simulated tables above, and are kept apart from "
-                "them.");
+  doc.paragraph(
+      "Numbers as the paper reports them for other works, each on its own plant, "
+      "trajectory and metric conventions, mostly in simulation. They are not comparable "
+      "with each other or with the simulated tables above, and are kept apart from "
+      "them.");
   std::vector<std::vector<std::string>> lit;
   for (const LiteratureRow& l : paper.literature)
     lit.push_back({l.ref, l.method, l.validation, l.rmse, l.iae, l.se, l.os, l.st, l.source});
@@ -475,13 +487,13 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
       "median over 21 passes of the host wall-clock ns per controller update(), in-process";
   j["host"] = host_cpu();
   for (const SuiteRun& r : runs) {
-    nlohmann::json c = {{"label", r.label},
-                        {"profile", r.profile},
-                        {"kind", r.kind},
-                        {"update_ns_median", std::isfinite(r.update_ns)
-                                                 ? nlohmann::json(r.update_ns)
-                                                 : nlohmann::json()},
-                        {"timed_on", r.timed_on}};
+    nlohmann::json c = {
+        {"label", r.label},
+        {"profile", r.profile},
+        {"kind", r.kind},
+        {"update_ns_median",
+         std::isfinite(r.update_ns) ? nlohmann::json(r.update_ns) : nlohmann::json()},
+        {"timed_on", r.timed_on}};
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
       for (const char* k : kCompareMetrics) {

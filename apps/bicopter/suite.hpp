@@ -11,7 +11,7 @@ namespace bicopter {
 enum class ExperimentKind { Step, Tracking, Robustness, MonteCarlo };
 
 struct ExperimentSpec {
-  std::string id;     ///< scenario name; scenarios/<id>.toml
+  std::string id;  ///< scenario name; scenarios/<id>.toml
   ExperimentKind kind;
   std::string title;  ///< what the paper calls it
 };

@@ -29,8 +29,8 @@ Effort control_effort(const sim::Trace& trace);
 
 /// Median over `repeats` passes of the wall-clock time of one update() [ns], measured on this
 /// host by replaying the (reference, estimate) sequence of `trace` through a fresh copy.
-double median_update_ns(const sim::Controller& prototype, const sim::Trace& trace,
-                        double period_s, int repeats = 21);
+double median_update_ns(const sim::Controller& prototype, const sim::Trace& trace, double period_s,
+                        int repeats = 21);
 
 /// A controller profile with every suite scenario loaded under it.
 struct LoadedController {
@@ -51,7 +51,7 @@ struct ExperimentOutcome {
   ExperimentSpec spec;
   ExperimentResult result;
   Effort effort;
-  Verdict verdict;                        ///< empty for experiments without a target (the step)
+  Verdict verdict;                          ///< empty for experiments without a target (the step)
   std::optional<StabilityCount> stability;  ///< Monte Carlo batches
 };
 

@@ -83,8 +83,7 @@ std::string render_svg(const Chart& c) {
 
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\" width=\"" +
                   std::to_string(c.width) + "\" height=\"" + std::to_string(c.height) +
-                  "\" viewBox=\"0 0 " + std::to_string(c.width) + " " +
-                  std::to_string(c.height) +
+                  "\" viewBox=\"0 0 " + std::to_string(c.width) + " " + std::to_string(c.height) +
                   "\" font-family=\"sans-serif\" font-size=\"11\">\n<title>" + escape(c.title) +
                   "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s += "<text x=\"" + fmt("%.1f", left + pw / 2) +
@@ -92,9 +91,9 @@ std::string render_svg(const Chart& c) {
   // Grid and tick labels.
   for (double y = yr.lo; y <= yr.hi + 0.5 * ystep; y += ystep) {
     const std::string yy = fmt("%.1f", py(y));
-    s += "<line x1=\"" + fmt("%.1f", left) + "\" x2=\"" + fmt("%.1f", left + pw) + "\" y1=\"" +
-         yy + "\" y2=\"" + yy + "\" stroke=\"#ddd\"/>\n<text x=\"" + fmt("%.1f", left - 4) +
-         "\" y=\"" + yy + "\" dy=\"4\" text-anchor=\"end\">" +
+    s += "<line x1=\"" + fmt("%.1f", left) + "\" x2=\"" + fmt("%.1f", left + pw) + "\" y1=\"" + yy +
+         "\" y2=\"" + yy + "\" stroke=\"#ddd\"/>\n<text x=\"" + fmt("%.1f", left - 4) + "\" y=\"" +
+         yy + "\" dy=\"4\" text-anchor=\"end\">" +
          fmt("%g", std::fabs(y) < 1e-9 * ystep ? 0.0 : y) + "</text>\n";
   }
   for (double x = std::ceil(xr.lo / xstep) * xstep; x <= xr.hi + 1e-9 * xstep; x += xstep) {
@@ -104,8 +103,7 @@ std::string render_svg(const Chart& c) {
          fmt("%.1f", top + ph + 14) + "\" text-anchor=\"middle\">" + fmt("%g", x) + "</text>\n";
   }
   s += "<rect x=\"" + fmt("%.1f", left) + "\" y=\"" + fmt("%.1f", top) + "\" width=\"" +
-       fmt("%.1f", pw) + "\" height=\"" + fmt("%.1f", ph) +
-       "\" fill=\"none\" stroke=\"#444\"/>\n";
+       fmt("%.1f", pw) + "\" height=\"" + fmt("%.1f", ph) + "\" fill=\"none\" stroke=\"#444\"/>\n";
   s += "<text x=\"" + fmt("%.1f", left + pw / 2) + "\" y=\"" + std::to_string(c.height - 8) +
        "\" text-anchor=\"middle\">" + escape(c.x_label) + "</text>\n";
   s += "<text transform=\"translate(14," + fmt("%.1f", top + ph / 2) +
@@ -132,6 +130,12 @@ std::string render_svg(const Chart& c) {
       points += fmt("%.1f", px(ser.x[k])) + "," + fmt("%.1f", py(ser.y[k]));
     }
     flush();
+  }
+  if (!c.series.empty()) {
+    s += "<rect x=\"" + fmt("%.1f", left + pw - 156) + "\" y=\"" + fmt("%.1f", top + 3) +
+         "\" width=\"152\" height=\"" +
+         fmt("%.1f", 14.0 * static_cast<double>(c.series.size()) + 4) +
+         "\" fill=\"white\" fill-opacity=\"0.85\"/>\n";
   }
   for (std::size_t i = 0; i < c.series.size(); ++i) {
     const double ly = top + 12 + 14.0 * static_cast<double>(i);

@@ -75,8 +75,7 @@ std::vector<Event> disturbance_events(const sim::DisturbanceSpec& d, double end_
   return events;
 }
 
-Verdict check_robustness(const sim::Trace& tr, const std::vector<Event>& events,
-                         const Targets& t) {
+Verdict check_robustness(const sim::Trace& tr, const std::vector<Event>& events, const Targets& t) {
   Verdict v;
   if (events.empty() || tr.size() == 0) {
     v.checks.push_back({"a disturbance to recover from", kNaN, false});

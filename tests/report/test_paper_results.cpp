@@ -49,10 +49,11 @@ std::string first_error(const std::string& text) {
 }
 
 TEST(PaperResults, BadFilesNameTheLineAndColumn) {
-  const std::string targets = "[targets]\ntracking_rmse_deg = 0.2\ntracking_overshoot_pct = 2\n"
-                              "tracking_steady_state_error_deg = 0.4\n"
-                              "tracking_max_abs_error_deg = 0.8\nrobust_max_deviation_deg = 3\n"
-                              "mc_final_error_deg = 1\nreturn_band_deg = 1\nreturn_hold_s = 1\n";
+  const std::string targets =
+      "[targets]\ntracking_rmse_deg = 0.2\ntracking_overshoot_pct = 2\n"
+      "tracking_steady_state_error_deg = 0.4\n"
+      "tracking_max_abs_error_deg = 0.8\nrobust_max_deviation_deg = 3\n"
+      "mc_final_error_deg = 1\nreturn_band_deg = 1\nreturn_hold_s = 1\n";
   EXPECT_EQ(first_error(targets), "no error");
   EXPECT_EQ(first_error("[experiment.a]\nrmse_deg = { value = 1 }\n" + targets),
             ":2:12: error: experiment.a.rmse_deg: every reported number needs a source");
@@ -60,7 +61,8 @@ TEST(PaperResults, BadFilesNameTheLineAndColumn) {
             ":2:8: error: unknown metric 'experiment.a.rmse'");
   EXPECT_EQ(first_error("[experiment.a]\nrmse_deg = { value = \"1\", source = \"x\" }\n" + targets),
             ":2:22: error: experiment.a.rmse_deg.value: expected a number");
-  EXPECT_EQ(first_error("[paper]\ncitation = \"x\"\n"), ":1:1: error: the [targets] table is missing");
+  EXPECT_EQ(first_error("[paper]\ncitation = \"x\"\n"),
+            ":1:1: error: the [targets] table is missing");
   EXPECT_EQ(first_error("[targets]\ntracking_rmse_deg = 0.2\n"),
             ":1:1: error: targets.tracking_overshoot_pct is missing");
   EXPECT_EQ(first_error("x = = 1").rfind(":1:5: error: malformed TOML: ", 0), 0u);

@@ -6,9 +6,9 @@
 
 #include "document.hpp"
 #include "report.hpp"
-#include "svg_chart.hpp"
 #include "suite.hpp"
 #include "suite_run.hpp"
+#include "svg_chart.hpp"
 
 namespace {
 
@@ -19,8 +19,9 @@ TEST(Document, InlineLinksBoldAndEscaping) {
   d.heading(2, "track_10");
   d.table({"a", "b|c"}, {{"1", "2"}});
   d.figure("cap", "<svg xmlns=\"http://www.w3.org/2000/svg\"></svg>\n", "figures/f.svg");
-  EXPECT_EQ(d.markdown(), "## track_10\n\n| a | b\\|c |\n| --- | --- |\n| 1 | 2 |\n\n"
-                          "![cap](figures/f.svg)\n\n");
+  EXPECT_EQ(d.markdown(),
+            "## track_10\n\n| a | b\\|c |\n| --- | --- |\n| 1 | 2 |\n\n"
+            "![cap](figures/f.svg)\n\n");
   const std::string html = d.html("t");
   EXPECT_NE(html.find("<h2 id=\"track_10\">track_10</h2>"), std::string::npos);
   EXPECT_NE(html.find("<figure>\n<svg"), std::string::npos);  // inline, not an external file
@@ -71,9 +72,7 @@ class Constant final : public sim::Controller {
     return {{50.0 + r - y, 50.0}};
   }
   sim::ControllerStatus status() const noexcept override { return {}; }
-  std::unique_ptr<sim::Controller> clone() const override {
-    return std::make_unique<Constant>();
-  }
+  std::unique_ptr<sim::Controller> clone() const override { return std::make_unique<Constant>(); }
 };
 
 TEST(Effort, UpdateTimingIsAPositiveFiniteMedian) {
@@ -86,17 +85,16 @@ TEST(Effort, UpdateTimingIsAPositiveFiniteMedian) {
   EXPECT_TRUE(std::isnan(bicopter::median_update_ns(Constant{}, sim::Trace{}, 0.02)));
 }
 
-bicopter::SuiteRun run(const std::string& label, const std::string& kind, double rmse,
-                       double os) {
+bicopter::SuiteRun run(const std::string& label, const std::string& kind, double rmse, double os) {
   bicopter::SuiteRun r;
   r.label = label;
   r.kind = kind;
   r.profile = label + ".toml";
   bicopter::ExperimentOutcome o;
   o.spec = bicopter::paper_suite()[1];  // track_10
-  o.result.metrics = {{"rmse_deg", rmse},          {"iae_deg_s", 1.0},
-                      {"steady_state_error_deg", 0.1}, {"overshoot_pct", os},
-                      {"settling_time_s", nullptr}, {"max_abs_error_deg", 0.5}};
+  o.result.metrics = {
+      {"rmse_deg", rmse},    {"iae_deg_s", 1.0},           {"steady_state_error_deg", 0.1},
+      {"overshoot_pct", os}, {"settling_time_s", nullptr}, {"max_abs_error_deg", 0.5}};
   o.effort.total_variation_pct = 10.0;
   r.outcomes.push_back(o);
   return r;

@@ -60,10 +60,18 @@ TEST_F(Reproduce, SummaryHasEveryExperimentItsMetricsAndComputedVerdicts) {
   nlohmann::json s;
   std::ifstream(out / "summary.json") >> s;
   EXPECT_EQ(s["note"], "simulated on a reconstructed plant, not hardware measurements");
-  const char* ids[] = {"step_10",          "track_10",           "track_12",
-                       "track_15",         "track_17",           "track_20",
-                       "robust_rotor1_high", "robust_rotor2_high", "robust_alternating",
-                       "mc_track_10",      "mc_track_20",        "mc_step_10"};
+  const char* ids[] = {"step_10",
+                       "track_10",
+                       "track_12",
+                       "track_15",
+                       "track_17",
+                       "track_20",
+                       "robust_rotor1_high",
+                       "robust_rotor2_high",
+                       "robust_alternating",
+                       "mc_track_10",
+                       "mc_track_20",
+                       "mc_step_10"};
   ASSERT_EQ(s["experiments"].size(), std::size(ids));
   for (const char* id : ids) {
     const nlohmann::json& e = s["experiments"][id];
@@ -142,9 +150,9 @@ TEST_F(Reproduce, BadControllerExitsTwoAndWritesNothing) {
 TEST_F(Reproduce, CompareRunsEachProfileAndSaysWhereTskWinsAndLoses) {
   const fs::path out = dir_ / "cmp";
   const std::string c = std::string(BICOPTER_SOURCE_DIR) + "/controllers/";
-  const Result r = run("compare --quiet --out " + out.string() + kRoot + " --controller " + c +
-                       "pid.toml --controller " + c +
-                       "initial_tsk.toml --experiments track_10,mc_step_10");
+  const Result r =
+      run("compare --quiet --out " + out.string() + kRoot + " --controller " + c +
+          "pid.toml --controller " + c + "initial_tsk.toml --experiments track_10,mc_step_10");
   ASSERT_EQ(r.code, 0) << r.output;
   nlohmann::json j;
   std::ifstream(out / "compare.json") >> j;
@@ -155,8 +163,8 @@ TEST_F(Reproduce, CompareRunsEachProfileAndSaysWhereTskWinsAndLoses) {
     EXPECT_GT(ctl["update_ns_median"].get<double>(), 0.0);
     EXPECT_EQ(ctl["experiments"]["mc_step_10"]["trials"], 50);
     EXPECT_TRUE(ctl["experiments"]["track_10"].contains("effort_total_variation_pct"));
-    EXPECT_TRUE(fs::exists(out / "compare" / ctl["label"].get<std::string>() / "track_10" /
-                           "trace.csv"));
+    EXPECT_TRUE(
+        fs::exists(out / "compare" / ctl["label"].get<std::string>() / "track_10" / "trace.csv"));
   }
   std::ifstream md(out / "compare.md");
   std::string text, line;

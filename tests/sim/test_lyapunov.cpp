@@ -11,9 +11,9 @@
 namespace {
 
 sim::TrialResult track_10(const std::vector<std::string>& overrides) {
-  const sim::Scenario s = sim::load_scenario(
-      std::string(BICOPTER_SOURCE_DIR) + "/scenarios/track_10.toml", overrides,
-      {std::string(BICOPTER_SOURCE_DIR) + "/controllers/pid.toml"});
+  const sim::Scenario s =
+      sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/scenarios/track_10.toml", overrides,
+                         {std::string(BICOPTER_SOURCE_DIR) + "/controllers/pid.toml"});
   auto c = sim::make_controller(s);
   return sim::run_trial(s.config, *c);
 }
