@@ -27,8 +27,11 @@ target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplu
 target_compile_definitions(bicopter_report PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")
 
-add_executable(bicopter main.cpp run_command.cpp)
-target_link_libraries(bicopter PRIVATE bicopter_report bicopter::sim bicopter::interop_cli
-                                       CLI11::CLI11 project_warnings)
+# rig_command + serial_port: `bicopter rig`, over the firmware's link codec (bicopter::link).
+add_executable(bicopter main.cpp run_command.cpp design_command.cpp rig_command.cpp
+                        serial_port.cpp)
+target_link_libraries(bicopter PRIVATE bicopter_report bicopter::sim bicopter::design
+                                       bicopter::interop_cli bicopter::link CLI11::CLI11
+                                       project_warnings)
 target_compile_definitions(bicopter PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")

@@ -5,11 +5,15 @@
 //   bicopter compare [--out DIR] [--controller PROFILE]... [--threads N] [--quiet]
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
+//   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
+//   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "design_command.hpp"
 #include "fis_command.hpp"
 #include "report_command.hpp"
+#include "rig_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 
@@ -105,6 +109,10 @@ int main(int argc, char** argv) {
   CLI::App* keys_cmd =
       app.add_subcommand("keys", "List every scenario key with its type and default.");
   CLI::App* fis_cmd = bicopter::interop::add_fis_command(app);
+  int design_exit = 0;
+  CLI::App* design_cmd = add_design_command(app, design_exit);
+  bicopter::RigOptions rig;
+  CLI::App* rig_cmd = bicopter::add_rig_command(app, rig);
 
   try {
     app.parse(argc, argv);
@@ -122,5 +130,7 @@ int main(int argc, char** argv) {
   if (reproduce_cmd->parsed()) return bicopter::reproduce_command(reproduce);
   if (compare_cmd->parsed()) return bicopter::compare_command(compare);
   if (fis_cmd->parsed()) return 0;  // its subcommands ran during parsing
+  if (design_cmd->parsed()) return design_exit;
+  if (rig_cmd->parsed()) return bicopter::rig_command(rig);
   return run_command(run);
 }

@@ -51,3 +51,34 @@ if(TARGET bicopter::sim)
     BICOPTER_MODELS_DIR="${BICOPTER_FIRMWARE_DIR}/../models")
   gtest_discover_tests(firmware_sim_parity_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
+
+# Software in the loop: the firmware against the simulator's plant through its own drivers,
+# compared with the pure simulation on the paper's cases, and flights driven by command lines.
+if(TARGET bicopter::fw_sil)
+  add_executable(firmware_sil_tests test_sil.cpp)
+  target_link_libraries(firmware_sil_tests PRIVATE bicopter::fw_sil project_warnings
+                                                   GTest::gtest_main)
+  target_compile_definitions(firmware_sil_tests PRIVATE
+    BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios")
+  gtest_discover_tests(firmware_sil_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+endif()
+
+# The chain over a pseudo-terminal: bicopter-sil and `bicopter rig` as separate processes.
+if(TARGET bicopter-sil AND TARGET bicopter)
+  add_executable(firmware_sil_pty_tests test_sil_pty.cpp)
+  target_link_libraries(firmware_sil_pty_tests PRIVATE bicopter::link project_warnings
+                                                       GTest::gtest_main)
+  target_compile_definitions(firmware_sil_pty_tests PRIVATE
+    BICOPTER_EXE="$<TARGET_FILE:bicopter>" BICOPTER_SIL_EXE="$<TARGET_FILE:bicopter-sil>")
+  add_dependencies(firmware_sil_pty_tests bicopter bicopter-sil)
+  gtest_discover_tests(firmware_sil_pty_tests TEST_PREFIX "firmware."
+                       PROPERTIES LABELS integration TIMEOUT 30)
+endif()
+
+# `bicopter rig` on a port that does not exist: a message and exit code 1.
+if(TARGET bicopter)
+  add_test(NAME firmware.rig_cannot_open_port
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bicopter>
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/rig_cannot_open_port.cmake")
+  set_tests_properties(firmware.rig_cannot_open_port PROPERTIES LABELS integration)
+endif()
