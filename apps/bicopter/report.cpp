@@ -166,7 +166,13 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
       doc.paragraph("Stable trials: " + std::to_string(s.stable) + "/" + std::to_string(s.trials) +
                     " (hard-stop contact in " + std::to_string(s.stop_contacts) + ", final |e| ≥ " +
                     fmt("%g", paper.targets.mc_final_error_deg) + "° in " +
-                    std::to_string(s.final_error_misses) + ").");
+                    std::to_string(s.final_error_misses) +
+                    "). On the estimate (what the rig's IMU would show) the final |e| is below " +
+                    fmt("%g", paper.targets.mc_final_error_deg) + "° in " +
+                    std::to_string(o.estimate_final_within) + "/" + std::to_string(s.trials) +
+                    " trials; the difference between the two counts is the estimate's own error "
+                    "(randomised accelerometer offset, gyro bias), which no controller fed by "
+                    "the estimate can remove.");
     }
     const auto e = paper.experiments.find(id);
     if (e != paper.experiments.end() && !e->second.notes.empty()) {
@@ -458,7 +464,8 @@ nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) 
       e["stability"] = {{"stable", o.stability->stable},
                         {"trials", o.stability->trials},
                         {"stop_contacts", o.stability->stop_contacts},
-                        {"final_error_misses", o.stability->final_error_misses}};
+                        {"final_error_misses", o.stability->final_error_misses},
+                        {"estimate_final_error_within", o.estimate_final_within}};
     }
     nlohmann::json p = nlohmann::json::object();
     const auto pe = paper.experiments.find(o.spec.id);

@@ -13,7 +13,7 @@
 
 namespace bicopter {
 
-const char* const kDefaultReportController = "controllers/initial_tsk.toml";
+const char* const kDefaultReportController = "controllers/paper_tsk.toml";
 
 namespace fs = std::filesystem;
 
