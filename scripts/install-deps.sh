@@ -15,6 +15,8 @@ packages=(
   libtomlplusplus-dev libeigen3-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
   # the tuner (bicopter tune)
   libnlopt-cxx-dev
+  # the report's HTML check (headless rendering)
+  chromium
 )
 
 missing=()

@@ -35,6 +35,7 @@ add_subdirectory(interop)    # FLL, FIS, FLD and codegen
 add_subdirectory(design)     # control-curve design tool
 add_subdirectory(baselines)  # PID, LQR and pole-placement baselines
 add_subdirectory(tune)       # bicopter tune (NLopt)
+add_subdirectory(report)     # reproduce and compare
 
 # The Arduino example, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)

@@ -9,6 +9,8 @@ void Trace::reserve(std::size_t n) {
         &thrust_n[0], &thrust_n[1], &disturbance_torque_n_m}) {
     v->reserve(n);
   }
+  for (auto* v : {&energy_j, &energy_rate_w, &ctrl_error_rate_deg_s, &ctrl_error_integral_deg_s})
+    v->reserve(n);
   ctrl_saturated.reserve(n);
   forced.reserve(n);
   dropout.reserve(n);
