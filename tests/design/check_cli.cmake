@@ -40,3 +40,21 @@ file(READ "${model}" after)
 if(NOT after STREQUAL good)
   message(FATAL_ERROR "a failed design changed the existing model")
 endif()
+
+# The firmware's default model is generated from the same design.
+execute_process(COMMAND "${BICOPTER}" design models/paper_tsk.design.toml
+                        --out "${WORK_DIR}/again.toml"
+                        --firmware-header "${WORK_DIR}/paper_tsk_model.hpp"
+                WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "design --firmware-header failed (${rc}): ${err}")
+endif()
+file(READ "${WORK_DIR}/paper_tsk_model.hpp" header)
+file(READ "${SOURCE_DIR}/firmware/core/models/paper_tsk_model.hpp" shipped_header)
+string(REPLACE "${WORK_DIR}/paper_tsk_model.hpp" "firmware/core/models/paper_tsk_model.hpp"
+       header "${header}")
+if(NOT header STREQUAL shipped_header)
+  message(FATAL_ERROR "firmware/core/models/paper_tsk_model.hpp is stale: regenerate it with "
+                      "bicopter design models/paper_tsk.design.toml --out models/paper_tsk.toml "
+                      "--firmware-header firmware/core/models/paper_tsk_model.hpp")
+endif()

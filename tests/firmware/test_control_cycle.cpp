@@ -86,21 +86,36 @@ TEST(TskLaw, EvaluatesAnErrorOnlyModelLikeTheLibrary) {
 TEST(TskLaw, DefaultModelHoversAndAddsRateAndIntegralTerms) {
   TskLaw law;
   ASSERT_EQ(law.configure(kDefaultModel), tsk::Status::Ok);
+  const auto& z = kDefaultModel.rule[7];     // Z, alone at e = 0
+  const auto& sp = kDefaultModel.rule[9];    // SP, alone at its peak e = 0.5°
+  const auto& msp = kDefaultModel.rule[10];  // MSP, peak at 1°
+  ASSERT_FLOAT_EQ(kDefaultModel.peak_deg[9], 0.5f);
+  ASSERT_FLOAT_EQ(kDefaultModel.peak_deg[10], 1.0f);
   const RotorCommand level = law.update(0.0f, 0.0f, 0.02f);
-  EXPECT_FLOAT_EQ(level.u1_pct, 50.0f);
-  EXPECT_FLOAT_EQ(level.u2_pct, 50.0f);
-  // A constant 0.5° error: 15 %/° on rotor 1, -15.75 %/° on rotor 2, plus the integral.
+  EXPECT_NEAR(level.u1_pct, z[0].offset_pct, 1e-4f);
+  EXPECT_NEAR(level.u2_pct, z[1].offset_pct, 1e-4f);
+  // A constant 0.5° error: SP's line on each rotor, plus the integral term of one sample.
   law.reset();
   RotorCommand c = law.update(deg_to_rad(0.5f), 0.0f, 0.02f);
-  EXPECT_NEAR(c.u1_pct, 50.0f + 15.0f * 0.5f + 7.5f * 0.01f, 1e-3f);
-  EXPECT_NEAR(c.u2_pct, 50.0f - 15.75f * 0.5f - 7.875f * 0.01f, 1e-3f);
+  EXPECT_NEAR(
+      c.u1_pct,
+      sp[0].offset_pct + sp[0].error_pct_per_deg * 0.5f + sp[0].integral_pct_per_deg_s * 0.01f,
+      1e-3f);
+  EXPECT_NEAR(
+      c.u2_pct,
+      sp[1].offset_pct + sp[1].error_pct_per_deg * 0.5f + sp[1].integral_pct_per_deg_s * 0.01f,
+      1e-3f);
   c = law.update(deg_to_rad(0.5f), 0.0f, 0.02f);
   EXPECT_NEAR(law.signals().integral, 0.02f, 1e-6f);
-  EXPECT_NEAR(c.u1_pct, 50.0f + 7.5f + 7.5f * 0.02f, 1e-3f);
-  // The error growing by 0.1° per sample: ė = 5 °/s times 5 %/(°/s).
+  // e = 0.6° lies between SP and MSP (degrees 0.8 and 0.2), growing 0.1° per sample: ė = 5 °/s.
   c = law.update(deg_to_rad(0.6f), 0.0f, 0.02f);
   EXPECT_NEAR(law.signals().rate, 5.0f, 1e-3f);
-  EXPECT_NEAR(c.u1_pct, 50.0f + 15.0f * 0.6f + 5.0f * 5.0f + 7.5f * law.signals().integral, 2e-3f);
+  const float curve = 0.8f * (sp[0].offset_pct + sp[0].error_pct_per_deg * 0.6f) +
+                      0.2f * (msp[0].offset_pct + msp[0].error_pct_per_deg * 0.6f);
+  EXPECT_NEAR(c.u1_pct,
+              curve + sp[0].rate_pct_per_deg_s * 5.0f +
+                  sp[0].integral_pct_per_deg_s * law.signals().integral,
+              2e-3f);
 }
 
 TEST(TskLaw, ClampsToTheWindowAndFreezesTheIntegralWhileSaturated) {

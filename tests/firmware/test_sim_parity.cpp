@@ -1,6 +1,7 @@
 // The firmware's TSK against the simulator's: the same model file, the same arithmetic.
 //
-// The firmware flies models/initial_tsk.toml transcribed into firmware/core/models/
+// The firmware flies models/paper_tsk.toml, generated into firmware/core/models/ by
+// `bicopter design --firmware-header`
 // (float, PartitionEngine with constant consequents for the rate and integral gains); the
 // simulator loads the TOML itself (double, general tsk::Engine with three inputs). Every
 // number must match, and so must the two controllers' duties over long random runs: the
@@ -24,10 +25,10 @@ namespace fw {
 namespace {
 
 sim::TskModel load() {
-  return sim::load_tsk_model(std::string(BICOPTER_MODELS_DIR) + "/initial_tsk.toml");
+  return sim::load_tsk_model(std::string(BICOPTER_MODELS_DIR) + "/paper_tsk.toml");
 }
 
-TEST(SimParity, DefaultModelIsModelsInitialTsk) {
+TEST(SimParity, DefaultModelIsModelsPaperTsk) {
   const sim::TskModel m = load();
   const TskModel& f = kDefaultModel;
   ASSERT_EQ(m.rules.size(), kTskTerms);
