@@ -21,6 +21,7 @@ add_library(bicopter_report STATIC
   document.cpp
   suite_run.cpp
   report.cpp
+  estimator_section.cpp
   report_command.cpp)
 target_include_directories(bicopter_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplusplus PRIVATE project_warnings)

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "estimator_section.hpp"
 #include "report.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/output.hpp"
@@ -66,6 +67,7 @@ void make_labels_unique(std::vector<LoadedController>& cs) {
 struct Loaded {
   PaperResults paper;
   std::vector<LoadedController> controllers;
+  LoadedController sensitivity;  ///< the first controller, tracking cases, kalman_bias estimator
 };
 
 // All input is read and checked here, before any output exists.
@@ -83,7 +85,19 @@ Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles
   for (const std::string& p : profiles)
     l.controllers.push_back(load_controller(p, o.root, experiments));
   make_labels_unique(l.controllers);
+  std::vector<ExperimentSpec> tracking;
+  for (const ExperimentSpec& e : experiments) {
+    if (e.kind == ExperimentKind::Tracking) tracking.push_back(e);
+  }
+  if (!profiles.empty()) {
+    l.sensitivity = load_controller(profiles.front(), o.root, tracking, kalman_bias_overrides());
+  }
   return l;
+}
+
+SuiteRun run_estimator_sensitivity(const Loaded& l, const ReportOptions& o) {
+  if (l.sensitivity.experiments.empty()) return {};
+  return run_suite(l.sensitivity, l.paper.targets, o.threads, nullptr);
 }
 
 class Progress {
@@ -199,6 +213,9 @@ int reproduce_command(const ReportOptions& o) {
                   " Runs and report took " + fixed(seconds, "%.1f") +
                   " s on this host. Machine-readable: [summary.json](summary.json).");
     add_reproduce_sections(doc, main, l.paper);
+    const SuiteRun kalman = run_estimator_sensitivity(l, o);
+    write_runs(dir.path(), kalman, l.sensitivity, "sensitivity/kalman_bias", false);
+    add_estimator_section(doc, main, kalman);
     add_comparison_sections(doc, runs, 0, l.paper, true);
     write_document(dir.path(), doc, "report",
                    "bicopter-tsk: the paper's experiments in simulation");
@@ -210,6 +227,9 @@ int reproduce_command(const ReportOptions& o) {
         {"targets_source", l.paper.targets_source},
         {"wall_time_s", seconds},
         {"experiments", experiments_json(main, l.paper)},
+        {"estimator_sensitivity",
+         {{"overrides", kalman_bias_overrides()},
+          {"experiments", experiments_json(kalman, l.paper)}}},
         {"comparison", comparison_json(runs, 0)}};
     write_text_file((fs::path(dir.path()) / "summary.json").string(), summary.dump(2) + "\n");
     dir.commit();

@@ -42,10 +42,11 @@ struct LoadedController {
   std::vector<std::unique_ptr<sim::Controller>> controllers;
 };
 
-/// Loads `root`/scenarios/<id>.toml for each experiment with `profile` applied.
-/// Throws sim::InputError.
+/// Loads `root`/scenarios/<id>.toml for each experiment with `profile` and then `overrides`
+/// applied. Throws sim::InputError.
 LoadedController load_controller(const std::string& profile, const std::string& root,
-                                 const std::vector<ExperimentSpec>& experiments);
+                                 const std::vector<ExperimentSpec>& experiments,
+                                 const std::vector<std::string>& overrides = {});
 
 struct ExperimentOutcome {
   ExperimentSpec spec;
