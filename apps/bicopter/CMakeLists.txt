@@ -22,9 +22,11 @@ add_library(bicopter_report STATIC
   suite_run.cpp
   report.cpp
   estimator_section.cpp
+  design_section.cpp
   report_command.cpp)
 target_include_directories(bicopter_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplusplus PRIVATE project_warnings)
+target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplusplus
+                                      PRIVATE bicopter::design project_warnings)
 target_compile_definitions(bicopter_report PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")
 

@@ -14,9 +14,9 @@
 
 #include "design_command.hpp"
 #include "fis_command.hpp"
+#include "mamdani_fll_command.hpp"
 #include "report_command.hpp"
 #include "rig_command.hpp"
-#include "mamdani_fll_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 #include "tune_command.hpp"

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "design_section.hpp"
 #include "estimator_section.hpp"
 #include "report.hpp"
 #include "sim/diagnostics.hpp"
@@ -216,6 +217,17 @@ int reproduce_command(const ReportOptions& o) {
     const SuiteRun kalman = run_estimator_sensitivity(l, o);
     write_runs(dir.path(), kalman, l.sensitivity, "sensitivity/kalman_bias", false);
     add_estimator_section(doc, main, kalman);
+    const LoadedController& reference = l.controllers.front();
+    if (!reference.scenarios.empty()) {
+      const std::string design = design_file_of(reference.scenarios.front().model_file);
+      if (!design.empty()) {
+        const fs::path scratch = fs::path(dir.path()) / "design";
+        fs::create_directories(scratch);
+        std::string message;
+        if (!add_design_section(doc, design, scratch.string(), message))
+          std::fprintf(stderr, "warning: design figures: %s\n", message.c_str());
+      }
+    }
     add_comparison_sections(doc, runs, 0, l.paper, true);
     write_document(dir.path(), doc, "report",
                    "bicopter-tsk: the paper's experiments in simulation");

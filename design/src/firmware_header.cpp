@@ -37,8 +37,8 @@ std::vector<double> partition_peaks(const sim::TskModel& m) {
     } else {
       want = tsk::triangle(p[i - 1], p[i], p[i + 1]);
     }
-    if (t.shape != want.shape || t.a != want.a || t.b != want.b || t.c != want.c ||
-        t.d != want.d || t.height != want.height)
+    if (t.shape != want.shape || t.a != want.a || t.b != want.b || t.c != want.c || t.d != want.d ||
+        t.height != want.height)
       return {};
   }
   return p;
@@ -49,10 +49,12 @@ std::vector<double> partition_peaks(const sim::TskModel& m) {
 bool firmware_header(const sim::TskModel& m, const std::string& symbol, const std::string& guard,
                      const std::string& provenance, std::string& text, std::string& why) {
   constexpr std::size_t kTerms = 15;  // fw::kTskTerms
-  const std::vector<double> peaks = m.rules.size() == kTerms ? partition_peaks(m) : std::vector<double>{};
+  const std::vector<double> peaks =
+      m.rules.size() == kTerms ? partition_peaks(m) : std::vector<double>{};
   if (peaks.empty()) {
-    why = "the firmware holds 15 terms forming an ordered partition (left shoulder, triangles "
-          "between neighbouring peaks, right shoulder); this layout is not one";
+    why =
+        "the firmware holds 15 terms forming an ordered partition (left shoulder, triangles "
+        "between neighbouring peaks, right shoulder); this layout is not one";
     return false;
   }
   if (m.input_min_deg != -m.input_max_deg) {
@@ -63,7 +65,8 @@ bool firmware_header(const sim::TskModel& m, const std::string& symbol, const st
   out << "// " << provenance << "\n//\n// Generated from the model '" << m.name
       << "'; edit the design file and regenerate, not this file.\n"
       << "#ifndef " << guard << "\n#define " << guard << "\n\n#include \"../tsk_model.hpp\"\n\n"
-      << "namespace fw {\n\n// {offset %, % per deg, % per deg/s, % per deg·s} for rotor 1, rotor 2.\n"
+      << "namespace fw {\n\n// {offset %, % per deg, % per deg/s, % per deg·s} for rotor 1, rotor "
+         "2.\n"
       << "// clang-format off\n"
       << "inline constexpr TskModel " << symbol << " = {\n    " << f(m.input_max_deg) << ",\n    {";
   for (std::size_t i = 0; i < kTerms; ++i) out << (i ? ", " : "") << f(peaks[i]);
@@ -79,8 +82,8 @@ bool firmware_header(const sim::TskModel& m, const std::string& symbol, const st
   }
   out << "    },\n    {" << f(m.fallback_duty_pct[0]) << ", " << f(m.fallback_duty_pct[1])
       << "},\n    " << f(m.rate_filter_s) << ",\n    " << f(m.integral_limit_deg_s) << ",\n    "
-      << f(std::min(m.integral_band_deg, 1e9)) << ",\n};\n// clang-format on\n\n}  // namespace fw\n\n#endif  // "
-      << guard << "\n";
+      << f(std::min(m.integral_band_deg, 1e9))
+      << ",\n};\n// clang-format on\n\n}  // namespace fw\n\n#endif  // " << guard << "\n";
   text = out.str();
   return true;
 }

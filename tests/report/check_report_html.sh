@@ -17,8 +17,13 @@ check='<script>
   figures.forEach(function (f, i) {
     var svg = f.querySelector("svg"), img = f.querySelector("img"), ok = false;
     if (svg) {
-      var r = svg.getBoundingClientRect(), lines = svg.querySelectorAll("polyline");
-      ok = r.width > 10 && r.height > 10 && lines.length > 0;
+      // Our charts draw polylines (every one must have extent); gnuplot draws paths (at
+      // least one outside <defs> must).
+      var r = svg.getBoundingClientRect(), lines = svg.querySelectorAll("polyline"), drawn = 0;
+      svg.querySelectorAll("path").forEach(function (p) {
+        if (!p.closest("defs") && p.getBBox().width > 0) drawn++;
+      });
+      ok = r.width > 10 && r.height > 10 && (lines.length > 0 || drawn > 0);
       lines.forEach(function (l) { ok = ok && l.getBBox().width > 0; });
     } else if (img) {
       ok = img.complete && img.naturalWidth > 0;

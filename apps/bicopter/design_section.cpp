@@ -1,0 +1,76 @@
+#include "design_section.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "design/design.hpp"
+
+namespace bicopter {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string pct(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g %%", x);
+  return buf;
+}
+
+// gnuplot's SVG without its XML prologue, so it can sit inline in HTML.
+std::string inline_svg(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  const std::size_t start = text.find("<svg");
+  return start == std::string::npos ? "" : text.substr(start);
+}
+
+}  // namespace
+
+std::string design_file_of(const std::string& model_file) {
+  const fs::path m(model_file);
+  if (m.extension() != ".toml") return "";
+  const fs::path d = m.parent_path() / (m.stem().string() + ".design.toml");
+  std::error_code ec;
+  return fs::is_regular_file(d, ec) ? d.lexically_normal().string() : "";
+}
+
+bool add_design_section(Document& doc, const std::string& design_file,
+                        const std::string& scratch_dir, std::string& message) {
+  const design::Design d = design::load_design(design_file);
+  const design::DesignResult r = design::run_design(d);
+  doc.heading(2, "The controller's design (paper Figures 8–10)");
+  doc.paragraph("Designed by control curves with `bicopter design " + design_file +
+                "` (fit: " + design::to_string(d.fit) +
+                "; rationale in docs/design.md): " + std::to_string(d.header.rules.size()) +
+                " membership functions on e, one rule per term and rotor with a linear "
+                "consequent, the consequents computed from each rotor's curve. The gap is "
+                "between the realised TSK curve and the designed one, over the input range.");
+  std::vector<std::vector<std::string>> rows;
+  for (int j = 0; j < 2; ++j) {
+    rows.push_back(
+        {"rotor " + std::to_string(j + 1),
+         pct(r.local_gap[j].rms_pct) + " / " + pct(r.local_gap[j].max_pct),
+         pct(r.least_squares_gap[j].rms_pct) + " / " + pct(r.least_squares_gap[j].max_pct)});
+  }
+  doc.table({"curve", "local rule: RMS / max gap", "least squares: RMS / max gap"}, rows);
+  const bool rendered = design::write_design_figures(d, r, scratch_dir, message);
+  if (!rendered) return false;
+  const fs::path dir(scratch_dir);
+  doc.figure("membership functions of e (Figure 8)", inline_svg(dir / "membership.svg"),
+             "figures/design_membership.svg");
+  for (int j = 1; j <= 2; ++j) {
+    const std::string n = std::to_string(j);
+    doc.figure("rotor " + n + ": designed and realised control curves (Figure " +
+                   std::to_string(8 + j) + ")",
+               inline_svg(dir / ("curve_rotor" + n + ".svg")),
+               "figures/design_curve_rotor" + n + ".svg");
+  }
+  return true;
+}
+
+}  // namespace bicopter

@@ -1,0 +1,23 @@
+// design_section.hpp — the report's section on the controller's design (the paper's Figures
+// 8–10): when the TSK model `<name>.toml` has its design file `<name>.design.toml` beside it,
+// the design is rerun and its membership layout and control curves are shown with the gaps.
+#ifndef BICOPTER_DESIGN_SECTION_HPP
+#define BICOPTER_DESIGN_SECTION_HPP
+
+#include <string>
+
+#include "document.hpp"
+
+namespace bicopter {
+
+/// The design file of a model file ("" when there is none).
+std::string design_file_of(const std::string& model_file);
+
+/// Adds the section, rendering the figures in `scratch_dir` (an existing directory); returns
+/// false with a message when gnuplot is missing (the section then has no figures).
+bool add_design_section(Document& doc, const std::string& design_file,
+                        const std::string& scratch_dir, std::string& message);
+
+}  // namespace bicopter
+
+#endif  // BICOPTER_DESIGN_SECTION_HPP
