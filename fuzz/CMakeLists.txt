@@ -28,6 +28,7 @@ target_compile_options(bicopter_interop_fuzzing PRIVATE -fsanitize=fuzzer-no-lin
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 get_target_property(_sim_sources bicopter_sim SOURCES)
 get_target_property(_sim_dir bicopter_sim SOURCE_DIR)
 list(TRANSFORM _sim_sources PREPEND "${_sim_dir}/")
@@ -35,6 +36,7 @@ add_library(bicopter_sim_fuzzing STATIC ${_sim_sources})
 target_include_directories(bicopter_sim_fuzzing PUBLIC ${_sim_dir}/include)
 target_link_libraries(bicopter_sim_fuzzing
   PUBLIC tsk::tsk tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+         Eigen3::Eigen
   PRIVATE project_warnings)
 target_compile_definitions(bicopter_sim_fuzzing PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bicopter_sim_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
