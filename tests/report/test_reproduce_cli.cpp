@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -107,8 +109,13 @@ TEST_F(Reproduce, SummaryHasEveryExperimentItsMetricsAndComputedVerdicts) {
   }
   EXPECT_DOUBLE_EQ(s["experiments"]["track_10"]["paper"]["rmse_deg"]["value"].get<double>(),
                    0.2049);
-  // The comparison covers every profile in controllers/.
-  EXPECT_GE(s["comparison"]["controllers"].size(), 2u);
+  // The comparison covers every profile in controllers/, whichever profiles ship there.
+  std::set<std::string> shipped, compared;
+  for (const auto& f : fs::directory_iterator(fs::path(BICOPTER_SOURCE_DIR) / "controllers"))
+    if (f.path().extension() == ".toml") shipped.insert(f.path().stem().string());
+  for (const auto& c : s["comparison"]["controllers"]) compared.insert(c["label"].get<std::string>());
+  EXPECT_GE(shipped.size(), 2u);
+  EXPECT_EQ(compared, shipped);
   std::ifstream md(out / "report.md");
   std::string first, second;
   std::getline(md, first);
