@@ -113,7 +113,8 @@ TEST_F(Reproduce, SummaryHasEveryExperimentItsMetricsAndComputedVerdicts) {
   std::set<std::string> shipped, compared;
   for (const auto& f : fs::directory_iterator(fs::path(BICOPTER_SOURCE_DIR) / "controllers"))
     if (f.path().extension() == ".toml") shipped.insert(f.path().stem().string());
-  for (const auto& c : s["comparison"]["controllers"]) compared.insert(c["label"].get<std::string>());
+  for (const auto& c : s["comparison"]["controllers"])
+    compared.insert(c["label"].get<std::string>());
   EXPECT_GE(shipped.size(), 2u);
   EXPECT_EQ(compared, shipped);
   std::ifstream md(out / "report.md");
