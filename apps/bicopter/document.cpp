@@ -1,22 +1,10 @@
 #include "document.hpp"
 
+#include "svg_chart.hpp"
+
 namespace bicopter {
 
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string md_cell(const std::string& s) {
   std::string out;
@@ -51,7 +39,7 @@ figcaption { font-size: 0.85em; color: #555; }
 }  // namespace
 
 std::string inline_html(const std::string& text) {
-  const std::string t = escape(text);
+  const std::string t = escape_xml(text);
   std::string out;
   bool bold = false;
   for (std::size_t i = 0; i < t.size();) {
@@ -150,7 +138,7 @@ std::string Document::markdown() const {
 
 std::string Document::html(const std::string& title) const {
   std::string s = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                  escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+                  escape_xml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
   for (const Block& b : blocks_) {
     switch (b.kind) {
       case Block::Kind::Heading: {
@@ -177,7 +165,7 @@ std::string Document::html(const std::string& title) const {
         break;
       case Block::Kind::Figure:
         s += "<figure>\n" + b.svg + "<figcaption>" + inline_html(b.text) + " (<a href=\"" +
-             escape(b.file) + "\">" + escape(b.file) + "</a>)</figcaption>\n</figure>\n";
+             escape_xml(b.file) + "\">" + escape_xml(b.file) + "</a>)</figcaption>\n</figure>\n";
         break;
     }
   }

@@ -12,20 +12,6 @@ namespace {
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                 "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string fmt(const char* f, double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, f, v);
@@ -84,10 +70,10 @@ std::string render_svg(const Chart& c) {
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\" width=\"" +
                   std::to_string(c.width) + "\" height=\"" + std::to_string(c.height) +
                   "\" viewBox=\"0 0 " + std::to_string(c.width) + " " + std::to_string(c.height) +
-                  "\" font-family=\"sans-serif\" font-size=\"11\">\n<title>" + escape(c.title) +
+                  "\" font-family=\"sans-serif\" font-size=\"11\">\n<title>" + escape_xml(c.title) +
                   "</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s += "<text x=\"" + fmt("%.1f", left + pw / 2) +
-       "\" y=\"16\" text-anchor=\"middle\" font-size=\"13\">" + escape(c.title) + "</text>\n";
+       "\" y=\"16\" text-anchor=\"middle\" font-size=\"13\">" + escape_xml(c.title) + "</text>\n";
   // Grid and tick labels.
   for (double y = yr.lo; y <= yr.hi + 0.5 * ystep; y += ystep) {
     const std::string yy = fmt("%.1f", py(y));
@@ -105,9 +91,9 @@ std::string render_svg(const Chart& c) {
   s += "<rect x=\"" + fmt("%.1f", left) + "\" y=\"" + fmt("%.1f", top) + "\" width=\"" +
        fmt("%.1f", pw) + "\" height=\"" + fmt("%.1f", ph) + "\" fill=\"none\" stroke=\"#444\"/>\n";
   s += "<text x=\"" + fmt("%.1f", left + pw / 2) + "\" y=\"" + std::to_string(c.height - 8) +
-       "\" text-anchor=\"middle\">" + escape(c.x_label) + "</text>\n";
+       "\" text-anchor=\"middle\">" + escape_xml(c.x_label) + "</text>\n";
   s += "<text transform=\"translate(14," + fmt("%.1f", top + ph / 2) +
-       ") rotate(-90)\" text-anchor=\"middle\">" + escape(c.y_label) + "</text>\n";
+       ") rotate(-90)\" text-anchor=\"middle\">" + escape_xml(c.y_label) + "</text>\n";
 
   // Data, then the legend (top right, inside the plot).
   for (std::size_t i = 0; i < c.series.size(); ++i) {
@@ -145,10 +131,24 @@ std::string render_svg(const Chart& c) {
          kColours[i % std::size(kColours)] + "\" stroke-width=\"2\"" +
          (c.series[i].dashed ? " stroke-dasharray=\"5,3\"" : "") + "/>\n<text x=\"" +
          fmt("%.1f", lx + 22) + "\" y=\"" + fmt("%.1f", ly) + "\" dy=\"4\">" +
-         escape(c.series[i].label) + "</text>\n";
+         escape_xml(c.series[i].label) + "</text>\n";
   }
   s += "</svg>\n";
   return s;
+}
+
+std::string escape_xml(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
 }  // namespace bicopter

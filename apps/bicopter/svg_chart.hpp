@@ -24,6 +24,9 @@ struct Chart {
 /// order. Throws std::invalid_argument when a series' x and y lengths differ.
 std::string render_svg(const Chart& chart);
 
+/// Text made safe for XML/HTML character data and attribute values (& < > ").
+std::string escape_xml(const std::string& s);
+
 }  // namespace bicopter
 
 #endif  // BICOPTER_SVG_CHART_HPP

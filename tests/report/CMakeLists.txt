@@ -12,6 +12,7 @@ target_link_libraries(report_integration_tests PRIVATE nlohmann_json::nlohmann_j
 target_compile_definitions(report_integration_tests PRIVATE
   BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BICOPTER_EXE="$<TARGET_FILE:bicopter>")
 add_dependencies(report_integration_tests bicopter)
+target_include_directories(report_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gtest_discover_tests(report_integration_tests TEST_PREFIX "report." PROPERTIES LABELS integration)
 
 # The HTML report renders in headless Chromium with every figure drawn.

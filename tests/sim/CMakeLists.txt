@@ -25,4 +25,5 @@ target_link_libraries(sim_integration_tests PRIVATE bicopter::sim project_warnin
 target_compile_definitions(sim_integration_tests PRIVATE
   BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BICOPTER_EXE="$<TARGET_FILE:bicopter>")
 add_dependencies(sim_integration_tests bicopter)
+target_include_directories(sim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gtest_discover_tests(sim_integration_tests TEST_PREFIX "sim." PROPERTIES LABELS integration)

@@ -11,4 +11,5 @@ target_link_libraries(tune_integration_tests PRIVATE bicopter::tune project_warn
 target_compile_definitions(tune_integration_tests PRIVATE
   TUNE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" BICOPTER_EXE="$<TARGET_FILE:bicopter>")
 add_dependencies(tune_integration_tests bicopter)
+target_include_directories(tune_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gtest_discover_tests(tune_integration_tests TEST_PREFIX "tune." PROPERTIES LABELS integration)
