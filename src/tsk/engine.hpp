@@ -25,15 +25,10 @@
 
 #include "tsk/membership.hpp"
 #include "tsk/options.hpp"
+#include "tsk/premises.hpp"
 #include "tsk/status.hpp"
 
 namespace tsk {
-
-/// "input is [not] term" — the input is the one the term belongs to.
-struct Condition {
-  Index term = kNoIndex;
-  bool negated = false;
-};
 
 template <typename T, std::size_t MaxInputs, std::size_t MaxOutputs>
 struct Rule {
@@ -64,20 +59,12 @@ class Engine {
   // ---- building ---------------------------------------------------------------------------
 
   Index add_input(const InputOptions<T>& options = {}) noexcept {
-    if (num_inputs_ >= MaxInputs) return build_.fail_index(Status::CapacityExceeded);
-    build_.changed();
-    inputs_[num_inputs_] = options;
-    return static_cast<Index>(num_inputs_++);
+    return premises_.add_input(build_, options);
   }
 
   /// Adds a term on `input`; its index names it in rule conditions.
   Index add_term(Index input, const Term<T>& term) noexcept {
-    if (input >= num_inputs_) return build_.fail_index(Status::IndexOutOfRange);
-    if (num_terms_ >= MaxTerms) return build_.fail_index(Status::CapacityExceeded);
-    build_.changed();
-    terms_[num_terms_] = term;
-    term_input_[num_terms_] = input;
-    return static_cast<Index>(num_terms_++);
+    return premises_.add_term(build_, input, term);
   }
 
   Index add_output(const OutputOptions<T>& options = {}) noexcept {
@@ -97,12 +84,10 @@ class Engine {
 
   /// Adds "input is [not] term" to the rule's conjunction.
   Status add_condition(Index rule, Index term, bool negated = false) noexcept {
-    if (rule >= num_rules_ || term >= num_terms_) return build_.fail(Status::IndexOutOfRange);
-    RuleType& r = rules_[rule];
-    if (r.num_conditions >= MaxInputs) return build_.fail(Status::CapacityExceeded);
-    build_.changed();
-    r.conditions[r.num_conditions++] = Condition{term, negated};
-    return Status::Ok;
+    if (rule >= num_rules_ || term >= premises_.num_terms) {
+      return build_.fail(Status::IndexOutOfRange);
+    }
+    return detail::add_condition<MaxInputs>(build_, rules_[rule], term, negated);
   }
 
   /// Zero-order consequent: y_output = value.
@@ -120,7 +105,7 @@ class Engine {
   Status set_linear(Index rule, Index output, const T* coefficients, std::size_t count,
                     T constant) noexcept {
     if (rule >= num_rules_ || output >= num_outputs_) return build_.fail(Status::IndexOutOfRange);
-    if (count > num_inputs_) return build_.fail(Status::IndexOutOfRange);
+    if (count > premises_.num_inputs) return build_.fail(Status::IndexOutOfRange);
     build_.changed();
     RuleType& r = rules_[rule];
     r.concludes[output] = true;
@@ -145,22 +130,17 @@ class Engine {
   Status validate() noexcept {
     build_.valid = false;
     if (build_.status != Status::Ok) return build_.status;
-    if (num_inputs_ == 0 || num_outputs_ == 0 || num_terms_ == 0) return Status::EmptyDefinition;
+    if (premises_.num_inputs == 0 || num_outputs_ == 0 || premises_.num_terms == 0) {
+      return Status::EmptyDefinition;
+    }
     if (num_rules_ == 0) return Status::EmptyRuleBase;
     if (!(firing_threshold_ >= T(0) && firing_threshold_ <= T(1))) return Status::InvalidParameter;
     if (conjunction_ != Conjunction::Minimum && conjunction_ != Conjunction::Product) {
       return Status::InvalidParameter;
     }
-    for (std::size_t i = 0; i < num_inputs_; ++i) {
-      const Status s = detail::validate_range(inputs_[i].min, inputs_[i].max);
-      if (s != Status::Ok) return s;
-    }
+    if (const Status s = premises_.validate(); s != Status::Ok) return s;
     for (std::size_t o = 0; o < num_outputs_; ++o) {
       const Status s = detail::validate_output(outputs_[o]);
-      if (s != Status::Ok) return s;
-    }
-    for (std::size_t t = 0; t < num_terms_; ++t) {
-      const Status s = validate_term(terms_[t]);
       if (s != Status::Ok) return s;
     }
     for (std::size_t r = 0; r < num_rules_; ++r) {
@@ -178,26 +158,21 @@ class Engine {
     if (!build_.valid)
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NotValidated);
     T x[MaxInputs] = {};
-    for (std::size_t i = 0; i < num_inputs_; ++i) {
-      if (!detail::finite(inputs[i]))
-        return detail::fall_back(outputs, outputs_, num_outputs_, Status::NonFiniteInput);
-      const InputOptions<T>& in = inputs_[i];
-      x[i] = in.clamp ? detail::clamp(inputs[i], in.min, in.max) : inputs[i];
-    }
     T mu[MaxTerms] = {};
-    for (std::size_t t = 0; t < num_terms_; ++t) mu[t] = membership(terms_[t], x[term_input_[t]]);
+    if (!premises_.fuzzify(inputs, x, mu))
+      return detail::fall_back(outputs, outputs_, num_outputs_, Status::NonFiniteInput);
 
     T weights[MaxOutputs] = {};
     T sums[MaxOutputs] = {};
     for (std::size_t r = 0; r < num_rules_; ++r) {
       const RuleType& rule = rules_[r];
-      const T w = rule.weight * antecedent(rule, mu);
+      const T w = rule.weight * detail::antecedent(rule, mu, conjunction_);
       if (!detail::fires(w, firing_threshold_)) continue;
       for (std::size_t o = 0; o < num_outputs_; ++o) {
         if (!rule.concludes[o]) continue;
         const T* c = rule.coefficients[o];
         T z = c[0];
-        for (std::size_t i = 0; i < num_inputs_; ++i) z += c[1 + i] * x[i];
+        for (std::size_t i = 0; i < premises_.num_inputs; ++i) z += c[1 + i] * x[i];
         weights[o] += w;
         sums[o] += w * z;
       }
@@ -226,33 +201,19 @@ class Engine {
 
   Status build_status() const noexcept { return build_.status; }
   bool valid() const noexcept { return build_.valid; }
-  std::size_t num_inputs() const noexcept { return num_inputs_; }
+  std::size_t num_inputs() const noexcept { return premises_.num_inputs; }
   std::size_t num_outputs() const noexcept { return num_outputs_; }
-  std::size_t num_terms() const noexcept { return num_terms_; }
+  std::size_t num_terms() const noexcept { return premises_.num_terms; }
   std::size_t num_rules() const noexcept { return num_rules_; }
-  const InputOptions<T>& input(Index i) const noexcept { return inputs_[i]; }
+  const InputOptions<T>& input(Index i) const noexcept { return premises_.inputs[i]; }
   const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
-  const Term<T>& term(Index t) const noexcept { return terms_[t]; }
-  Index term_input(Index t) const noexcept { return term_input_[t]; }
+  const Term<T>& term(Index t) const noexcept { return premises_.terms[t]; }
+  Index term_input(Index t) const noexcept { return premises_.term_input[t]; }
   const RuleType& rule(Index r) const noexcept { return rules_[r]; }
   Conjunction conjunction() const noexcept { return conjunction_; }
   T firing_threshold() const noexcept { return firing_threshold_; }
 
  private:
-  T antecedent(const RuleType& rule, const T* mu) const noexcept {
-    T degree = T(1);
-    for (std::size_t k = 0; k < rule.num_conditions; ++k) {
-      const Condition& c = rule.conditions[k];
-      const T m = c.negated ? T(1) - mu[c.term] : mu[c.term];
-      if (conjunction_ == Conjunction::Product) {
-        degree *= m;
-      } else if (m < degree) {
-        degree = m;
-      }
-    }
-    return degree;
-  }
-
   Status validate_rule(const RuleType& r) const noexcept {
     if (!(r.weight >= T(0) && r.weight <= T(1))) return Status::InvalidParameter;
     if (r.num_conditions == 0) return Status::EmptyRuleBase;
@@ -260,7 +221,7 @@ class Engine {
     for (std::size_t o = 0; o < num_outputs_; ++o) {
       if (!r.concludes[o]) continue;
       any = true;
-      for (std::size_t i = 0; i <= num_inputs_; ++i) {
+      for (std::size_t i = 0; i <= premises_.num_inputs; ++i) {
         if (!detail::finite(r.coefficients[o][i])) return Status::InvalidParameter;
       }
     }
@@ -270,12 +231,10 @@ class Engine {
   // Keeps the more severe of two evaluation statuses (the enum orders them).
   static Status worse(Status a, Status b) noexcept { return b > a ? b : a; }
 
-  InputOptions<T> inputs_[MaxInputs] = {};
+  detail::Premises<T, MaxInputs, MaxTerms> premises_;
   OutputOptions<T> outputs_[MaxOutputs] = {};
-  Term<T> terms_[MaxTerms] = {};
-  Index term_input_[MaxTerms] = {};
   RuleType rules_[MaxRules] = {};
-  std::size_t num_inputs_ = 0, num_outputs_ = 0, num_terms_ = 0, num_rules_ = 0;
+  std::size_t num_outputs_ = 0, num_rules_ = 0;
   Conjunction conjunction_ = Conjunction::Minimum;
   T firing_threshold_ = 0;
   detail::BuildState build_;

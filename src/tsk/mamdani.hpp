@@ -26,9 +26,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "tsk/engine.hpp"
 #include "tsk/membership.hpp"
 #include "tsk/options.hpp"
+#include "tsk/premises.hpp"
 #include "tsk/status.hpp"
 
 namespace tsk {
@@ -88,20 +88,12 @@ class MamdaniEngine {
   // ---- building ---------------------------------------------------------------------------
 
   Index add_input(const InputOptions<T>& options = {}) noexcept {
-    if (num_inputs_ >= MaxInputs) return build_.fail_index(Status::CapacityExceeded);
-    build_.changed();
-    inputs_[num_inputs_] = options;
-    return static_cast<Index>(num_inputs_++);
+    return premises_.add_input(build_, options);
   }
 
   /// Adds a term on `input`; its index names it in rule conditions.
   Index add_input_term(Index input, const Term<T>& term) noexcept {
-    if (input >= num_inputs_) return build_.fail_index(Status::IndexOutOfRange);
-    if (num_input_terms_ >= MaxInputTerms) return build_.fail_index(Status::CapacityExceeded);
-    build_.changed();
-    input_terms_[num_input_terms_] = term;
-    input_term_owner_[num_input_terms_] = input;
-    return static_cast<Index>(num_input_terms_++);
+    return premises_.add_term(build_, input, term);
   }
 
   Index add_output(const MamdaniOutputOptions<T>& options) noexcept {
@@ -134,14 +126,10 @@ class MamdaniEngine {
   /// Adds "input is [not] term" to the rule's conjunction (`term` is an input term).
   Status add_condition(Index rule, Index term, bool negated = false) noexcept {
     // (The capacity bound is implied by the count; it lets the compiler see it too.)
-    if (rule >= num_rules_ || rule >= MaxRules || term >= num_input_terms_) {
+    if (rule >= num_rules_ || rule >= MaxRules || term >= premises_.num_terms) {
       return build_.fail(Status::IndexOutOfRange);
     }
-    RuleType& r = rules_[rule];
-    if (r.num_conditions >= MaxInputs) return build_.fail(Status::CapacityExceeded);
-    build_.changed();
-    r.conditions[r.num_conditions++] = Condition{term, negated};
-    return Status::Ok;
+    return detail::add_condition<MaxInputs>(build_, rules_[rule], term, negated);
   }
 
   /// Adds "output is term" to the rule's conclusions (`term` is an output term); one
@@ -177,7 +165,7 @@ class MamdaniEngine {
   Status validate() noexcept {
     build_.valid = false;
     if (build_.status != Status::Ok) return build_.status;
-    if (num_inputs_ == 0 || num_outputs_ == 0 || num_input_terms_ == 0) {
+    if (premises_.num_inputs == 0 || num_outputs_ == 0 || premises_.num_terms == 0) {
       return Status::EmptyDefinition;
     }
     if (num_rules_ == 0) return Status::EmptyRuleBase;
@@ -188,16 +176,9 @@ class MamdaniEngine {
     if (implication_ != Implication::Minimum && implication_ != Implication::Product) {
       return Status::InvalidParameter;
     }
-    for (std::size_t i = 0; i < num_inputs_; ++i) {
-      const Status s = detail::validate_range(inputs_[i].min, inputs_[i].max);
-      if (s != Status::Ok) return s;
-    }
+    if (const Status s = premises_.validate(); s != Status::Ok) return s;
     for (std::size_t o = 0; o < num_outputs_; ++o) {
       const Status s = validate_output(static_cast<Index>(o));
-      if (s != Status::Ok) return s;
-    }
-    for (std::size_t t = 0; t < num_input_terms_; ++t) {
-      const Status s = validate_term(input_terms_[t]);
       if (s != Status::Ok) return s;
     }
     for (std::size_t t = 0; t < num_output_terms_; ++t) {
@@ -222,15 +203,8 @@ class MamdaniEngine {
   Status evaluate(const T* inputs, T* outputs) const noexcept {
     if (!build_.valid) return fall_back(outputs, Status::NotValidated);
     T x[MaxInputs] = {};
-    for (std::size_t i = 0; i < num_inputs_; ++i) {
-      if (!detail::finite(inputs[i])) return fall_back(outputs, Status::NonFiniteInput);
-      const InputOptions<T>& in = inputs_[i];
-      x[i] = in.clamp ? detail::clamp(inputs[i], in.min, in.max) : inputs[i];
-    }
     T mu[MaxInputTerms] = {};
-    for (std::size_t t = 0; t < num_input_terms_; ++t) {
-      mu[t] = membership(input_terms_[t], x[input_term_owner_[t]]);
-    }
+    if (!premises_.fuzzify(inputs, x, mu)) return fall_back(outputs, Status::NonFiniteInput);
     // Degrees of the fired rules (0 for the others), kept for the non-max aggregations.
     T degree[MaxRules] = {};
     bool fired[MaxOutputs] = {};
@@ -239,7 +213,7 @@ class MamdaniEngine {
     T level[MaxOutputTerms] = {};
     for (std::size_t r = 0; r < num_rules_; ++r) {
       const RuleType& rule = rules_[r];
-      const T w = rule.weight * antecedent(rule, mu);
+      const T w = rule.weight * detail::antecedent(rule, mu, conjunction_);
       if (!detail::fires(w, firing_threshold_)) continue;
       degree[r] = w;
       for (std::size_t o = 0; o < num_outputs_; ++o) {
@@ -268,15 +242,15 @@ class MamdaniEngine {
 
   Status build_status() const noexcept { return build_.status; }
   bool valid() const noexcept { return build_.valid; }
-  std::size_t num_inputs() const noexcept { return num_inputs_; }
+  std::size_t num_inputs() const noexcept { return premises_.num_inputs; }
   std::size_t num_outputs() const noexcept { return num_outputs_; }
-  std::size_t num_input_terms() const noexcept { return num_input_terms_; }
+  std::size_t num_input_terms() const noexcept { return premises_.num_terms; }
   std::size_t num_output_terms() const noexcept { return num_output_terms_; }
   std::size_t num_rules() const noexcept { return num_rules_; }
-  const InputOptions<T>& input(Index i) const noexcept { return inputs_[i]; }
+  const InputOptions<T>& input(Index i) const noexcept { return premises_.inputs[i]; }
   const MamdaniOutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
-  const Term<T>& input_term(Index t) const noexcept { return input_terms_[t]; }
-  Index input_term_owner(Index t) const noexcept { return input_term_owner_[t]; }
+  const Term<T>& input_term(Index t) const noexcept { return premises_.terms[t]; }
+  Index input_term_owner(Index t) const noexcept { return premises_.term_input[t]; }
   const Term<T>& output_term(Index t) const noexcept { return output_terms_[t]; }
   Index output_term_owner(Index t) const noexcept { return output_term_owner_[t]; }
   const RuleType& rule(Index r) const noexcept { return rules_[r]; }
@@ -285,20 +259,6 @@ class MamdaniEngine {
   T firing_threshold() const noexcept { return firing_threshold_; }
 
  private:
-  T antecedent(const RuleType& rule, const T* mu) const noexcept {
-    T d = T(1);
-    for (std::size_t k = 0; k < rule.num_conditions; ++k) {
-      const Condition& c = rule.conditions[k];
-      const T m = c.negated ? T(1) - mu[c.term] : mu[c.term];
-      if (conjunction_ == Conjunction::Product) {
-        d *= m;
-      } else if (m < d) {
-        d = m;
-      }
-    }
-    return d;
-  }
-
   T implied(Index term, T degree, T y) const noexcept {
     const T m = membership(output_terms_[term], y);
     if (implication_ == Implication::Product) return m * degree;
@@ -372,14 +332,12 @@ class MamdaniEngine {
     return why;
   }
 
-  InputOptions<T> inputs_[MaxInputs] = {};
+  detail::Premises<T, MaxInputs, MaxInputTerms> premises_;
   MamdaniOutputOptions<T> outputs_[MaxOutputs] = {};
-  Term<T> input_terms_[MaxInputTerms] = {};
-  Index input_term_owner_[MaxInputTerms] = {};
   Term<T> output_terms_[MaxOutputTerms] = {};
   Index output_term_owner_[MaxOutputTerms] = {};
   RuleType rules_[MaxRules] = {};
-  std::size_t num_inputs_ = 0, num_outputs_ = 0, num_input_terms_ = 0, num_output_terms_ = 0;
+  std::size_t num_outputs_ = 0, num_output_terms_ = 0;
   std::size_t num_rules_ = 0;
   Conjunction conjunction_ = Conjunction::Minimum;
   Implication implication_ = Implication::Minimum;
