@@ -23,7 +23,8 @@ add_library(bicopter_report STATIC
   report.cpp
   estimator_section.cpp
   design_section.cpp
-  report_command.cpp)
+  report_command.cpp
+  exit_code.cpp)
 target_include_directories(bicopter_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplusplus
                                       PRIVATE bicopter::design project_warnings)

@@ -1,9 +1,9 @@
 #include "experiment.hpp"
 
 #include <chrono>
-#include <fstream>
-#include <stdexcept>
 
+#include "bicopter/output/directory_output.hpp"
+#include "bicopter/output/gnuplot.hpp"
 #include "sim/loop.hpp"
 #include "sim/output.hpp"
 #include "tsk/version.hpp"
@@ -47,23 +47,16 @@ nlohmann::json manifest_json(const sim::Scenario& s, const Provenance& p, int tr
           {"config", sim::resolved_config(s.config)}};
 }
 
-void write_text_file(const std::string& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary);
-  out << content;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
-
 bool write_run_files(const std::string& dir, const sim::Scenario& s, const ExperimentResult& r,
                      const Provenance& p, bool plots, std::string& plot_message) {
-  if (r.trials > 0) write_text_file(dir + "/trials.csv", sim::trials_csv(r.batch));
-  write_text_file(dir + "/trace.csv", sim::trace_csv(r.trace));
-  write_text_file(dir + "/metrics.json", r.metrics.dump(2) + "\n");
-  write_text_file(dir + "/manifest.json",
-                  manifest_json(s, p, r.trials, r.wall_time_s).dump(2) + "\n");
-  write_text_file(dir + "/plot.gp",
-                  sim::gnuplot_script(s.config.name + (r.trials > 0 ? " (trial 0)" : "")));
-  return !plots || sim::render_plots(dir, plot_message);
+  if (r.trials > 0) output::write_file(dir + "/trials.csv", sim::trials_csv(r.batch));
+  output::write_file(dir + "/trace.csv", sim::trace_csv(r.trace));
+  output::write_file(dir + "/metrics.json", r.metrics.dump(2) + "\n");
+  output::write_file(dir + "/manifest.json",
+                     manifest_json(s, p, r.trials, r.wall_time_s).dump(2) + "\n");
+  output::write_file(dir + "/plot.gp",
+                     sim::gnuplot_script(s.config.name + (r.trials > 0 ? " (trial 0)" : "")));
+  return !plots || output::render_plots(dir, "plot.gp", plot_message);
 }
 
 }  // namespace bicopter

@@ -38,13 +38,11 @@ nlohmann::json manifest_json(const sim::Scenario& s, const Provenance& p, int tr
                              double seconds);
 
 /// Writes trace.csv, metrics.json, manifest.json, plot.gp (and trials.csv for a batch) into the
-/// existing directory `dir`; renders the gnuplot figures when `plots`, returning false with a
-/// message if gnuplot is missing or fails (the other files are written regardless).
+/// output directory `dir` under construction; renders the gnuplot figures when `plots`, returning
+/// false with a message if gnuplot is missing (the other files are written regardless) and
+/// throwing bicopter::output::ToolError if it fails.
 bool write_run_files(const std::string& dir, const sim::Scenario& s, const ExperimentResult& r,
                      const Provenance& p, bool plots, std::string& plot_message);
-
-/// Writes `content` to `path` (throws std::runtime_error on failure).
-void write_text_file(const std::string& path, const std::string& content);
 
 }  // namespace bicopter
 

@@ -7,11 +7,14 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "bicopter/output/directory_output.hpp"
+#include "bicopter/output/interrupt.hpp"
+#include "bicopter/output/location.hpp"
 #include "design_section.hpp"
 #include "estimator_section.hpp"
+#include "exit_code.hpp"
 #include "report.hpp"
 #include "sim/diagnostics.hpp"
-#include "sim/output.hpp"
 
 namespace bicopter {
 
@@ -132,7 +135,7 @@ void write_runs(const std::string& dir, const SuiteRun& run, const LoadedControl
                 const std::string& prefix, bool plots) {
   for (std::size_t i = 0; i < run.outcomes.size(); ++i) {
     const fs::path d = fs::path(dir) / prefix / run.outcomes[i].spec.id;
-    fs::create_directories(d);
+    output::make_directories(d.string());
     std::string message;
     if (!write_run_files(d.string(), c.scenarios[i], run.outcomes[i].result, {{c.profile}, {}},
                          plots, message))
@@ -142,12 +145,12 @@ void write_runs(const std::string& dir, const SuiteRun& run, const LoadedControl
 
 void write_document(const std::string& dir, const Document& doc, const std::string& base,
                     const std::string& title) {
-  fs::create_directories(fs::path(dir) / "figures");
+  output::make_directories((fs::path(dir) / "figures").string());
   for (const Block& b : doc.blocks()) {
-    if (b.kind == Block::Kind::Figure) write_text_file((fs::path(dir) / b.file).string(), b.svg);
+    if (b.kind == Block::Kind::Figure) output::write_file((fs::path(dir) / b.file).string(), b.svg);
   }
-  write_text_file((fs::path(dir) / (base + ".md")).string(), doc.markdown());
-  write_text_file((fs::path(dir) / (base + ".html")).string(), doc.html(title));
+  output::write_file((fs::path(dir) / (base + ".md")).string(), doc.markdown());
+  output::write_file((fs::path(dir) / (base + ".html")).string(), doc.html(title));
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -178,6 +181,7 @@ std::string provenance(const std::string& root) {
 }  // namespace
 
 int reproduce_command(const ReportOptions& o) {
+  output::stop_on_signals();
   const auto start = std::chrono::steady_clock::now();
   if (o.controllers.size() > 1) {
     std::fprintf(stderr,
@@ -196,14 +200,15 @@ int reproduce_command(const ReportOptions& o) {
     print_diagnostics(e);
     return 2;
   }
-  try {
+  return exit_code_of([&] {
     const std::string out = o.out_dir.empty() ? "out" : o.out_dir;
-    sim::AtomicDirectory dir(out);
+    output::DirectoryOutput dir(out);
     const std::vector<SuiteRun> runs = run_all(l, o);
     const SuiteRun& main = runs.front();
     write_runs(dir.path(), main, l.controllers.front(), "", o.plots);
     for (std::size_t i = 1; i < runs.size(); ++i)
-      write_runs(dir.path(), runs[i], l.controllers[i], "compare/" + runs[i].label, false);
+      write_runs(dir.path(), runs[i], l.controllers[i],
+                 "compare/" + output::safe_component(runs[i].label), false);
     const double seconds = seconds_since(start);
 
     Document doc;
@@ -222,7 +227,7 @@ int reproduce_command(const ReportOptions& o) {
       const std::string design = design_file_of(reference.scenarios.front().model_file);
       if (!design.empty()) {
         const fs::path scratch = fs::path(dir.path()) / "design";
-        fs::create_directories(scratch);
+        output::make_directories(scratch.string());
         std::string message;
         if (!add_design_section(doc, design, scratch.string(), message))
           std::fprintf(stderr, "warning: design figures: %s\n", message.c_str());
@@ -243,7 +248,7 @@ int reproduce_command(const ReportOptions& o) {
          {{"overrides", kalman_bias_overrides()},
           {"experiments", experiments_json(kalman, l.paper)}}},
         {"comparison", comparison_json(runs, 0)}};
-    write_text_file((fs::path(dir.path()) / "summary.json").string(), summary.dump(2) + "\n");
+    output::write_file(dir.file("summary.json"), summary.dump(2) + "\n");
     dir.commit();
     if (!o.quiet) {
       for (const ExperimentOutcome& e : main.outcomes) {
@@ -255,14 +260,11 @@ int reproduce_command(const ReportOptions& o) {
       std::printf("report: %s/report.html, %s/report.md (%.1f s)\n", out.c_str(), out.c_str(),
                   seconds_since(start));
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
 }
 
 int compare_command(const ReportOptions& o) {
+  output::stop_on_signals();
   const auto start = std::chrono::steady_clock::now();
   Loaded l;
   try {
@@ -271,12 +273,13 @@ int compare_command(const ReportOptions& o) {
     print_diagnostics(e);
     return 2;
   }
-  try {
+  return exit_code_of([&] {
     const std::string out = o.out_dir.empty() ? "runs/compare" : o.out_dir;
-    sim::AtomicDirectory dir(out);
+    output::DirectoryOutput dir(out);
     const std::vector<SuiteRun> runs = run_all(l, o);
     for (std::size_t i = 0; i < runs.size(); ++i)
-      write_runs(dir.path(), runs[i], l.controllers[i], "compare/" + runs[i].label, false);
+      write_runs(dir.path(), runs[i], l.controllers[i],
+                 "compare/" + output::safe_component(runs[i].label), false);
     const std::size_t reference =
         pick_reference(runs, (fs::path(o.root) / kDefaultReportController).string());
     const double seconds = seconds_since(start);
@@ -290,15 +293,11 @@ int compare_command(const ReportOptions& o) {
     nlohmann::json j = comparison_json(runs, reference);
     j["note"] = "simulated on a reconstructed plant, not hardware measurements";
     j["wall_time_s"] = seconds;
-    write_text_file((fs::path(dir.path()) / "compare.json").string(), j.dump(2) + "\n");
+    output::write_file(dir.file("compare.json"), j.dump(2) + "\n");
     dir.commit();
     if (!o.quiet)
       std::printf("comparison: %s/compare.html (%.1f s)\n", out.c_str(), seconds_since(start));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
 }
 
 }  // namespace bicopter

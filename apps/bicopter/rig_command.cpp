@@ -8,8 +8,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 
+#include "bicopter/output/file_output.hpp"
 #include "core/result.hpp"
 #include "core/supervisor.hpp"
 #include "link/command.hpp"
@@ -43,24 +45,19 @@ std::string result_text(std::uint8_t r) {
   return fw::to_string(static_cast<fw::Result>(r));
 }
 
-// The CSV log: rows go to PATH.tmp, which replaces PATH only when the session ends, so a
-// reader never sees a half-written log under the final name.
+// The CSV log: rows go to a temporary file (bicopter/output/file_output.hpp), which replaces
+// PATH only when the session ends, so a reader never sees a half-written log under the final
+// name, and only a regular file is ever replaced.
 class CsvLog {
  public:
-  ~CsvLog() {
-    if (file_ != nullptr) {
-      std::fclose(file_);
-      std::remove(tmp_.c_str());
-    }
-  }
   bool open(const std::string& path, std::string& error) {
-    path_ = path;
-    tmp_ = path + ".tmp";
-    file_ = std::fopen(tmp_.c_str(), "w");
-    if (file_ == nullptr) {
-      error = tmp_ + ": " + std::strerror(errno);
+    try {
+      out_.emplace(path);
+    } catch (const std::exception& e) {
+      error = e.what();
       return false;
     }
+    file_ = out_->stream();
     std::fputs(
         "host_time_s,time_s,seq,ref_deg,theta_est_deg,rate_deg_s,u1_pct,u2_pct,pulse1_us,"
         "pulse2_us,state,fault,controller,law_status,imu_health,flags,cycle_us,"
@@ -78,20 +75,19 @@ class CsvLog {
                  t.cycle_us, t.rejected);
   }
   bool commit(std::string& error) {
-    if (file_ == nullptr) return true;
-    const bool written = std::fflush(file_) == 0 && std::ferror(file_) == 0;
-    std::fclose(file_);
+    if (!out_) return true;
     file_ = nullptr;
-    if (!written || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-      error = path_ + ": " + std::strerror(errno);
-      std::remove(tmp_.c_str());
+    try {
+      out_->commit();
+    } catch (const std::exception& e) {
+      error = e.what();
       return false;
     }
     return true;
   }
 
  private:
-  std::string path_, tmp_;
+  std::optional<bicopter::output::FileOutput> out_;
   std::FILE* file_ = nullptr;
 };
 
@@ -221,8 +217,8 @@ int rig_command(const RigOptions& o) {
   }
   CsvLog csv;
   if (!o.csv.empty() && !csv.open(o.csv, error)) {
-    std::fprintf(stderr, "bicopter rig: cannot write %s\n", error.c_str());
-    return 1;
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 2;
   }
   struct sigaction sa {};
   sa.sa_handler = on_signal;  // no SA_RESTART: poll() returns at once

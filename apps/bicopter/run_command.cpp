@@ -7,11 +7,14 @@
 #include <filesystem>
 #include <thread>
 
+#include "bicopter/output/directory_output.hpp"
+#include "bicopter/output/interrupt.hpp"
+#include "bicopter/output/location.hpp"
+#include "exit_code.hpp"
 #include "experiment.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
-#include "sim/output.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -50,6 +53,7 @@ void print_summary(const nlohmann::json& m, const std::string& dir) {
 }  // namespace
 
 int run_command(const RunOptions& o) {
+  bicopter::output::stop_on_signals();
   sim::Scenario s;
   std::unique_ptr<sim::Controller> controller;
   try {
@@ -62,9 +66,11 @@ int run_command(const RunOptions& o) {
     return 2;
   }
 
-  try {
-    const std::string out = o.out_dir.empty() ? "runs/" + s.config.name : o.out_dir;
-    sim::AtomicDirectory dir(out);
+  return bicopter::exit_code_of([&] {
+    // The scenario's name is content: it names one directory under runs/, never a path.
+    const std::string out =
+        o.out_dir.empty() ? "runs/" + bicopter::output::safe_component(s.config.name) : o.out_dir;
+    bicopter::output::DirectoryOutput dir(out);
     const int trials = s.config.montecarlo.trials;
     std::atomic<int> done{0};
     std::atomic<bool> finished{false};
@@ -80,9 +86,5 @@ int run_command(const RunOptions& o) {
       std::fprintf(stderr, "warning: %s\n", message.c_str());
     dir.commit();
     if (!o.quiet) print_summary(r.metrics, out);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "bicopter/output/file_output.hpp"
+#include "bicopter/output/interrupt.hpp"
+#include "exit_code.hpp"
 #include "sim/diagnostics.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/optimise.hpp"
@@ -105,6 +108,7 @@ std::vector<std::string> header(const tune::Spec& spec, const TuneOptions& o,
 }
 
 void tune_command(const TuneOptions& o) {
+  bicopter::output::stop_on_signals();
   tune::Spec spec;
   try {
     spec = tune::load_spec(o.spec, o.start);
@@ -125,7 +129,13 @@ void tune_command(const TuneOptions& o) {
         {{{spec.file, 1, 1}, "no output profile: give --out or [tune] output = \"...\""}}));
   }
 
-  try {
+  const int code = bicopter::exit_code_of([&] {
+    const fs::path out_path(out);
+    const std::string log_name = out_path.stem().string() + ".tune_log.csv";
+    const std::string log_path = (out_path.parent_path() / log_name).string();
+    // Both destinations are checked before the (long) optimisation.
+    bicopter::output::FileOutput log_file(log_path);
+    bicopter::output::FileOutput profile(out);
     auto progress = [&](const tune::LogRow& row, bool improved) {
       if (o.quiet || !(improved || row.eval % 25 == 0)) return;
       std::fprintf(stderr, "tune: eval %4d %-6s cost %-12.6g best %-12.6g%s %s\n", row.eval,
@@ -133,24 +143,18 @@ void tune_command(const TuneOptions& o) {
                    values_text(spec, row.x).c_str());
     };
     const tune::TuneResult r = tune::optimise(spec, evaluator, progress);
-    const fs::path out_path(out);
-    const std::string log_name = out_path.stem().string() + ".tune_log.csv";
-    const std::string log_path = (out_path.parent_path() / log_name).string();
-    tune::write_file_atomically(log_path, tune::log_csv(spec, r));
-    tune::write_file_atomically(
-        out, tune::tuned_profile(spec, r.best, header(spec, o, out, log_name, r), out));
+    log_file.write(tune::log_csv(spec, r));
+    profile.write(tune::tuned_profile(spec, r.best, header(spec, o, out, log_name, r), out));
+    log_file.commit();
+    profile.commit();
     if (!o.quiet) {
       print_breakdown(spec, r.initial, "start");
       print_breakdown(spec, r.final, "tuned");
       std::printf("tuned: %s\nwritten to %s and %s\n", values_text(spec, r.best).c_str(),
                   out.c_str(), log_path.c_str());
     }
-  } catch (const sim::InputError& e) {
-    fail(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
-    throw CLI::RuntimeError(1);
-  }
+  });
+  if (code != 0) throw CLI::RuntimeError(code);
 }
 
 }  // namespace

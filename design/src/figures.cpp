@@ -2,22 +2,18 @@
 // curve against the curves realised by both fits (Figures 9–10).
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "bicopter/output/directory_output.hpp"
+#include "bicopter/output/gnuplot.hpp"
 #include "design/design.hpp"
-#include "sim/output.hpp"
 
 namespace design {
 
-namespace {
+namespace output = bicopter::output;
 
-std::string quoted(const std::string& s) {
-  std::string q;
-  for (char c : s) q += (c == '"' || c == '\\') ? '_' : c;
-  return q;
-}
+namespace {
 
 std::string membership_data(const Design& d, const std::vector<double>& grid) {
   std::ostringstream out;
@@ -61,7 +57,7 @@ double zoom_deg(const Design& d) {
 std::string script(const Design& d, const DesignResult& r) {
   std::ostringstream gp;
   const double zoom = zoom_deg(d);
-  const std::string name = quoted(d.header.name);
+  const std::string& name = d.header.name;
   const auto n = d.header.rules.size();
   gp << "# Draws the design figures from membership.csv and curves.csv (run: gnuplot plot.gp).\n"
         "set datafile separator \",\"\nset grid\nset xlabel \"error e [deg]\"\n"
@@ -70,17 +66,20 @@ std::string script(const Design& d, const DesignResult& r) {
         "do for [fmt in \"png svg\"] {\n"
         "  if (fmt eq \"png\") { set terminal pngcairo size 1000,500 noenhanced } "
         "else { set terminal svg size 1000,500 noenhanced }\n"
-        "  set output \"membership.\".fmt\n  set title \""
-     << name << ": membership functions of e\"\n  set ylabel \"membership\"\n"
+        "  set output \"membership.\".fmt\n  set title "
+     << output::gnuplot_string(name + ": membership functions of e")
+     << "\n  set ylabel \"membership\"\n"
      << "  set yrange [0:1.1]\n  set key outside right\n  plot for [i=2:" << n + 1
      << "] \"membership.csv\" using 1:i with lines lw 2 title columnhead(i)\n"
         "  set yrange [*:*]\n  set key below\n";
   for (int j = 0; j < 2; ++j) {
     const int c = 2 + 3 * j;
-    gp << "  set output \"curve_rotor" << j + 1 << ".\".fmt\n  set title \"" << name << ": rotor "
-       << j + 1 << " control curve (RMS gap: local rule " << std::setprecision(3)
-       << r.local_gap[j].rms_pct << " %, least squares " << r.least_squares_gap[j].rms_pct
-       << " %)\"\n"
+    std::ostringstream title;
+    title << name << ": rotor " << j + 1 << " control curve (RMS gap: local rule "
+          << std::setprecision(3) << r.local_gap[j].rms_pct << " %, least squares "
+          << r.least_squares_gap[j].rms_pct << " %)";
+    gp << "  set output \"curve_rotor" << j + 1 << ".\".fmt\n  set title "
+       << output::gnuplot_string(title.str()) << "\n"
        << "  set ylabel \"duty [% of command window]\"\n"
        << "  plot \"curves.csv\" using 1:" << c
        << " with lines lw 3 title \"designed\", \"\" using 1:" << c + 1
@@ -89,13 +88,6 @@ std::string script(const Design& d, const DesignResult& r) {
   }
   gp << "  unset output\n}\n";
   return gp.str();
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace
@@ -107,10 +99,10 @@ bool write_design_figures(const Design& d, const DesignResult& r, const std::str
   coarse.grid_step_deg =
       std::max(d.grid_step_deg, (d.header.input_max_deg - d.header.input_min_deg) / 6000.0);
   const std::vector<double> grid = design_grid(coarse);
-  write_file(dir + "/membership.csv", membership_data(d, grid));
-  write_file(dir + "/curves.csv", curve_data(d, r, grid));
-  write_file(dir + "/plot.gp", script(d, r));
-  return sim::render_plots(dir, message);
+  output::write_file(dir + "/membership.csv", membership_data(d, grid));
+  output::write_file(dir + "/curves.csv", curve_data(d, r, grid));
+  output::write_file(dir + "/plot.gp", script(d, r));
+  return output::render_plots(dir, "plot.gp", message);
 }
 
 }  // namespace design

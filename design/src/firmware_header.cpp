@@ -4,9 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "bicopter/output/text.hpp"
 #include "design/design.hpp"
 
 namespace design {
+
+namespace output = bicopter::output;
 
 namespace {
 
@@ -62,7 +65,7 @@ bool firmware_header(const sim::TskModel& m, const std::string& symbol, const st
     return false;
   }
   std::ostringstream out;
-  out << "// " << provenance << "\n//\n// Generated from the model '" << m.name
+  out << "// " << provenance << "\n//\n// Generated from the model '" << output::one_line(m.name)
       << "'; edit the design file and regenerate, not this file.\n"
       << "#ifndef " << guard << "\n#define " << guard << "\n\n#include \"../tsk_model.hpp\"\n\n"
       << "namespace fw {\n\n// {offset %, % per deg, % per deg/s, % per deg·s} for rotor 1, rotor "

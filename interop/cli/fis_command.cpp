@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "bicopter/interop/codegen.hpp"
@@ -11,6 +12,8 @@
 #include "bicopter/interop/fld.hpp"
 #include "bicopter/interop/model.hpp"
 #include "bicopter/interop/surface.hpp"
+#include "bicopter/output/interrupt.hpp"
+#include "bicopter/output/tool.hpp"
 
 namespace bicopter::interop {
 
@@ -113,11 +116,13 @@ void eval_command(const Options& o) {
 }
 
 void convert_command(const Options& o) {
+  output::stop_on_signals();
   const Model m = load(o.in);
   if (auto e = write_model_file(m, o.out)) fail(*e);
 }
 
 void codegen_command(const Options& o) {
+  output::stop_on_signals();
   const Model m = load(o.model);
   CodegenOptions c;
   c.name_space = o.name_space;
@@ -133,11 +138,22 @@ void codegen_command(const Options& o) {
 }
 
 void surface_command(const Options& o) {
+  output::stop_on_signals();
   const Model m = load(o.model);
   SurfaceOptions s;
   s.out_dir = o.out;
   s.resolution = o.resolution;
-  if (auto e = plot_surfaces(m, s)) {
+  std::optional<Diagnostic> e;
+  try {
+    e = plot_surfaces(m, s);
+  } catch (const output::ToolError& t) {
+    std::fprintf(stderr, "bicopter: error: %s\nnothing was replaced\n", t.what());
+    throw CLI::RuntimeError(1);
+  } catch (const std::runtime_error& t) {
+    std::fprintf(stderr, "bicopter: internal error: %s\n", t.what());
+    throw CLI::RuntimeError(1);
+  }
+  if (e) {
     Diagnostic d = *e;
     if (d.file.empty()) d.file = o.model;
     fail(d);
@@ -177,7 +193,10 @@ CLI::App* add_fis_command(CLI::App& parent) {
       "Plot each output's control curve (1 input) or surface (first 2 inputs) with "
       "gnuplot as PNG and SVG.");
   surface->add_option("model", o->model, "model file")->required();
-  surface->add_option("--out", o->out, "output directory")->required();
+  surface
+      ->add_option("--out", o->out,
+                   "output directory (created, or replaced only if bicopter wrote it)")
+      ->required();
   surface->add_option("--resolution", o->resolution, "points per axis (default 101)")
       ->check(CLI::Range(2, 2001));
   surface->callback([o] { surface_command(*o); });

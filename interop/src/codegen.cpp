@@ -6,19 +6,84 @@
 #include <sstream>
 
 #include "bicopter/interop/evaluate.hpp"
+#include "bicopter/output/text.hpp"
 
 namespace bicopter::interop {
 
 namespace {
 
+// C++17's keywords and alternative tokens: never a namespace name.
+bool is_keyword(const std::string& s) {
+  static const char* const kKeywords[] = {"alignas",      "alignof",
+                                          "and",          "and_eq",
+                                          "asm",          "auto",
+                                          "bitand",       "bitor",
+                                          "bool",         "break",
+                                          "case",         "catch",
+                                          "char",         "char16_t",
+                                          "char32_t",     "class",
+                                          "compl",        "const",
+                                          "constexpr",    "const_cast",
+                                          "continue",     "decltype",
+                                          "default",      "delete",
+                                          "do",           "double",
+                                          "dynamic_cast", "else",
+                                          "enum",         "explicit",
+                                          "export",       "extern",
+                                          "false",        "float",
+                                          "for",          "friend",
+                                          "goto",         "if",
+                                          "inline",       "int",
+                                          "long",         "mutable",
+                                          "namespace",    "new",
+                                          "noexcept",     "not",
+                                          "not_eq",       "nullptr",
+                                          "operator",     "or",
+                                          "or_eq",        "private",
+                                          "protected",    "public",
+                                          "register",     "reinterpret_cast",
+                                          "return",       "short",
+                                          "signed",       "sizeof",
+                                          "static",       "static_assert",
+                                          "static_cast",  "struct",
+                                          "switch",       "template",
+                                          "this",         "thread_local",
+                                          "throw",        "true",
+                                          "try",          "typedef",
+                                          "typeid",       "typename",
+                                          "union",        "unsigned",
+                                          "using",        "virtual",
+                                          "void",         "volatile",
+                                          "wchar_t",      "while",
+                                          "xor",          "xor_eq",
+                                          "char8_t",      "concept",
+                                          "consteval",    "constinit",
+                                          "co_await",     "co_return",
+                                          "co_yield",     "requires"};
+  for (const char* k : kKeywords) {
+    if (s == k) return true;
+  }
+  return false;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+  for (char c : s) {
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok) return false;
+  }
+  return !is_keyword(s);
+}
+
+// The model's name made into an identifier (the default namespace).
 std::string identifier(const std::string& s) {
   std::string r;
   for (char c : s) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
     r += ok ? c : '_';
   }
-  if (r.empty() || (r[0] >= '0' && r[0] <= '9')) r = "model_" + r;
-  return r;
+  return is_identifier(r) ? r : "model_" + r;
 }
 
 // Shortest literal that the compiler reads back to exactly the same value of the type.
@@ -75,7 +140,14 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
     return Expected<std::string>::fail({"", 0, 0, "type must be double or float"});
   }
   const char* T = f ? "float" : "double";
-  const std::string ns = identifier(options.name_space.empty() ? m.name : options.name_space);
+  if (!options.name_space.empty() && !is_identifier(options.name_space)) {
+    return Expected<std::string>::fail(
+        {"", 0, 0,
+         "--namespace must be a C++ identifier (letters, digits, '_', not starting with a digit) "
+         "that is not a keyword, got \"" +
+             output::one_line(options.name_space) + "\""});
+  }
+  const std::string ns = options.name_space.empty() ? identifier(m.name) : options.name_space;
   std::string guard = "BICOPTER_GENERATED_" + ns + "_HPP";
   for (char& c : guard) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   auto cap = [](std::size_t n) { return std::to_string(n == 0 ? 1 : n); };
@@ -87,7 +159,7 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
 
   std::ostringstream o;
   o << "// Generated by `bicopter fis codegen`";
-  if (!options.source.empty()) o << " from " << options.source;
+  if (!options.source.empty()) o << " from " << output::one_line(options.source);
   o << ". Do not edit.\n"
     << "// Model " << c_string(m.name) << ": " << s.inputs.size() << " inputs, " << s.outputs.size()
     << " outputs, " << s.terms.size() << " terms, " << s.rules.size() << " rules.\n"
@@ -119,7 +191,8 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
   for (std::size_t i = 0; i < s.inputs.size(); ++i) {
     const auto& in = s.inputs[i];
     o << "  e.add_input({" << literal(in.min, f) << ", " << literal(in.max, f) << ", "
-      << (in.clamp ? "true" : "false") << "});  // " << i << " " << m.inputs[i].name << "\n";
+      << (in.clamp ? "true" : "false") << "});  // " << i << " "
+      << output::one_line(m.inputs[i].name) << "\n";
   }
   for (std::size_t t = 0; t < s.terms.size(); ++t) {
     const auto& tt = s.terms[t];
@@ -134,7 +207,7 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
       << (out.defuzzifier == tsk::Defuzzifier::WeightedSum ? "WeightedSum" : "WeightedAverage")
       << ", " << literal(out.fallback, f) << ", " << (out.clamp ? "true" : "false") << ", "
       << literal(out.min, f) << ", " << literal(out.max, f) << "});  // " << k << " "
-      << m.outputs[k].name << "\n";
+      << output::one_line(m.outputs[k].name) << "\n";
   }
   for (std::size_t r = 0; r < s.rules.size(); ++r) {
     const auto& rule = s.rules[r];

@@ -11,6 +11,8 @@
 
 #include "bicopter/interop/fis.hpp"
 #include "bicopter/interop/fll.hpp"
+#include "bicopter/output/file_output.hpp"
+#include "bicopter/output/location.hpp"
 
 namespace bicopter::interop {
 
@@ -119,20 +121,12 @@ std::optional<Diagnostic> write_model_file(const Model& m, const std::string& pa
 }
 
 std::optional<Diagnostic> write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Diagnostic{path, 0, 0, "cannot write file"};
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      return Diagnostic{path, 0, 0, "cannot write file"};
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return Diagnostic{path, 0, 0, "cannot write file"};
+  try {
+    output::replace_file(path, text);
+  } catch (const output::LocationError& e) {
+    return Diagnostic{e.path(), 0, 0, e.reason()};
+  } catch (const std::exception& e) {
+    return Diagnostic{path, 0, 0, e.what()};
   }
   return std::nullopt;
 }

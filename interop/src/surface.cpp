@@ -3,36 +3,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <sstream>
 
 #include "bicopter/interop/evaluate.hpp"
+#include "bicopter/output/directory_output.hpp"
+#include "bicopter/output/gnuplot.hpp"
+#include "bicopter/output/location.hpp"
 
 namespace bicopter::interop {
 
 namespace {
-
-std::string file_name(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_';
-    r += ok ? c : '_';
-  }
-  return r.empty() ? "output" : r;
-}
-
-std::string quoted(const std::string& s) {
-  std::string r = "'";
-  for (char c : s) {
-    if (c == '\'')
-      r += "''";
-    else
-      r += c;
-  }
-  return r + "'";
-}
 
 double axis_value(const InputVariable& in, int k, int n) {
   return in.min + (in.max - in.min) * k / (n - 1);
@@ -41,7 +21,6 @@ double axis_value(const InputVariable& in, int k, int n) {
 }  // namespace
 
 std::optional<Diagnostic> plot_surfaces(const Model& m, const SurfaceOptions& opt) {
-  namespace fs = std::filesystem;
   if (m.inputs.empty() || m.outputs.empty()) return Diagnostic{"", 0, 0, "nothing to plot"};
   for (const auto& in : m.inputs) {
     if (!std::isfinite(in.min) || !std::isfinite(in.max)) {
@@ -51,9 +30,12 @@ std::optional<Diagnostic> plot_surfaces(const Model& m, const SurfaceOptions& op
   auto ev_r = Evaluator::create(m);
   if (!ev_r) return ev_r.error;
   Evaluator& ev = *ev_r.value;
-  std::error_code ec;
-  fs::create_directories(opt.out_dir, ec);
-  if (ec) return Diagnostic{opt.out_dir, 0, 0, "cannot create directory: " + ec.message()};
+  std::optional<output::DirectoryOutput> dir;
+  try {
+    dir.emplace(opt.out_dir);
+  } catch (const output::LocationError& e) {
+    return Diagnostic{e.path(), 0, 0, e.reason()};
+  }
   const int n = opt.resolution;
   const bool two = m.inputs.size() >= 2;
   std::vector<double> x(m.inputs.size());
@@ -78,31 +60,40 @@ std::optional<Diagnostic> plot_surfaces(const Model& m, const SurfaceOptions& op
       for (auto& d : dat) d << "\n";
     }
   }
+  // The script names its files relative to the directory gnuplot runs in: no path in it.
   for (std::size_t o = 0; o < m.outputs.size(); ++o) {
-    const std::string base = (fs::path(opt.out_dir) / file_name(m.outputs[o].name)).string();
-    if (auto e = write_text_file(base + ".dat", dat[o].str())) return e;
+    const std::string base = output::safe_component(m.outputs[o].name);
+    output::write_file(dir->file(base + ".dat"), dat[o].str());
     std::ostringstream gp;
     gp << "set datafile missing 'nan'\nset grid\n"
-       << "set title " << quoted(m.name + ": " + m.outputs[o].name) << " noenhanced\n"
-       << "set xlabel " << quoted(m.inputs[0].name) << " noenhanced\n";
+       << "set title " << output::gnuplot_string(m.name + ": " + m.outputs[o].name)
+       << " noenhanced\n"
+       << "set xlabel " << output::gnuplot_string(m.inputs[0].name) << " noenhanced\n";
     std::string plot;
     if (two) {
-      gp << "set ylabel " << quoted(m.inputs[1].name) << " noenhanced\n"
-         << "set zlabel " << quoted(m.outputs[o].name) << " noenhanced\n"
+      gp << "set ylabel " << output::gnuplot_string(m.inputs[1].name) << " noenhanced\n"
+         << "set zlabel " << output::gnuplot_string(m.outputs[o].name) << " noenhanced\n"
          << "set pm3d\nset hidden3d\nset view 60,30\n";
-      plot = "splot " + quoted(base + ".dat") + " using 1:2:3 with pm3d notitle\n";
+      plot = "splot " + output::gnuplot_string(base + ".dat") + " using 1:2:3 with pm3d notitle\n";
     } else {
-      gp << "set ylabel " << quoted(m.outputs[o].name) << " noenhanced\n";
-      plot = "plot " + quoted(base + ".dat") + " using 1:2 with lines lw 2 notitle\n";
+      gp << "set ylabel " << output::gnuplot_string(m.outputs[o].name) << " noenhanced\n";
+      plot =
+          "plot " + output::gnuplot_string(base + ".dat") + " using 1:2 with lines lw 2 notitle\n";
     }
-    gp << "set terminal pngcairo size 900,650\nset output " << quoted(base + ".png") << "\n"
-       << plot << "set terminal svg size 900,650\nset output " << quoted(base + ".svg") << "\n"
+    gp << "set terminal pngcairo size 900,650\nset output " << output::gnuplot_string(base + ".png")
+       << "\n"
+       << plot << "set terminal svg size 900,650\nset output "
+       << output::gnuplot_string(base + ".svg") << "\n"
        << plot << "unset output\n";
-    if (auto e = write_text_file(base + ".gp", gp.str())) return e;
-    const std::string cmd = opt.gnuplot + " " + quoted(base + ".gp") + " 2>&1";
-    if (std::system(cmd.c_str()) != 0) {
-      return Diagnostic{base + ".gp", 0, 0, "gnuplot failed (is gnuplot installed?)"};
-    }
+    output::write_file(dir->file(base + ".gp"), gp.str());
+    std::string missing;
+    if (!output::render_plots(dir->path(), base + ".gp", missing, opt.gnuplot))
+      return Diagnostic{"", 0, 0, missing + "; nothing written"};
+  }
+  try {
+    dir->commit();
+  } catch (const output::LocationError& e) {
+    return Diagnostic{e.path(), 0, 0, e.reason()};
   }
   return std::nullopt;
 }

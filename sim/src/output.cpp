@@ -2,17 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <random>
-#include <stdexcept>
 
+#include "bicopter/output/gnuplot.hpp"
 #include "sim/units.hpp"
 
 namespace sim {
 
-namespace fs = std::filesystem;
+namespace output = bicopter::output;
 
 namespace {
 
@@ -189,8 +185,6 @@ std::string trials_csv(const BatchResult& b) {
 }
 
 std::string gnuplot_script(const std::string& title) {
-  std::string t;
-  for (char c : title) t += (c == '"' || c == '\\') ? '_' : c;
   return R"gp(# Draws the paper-style figures from trace.csv (run: gnuplot plot.gp).
 set datafile separator ","
 set key autotitle columnhead
@@ -199,82 +193,25 @@ set xlabel "time [s]"
 do for [fmt in "png svg"] {
   if (fmt eq "png") { set terminal pngcairo size 1000,600 noenhanced } else { set terminal svg size 1000,600 noenhanced }
   set output "angle.".fmt
-  set title ")gp" +
-         t + R"gp(: angle"
+  set title )gp" +
+         output::gnuplot_string(title + ": angle") + R"gp(
   set ylabel "angle [deg]"
   plot "trace.csv" using 1:2 with lines lw 2 title "reference", \
        "" using 1:3 with lines title "true angle", \
        "" using 1:4 with lines title "estimate"
   set output "error.".fmt
-  set title ")gp" +
-         t + R"gp(: tracking error (reference - angle)"
+  set title )gp" +
+         output::gnuplot_string(title + ": tracking error (reference - angle)") + R"gp(
   set ylabel "error [deg]"
   plot "trace.csv" using 1:5 with lines title "true", "" using 1:6 with lines title "estimate"
   set output "commands.".fmt
-  set title ")gp" +
-         t + R"gp(: rotor commands"
+  set title )gp" +
+         output::gnuplot_string(title + ": rotor commands") + R"gp(
   set ylabel "duty [% of command window]"
   plot "trace.csv" using 1:10 with steps title "rotor 1", "" using 1:11 with steps title "rotor 2"
   unset output
 }
 )gp";
-}
-
-AtomicDirectory::AtomicDirectory(std::string destination) : destination_(std::move(destination)) {
-  fs::path dest = fs::absolute(destination_);
-  const fs::path parent = dest.parent_path();
-  fs::create_directories(parent);
-  std::random_device rd;
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const fs::path p = parent / ("." + dest.filename().string() + ".tmp-" + std::to_string(rd()));
-    if (fs::create_directory(p)) {
-      temp_ = p.string();
-      return;
-    }
-  }
-  throw std::runtime_error("cannot create a temporary directory next to " + destination_);
-}
-
-AtomicDirectory::~AtomicDirectory() {
-  if (!committed_ && !temp_.empty()) {
-    std::error_code ec;
-    fs::remove_all(temp_, ec);
-  }
-}
-
-void AtomicDirectory::write(const std::string& name, const std::string& content) const {
-  const fs::path p = fs::path(temp_) / name;
-  std::ofstream out(p, std::ios::binary);
-  out << content;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + p.string());
-}
-
-void AtomicDirectory::commit() {
-  const fs::path dest = fs::absolute(destination_);
-  fs::path old;
-  if (fs::exists(dest)) {
-    old = fs::path(temp_ + ".old");
-    fs::rename(dest, old);
-  }
-  fs::rename(temp_, dest);
-  committed_ = true;
-  if (!old.empty()) fs::remove_all(old);
-}
-
-bool render_plots(const std::string& dir, std::string& message) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
-    message = "gnuplot not found: plots skipped (install gnuplot-nox)";
-    return false;
-  }
-  const std::string cmd = "cd '" + dir + "' && gnuplot plot.gp > gnuplot.log 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    message = "gnuplot failed (see gnuplot.log): plots incomplete";
-    return false;
-  }
-  std::error_code ec;
-  fs::remove(fs::path(dir) / "gnuplot.log", ec);
-  return true;
 }
 
 }  // namespace sim

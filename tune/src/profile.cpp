@@ -1,17 +1,17 @@
-// profile.cpp — writes the tuned profile (ordered tables, exact numbers) and files atomically.
+// profile.cpp — the tuned profile's text (ordered tables, exact numbers).
 #include "tune/profile.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include <toml++/toml.h>
+
+#include "bicopter/output/text.hpp"
 
 namespace tune {
 
@@ -104,31 +104,13 @@ std::string tuned_profile(const Spec& spec, const std::vector<double>& values,
     set(table(tables, key.substr(0, dot)), key.substr(dot + 1), exact_number(values[i]));
   }
   std::string s;
-  for (const std::string& line : header) s += line.empty() ? "#\n" : "# " + line + "\n";
+  for (const std::string& line : header)
+    s += line.empty() ? "#\n" : "# " + bicopter::output::one_line(line) + "\n";
   for (const Table& t : tables) {
     s += "\n[" + t.name + "]\n";
     for (const auto& [k, v] : t.entries) s += k + " = " + v + "\n";
   }
   return s;
-}
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const fs::path dest = fs::absolute(path);
-  fs::create_directories(dest.parent_path());
-  std::random_device rd;
-  const fs::path temp =
-      dest.parent_path() / ("." + dest.filename().string() + ".tmp-" + std::to_string(rd()));
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      throw std::runtime_error("cannot write " + temp.string());
-    }
-  }
-  fs::rename(temp, dest);
 }
 
 }  // namespace tune

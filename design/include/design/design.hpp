@@ -67,7 +67,8 @@ DesignResult run_design(const Design& d);
 
 /// The figures of the design (the paper's Figures 8–10) as gnuplot data and script, rendered
 /// to PNG and SVG: membership.*, curve_rotor1.*, curve_rotor2.*. Written into `dir` (which
-/// must exist); false and a message when gnuplot is missing or fails (data files still there).
+/// must exist, an output under construction); false and a message when gnuplot is missing
+/// (data files still there); bicopter::output::ToolError when it fails.
 bool write_design_figures(const Design& d, const DesignResult& r, const std::string& dir,
                           std::string& message);
 

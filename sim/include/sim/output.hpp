@@ -1,7 +1,5 @@
-// sim/output.hpp — what a run leaves on disk: trace.csv, metrics.json, manifest.json, plots.
-//
-// Everything is written into a fresh temporary directory next to the destination and renamed
-// into place only when complete, so an interrupted or failed run never leaves half a result.
+// sim/output.hpp — the content of what a run leaves on disk: trace.csv, metrics.json,
+// trials.csv and the gnuplot script (bicopter/output puts them in place).
 #ifndef SIM_OUTPUT_HPP
 #define SIM_OUTPUT_HPP
 
@@ -26,28 +24,9 @@ nlohmann::json trial_metrics_json(const TrialResult& r, const MetricsWindow& w);
 nlohmann::json batch_metrics_json(const BatchResult& b, const MetricsWindow& w);
 /// trials.csv of a batch: trial index, seed, the randomised parameters and every metric.
 std::string trials_csv(const BatchResult& b);
-/// The gnuplot script that draws angle.*, error.* and commands.* (PNG and SVG) from trace.csv.
+/// The gnuplot script that draws angle.*, error.* and commands.* (PNG and SVG) from trace.csv;
+/// `title` (from the scenario) cannot run anything (bicopter::output::gnuplot_string).
 std::string gnuplot_script(const std::string& title);
-
-/// Writes files into a temporary directory and moves it to `destination` on commit().
-class AtomicDirectory {
- public:
-  explicit AtomicDirectory(std::string destination);
-  ~AtomicDirectory();  ///< removes the temporary directory unless committed
-  AtomicDirectory(const AtomicDirectory&) = delete;
-  AtomicDirectory& operator=(const AtomicDirectory&) = delete;
-
-  const std::string& path() const noexcept { return temp_; }
-  void write(const std::string& name, const std::string& content) const;  ///< throws on failure
-  void commit();  ///< replaces `destination` (if any) with the finished directory
-
- private:
-  std::string destination_, temp_;
-  bool committed_ = false;
-};
-
-/// Runs gnuplot on plot.gp inside `dir`; false (and a message) when gnuplot is missing or fails.
-bool render_plots(const std::string& dir, std::string& message);
 
 }  // namespace sim
 

@@ -142,7 +142,8 @@ std::optional<Diagnostic> write_model_file(const Model& m, const std::string& pa
 
 /// Reads a whole file; fails with a diagnostic (never throws).
 Expected<std::string> read_text_file(const std::string& path);
-/// Writes a whole file through a temporary and a rename: no partial file on failure.
+/// Writes a whole file through a unique temporary and a rename (bicopter/output/file_output.hpp):
+/// no partial file on failure; replaces only a regular file.
 std::optional<Diagnostic> write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace bicopter::interop

@@ -1,0 +1,31 @@
+#include "exit_code.hpp"
+
+#include <cstdio>
+
+#include "bicopter/output/location.hpp"
+#include "bicopter/output/tool.hpp"
+#include "sim/diagnostics.hpp"
+
+namespace bicopter {
+
+int exit_code_of(const std::function<void()>& work) {
+  try {
+    work();
+    return 0;
+  } catch (const sim::InputError& e) {
+    for (const sim::Diagnostic& d : e.diagnostics())
+      std::fprintf(stderr, "%s\n", d.format().c_str());
+    return 2;
+  } catch (const output::LocationError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const output::ToolError& e) {
+    std::fprintf(stderr, "bicopter: error: %s\nnothing was replaced\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace bicopter

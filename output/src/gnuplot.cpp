@@ -1,0 +1,45 @@
+// gnuplot.cpp — see gnuplot.hpp.
+#include "bicopter/output/gnuplot.hpp"
+
+#include "bicopter/output/tool.hpp"
+
+namespace bicopter::output {
+
+namespace {
+
+// The slowest figure set bicopter draws (`reproduce`'s 60 s Monte Carlo traces, PNG and SVG)
+// takes about 1 s; a gnuplot still running after a minute is hung (it has deadlocked before).
+constexpr std::chrono::seconds kGnuplotLimit{60};
+
+}  // namespace
+
+std::string gnuplot_string(std::string_view text) {
+  std::string s = "'";
+  for (char c : text) {
+    if (c == '\'') {
+      s += "''";
+    } else {
+      const auto u = static_cast<unsigned char>(c);
+      s += u < 0x20 || u == 0x7f ? ' ' : c;
+    }
+  }
+  return s + "'";
+}
+
+bool render_plots(const std::string& dir, const std::string& script, std::string& message,
+                  const std::string& program) {
+  const ToolRun r = run_tool({program, script}, dir, dir + "/gnuplot.log", kGnuplotLimit);
+  if (r.outcome == ToolRun::Outcome::NotFound) {
+    message = program + " not found: plots skipped (install gnuplot-nox)";
+    return false;
+  }
+  if (r.outcome != ToolRun::Outcome::Ok) {
+    std::string log = r.log;
+    while (!log.empty() && log.back() == '\n') log.pop_back();
+    throw ToolError(program + " " + r.what() + " on " + script +
+                    (log.empty() ? std::string() : ":\n" + log));
+  }
+  return true;
+}
+
+}  // namespace bicopter::output
