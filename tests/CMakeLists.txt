@@ -36,6 +36,7 @@ add_subdirectory(design)     # control-curve design tool
 add_subdirectory(baselines)  # PID, LQR and pole-placement baselines
 add_subdirectory(tune)       # bicopter tune (NLopt)
 add_subdirectory(report)     # reproduce and compare
+add_subdirectory(output)     # the output layer, destinations and signals
 
 # The Arduino example, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)

@@ -17,7 +17,7 @@ std::string gnuplot_string(std::string_view text) {
   std::string s = "'";
   for (char c : text) {
     if (c == '\'') {
-      s += "''";
+      s += "\u2019";  // not '': gnuplot reads '' right after the opening quote as the whole string
     } else {
       const auto u = static_cast<unsigned char>(c);
       s += u < 0x20 || u == 0x7f ? ' ' : c;

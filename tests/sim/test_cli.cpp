@@ -115,13 +115,13 @@ TEST_F(Cli, BadOverrideAndMissingFileExitTwo) {
 
 TEST_F(Cli, ExistingOutputIsReplacedOnlyWhenTheRunSucceeds) {
   const fs::path out = dir_ / "out";
-  fs::create_directories(out);
-  std::ofstream(out / "keep.txt") << "old";
+  const std::string good = "run " + kScenarios + "step_10.toml --quiet --no-plots --out ";
+  ASSERT_EQ(run(good + out.string() + " --set seed=2").code, 0);
+  std::ofstream(out / "keep.txt") << "old";  // inside bicopter's own output
   const std::string bad = write("bad.toml", "[plant]\narm_m = 7\n");
   EXPECT_EQ(run("run " + bad + " --out " + out.string()).code, 2);
   EXPECT_TRUE(fs::exists(out / "keep.txt"));
-  EXPECT_EQ(run("run " + kScenarios + "step_10.toml --quiet --no-plots --out " + out.string()).code,
-            0);
+  EXPECT_EQ(run(good + out.string()).code, 0);
   EXPECT_FALSE(fs::exists(out / "keep.txt"));
   EXPECT_TRUE(fs::exists(out / "metrics.json"));
 }

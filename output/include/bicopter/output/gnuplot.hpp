@@ -8,8 +8,8 @@
 namespace bicopter::output {
 
 /// `text` as a gnuplot single-quoted string: gnuplot does no backquote (shell) or macro
-/// substitution inside single quotes; ' is doubled and control characters become spaces, so
-/// the literal stays on its line.
+/// substitution inside single quotes. ' becomes ’ (a doubled '' would end the string when it
+/// comes first) and control characters become spaces, so the literal stays on its line.
 std::string gnuplot_string(std::string_view text);
 
 /// Runs `gnuplot SCRIPT` inside `dir` (SCRIPT relative to it; `program` found on PATH).
