@@ -34,6 +34,12 @@ void check_file_destination(const Place& p);       // LocationError unless Nothi
 
 // Creates the parent directories (LocationError when that is impossible).
 void make_parent(const Place& p);
+// Before an output is made: the destination checked, its parent created, stale temporaries
+// removed.
+enum class Kind { Directory, File };
+Place prepare(const std::string& destination, Kind kind);
+// A fresh temporary path for `p` (not yet created).
+std::string temporary_name(const Place& p);
 // The prefix of every temporary for this destination: ".<name>.bicopter-tmp-".
 std::string temporary_prefix(const Place& p);
 // Removes temporaries for `p` that a killed run left (unlocked, owned by us, ours by marker,

@@ -50,13 +50,10 @@ bool unsupported(int e) { return e == EINVAL || e == ENOSYS || e == ENOTSUP; }
 }  // namespace
 
 DirectoryOutput::DirectoryOutput(const std::string& destination) : destination_(destination) {
-  const detail::Place p = detail::place_of(destination);
-  detail::check_directory_destination(p);
-  detail::make_parent(p);
-  detail::remove_stale_temporaries(p);
+  const detail::Place p = detail::prepare(destination, detail::Kind::Directory);
   std::unique_lock guard(detail::lock());
   for (int attempt = 0; attempt < 100 && temp_.empty(); ++attempt) {
-    const std::string t = p.parent + "/" + detail::temporary_prefix(p) + detail::random_suffix();
+    const std::string t = detail::temporary_name(p);
     if (mkdir(t.c_str(), 0777) == 0) {
       temp_ = t;
     } else if (errno != EEXIST) {
@@ -118,8 +115,7 @@ void DirectoryOutput::commit() {
     // A file system without RENAME_EXCHANGE: move the old output aside under a temporary name,
     // then put the new one in place (a kill between the two leaves both, under their
     // temporary names, and no output).
-    const std::string aside =
-        p.parent + "/" + detail::temporary_prefix(p) + detail::random_suffix();
+    const std::string aside = detail::temporary_name(p);
     if (rename(to, aside.c_str()) != 0 || rename(from, to) != 0)
       throw LocationError(p.path, std::string("cannot be replaced: ") + std::strerror(errno));
     detail::drop_temporary(temp_);

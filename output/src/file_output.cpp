@@ -15,14 +15,11 @@
 namespace bicopter::output {
 
 FileOutput::FileOutput(const std::string& destination) : destination_(destination) {
-  const detail::Place p = detail::place_of(destination);
-  detail::check_file_destination(p);
-  detail::make_parent(p);
-  detail::remove_stale_temporaries(p);
+  const detail::Place p = detail::prepare(destination, detail::Kind::File);
   std::unique_lock guard(detail::lock());
   int fd = -1;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    const std::string t = p.parent + "/" + detail::temporary_prefix(p) + detail::random_suffix();
+    const std::string t = detail::temporary_name(p);
     fd = open(t.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     if (fd >= 0) {
       temp_ = t;

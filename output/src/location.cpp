@@ -139,6 +139,22 @@ void make_parent(const Place& p) {
 
 std::string temporary_prefix(const Place& p) { return "." + p.name + ".bicopter-tmp-"; }
 
+std::string temporary_name(const Place& p) {
+  return p.parent + "/" + temporary_prefix(p) + random_suffix();
+}
+
+Place prepare(const std::string& destination, Kind kind) {
+  const Place p = place_of(destination);
+  if (kind == Kind::Directory) {
+    check_directory_destination(p);
+  } else {
+    check_file_destination(p);
+  }
+  make_parent(p);
+  remove_stale_temporaries(p);
+  return p;
+}
+
 std::string random_suffix() {
   static constexpr char kChars[] = "abcdefghijklmnopqrstuvwxyz0123456789";
   std::random_device rd;

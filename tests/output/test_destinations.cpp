@@ -57,14 +57,19 @@ const Existing kExisting[] = {
     {"a symbolic link to a file", symlink_to_file, false, false},
 };
 
+// A scratch directory holding only `e` at its "out"; a snapshot of it.
+std::string only(const Existing& e, const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  e.make((dir / "out").string());
+  return ScratchDir::snapshot(dir);
+}
+
 TEST_F(Destinations, ADirectoryReplacesOnlyNothingAnEmptyOrItsOwnDirectory) {
   for (const Existing& e : kExisting) {
     SCOPED_TRACE(e.name);
     const std::string dest = path("out");
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    e.make(dest);
-    const std::string before = ScratchDir::snapshot(dir_);
+    const std::string before = only(e, dir_);
     try {
       out::DirectoryOutput d(dest);
       out::write_file(d.file("new.txt"), "new output");
@@ -88,10 +93,7 @@ TEST_F(Destinations, AFileReplacesOnlyNothingOrARegularFile) {
   for (const Existing& e : kExisting) {
     SCOPED_TRACE(e.name);
     const std::string dest = path("out");
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    e.make(dest);
-    const std::string before = ScratchDir::snapshot(dir_);
+    const std::string before = only(e, dir_);
     try {
       out::replace_file(dest, "new content");
       EXPECT_TRUE(e.file_may_replace);
