@@ -7,8 +7,9 @@ namespace bicopter::output {
 
 namespace {
 
-// The slowest figure set bicopter draws (`reproduce`'s 60 s Monte Carlo traces, PNG and SVG)
-// takes about 1 s; a gnuplot still running after a minute is hung (it has deadlocked before).
+// The longest run bicopter draws (robust_alternating: 36 s, 1801 trace rows, three figures as
+// PNG and SVG) takes 0.64 s of gnuplot on the 2-core development machine; one still running
+// after a minute (~100x that) is hung, as gnuplot has been (a deadlock) before.
 constexpr std::chrono::seconds kGnuplotLimit{60};
 
 }  // namespace
