@@ -1,6 +1,7 @@
 // bicopter/output/location.hpp — where an output may go, and the error when it may not.
 //
-// Rules, shared by every command that writes (docs/outputs.md):
+// Rules, shared by every command that writes (docs/reproduce.md, "Outputs, exit codes and
+// signals"):
 //  - a new output is created where nothing exists;
 //  - an existing directory is replaced only if this program wrote it (it holds the marker file
 //    kMarkerName) or if it is empty;
