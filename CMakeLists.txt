@@ -25,15 +25,22 @@ endif()
 option(BICOPTER_BUILD_TESTS "Build the test suite" ${BICOPTER_TOP_LEVEL})
 option(BICOPTER_BUILD_BENCH "Build the benchmarks in bench/" ${BICOPTER_TOP_LEVEL})
 option(BICOPTER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Only the header-only library and its install rules: configures with no dependency installed.
+option(BICOPTER_LIBRARY_ONLY "Configure only the tsk library (no simulator, tools or tests)" OFF)
+# As fmt does: a project that adds this one as a subdirectory does not inherit its install rules.
+option(TSK_INSTALL "Install the tsk headers and its CMake package (find_package(tsk))"
+       ${BICOPTER_TOP_LEVEL})
 
 # ---- the embedded library: header-only, usable as tsk::tsk ---------------------------------
 add_library(tsk INTERFACE)
 add_library(tsk::tsk ALIAS tsk)
-target_include_directories(tsk INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+target_include_directories(tsk INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
 target_compile_features(tsk INTERFACE cxx_std_17)
+if(TSK_INSTALL)
+  include(cmake/TskInstall.cmake)
+endif()
 
-if(NOT BICOPTER_TOP_LEVEL)
+if(NOT BICOPTER_TOP_LEVEL OR BICOPTER_LIBRARY_ONLY)
   return()
 endif()
 
@@ -54,11 +61,6 @@ if(BICOPTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-
-include(GNUInstallDirs)
-install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
-install(TARGETS tsk EXPORT tskTargets)
-install(EXPORT tskTargets NAMESPACE tsk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tsk)
 
 add_subdirectory(sim)
 add_subdirectory(interop)

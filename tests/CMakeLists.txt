@@ -48,3 +48,10 @@ add_test(NAME manifests.version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
           ${CMAKE_CURRENT_SOURCE_DIR}/check_manifests.cmake)
 set_tests_properties(manifests.version PROPERTIES LABELS unit)
+
+# find_package(tsk) from an install, as a CMake user does it (the consumer is tests/find_package).
+add_test(NAME find_package.tsk
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/find_package "-DGENERATOR=${CMAKE_GENERATOR}"
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package/run.cmake)
+set_tests_properties(find_package.tsk PROPERTIES LABELS integration)
