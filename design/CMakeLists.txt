@@ -1,4 +1,4 @@
-# control-curve design library (issue 4): from a membership layout and desired control curves
+# control-curve design library: from a membership layout and desired control curves
 # to a TSK model (local and least-squares consequent fits, curve gaps, figures).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

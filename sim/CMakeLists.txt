@@ -1,4 +1,4 @@
-# simulator library (issue 3): plant, rotors/ESCs, MPU6050, estimator, trajectories, metrics,
+# simulator library: plant, rotors/ESCs, MPU6050, estimator, trajectories, metrics,
 # disturbances, controllers, the closed loop, scenarios (TOML), Monte Carlo and outputs.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -49,6 +49,12 @@ add_test(NAME manifests.version
           ${CMAKE_CURRENT_SOURCE_DIR}/check_manifests.cmake)
 set_tests_properties(manifests.version PROPERTIES LABELS unit)
 
+# Code, docs and data cite only the repository and public sources, never the issue tracker.
+add_test(NAME docs.self_contained
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.cmake)
+set_tests_properties(docs.self_contained PROPERTIES LABELS unit)
+
 # find_package(tsk) from an install, as a CMake user does it (the consumer is tests/find_package).
 add_test(NAME find_package.tsk
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

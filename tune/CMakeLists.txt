@@ -1,4 +1,4 @@
-# bicopter_tune (issue 5): tunes any controller's scenario keys by minimising a stated cost over
+# bicopter_tune: tunes any controller's scenario keys by minimising a stated cost over
 # scenarios with NLopt (Debian libnlopt-cxx-dev; found through pkg-config, because Debian ships
 # two CMake packages both named NLopt, for the C and the C++ library).
 find_package(PkgConfig REQUIRED)

@@ -1,4 +1,4 @@
-# bicopter program (issue 3): thin command line over the simulator library.
+# bicopter program: thin command line over the simulator library.
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
@@ -10,7 +10,7 @@ if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
   set(BICOPTER_GIT_REVISION "unknown")
 endif()
 
-# The experiments, the report and the comparison (issues 4 and 5), a library so tests can call
+# The experiments, the report and the comparison, a library so tests can call
 # the pass/miss and summary code directly.
 add_library(bicopter_report STATIC
   experiment.cpp

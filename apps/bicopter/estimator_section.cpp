@@ -54,7 +54,7 @@ void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& 
   doc.heading(2, "What limits the true-angle figures");
   doc.paragraph(
       "The controller sees only the estimate θ̂. On the simulator's default sensor chain "
-      "(plant-model.md §10: 0.3° residual accelerometer mounting offset, 0.1 °/s gyro bias, "
+      "(docs/plant.md §10: 0.3° residual accelerometer mounting offset, 0.1 °/s gyro bias, "
       "0.05 g of propeller vibration, complementary filter α = 0.98) θ̂ itself is off from the "
       "true angle by the rms below, which no controller that sees θ̂ can remove. The paper's "
       "figures come from its IMU, like our estimate-based column. The last three columns rerun "

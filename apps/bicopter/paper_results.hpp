@@ -1,4 +1,4 @@
-// paper_results.hpp — the paper's reported numbers and the issue-4 targets, read from
+// paper_results.hpp — the paper's reported numbers and the project's targets, read from
 // data/paper_results.toml (one source note per number; see that file's header).
 #ifndef BICOPTER_PAPER_RESULTS_HPP
 #define BICOPTER_PAPER_RESULTS_HPP

@@ -119,7 +119,7 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
       "Ours: true bar angle of the simulation (the estimate-based figures, what an IMU-based rig "
       "would report, are in each experiment's table). Paper: its reported experimental "
       "figures, in brackets; — where it reports nothing. Monte Carlo rows are mean ± std over "
-      "the trials. The last column is computed against the issue-4 targets (" +
+      "the trials. The last column is computed against the project's targets (" +
       paper.targets_source + ").");
   std::vector<std::string> header = {"experiment"};
   for (const MetricRow& m : kRows) header.push_back(std::string(m.label) + " [" + m.unit + "]");
@@ -159,7 +159,7 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
       std::vector<std::vector<std::string>> c;
       for (const Check& k : o.verdict.checks)
         c.push_back({k.criterion, fmt("%.4g", k.value), k.pass ? "pass" : "**miss**"});
-      doc.table({"target (issue 4)", "ours", "result"}, c);
+      doc.table({"target", "ours", "result"}, c);
     }
     if (o.stability) {
       const StabilityCount& s = *o.stability;

@@ -24,8 +24,8 @@ namespace {
 constexpr const char* kDisclaimer =
     "**These are simulations on a reconstructed plant, not hardware measurements.** The "
     "paper's tables of rig parameters, membership breakpoints and consequents are lost "
-    "(paper-notes.md), so the plant is the simulator's reconstruction (plant-model.md "
-    "defaults) and the controller is this project's design. The paper's numbers were measured "
+    "(docs/paper.md), so the plant is the simulator's reconstruction (docs/plant.md) and the "
+    "controller is this project's design. The paper's numbers were measured "
     "on its rig through an MPU6050; ours are computed on the simulated true bar angle, with "
     "the simulated estimate (what an IMU-based rig would report) beside them.";
 

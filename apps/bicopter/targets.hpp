@@ -1,4 +1,4 @@
-// targets.hpp — pass/miss of a run against the issue-4 targets, computed from the numbers.
+// targets.hpp — pass/miss of a run against the project's targets, computed from the numbers.
 //
 //   tracking     true-angle RMSE, overshoot, |SE| and max |e| each at most its target
 //   robustness   max |θd − θ| from the first disturbance on at most the target, and after every

@@ -1,4 +1,4 @@
-// bench_sim.cpp — simulator speed (issue 3's targets; run on demand, never as a test).
+// bench_sim.cpp — simulator speed against its targets (run on demand, never as a test).
 //   BM_ClosedLoopTrial   one 9 s closed-loop trial (−10 → 10°, TSK, full plant + rotor + ESC +
 //                        MPU6050 + estimator models); the counter x_real_time must be ≥ 5000.
 //   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads; compare real times

@@ -2,7 +2,7 @@
 //
 // An MPU6050 that lost the bus, browned out or got reset by motor noise often keeps answering
 // with frozen registers, all zeros or saturated words instead of failing the transfer
-// (plant-model §7.3: "MPU6050 reading 0.0 next to PWM wiring"). The monitor flags: a failed
+// (docs/plant.md §7.3: "MPU6050 reading 0.0 next to PWM wiring"). The monitor flags: a failed
 // read, non-finite scaled values, |a| outside a band around 1 g (all-zero reads land here), a
 // saturated gyro word, and the same seven raw words for `stuck_cycles` samples in a row
 // (a live sensor's noise changes at least one LSB every sample).

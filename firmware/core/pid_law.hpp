@@ -3,7 +3,7 @@
 // Differential form on the error e = r - theta (degrees): d = kp e + ki ∫e dt - kd theta_dot,
 // u1 = base + d, u2 = base - d. The derivative acts on the measured rate (gyro), not on e,
 // so reference steps do not kick; the integral is clamped (anti-windup) to the output limit.
-// Defaults are plant-model §10's plausibility PID (6 µs/°, 3 µs/(°·s), 1.2 µs·s/° per rotor,
+// Defaults are docs/plant.md §10's plausibility PID (6 µs/°, 3 µs/(°·s), 1.2 µs·s/° per rotor,
 // with kd raised to 3 %·s/° = 1.2 µs·s/°) in duty-% of the default 0.4 µs/% window, limited to
 // the window (base ± 50 %).
 #ifndef FW_CORE_PID_LAW_HPP

@@ -3,7 +3,7 @@
 //   pulse_us = zero_us + u_pct * us_per_pct, clamped to [min_us, max_us]
 //
 // The paper's commands are "duty %" of an unstated window; its 90 %/10 % disturbance moved the
-// bar only 3.8°, so the window is narrow (plant-model §11). The defaults are the simulator's
+// bar only 3.8°, so the window is narrow (docs/plant.md §11). The defaults are the simulator's
 // command window (docs/simulator.md, "The command window"): 0 % = 1280 µs, 100 % = 1320 µs,
 // ±20 µs around the 1300 µs base pulse, so SIL and simulation see the same actuator. Widen it
 // on the rig with `set` (disarmed). NaN commands map to min_us.

@@ -1,6 +1,6 @@
 // core/trajectory.hpp — the reference: a hold value or the paper's parabolic move.
 //
-// Bang-bang acceleration from theta0 to thetaf in tf seconds (docs: plant-model §9):
+// Bang-bang acceleration from theta0 to thetaf in tf seconds (docs/plant.md §9):
 //   theta0 + 2Δτ²            for 0 <= τ <= 1/2      (τ = t/tf, Δ = thetaf - theta0)
 //   thetaf - 2Δ(1 - τ)²      for 1/2 < τ <= 1
 //   thetaf                   afterwards.

@@ -1,4 +1,4 @@
-// fis.cpp — MATLAB/Octave FIS (Sugeno) reader and writer (fuzzy-formats.md §3).
+// fis.cpp — MATLAB/Octave FIS (Sugeno) reader and writer (interop/README.md).
 #include "bicopter/interop/fis.hpp"
 
 #include <cmath>

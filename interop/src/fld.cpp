@@ -1,4 +1,4 @@
-// fld.cpp — FLD reader and value formatting (fuzzy-formats.md §2).
+// fld.cpp — FLD reader and value formatting (fuzzylite's dataset format; interop/README.md).
 #include "bicopter/interop/fld.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// fll.cpp — FLL reader and writer (see /work/shared/reference/fuzzy-formats.md §1).
+// fll.cpp — FLL reader and writer (fuzzylite 6.0's FuzzyLite Language; interop/README.md).
 #include "bicopter/interop/fll.hpp"
 
 #include <cmath>

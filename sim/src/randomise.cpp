@@ -1,4 +1,4 @@
-// plant-model.md §10 randomisation ranges, uniform draws (see docs/simulator.md for the table).
+// docs/plant.md §10's randomisation ranges, uniform draws (the table is there).
 #include "sim/montecarlo.hpp"
 #include "sim/rng.hpp"
 

@@ -1,4 +1,4 @@
-# The linear baselines (issue 5): PID against hand-computed steps, the LQR and pole-placement
+# The linear baselines: PID against hand-computed steps, the LQR and pole-placement
 # designs (unit), the same designs against GNU Octave's control package (dlqr, place, acker, c2d;
 # Debian octave-control; a missing octave-cli fails the test, never skips it), and the closed loop.
 find_program(BICOPTER_OCTAVE_CLI octave-cli)

@@ -39,14 +39,14 @@ void expect_same_spectrum(const Eigen::MatrixXd& m, std::vector<std::complex<dou
 
 TEST(LinearDesign, OperatingPointComesFromTheNominalPlantAtTheBasePulse) {
   const sim::DesignPlant p = nominal();
-  // 1300 µs: rotor 1 u = 200/900, rotor 2 u = 185/885 (PM §10 defaults).
+  // 1300 µs: rotor 1 u = 200/900, rotor 2 u = 185/885 (docs/plant.md §10 defaults).
   const double u1 = 200.0 / 900.0, u2 = 185.0 / 885.0;
   const double g = 0.25 * (8.0 * (0.35 + 1.3 * u1) / 900.0 + 7.6 * (0.35 + 1.3 * u2) / 885.0);
   EXPECT_NEAR(p.torque_gain_n_m_per_us, g, 1e-15);
   EXPECT_NEAR(p.inertia_kg_m2, 0.015, 1e-15);
   EXPECT_NEAR(p.restoring_n_m_per_rad, 0.06, 1e-15);
   EXPECT_NEAR(p.rotor_lag_s, 0.075, 1e-15);
-  // bearing 0.006 plus the heave damping of PM §2.2 (≈0.012 at ≈0.9 N per rotor)
+  // bearing 0.006 plus the heave damping of docs/plant.md §2.2 (≈0.012 at ≈0.9 N per rotor)
   EXPECT_GT(p.damping_n_m_s_per_rad, 0.006 + 0.010);
   EXPECT_LT(p.damping_n_m_s_per_rad, 0.006 + 0.013);
   sim::DesignPlantParams set;

@@ -1,4 +1,4 @@
-# control-curve design tests (issue 4)
+# control-curve design tests
 add_executable(design_tests test_fit.cpp test_design_file.cpp)
 target_link_libraries(design_tests PRIVATE bicopter::design project_warnings GTest::gtest_main)
 target_compile_definitions(design_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

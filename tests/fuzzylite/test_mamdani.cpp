@@ -23,7 +23,7 @@ namespace {
 using flcheck::MaxDiff;
 using flcheck::Rng;
 
-constexpr double kTolerance = 1e-6;  // issue 5 asks for 1e-6; the measured maximum is printed
+constexpr double kTolerance = 1e-6;  // asserted bound; the measured maximum is printed
 
 std::string describe(const double* x, std::size_t n) {
   std::ostringstream s;

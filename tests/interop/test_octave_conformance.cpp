@@ -1,7 +1,7 @@
 // Conformance with GNU Octave's fuzzy-logic-toolkit: its Sugeno .fis examples (and our rig.fis)
 // evaluated here and by Octave's evalfis in one Octave process, within 1e-9.
 //
-// Documented differences (fuzzy-formats.md §4) and the choices made here:
+// Known differences (interop/README.md, Octave's fuzzy-logic-toolkit) and the choices made here:
 //  * AggMethod: the toolkit merges fired rules whose consequents have EQUAL values with
 //    AggMethod (e.g. max) before wtaver; fuzzylite 6.0 sums every fired rule. We follow
 //    fuzzylite (AggMethod is kept for round trips only). The test compares each file twice:

@@ -1,4 +1,4 @@
-# report and comparison tests (issues 4 and 5), one file per behaviour.
+# report and comparison tests, one file per behaviour.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(report_unit_tests test_targets.cpp test_paper_results.cpp test_report_parts.cpp
                                  test_estimator_section.cpp)

@@ -1,4 +1,4 @@
-// Pass/miss against the issue-4 targets, on synthetic metrics and traces whose answer is known.
+// Pass/miss against the project's targets, on synthetic metrics and traces whose answer is known.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-# simulator tests (issue 3), one file per behaviour.
+# simulator tests, one file per behaviour.
 set(SIM_UNIT_TESTS
   test_plant_analytic.cpp
   test_rk4.cpp

@@ -1,4 +1,4 @@
-// Every metric against values computed by hand (plant-model.md §8 definitions).
+// Every metric against values computed by hand (docs/plant.md §8 definitions).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -129,7 +129,7 @@ TEST(PlantNonlinear, AeroDampingIsTheHeaveFormulaAtBaseThrust) {
   BarInput u;
   const double f = 0.9;  // N per rotor
   u.speed_rad_s[0] = u.speed_rad_s[1] = std::sqrt(f / 1.53e-5);
-  // plant-model.md §2.2: b_aero = 2·L²·0.279·T/v_h, v_h = √(T/(2ρA)) → 0.0117 at 0.9 N.
+  // docs/plant.md §2.2: b_aero = 2·L²·0.279·T/v_h, v_h = √(T/(2ρA)) → 0.0117 at 0.9 N.
   const double vh = std::sqrt(f / (2.0 * 1.225 * M_PI * 0.127 * 0.127));
   EXPECT_NEAR(sim::aero_damping(u, p, c), 2.0 * 0.0625 * 0.279 * f / vh, 1e-12);
   EXPECT_NEAR(sim::aero_damping(u, p, c), 0.0117, 2e-4);

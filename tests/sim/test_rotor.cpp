@@ -20,7 +20,7 @@ TEST(Rotor, NoThrustInsideTheDeadZone) {
 }
 
 TEST(Rotor, StaticCurveMatchesThePlantModelTable) {
-  const sim::RotorParams r;  // T_max 8 N, start 1100, full 2000, e = 0.65 (plant-model.md §4.3)
+  const sim::RotorParams r;  // T_max 8 N, start 1100, full 2000, e = 0.65 (docs/plant.md §4.3)
   EXPECT_NEAR(sim::static_thrust_n(1200.0, r), 0.38, 0.005);
   EXPECT_NEAR(sim::static_thrust_n(1300.0, r), 0.88, 0.005);
   EXPECT_NEAR(sim::static_thrust_n(1500.0, r), 2.27, 0.005);

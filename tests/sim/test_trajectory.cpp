@@ -1,4 +1,4 @@
-// Trajectory formulas of plant-model.md §9.
+// Trajectory formulas of docs/plant.md §9.
 #include <gtest/gtest.h>
 
 #include "sim/trajectory.hpp"

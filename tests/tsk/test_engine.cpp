@@ -11,9 +11,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The worked example of shared/reference/fuzzy-formats.md §1 (checked there with fuzzylite and
-// Octave): one input, NEG/ZERO/POS, u1 first order (weighted average), u2 constants (weighted
-// sum), the third rule weighted 0.5.
+// A worked example whose outputs were checked with fuzzylite 6.0 and Octave's
+// fuzzy-logic-toolkit: one input, NEG/ZERO/POS, u1 first order (weighted average), u2 constants
+// (weighted sum), the third rule weighted 0.5.
 using Demo = tsk::Engine<double, 1, 2, 3, 3>;
 
 Demo make_demo() {

@@ -1,4 +1,4 @@
-# tuner tests (issue 5): improvement from a stated start, determinism, spec errors, the CLI.
+# tuner tests: improvement from a stated start, determinism, spec errors, the CLI.
 add_executable(tune_unit_tests test_tuner.cpp test_spec_errors.cpp)
 target_link_libraries(tune_unit_tests PRIVATE bicopter::tune project_warnings GTest::gtest_main)
 target_compile_definitions(tune_unit_tests PRIVATE

@@ -1,4 +1,4 @@
-// sim/config.hpp — everything one trial needs, with the defaults of plant-model.md §10.
+// sim/config.hpp — everything one trial needs, with the defaults of docs/plant.md §10.
 #ifndef SIM_CONFIG_HPP
 #define SIM_CONFIG_HPP
 
@@ -51,7 +51,7 @@ struct MetricsParams {
 
 struct MonteCarloParams {
   int trials = 0;         ///< 0: a single trial
-  bool randomise = true;  ///< draw each trial's parameters from plant-model.md §10's ranges
+  bool randomise = true;  ///< draw each trial's parameters from docs/plant.md §10's ranges
   int threads = 0;        ///< 0: all hardware threads
 };
 

@@ -1,4 +1,4 @@
-// sim/disturbance.hpp — scheduled disturbances, all optional (plant-model.md; the paper's §5).
+// sim/disturbance.hpp — scheduled disturbances, all optional (docs/plant.md §6; the paper's §5).
 //
 //   forced rotors   the paper's robustness test: from start_s on, every period_s, rotor 1 is
 //                   forced to rotor1_duty_pct and rotor 2 to rotor2_duty_pct for duration_s

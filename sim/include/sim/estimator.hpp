@@ -1,4 +1,4 @@
-// sim/estimator.hpp — the on-board angle estimate the controller sees (plant-model.md §5.4).
+// sim/estimator.hpp — the on-board angle estimate the controller sees (docs/plant.md §5.4).
 //
 //   complementary (default): θ̂_k = α·(θ̂_{k−1} + ω_gyro·Ts) + (1 − α)·θ_acc
 //   kalman (1 state):        predict θ̂ += ω_gyro·Ts, P += (σ_gyro·Ts)²;

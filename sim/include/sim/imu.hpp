@@ -1,4 +1,4 @@
-// sim/imu.hpp — an MPU6050 read once per control period (plant-model.md §5).
+// sim/imu.hpp — an MPU6050 read once per control period (docs/plant.md §5).
 //
 // The sensor sees the true motion delayed by the DLPF group delay (register DLPF_CFG, §5.2),
 // adds white noise with the datasheet densities integrated over the DLPF bandwidth, a residual

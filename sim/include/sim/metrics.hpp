@@ -1,4 +1,4 @@
-// sim/metrics.hpp — tracking and step metrics exactly as plant-model.md §8 defines them.
+// sim/metrics.hpp — tracking and step metrics exactly as docs/plant.md §8 defines them.
 //
 // Input: samples k = 0..N−1 at the control period Ts, reference r_k and output y_k in degrees,
 // e_k = r_k − y_k. Definitions (all on the samples, rectangle rule):

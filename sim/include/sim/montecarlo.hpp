@@ -1,7 +1,7 @@
 // sim/montecarlo.hpp — batches of trials in parallel, results independent of the thread count.
 //
 // Trial i runs the base config with seed mix_seed(seed + i) and, when randomise is set, with
-// parameters drawn from plant-model.md §10's ranges by an RNG seeded from that trial seed only.
+// parameters drawn from docs/plant.md §10's ranges by an RNG seeded from that trial seed only.
 // Workers take trial indices from a shared counter and write into slot i, so neither the order
 // nor the number of threads can change any result.
 #ifndef SIM_MONTECARLO_HPP

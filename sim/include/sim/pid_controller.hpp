@@ -14,7 +14,7 @@
 //   then |I_k| ≤ integral_limit in every mode.
 // Feed-forward: p1 = base1 + u, p2 = base2 − u (base duties per rotor). [u_lo, u_hi] is ±limit_us
 // narrowed so that both rotors stay inside the command window: u never clips one rotor alone.
-// Defaults are plant-model.md §10's plausibility-check PID (6 µs/°, 3 µs/(°·s), 1.2 µs·s/°).
+// Defaults are docs/plant.md §10's plausibility-check PID (6 µs/°, 3 µs/(°·s), 1.2 µs·s/°).
 #ifndef SIM_PID_CONTROLLER_HPP
 #define SIM_PID_CONTROLLER_HPP
 

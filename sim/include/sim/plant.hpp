@@ -1,7 +1,7 @@
 // sim/plant.hpp — the bar on its pivot: parameters, state, input and a pure derivatives().
 //
 // Sign convention: theta > 0 when rotor 1's end is up; rotor 1's thrust makes positive torque.
-//   nonlinear (default, plant-model.md §2.1):
+//   nonlinear (default, docs/plant.md §2.1):
 //     J·θ'' = L·(F1 − F2) − b_bear·θ' − b_aero(F1, F2)·θ' − k·sin θ − τ_c·sat(θ'/ε)
 //             − m_p·g·x_p·cos θ + τ_stop(θ, θ') + τ_dist
 //   linear (the paper's Eq. 1):  J·θ'' = L·(F1 − F2) − b_bear·θ' − k·θ + τ_dist

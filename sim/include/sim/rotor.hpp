@@ -1,4 +1,4 @@
-// sim/rotor.hpp — one ESC + BLDC motor + propeller (plant-model.md §2.3, §4).
+// sim/rotor.hpp — one ESC + BLDC motor + propeller (docs/plant.md §2.3, §4).
 //
 //   pulse (µs, already quantised and held by the ESC frame)
 //   u    = clamp((pulse − start)/(full − start), 0, 1)        dead zone below `start`

@@ -1,4 +1,4 @@
-// sim/trajectory.hpp — reference angle as a function of time (plant-model.md §9).
+// sim/trajectory.hpp — reference angle as a function of time (docs/plant.md §9).
 //
 // A trajectory is an initial angle and a sequence of moves; between moves the reference holds.
 // With Δ = θf − θ0, τ = (t − t_start)/tf:
