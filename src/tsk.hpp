@@ -1,6 +1,7 @@
 // tsk.hpp — embedded-grade Takagi–Sugeno–Kang fuzzy inference.
 //
-// Header-only C++17: no heap, no exceptions, no RTTI, float or double. Include this one header.
+// Header-only C++17: no heap, no exceptions, no RTTI; float, double or the fixed-point
+// tsk::q16_16 (tsk/fixed.hpp, for targets without an FPU). Include this one header.
 //   tsk::Engine          general engine: N inputs, M outputs, R rules (tsk/engine.hpp)
 //   tsk::PartitionEngine fast path for one input and an ordered partition (tsk/partition.hpp)
 //   tsk::MamdaniEngine   Mamdani rules with fuzzy consequents and centroid output (tsk/mamdani.hpp)
@@ -11,6 +12,7 @@
 #define TSK_HPP
 
 #include "tsk/engine.hpp"
+#include "tsk/fixed.hpp"
 #include "tsk/mamdani.hpp"
 #include "tsk/membership.hpp"
 #include "tsk/options.hpp"

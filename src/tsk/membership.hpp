@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "tsk/scalar.hpp"
 #include "tsk/status.hpp"
 
 namespace tsk {
@@ -145,15 +146,6 @@ constexpr Term<T> ramp(T start, T end, T h = 1) noexcept {
 
 namespace detail {
 
-template <typename T>
-inline bool finite(T x) noexcept {
-  return std::isfinite(x);
-}
-template <typename T>
-inline bool nan(T x) noexcept {
-  return std::isnan(x);
-}
-
 // True when the rising edge [a, b] and the falling edge [c, d] have finite widths wherever both
 // ends are finite, so (x - a) / (b - a) can neither overflow nor become inf / inf.
 template <typename T>
@@ -196,16 +188,16 @@ inline T membership(const Term<T>& t, T x) noexcept {
     case Shape::Gaussian: {
       if (t.b == T(0)) return x == t.a ? h : T(0);
       const T z = (x - t.a) / t.b;
-      return h * std::exp(T(-0.5) * z * z);
+      return h * ScalarTraits<T>::exp(-(z * z) / T(2));
     }
     case Shape::Bell: {
       // Zero width is the limit w -> 0: |x - c| / w is 0 at the centre and inf elsewhere.
-      const T z = t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : std::fabs((x - t.a) / t.b);
-      return h * (T(1) / (T(1) + std::pow(z, T(2) * t.c)));
+      const T z = t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : ScalarTraits<T>::abs((x - t.a) / t.b);
+      return h * (T(1) / (T(1) + ScalarTraits<T>::pow(z, T(2) * t.c)));
     }
     case Shape::Sigmoid:
       if (t.b == T(0)) return h / T(2);  // avoids 0 * inf when x - i overflows
-      return h * (T(1) / (T(1) + std::exp(-t.b * (x - t.a))));
+      return h * (T(1) / (T(1) + ScalarTraits<T>::exp(-t.b * (x - t.a))));
     case Shape::SShape: return h * detail::s_curve(x, t.a, t.b);
     case Shape::ZShape: return h * (T(1) - detail::s_curve(x, t.a, t.b));
     case Shape::PiShape:

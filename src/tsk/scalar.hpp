@@ -1,0 +1,42 @@
+// tsk/scalar.hpp — what the engines ask of their number type.
+//
+// The engines are templates over the scalar T. Besides + - * / and comparisons, they need the
+// few operations below, taken through ScalarTraits<T> so that a type other than float/double
+// (tsk::Fixed, tsk/fixed.hpp) supplies its own by specialising the traits:
+//   finite(x), nan(x)        the input and output guards
+//   abs, exp, pow            the Bell, Gaussian and Sigmoid memberships
+//   quotient(n, d, inv)      n / d where inv = 1 / d is at hand: floating point multiplies by
+//                            the reciprocal (one division for all outputs), fixed point divides
+//                            (a rounded reciprocal would cost it precision)
+#ifndef TSK_SCALAR_HPP
+#define TSK_SCALAR_HPP
+
+#include <cmath>
+
+namespace tsk {
+
+template <typename T>
+struct ScalarTraits {
+  static bool finite(T x) noexcept { return std::isfinite(x); }
+  static bool nan(T x) noexcept { return std::isnan(x); }
+  static T abs(T x) noexcept { return std::fabs(x); }
+  static T exp(T x) noexcept { return std::exp(x); }
+  static T pow(T x, T p) noexcept { return std::pow(x, p); }
+  static T quotient(T n, T /*d*/, T inv) noexcept { return n * inv; }
+};
+
+namespace detail {
+
+template <typename T>
+inline bool finite(T x) noexcept {
+  return ScalarTraits<T>::finite(x);
+}
+template <typename T>
+inline bool nan(T x) noexcept {
+  return ScalarTraits<T>::nan(x);
+}
+
+}  // namespace detail
+}  // namespace tsk
+
+#endif  // TSK_SCALAR_HPP
