@@ -58,16 +58,16 @@ class Engine {
 
   // ---- building ---------------------------------------------------------------------------
 
-  Index add_input(const InputOptions<T>& options = {}) noexcept {
+  constexpr Index add_input(const InputOptions<T>& options = {}) noexcept {
     return premises_.add_input(build_, options);
   }
 
   /// Adds a term on `input`; its index names it in rule conditions.
-  Index add_term(Index input, const Term<T>& term) noexcept {
+  constexpr Index add_term(Index input, const Term<T>& term) noexcept {
     return premises_.add_term(build_, input, term);
   }
 
-  Index add_output(const OutputOptions<T>& options = {}) noexcept {
+  constexpr Index add_output(const OutputOptions<T>& options = {}) noexcept {
     if (num_outputs_ >= MaxOutputs) return build_.fail_index(Status::CapacityExceeded);
     build_.changed();
     outputs_[num_outputs_] = options;
@@ -75,7 +75,7 @@ class Engine {
   }
 
   /// Adds an empty rule with weight w in [0, 1]; give it conditions and consequents next.
-  Index add_rule(T weight = 1) noexcept {
+  constexpr Index add_rule(T weight = 1) noexcept {
     if (num_rules_ >= MaxRules) return build_.fail_index(Status::CapacityExceeded);
     build_.changed();
     rules_[num_rules_].weight = weight;  // slots are only ever appended, so the rest is pristine
@@ -83,7 +83,7 @@ class Engine {
   }
 
   /// Adds "input is [not] term" to the rule's conjunction.
-  Status add_condition(Index rule, Index term, bool negated = false) noexcept {
+  constexpr Status add_condition(Index rule, Index term, bool negated = false) noexcept {
     if (rule >= num_rules_ || term >= premises_.num_terms) {
       return build_.fail(Status::IndexOutOfRange);
     }
@@ -91,18 +91,18 @@ class Engine {
   }
 
   /// Zero-order consequent: y_output = value.
-  Status set_constant(Index rule, Index output, T value) noexcept {
+  constexpr Status set_constant(Index rule, Index output, T value) noexcept {
     return set_linear(rule, output, nullptr, 0, value);
   }
 
   /// First-order consequent: y_output = constant + sum_i coefficients[i] * x_i, one coefficient
   /// per input in the order the inputs were added (fewer means the rest are 0).
-  Status set_linear(Index rule, Index output, std::initializer_list<T> coefficients,
+  constexpr Status set_linear(Index rule, Index output, std::initializer_list<T> coefficients,
                     T constant) noexcept {
     return set_linear(rule, output, coefficients.begin(), coefficients.size(), constant);
   }
 
-  Status set_linear(Index rule, Index output, const T* coefficients, std::size_t count,
+  constexpr Status set_linear(Index rule, Index output, const T* coefficients, std::size_t count,
                     T constant) noexcept {
     if (rule >= num_rules_ || output >= num_outputs_) return build_.fail(Status::IndexOutOfRange);
     if (count > premises_.num_inputs) return build_.fail(Status::IndexOutOfRange);
@@ -115,19 +115,19 @@ class Engine {
     return Status::Ok;
   }
 
-  void set_conjunction(Conjunction c) noexcept {
+  constexpr void set_conjunction(Conjunction c) noexcept {
     build_.changed();
     conjunction_ = c;
   }
 
   /// Rules whose degree is below this do not fire (0 by default; fuzzylite uses 1e-6).
-  void set_firing_threshold(T threshold) noexcept {
+  constexpr void set_firing_threshold(T threshold) noexcept {
     build_.changed();
     firing_threshold_ = threshold;
   }
 
   /// Checks the whole definition; evaluation is possible only after it returned Ok.
-  Status validate() noexcept {
+  constexpr Status validate() noexcept {
     build_.valid = false;
     if (build_.status != Status::Ok) return build_.status;
     if (premises_.num_inputs == 0 || num_outputs_ == 0 || premises_.num_terms == 0) {
@@ -154,7 +154,7 @@ class Engine {
   // ---- evaluation -------------------------------------------------------------------------
 
   /// Evaluates the engine: `inputs` holds num_inputs() values, `outputs` receives num_outputs().
-  Status evaluate(const T* inputs, T* outputs) const noexcept {
+  constexpr Status evaluate(const T* inputs, T* outputs) const noexcept {
     if (!build_.valid)
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NotValidated);
     T x[MaxInputs] = {};
@@ -199,22 +199,22 @@ class Engine {
 
   // ---- inspection (for exporters, code generators and tests) -------------------------------
 
-  Status build_status() const noexcept { return build_.status; }
-  bool valid() const noexcept { return build_.valid; }
-  std::size_t num_inputs() const noexcept { return premises_.num_inputs; }
-  std::size_t num_outputs() const noexcept { return num_outputs_; }
-  std::size_t num_terms() const noexcept { return premises_.num_terms; }
-  std::size_t num_rules() const noexcept { return num_rules_; }
-  const InputOptions<T>& input(Index i) const noexcept { return premises_.inputs[i]; }
-  const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
-  const Term<T>& term(Index t) const noexcept { return premises_.terms[t]; }
-  Index term_input(Index t) const noexcept { return premises_.term_input[t]; }
-  const RuleType& rule(Index r) const noexcept { return rules_[r]; }
-  Conjunction conjunction() const noexcept { return conjunction_; }
-  T firing_threshold() const noexcept { return firing_threshold_; }
+  constexpr Status build_status() const noexcept { return build_.status; }
+  constexpr bool valid() const noexcept { return build_.valid; }
+  constexpr std::size_t num_inputs() const noexcept { return premises_.num_inputs; }
+  constexpr std::size_t num_outputs() const noexcept { return num_outputs_; }
+  constexpr std::size_t num_terms() const noexcept { return premises_.num_terms; }
+  constexpr std::size_t num_rules() const noexcept { return num_rules_; }
+  constexpr const InputOptions<T>& input(Index i) const noexcept { return premises_.inputs[i]; }
+  constexpr const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
+  constexpr const Term<T>& term(Index t) const noexcept { return premises_.terms[t]; }
+  constexpr Index term_input(Index t) const noexcept { return premises_.term_input[t]; }
+  constexpr const RuleType& rule(Index r) const noexcept { return rules_[r]; }
+  constexpr Conjunction conjunction() const noexcept { return conjunction_; }
+  constexpr T firing_threshold() const noexcept { return firing_threshold_; }
 
  private:
-  Status validate_rule(const RuleType& r) const noexcept {
+  constexpr Status validate_rule(const RuleType& r) const noexcept {
     if (!(r.weight >= T(0) && r.weight <= T(1))) return Status::InvalidParameter;
     if (r.num_conditions == 0) return Status::EmptyRuleBase;
     bool any = false;
@@ -229,7 +229,7 @@ class Engine {
   }
 
   // Keeps the more severe of two evaluation statuses (the enum orders them).
-  static Status worse(Status a, Status b) noexcept { return b > a ? b : a; }
+  static constexpr Status worse(Status a, Status b) noexcept { return b > a ? b : a; }
 
   detail::Premises<T, MaxInputs, MaxTerms> premises_;
   OutputOptions<T> outputs_[MaxOutputs] = {};

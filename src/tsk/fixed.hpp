@@ -14,8 +14,8 @@
 // consequents (docs/tsk.md, "Fixed point", derives the bounds the tests check). Fewer integer
 // bits (Q8.24) would overflow a·e + b; more (Q24.8) would cost firing degrees their precision.
 //
-// Arithmetic: + − * / round to nearest (products and quotients are formed in 64 bits) and
-// saturate. The two extreme values ±(2^31 − 1) LSB stand for ±infinity: results that overflow
+// Arithmetic: + − * / round to nearest, ties away from zero (products are formed in 64 bits,
+// quotients by 32-bit long division) and saturate. The two extreme values ±(2^31 − 1) LSB stand for ±infinity: results that overflow
 // become them, they absorb further arithmetic (inf + x = inf, inf · x = ±inf for x ≠ 0, x / 0 =
 // ±inf, 0 · inf = 0 / 0 = 0), and finite() is false for them, so an engine whose consequent
 // overflows reports NonFiniteOutput and falls back, as it does with float. There is no NaN:
@@ -58,7 +58,10 @@ class Fixed {
     return x;
   }
   constexpr raw_type raw() const noexcept { return raw_; }
-  constexpr bool infinite() const noexcept { return raw_ == kInfRaw || raw_ == -kInfRaw; }
+  constexpr bool infinite() const noexcept {
+    // raw ^ (raw >> 31) maps +inf to kInfRaw and -inf to kInfRaw - 1, nothing else to either.
+    return static_cast<std::uint32_t>(raw_ ^ (raw_ >> 31)) >= static_cast<std::uint32_t>(kInfRaw) - 1;
+  }
 
   constexpr double to_double() const noexcept {
     if (raw_ == kInfRaw) return std::numeric_limits<double>::infinity();
@@ -81,26 +84,59 @@ class Fixed {
   friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     if (a.infinite()) return a;
     if (b.infinite()) return b;
-    return make(saturate(static_cast<std::int64_t>(a.raw_) + b.raw_));
+    raw_type s = 0;
+#if defined(__GNUC__)
+    // 32-bit add and overflow flag: cheaper than a 64-bit sum on 32-bit targets.
+    if (__builtin_add_overflow(a.raw_, b.raw_, &s)) return signed_infinity(a.raw_ < 0);
+    return from_raw(s);
+#else
+    s = saturate(static_cast<std::int64_t>(a.raw_) + b.raw_);
+    return make(s);
+#endif
   }
   friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept { return a + (-b); }
 
   friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
     if (a.raw_ == 0 || b.raw_ == 0) return Fixed{};
-    if (a.infinite() || b.infinite()) return signed_infinity((a.raw_ < 0) != (b.raw_ < 0));
-    const std::int64_t p = static_cast<std::int64_t>(a.raw_) * b.raw_;
-    return make(saturate((p + (std::int64_t(1) << (F - 1))) >> F));  // round half up
+    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
+    if (a.infinite() || b.infinite()) return signed_infinity(negative);
+    const std::uint32_t m = scaled_product(magnitude(a.raw_), magnitude(b.raw_));
+    const raw_type r = static_cast<raw_type>(m);  // m <= kInfRaw
+    return make(negative ? -r : r);
   }
 
   friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
     if (a.raw_ == 0) return Fixed{};
-    if (b.raw_ == 0 || a.infinite()) return signed_infinity((a.raw_ < 0) != (b.raw_ < 0));
+    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
+    if (b.raw_ == 0 || a.infinite()) return signed_infinity(negative);
     if (b.infinite()) return Fixed{};
-    const std::int64_t n = static_cast<std::int64_t>(a.raw_) * kOneRaw;
-    const std::int64_t d = b.raw_;
-    const std::int64_t half = (d < 0 ? -d : d) / 2;
-    // Truncating division of n ± |d|/2 rounds half away from zero.
-    return make(saturate(((n < 0) == (d < 0) ? n + half : n - half) / d));
+    // |a| / |b| in 32 bits: the integer part with one unsigned division, then F fraction bits
+    // (one division, or shift and subtract when |b| is large; the remainder stays below
+    // |b| < 2^31, so doubling it cannot overflow) and a rounding bit. No 64-bit division,
+    // which 32-bit targets only have as a large library routine.
+    const std::uint32_t n = magnitude(a.raw_), d = magnitude(b.raw_);
+    std::uint32_t q = n / d, r = n % d;
+    if (q >= (std::uint32_t(1) << (31 - F))) return signed_infinity(negative);
+    if (d <= (std::uint32_t(1) << (32 - F))) {
+      // r < d, so r · 2^F fits: the fraction is one more division (divisors up to 1.0 in
+      // Q16.16, e.g. the total firing degree of a partition).
+      const std::uint32_t shifted = r << F;
+      q = (q << F) | (shifted / d);
+      r = shifted % d;
+    } else {
+      for (int i = 0; i < F; ++i) {
+        r <<= 1;
+        q <<= 1;
+        if (r >= d) {
+          r -= d;
+          q |= 1;
+        }
+      }
+    }
+    if ((r << 1) >= d) ++q;  // round half away from zero
+    if (q >= static_cast<std::uint32_t>(kInfRaw)) return signed_infinity(negative);
+    const raw_type m = static_cast<raw_type>(q);
+    return make(negative ? -m : m);
   }
 
   Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
@@ -118,6 +154,35 @@ class Fixed {
  private:
   static constexpr raw_type saturate(std::int64_t v) noexcept {
     return v >= kInfRaw ? kInfRaw : (v <= -kInfRaw ? -kInfRaw : static_cast<raw_type>(v));
+  }
+  // a · b / 2^F rounded half up (so the signed product rounds half away from zero), at most
+  // kInfRaw; a, b < 2^31.
+  static constexpr std::uint32_t scaled_product(std::uint32_t a, std::uint32_t b) noexcept {
+#if defined(__ARM_ARCH_6M__)
+    // ARMv6-M multiplies 32 x 32 -> 32 bits only, and libgcc's 64-bit multiply is a call of
+    // twice the work: form the 64-bit product from 16-bit halves (each partial < 2^31).
+    const std::uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
+    const std::uint32_t mid = ah * bl + al * bh;  // < 2^32
+    std::uint32_t lo = al * bl;
+    std::uint32_t hi = ah * bh + (mid >> 16);
+    const std::uint32_t mid_low = mid << 16;
+    lo += mid_low;
+    hi += lo < mid_low ? 1u : 0u;
+    const std::uint32_t half = std::uint32_t(1) << (F - 1);
+    lo += half;
+    hi += lo < half ? 1u : 0u;
+    if (hi >= (std::uint32_t(1) << (F - 1))) return static_cast<std::uint32_t>(kInfRaw);
+    const std::uint32_t r = (hi << (32 - F)) | (lo >> F);
+    return r >= static_cast<std::uint32_t>(kInfRaw) ? static_cast<std::uint32_t>(kInfRaw) : r;
+#else
+    const std::uint64_t p = static_cast<std::uint64_t>(a) * b + (std::uint64_t(1) << (F - 1));
+    const std::uint64_t r = p >> F;
+    return r >= static_cast<std::uint64_t>(kInfRaw) ? static_cast<std::uint32_t>(kInfRaw)
+                                                    : static_cast<std::uint32_t>(r);
+#endif
+  }
+  static constexpr std::uint32_t magnitude(raw_type v) noexcept {
+    return v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
   }
   static constexpr Fixed make(raw_type raw) noexcept {
     Fixed x;

@@ -149,7 +149,7 @@ namespace detail {
 // True when the rising edge [a, b] and the falling edge [c, d] have finite widths wherever both
 // ends are finite, so (x - a) / (b - a) can neither overflow nor become inf / inf.
 template <typename T>
-inline bool edges_ok(T a, T b, T c, T d) noexcept {
+constexpr bool edges_ok(T a, T b, T c, T d) noexcept {
   const bool rise = !(finite(a) && finite(b)) || finite(b - a);
   const bool fall = !(finite(c) && finite(d)) || finite(d - c);
   return rise && fall;
@@ -157,7 +157,7 @@ inline bool edges_ok(T a, T b, T c, T d) noexcept {
 
 // S-curve from 0 at s to 1 at e; s == e is a step without any division.
 template <typename T>
-inline T s_curve(T x, T s, T e) noexcept {
+constexpr T s_curve(T x, T s, T e) noexcept {
   if (x <= s) return T(0);
   if (x >= e) return T(1);
   const T t = (x - s) / (e - s);  // s < x < e, so e - s > 0 (finite: validate_term checks)
@@ -170,7 +170,7 @@ inline T s_curve(T x, T s, T e) noexcept {
 
 /// Membership degree of x in term t (see the table at the top of this file).
 template <typename T>
-inline T membership(const Term<T>& t, T x) noexcept {
+constexpr T membership(const Term<T>& t, T x) noexcept {
   const T h = t.height;
   switch (t.shape) {
     case Shape::Triangle:
@@ -219,7 +219,7 @@ inline T membership(const Term<T>& t, T x) noexcept {
 /// Checks a term's parameters: no NaN, breakpoints ascending where the shape needs it, widths
 /// non-negative, height in [0, 1]. Infinite parameters are allowed only as open shoulders.
 template <typename T>
-inline Status validate_term(const Term<T>& t) noexcept {
+constexpr Status validate_term(const Term<T>& t) noexcept {
   using detail::finite;
   using detail::nan;
   if (!finite(t.height) || t.height < T(0) || t.height > T(1)) return Status::InvalidParameter;
@@ -272,7 +272,7 @@ struct Support {
 };
 
 template <typename T>
-inline Support<T> support(const Term<T>& t) noexcept {
+constexpr Support<T> support(const Term<T>& t) noexcept {
   const T inf = infinity<T>();
   switch (t.shape) {
     case Shape::Triangle: return {t.a, t.c};

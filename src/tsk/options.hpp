@@ -45,13 +45,13 @@ struct OutputOptions {
 namespace detail {
 
 template <typename T>
-inline Status validate_range(T min, T max) noexcept {
+constexpr Status validate_range(T min, T max) noexcept {
   if (nan(min) || nan(max)) return Status::InvalidParameter;
   return min <= max ? Status::Ok : Status::UnsortedParameters;
 }
 
 template <typename T>
-inline Status validate_output(const OutputOptions<T>& o) noexcept {
+constexpr Status validate_output(const OutputOptions<T>& o) noexcept {
   if (!finite(o.fallback)) return Status::InvalidParameter;
   if (o.defuzzifier != Defuzzifier::WeightedAverage && o.defuzzifier != Defuzzifier::WeightedSum) {
     return Status::InvalidParameter;
@@ -60,7 +60,7 @@ inline Status validate_output(const OutputOptions<T>& o) noexcept {
 }
 
 template <typename T>
-inline T clamp(T x, T lo, T hi) noexcept {
+constexpr T clamp(T x, T lo, T hi) noexcept {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
@@ -70,13 +70,13 @@ struct BuildState {
   Status status = Status::Ok;
   bool valid = false;
 
-  void changed() noexcept { valid = false; }
-  Status fail(Status s) noexcept {
+  constexpr void changed() noexcept { valid = false; }
+  constexpr Status fail(Status s) noexcept {
     if (status == Status::Ok) status = s;
     valid = false;
     return s;
   }
-  Index fail_index(Status s) noexcept {
+  constexpr Index fail_index(Status s) noexcept {
     fail(s);
     return kNoIndex;
   }
@@ -84,21 +84,21 @@ struct BuildState {
 
 /// Writes every output's fallback and passes the reason on.
 template <typename T>
-inline Status fall_back(T* outputs, const OutputOptions<T>* options, std::size_t count,
+constexpr Status fall_back(T* outputs, const OutputOptions<T>* options, std::size_t count,
                         Status why) noexcept {
   for (std::size_t o = 0; o < count; ++o) outputs[o] = options[o].fallback;
   return why;
 }
 
 template <typename T>
-inline T min3(T a, T b, T c) noexcept {
+constexpr T min3(T a, T b, T c) noexcept {
   const T m = b < a ? b : a;
   return c < m ? c : m;
 }
 
 /// Rule degree w fires when w > 0 and w >= threshold (fuzzylite uses threshold 1e-6).
 template <typename T>
-inline bool fires(T w, T threshold) noexcept {
+constexpr bool fires(T w, T threshold) noexcept {
   return w > T(0) && w >= threshold;
 }
 

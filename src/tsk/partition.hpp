@@ -37,12 +37,12 @@ class PartitionEngine {
 
   // ---- building ---------------------------------------------------------------------------
 
-  void set_input(const InputOptions<T>& options) noexcept {
+  constexpr void set_input(const InputOptions<T>& options) noexcept {
     build_.changed();
     input_ = options;
   }
 
-  Index add_output(const OutputOptions<T>& options = {}) noexcept {
+  constexpr Index add_output(const OutputOptions<T>& options = {}) noexcept {
     if (num_outputs_ >= MaxOutputs) return build_.fail_index(Status::CapacityExceeded);
     build_.changed();
     outputs_[num_outputs_] = options;
@@ -51,7 +51,7 @@ class PartitionEngine {
 
   /// Adds term i and with it rule i, of weight w in [0, 1]; its consequents start at 0.
   /// Terms must be added left to right.
-  Index add_term(const Term<T>& term, T weight = 1) noexcept {
+  constexpr Index add_term(const Term<T>& term, T weight = 1) noexcept {
     if (num_terms_ >= MaxTerms) return build_.fail_index(Status::CapacityExceeded);
     build_.changed();
     terms_[num_terms_] = term;
@@ -60,7 +60,7 @@ class PartitionEngine {
   }
 
   /// Rule `term`'s consequent for `output`: y = slope * x + offset.
-  Status set_linear(Index term, Index output, T slope, T offset) noexcept {
+  constexpr Status set_linear(Index term, Index output, T slope, T offset) noexcept {
     if (term >= num_terms_ || output >= num_outputs_) return build_.fail(Status::IndexOutOfRange);
     build_.changed();
     rows_[term].slope[output] = slope;
@@ -68,18 +68,18 @@ class PartitionEngine {
     return Status::Ok;
   }
 
-  Status set_constant(Index term, Index output, T value) noexcept {
+  constexpr Status set_constant(Index term, Index output, T value) noexcept {
     return set_linear(term, output, T(0), value);
   }
 
   /// Rules whose degree is below this do not fire (0 by default; fuzzylite uses 1e-6).
-  void set_firing_threshold(T threshold) noexcept {
+  constexpr void set_firing_threshold(T threshold) noexcept {
     build_.changed();
     firing_threshold_ = threshold;
   }
 
   /// Checks the definition and precomputes the evaluation tables.
-  Status validate() noexcept {
+  constexpr Status validate() noexcept {
     build_.valid = false;
     if (build_.status != Status::Ok) return build_.status;
     if (num_terms_ == 0 || num_outputs_ == 0) return Status::EmptyDefinition;
@@ -117,7 +117,7 @@ class PartitionEngine {
   // ---- evaluation -------------------------------------------------------------------------
 
   /// Evaluates all outputs at x; `outputs` receives num_outputs() values.
-  Status evaluate(T x, T* outputs) const noexcept {
+  constexpr Status evaluate(T x, T* outputs) const noexcept {
     if (!build_.valid)
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NotValidated);
     if (!detail::finite(x))
@@ -157,17 +157,17 @@ class PartitionEngine {
 
   // ---- inspection -------------------------------------------------------------------------
 
-  Status build_status() const noexcept { return build_.status; }
-  bool valid() const noexcept { return build_.valid; }
-  std::size_t num_terms() const noexcept { return num_terms_; }
-  std::size_t num_outputs() const noexcept { return num_outputs_; }
-  const InputOptions<T>& input() const noexcept { return input_; }
-  const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
-  const Term<T>& term(Index t) const noexcept { return terms_[t]; }
-  T weight(Index t) const noexcept { return weights_[t]; }
-  T slope(Index t, Index o) const noexcept { return rows_[t].slope[o]; }
-  T offset(Index t, Index o) const noexcept { return rows_[t].offset[o]; }
-  T firing_threshold() const noexcept { return firing_threshold_; }
+  constexpr Status build_status() const noexcept { return build_.status; }
+  constexpr bool valid() const noexcept { return build_.valid; }
+  constexpr std::size_t num_terms() const noexcept { return num_terms_; }
+  constexpr std::size_t num_outputs() const noexcept { return num_outputs_; }
+  constexpr const InputOptions<T>& input() const noexcept { return input_; }
+  constexpr const OutputOptions<T>& output(Index o) const noexcept { return outputs_[o]; }
+  constexpr const Term<T>& term(Index t) const noexcept { return terms_[t]; }
+  constexpr T weight(Index t) const noexcept { return weights_[t]; }
+  constexpr T slope(Index t, Index o) const noexcept { return rows_[t].slope[o]; }
+  constexpr T offset(Index t, Index o) const noexcept { return rows_[t].offset[o]; }
+  constexpr T firing_threshold() const noexcept { return firing_threshold_; }
 
  private:
   // Everything evaluation reads about term i, in one record: the support's left edge; the term
@@ -183,7 +183,7 @@ class PartitionEngine {
     return s == Shape::Triangle || s == Shape::Trapezoid || s == Shape::Rectangle;
   }
 
-  static void set_piece(Row& row, const Term<T>& t, T weight) noexcept {
+  static constexpr void set_piece(Row& row, const Term<T>& t, T weight) noexcept {
     const T inf = infinity<T>();
     T a = t.a, b = t.b, c = t.c, d = t.d;
     if (t.shape == Shape::Triangle) {
@@ -208,7 +208,7 @@ class PartitionEngine {
   // the whole capacity (unused slots hold +inf), unrolled at compile time into
   // ceil(log2(MaxTerms)) compare-and-select steps.
   template <std::size_t N>
-  static const T* lower_bound_step(const T* base, T x) noexcept {
+  static constexpr const T* lower_bound_step(const T* base, T x) noexcept {
     if constexpr (N <= 1) {
       return base;
     } else {
@@ -216,7 +216,7 @@ class PartitionEngine {
       return lower_bound_step<N - half>(base[half - 1] < x ? base + half : base, x);
     }
   }
-  std::size_t first_candidate(T x) const noexcept {
+  constexpr std::size_t first_candidate(T x) const noexcept {
     const T* base = lower_bound_step<MaxTerms>(hi_, x);
     return static_cast<std::size_t>(base - hi_) + (*base < x ? 1 : 0);
   }

@@ -26,14 +26,14 @@ struct Premises {
   Index term_input[MaxTerms] = {};  ///< the input each term belongs to
   std::size_t num_inputs = 0, num_terms = 0;
 
-  Index add_input(BuildState& build, const InputOptions<T>& options) noexcept {
+  constexpr Index add_input(BuildState& build, const InputOptions<T>& options) noexcept {
     if (num_inputs >= MaxInputs) return build.fail_index(Status::CapacityExceeded);
     build.changed();
     inputs[num_inputs] = options;
     return static_cast<Index>(num_inputs++);
   }
 
-  Index add_term(BuildState& build, Index input, const Term<T>& term) noexcept {
+  constexpr Index add_term(BuildState& build, Index input, const Term<T>& term) noexcept {
     if (input >= num_inputs) return build.fail_index(Status::IndexOutOfRange);
     if (num_terms >= MaxTerms) return build.fail_index(Status::CapacityExceeded);
     build.changed();
@@ -43,7 +43,7 @@ struct Premises {
   }
 
   /// The input ranges and the terms.
-  Status validate() const noexcept {
+  constexpr Status validate() const noexcept {
     for (std::size_t i = 0; i < num_inputs; ++i) {
       const Status s = validate_range(inputs[i].min, inputs[i].max);
       if (s != Status::Ok) return s;
@@ -57,7 +57,7 @@ struct Premises {
 
   /// The inputs, clamped where asked, into `x` and every term's degree into `mu`; false (and
   /// nothing usable) when an input is not finite.
-  bool fuzzify(const T* values, T* x, T* mu) const noexcept {
+  constexpr bool fuzzify(const T* values, T* x, T* mu) const noexcept {
     for (std::size_t i = 0; i < num_inputs; ++i) {
       if (!finite(values[i])) return false;
       const InputOptions<T>& in = inputs[i];
@@ -71,7 +71,7 @@ struct Premises {
 /// Appends "term is [not] …" to a rule (any rule type with conditions[MaxInputs] and
 /// num_conditions); the caller has checked the rule and term indices.
 template <std::size_t MaxInputs, typename RuleType>
-Status add_condition(BuildState& build, RuleType& r, Index term, bool negated) noexcept {
+constexpr Status add_condition(BuildState& build, RuleType& r, Index term, bool negated) noexcept {
   if (r.num_conditions >= MaxInputs) return build.fail(Status::CapacityExceeded);
   build.changed();
   r.conditions[r.num_conditions++] = Condition{term, negated};
@@ -80,7 +80,7 @@ Status add_condition(BuildState& build, RuleType& r, Index term, bool negated) n
 
 /// The conjunction (minimum or product) of a rule's conditions, "is not A" being 1 − mu_A.
 template <typename T, typename RuleType>
-T antecedent(const RuleType& rule, const T* mu, Conjunction conjunction) noexcept {
+constexpr T antecedent(const RuleType& rule, const T* mu, Conjunction conjunction) noexcept {
   T degree = T(1);
   for (std::size_t k = 0; k < rule.num_conditions; ++k) {
     const Condition& c = rule.conditions[k];

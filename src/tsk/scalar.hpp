@@ -17,22 +17,22 @@ namespace tsk {
 
 template <typename T>
 struct ScalarTraits {
-  static bool finite(T x) noexcept { return std::isfinite(x); }
-  static bool nan(T x) noexcept { return std::isnan(x); }
-  static T abs(T x) noexcept { return std::fabs(x); }
-  static T exp(T x) noexcept { return std::exp(x); }
-  static T pow(T x, T p) noexcept { return std::pow(x, p); }
-  static T quotient(T n, T /*d*/, T inv) noexcept { return n * inv; }
+  static constexpr bool finite(T x) noexcept { return std::isfinite(x); }
+  static constexpr bool nan(T x) noexcept { return std::isnan(x); }
+  static constexpr T abs(T x) noexcept { return std::fabs(x); }
+  static constexpr T exp(T x) noexcept { return std::exp(x); }
+  static constexpr T pow(T x, T p) noexcept { return std::pow(x, p); }
+  static constexpr T quotient(T n, T /*d*/, T inv) noexcept { return n * inv; }
 };
 
 namespace detail {
 
 template <typename T>
-inline bool finite(T x) noexcept {
+constexpr bool finite(T x) noexcept {
   return ScalarTraits<T>::finite(x);
 }
 template <typename T>
-inline bool nan(T x) noexcept {
+constexpr bool nan(T x) noexcept {
   return ScalarTraits<T>::nan(x);
 }
 

@@ -59,7 +59,7 @@ template <typename T>
 inline constexpr Table<T> kTable = make_table<T>();
 
 template <typename T>
-tsk::Term<T> term(std::size_t i) {
+constexpr tsk::Term<T> term(std::size_t i) {
   const T* p = kTable<T>.peak;
   if (i == 0) return tsk::left_shoulder(p[0], p[1]);
   if (i == kTerms - 1) return tsk::right_shoulder(p[kTerms - 2], p[kTerms - 1]);
@@ -72,7 +72,7 @@ template <typename T>
 using General = tsk::Engine<T, 1, kOutputs, kTerms, kTerms>;
 
 template <typename T>
-tsk::Status build(Fast<T>& e) {
+constexpr tsk::Status build(Fast<T>& e) {
   e.set_input({static_cast<T>(-kRangeDeg), static_cast<T>(kRangeDeg), false});
   for (std::size_t o = 0; o < kOutputs; ++o) e.add_output();
   for (std::size_t i = 0; i < kTerms; ++i) {
@@ -85,7 +85,7 @@ tsk::Status build(Fast<T>& e) {
 }
 
 template <typename T>
-tsk::Status build(General<T>& e) {
+constexpr tsk::Status build(General<T>& e) {
   const tsk::Index x = e.add_input({static_cast<T>(-kRangeDeg), static_cast<T>(kRangeDeg), false});
   for (std::size_t o = 0; o < kOutputs; ++o) e.add_output();
   for (std::size_t i = 0; i < kTerms; ++i) {
@@ -97,6 +97,16 @@ tsk::Status build(General<T>& e) {
     }
   }
   return e.validate();
+}
+
+/// The fast engine, built and validated at compile time where T allows it (tsk::q16_16 always;
+/// float and double with a standard library whose classification functions are constexpr):
+/// `constexpr Fast<T> e = make_fast<T>();` puts the whole engine in read-only memory.
+template <typename T>
+constexpr Fast<T> make_fast() {
+  Fast<T> e{};
+  build(e);
+  return e;
 }
 
 }  // namespace paper_shaped
