@@ -59,8 +59,8 @@ class Fixed {
   }
   constexpr raw_type raw() const noexcept { return raw_; }
   constexpr bool infinite() const noexcept {
-    // raw ^ (raw >> 31) maps +inf to kInfRaw and -inf to kInfRaw - 1, nothing else to either.
-    return static_cast<std::uint32_t>(raw_ ^ (raw_ >> 31)) >= static_cast<std::uint32_t>(kInfRaw) - 1;
+    const raw_type sign = raw_ >> 31;  // 0 or -1: |raw| without a branch
+    return static_cast<std::uint32_t>((raw_ ^ sign) - sign) == static_cast<std::uint32_t>(kInfRaw);
   }
 
   constexpr double to_double() const noexcept {

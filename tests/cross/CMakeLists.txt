@@ -37,3 +37,17 @@ set_tests_properties(cross.cm4_symbols PROPERTIES
   LABELS cross
   TIMEOUT 600
   ENVIRONMENT "CMAKE=${CMAKE_COMMAND}")
+
+# The paper-shaped controller on FPU-less targets, soft-float float against tsk::q16_16
+# (nofpu/measure.sh): builds for RV32IMC and Cortex-M0, runs both under QEMU, checks the
+# outputs against double with check_outputs, the fixed-point image for floating-point symbols,
+# and the instruction, code and RAM budgets. Each takes a few seconds.
+add_executable(nofpu_check_outputs nofpu/check_outputs.cpp)
+target_link_libraries(nofpu_check_outputs PRIVATE tsk::tsk project_warnings)
+target_include_directories(nofpu_check_outputs PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+foreach(target rv32imc cm0)
+  add_test(NAME cross.${target}_fixed_point
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/nofpu/measure.sh" ${target}
+                   "${CMAKE_BINARY_DIR}/nofpu-${target}" $<TARGET_FILE:nofpu_check_outputs>)
+  set_tests_properties(cross.${target}_fixed_point PROPERTIES LABELS cross TIMEOUT 300)
+endforeach()
