@@ -1,5 +1,5 @@
 // bench_tsk — the paper-shaped controller (tests/support/paper_shaped.hpp), both outputs per
-// evaluation, in tsk (fast path, general engine, float) and in fuzzylite 6.0.
+// evaluation, in tsk (fast path, general engine, float, q16_16) and in fuzzylite 6.0.
 //
 // Every case cycles through the same 4096 precomputed errors in [-30, 30] degrees; engines are
 // built once, outside the timed loop. Run on demand, e.g.
@@ -75,6 +75,19 @@ void BM_Tsk_PaperController_Float(benchmark::State& state) {
   time_tsk<paper_shaped::Fast<float>>(state, inputs_float());
 }
 BENCHMARK(BM_Tsk_PaperController_Float);
+
+const std::array<tsk::q16_16, paper_inputs::kCount>& inputs_q16() {
+  static const std::array<tsk::q16_16, paper_inputs::kCount> x =
+      paper_inputs::as<tsk::q16_16>(inputs());
+  return x;
+}
+
+// The fixed-point scalar on the host (its target is a microcontroller without an FPU, where
+// tests/cross/nofpu/measure.sh counts instructions; on a desktop FPU float is the faster one).
+void BM_Tsk_PaperController_Q16_16(benchmark::State& state) {
+  time_tsk<paper_shaped::Fast<tsk::q16_16>>(state, inputs_q16());
+}
+BENCHMARK(BM_Tsk_PaperController_Q16_16);
 
 void BM_TskGeneral_PaperController(benchmark::State& state) {
   time_tsk<paper_shaped::General<double>>(state, inputs());

@@ -9,8 +9,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev valgrind
   # cross-checks against independent tools, and fuzzing
   libfuzzylite-dev fuzzylite octave octave-fuzzy-logic-toolkit octave-control clang libclang-rt-14-dev
-  # Cortex-M4F cross build and its emulator
+  # Cortex-M4F and Cortex-M0 cross builds and their emulator
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
+  # RV32IMC (ESP32-C3 class) cross build and its emulator, for the fixed-point measurement
+  # (qemu-system-misc holds qemu-system-riscv32; the Cortex-M0 one uses qemu-system-arm)
+  gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf qemu-system-misc
   # simulator and the bicopter program
   libtomlplusplus-dev libeigen3-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
   # the tuner (bicopter tune)

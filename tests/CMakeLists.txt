@@ -38,12 +38,18 @@ add_subdirectory(baselines)  # PID, LQR and pole-placement baselines
 add_subdirectory(tune)       # bicopter tune (NLopt)
 add_subdirectory(report)     # reproduce and compare
 
-# The Arduino example, compiled on the host against a small Arduino stand-in.
+# The Arduino examples, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)
 target_link_libraries(tsk_sketch_tests PRIVATE tsk::tsk project_warnings GTest::gtest_main)
 target_include_directories(tsk_sketch_tests PRIVATE arduino
   ${PROJECT_SOURCE_DIR}/examples/PaperController)
 gtest_discover_tests(tsk_sketch_tests PROPERTIES LABELS unit)
+add_executable(tsk_fixed_point_sketch_tests arduino/test_fixed_point_sketch.cpp)
+target_link_libraries(tsk_fixed_point_sketch_tests PRIVATE tsk::tsk project_warnings
+  GTest::gtest_main)
+target_include_directories(tsk_fixed_point_sketch_tests PRIVATE arduino
+  ${PROJECT_SOURCE_DIR}/examples/FixedPointController)
+gtest_discover_tests(tsk_fixed_point_sketch_tests PROPERTIES LABELS unit)
 
 add_test(NAME manifests.version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P

@@ -10,6 +10,14 @@ namespace design {
 
 namespace {
 
+// Q16.16 as fw::q16(raw), rounded here so the target converts nothing; values beyond the
+// range (the unbounded integral band, 1e9) become the saturated extreme, Q16.16's infinity.
+std::string q16(double x) {
+  const tsk::q16_16 v(x);
+  if (v.infinite()) return x > 0 ? "tsk::infinity<tsk::q16_16>()" : "-tsk::infinity<tsk::q16_16>()";
+  return "q16(" + std::to_string(v.raw()) + ")";
+}
+
 std::string f(double x) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.9g", x);
@@ -47,7 +55,8 @@ std::vector<double> partition_peaks(const sim::TskModel& m) {
 }  // namespace
 
 bool firmware_header(const sim::TskModel& m, const std::string& symbol, const std::string& guard,
-                     const std::string& provenance, std::string& text, std::string& why) {
+                     const std::string& provenance, std::string& text, std::string& why,
+                     bool fixed_point) {
   constexpr std::size_t kTerms = 15;  // fw::kTskTerms
   const std::vector<double> peaks =
       m.rules.size() == kTerms ? partition_peaks(m) : std::vector<double>{};
@@ -61,6 +70,26 @@ bool firmware_header(const sim::TskModel& m, const std::string& symbol, const st
     why = "the firmware clamps e to a symmetric range; input_range_deg must be [-x, x]";
     return false;
   }
+  if (fixed_point) {
+    double worst = std::fabs(m.input_max_deg);
+    for (const double p : peaks) worst = std::fmax(worst, std::fabs(p));
+    for (const sim::TskRule& r : m.rules) {
+      for (int j = 0; j < 2; ++j) {
+        for (int k = 0; k < 4; ++k) worst = std::fmax(worst, std::fabs(r.consequent[j][k]));
+      }
+    }
+    for (const double v : {m.fallback_duty_pct[0], m.fallback_duty_pct[1], m.rate_filter_s,
+                           m.integral_limit_deg_s}) {
+      worst = std::fmax(worst, std::fabs(v));
+    }
+    if (!(worst < 32768.0)) {
+      why = "--scalar q16_16 holds values up to 32767.99998 in magnitude; the model has " +
+            std::to_string(worst);
+      return false;
+    }
+  }
+  // The literal of one value in the header's scalar.
+  auto f = [fixed_point](double x) { return fixed_point ? q16(x) : design::f(x); };
   std::ostringstream out;
   out << "// " << provenance << "\n//\n// Generated from the model '" << m.name
       << "'; edit the design file and regenerate, not this file.\n"
@@ -68,7 +97,8 @@ bool firmware_header(const sim::TskModel& m, const std::string& symbol, const st
       << "namespace fw {\n\n// {offset %, % per deg, % per deg/s, % per deg·s} for rotor 1, rotor "
          "2.\n"
       << "// clang-format off\n"
-      << "inline constexpr TskModel " << symbol << " = {\n    " << f(m.input_max_deg) << ",\n    {";
+      << "inline constexpr " << (fixed_point ? "BasicTskModel<tsk::q16_16>" : "TskModel") << " "
+      << symbol << " = {\n    " << f(m.input_max_deg) << ",\n    {";
   for (std::size_t i = 0; i < kTerms; ++i) out << (i ? ", " : "") << f(peaks[i]);
   out << "},\n    {\n";
   for (const sim::TskRule& r : m.rules) {

@@ -8,6 +8,8 @@
 #ifndef FW_CORE_CONTROL_CYCLE_HPP
 #define FW_CORE_CONTROL_CYCLE_HPP
 
+#include <cmath>
+
 #include "complementary_filter.hpp"
 #include "imu_sample.hpp"
 #include "pid_law.hpp"
@@ -26,10 +28,11 @@ struct CycleOutput {
   float pulse_us[2] = {0.0f, 0.0f};
 };
 
-class ControlCycle {
+template <typename S>
+class BasicControlCycle {
  public:
   /// Configures the TSK law; the PID needs no model. Returns the TSK build status.
-  tsk::Status configure(const TskModel& model) noexcept { return tsk_.configure(model); }
+  tsk::Status configure(const BasicTskModel<S>& model) noexcept { return tsk_.configure(model); }
 
   void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
   void set_level_offset_rad(float offset) noexcept { level_offset_rad_ = offset; }
@@ -60,14 +63,32 @@ class ControlCycle {
   float last_ref_rad() const noexcept { return last_ref_rad_; }
 
   /// Tilt from gravity with the level offset removed (used by calibration and run()).
-  float accel_angle_rad(const ImuSample& s) const noexcept;
+  float accel_angle_rad(const ImuSample& s) const noexcept {
+    const float along = mounting_.along_sign * s.accel_m_s2[mounting_.along_axis];
+    return std::atan2(along, s.accel_m_s2[mounting_.up_axis]) - level_offset_rad_;
+  }
 
-  CycleOutput run(const ImuSample& s, float dt_s) noexcept;
+  CycleOutput run(const ImuSample& s, float dt_s) noexcept {
+    CycleOutput out;
+    out.rate_rad_s = mounting_.gyro_sign * s.gyro_rad_s[mounting_.gyro_axis];
+    out.theta_rad = filter_.update(out.rate_rad_s, accel_angle_rad(s), dt_s);
+
+    out.ref_rad = trajectory_.at(move_elapsed_s_);
+    if (trajectory_.running()) move_elapsed_s_ += dt_s;
+    last_ref_rad_ = out.ref_rad;
+
+    out.command = kind_ == ControllerKind::Pid
+                      ? pid_.update(out.ref_rad, out.theta_rad, out.rate_rad_s, dt_s)
+                      : tsk_.update(out.ref_rad, out.theta_rad, dt_s);
+    out.pulse_us[0] = map_.pulse_us(out.command.u1_pct);
+    out.pulse_us[1] = map_.pulse_us(out.command.u2_pct);
+    return out;
+  }
 
  private:
   ComplementaryFilter filter_{};
   Trajectory trajectory_{};
-  TskLaw tsk_{};
+  BasicTskLaw<S> tsk_{};
   PidLaw pid_{};
   PulseMap map_{};
   ImuMounting mounting_{};
@@ -76,6 +97,12 @@ class ControlCycle {
   float move_elapsed_s_ = 0.0f;
   float last_ref_rad_ = 0.0f;
 };
+
+// Compiled once, in control_cycle.cpp, for the firmware's two engine scalars.
+extern template class BasicControlCycle<float>;
+extern template class BasicControlCycle<tsk::q16_16>;
+
+using ControlCycle = BasicControlCycle<float>;
 
 }  // namespace fw
 

@@ -189,7 +189,11 @@ CLI::App* add_fis_command(CLI::App& parent) {
   codegen->add_option("model", o->model, "model file")->required();
   codegen->add_option("--out", o->out, "header to write")->required();
   codegen->add_option("--namespace", o->name_space, "namespace (default: from the model name)");
-  codegen->add_option("--type", o->type, "value type")->check(CLI::IsMember({"double", "float"}));
+  codegen
+      ->add_option("--type", o->type,
+                   "value type: double, float or q16_16 (fixed point, for targets without an "
+                   "FPU; constants as raw integers, plus a constexpr make())")
+      ->check(CLI::IsMember({"double", "float", "q16_16"}));
   codegen->callback([o] { codegen_command(*o); });
   return fis;
 }

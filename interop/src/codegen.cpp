@@ -21,9 +21,63 @@ std::string identifier(const std::string& s) {
   return r;
 }
 
+// The header's value type.
+enum class Scalar { Double, Float, Q16_16 };
+
+const char* type_name(Scalar t) {
+  switch (t) {
+    case Scalar::Float: return "float";
+    case Scalar::Q16_16: return "tsk::q16_16";
+    case Scalar::Double: break;
+  }
+  return "double";
+}
+
+// Q16.16 constants as their raw integers (`q(raw)`, defined in the header): rounded here, so
+// the target converts nothing at run time and links no floating-point code.
+std::string fixed_literal(double x) {
+  if (std::isinf(x)) return std::string(x > 0 ? "" : "-") + "tsk::infinity<tsk::q16_16>()";
+  return "q(" + std::to_string(tsk::q16_16(x).raw()) + ")";
+}
+
+// The first finite value of the model that Q16.16 cannot hold (|x| >= 32768), described; ""
+// when all fit. Infinite ranges and shoulders are fine: they have their own literal.
+std::string beyond_q16_16(const EngineSpec& s) {
+  std::string what;
+  auto check = [&what](double x, const std::string& where) {
+    if (what.empty() && std::isfinite(x) && !(std::fabs(x) < 32768.0)) {
+      what = where + " is " + std::to_string(x);
+    }
+  };
+  for (std::size_t i = 0; i < s.inputs.size(); ++i) {
+    check(s.inputs[i].min, "input " + std::to_string(i) + "'s minimum");
+    check(s.inputs[i].max, "input " + std::to_string(i) + "'s maximum");
+  }
+  for (std::size_t t = 0; t < s.terms.size(); ++t) {
+    const tsk::Term<double>& term = s.terms[t].term;
+    for (double p : {term.a, term.b, term.c, term.d}) {
+      check(p, "a parameter of term " + std::to_string(t));
+    }
+  }
+  for (std::size_t o = 0; o < s.outputs.size(); ++o) {
+    check(s.outputs[o].fallback, "output " + std::to_string(o) + "'s default");
+    check(s.outputs[o].min, "output " + std::to_string(o) + "'s minimum");
+    check(s.outputs[o].max, "output " + std::to_string(o) + "'s maximum");
+  }
+  for (std::size_t r = 0; r < s.rules.size(); ++r) {
+    for (const auto& c : s.rules[r].consequents) {
+      for (double k : c.coefficients) check(k, "a coefficient of rule " + std::to_string(r));
+      check(c.constant, "the constant of rule " + std::to_string(r));
+    }
+  }
+  return what;
+}
+
 // Shortest literal that the compiler reads back to exactly the same value of the type.
-std::string literal(double x, bool is_float) {
-  const char* t = is_float ? "float" : "double";
+std::string literal(double x, Scalar type) {
+  if (type == Scalar::Q16_16) return fixed_literal(x);
+  const bool is_float = type == Scalar::Float;
+  const char* t = type_name(type);
   if (std::isinf(x)) return std::string(x > 0 ? "" : "-") + "tsk::infinity<" + t + ">()";
   char buf[64];
   std::to_chars_result r;
@@ -37,6 +91,21 @@ std::string literal(double x, bool is_float) {
   if (s[0] == '.') s = "0" + s;
   return is_float ? s + "f" : s;
 }
+
+// What the Q16.16 header adds after `using value_type`: the raw constructor its literals use.
+const char* kFixedHelpers =
+    "/// The Q16.16 constant raw / 65536 (the generator rounded the model's values).\n"
+    "constexpr value_type q(std::int32_t raw) noexcept { return value_type::from_raw(raw); }\n";
+
+// What the Q16.16 header adds after build(): the engine built by the compiler, so that
+// `constexpr Engine kEngine = make();` puts it in read-only memory.
+const char* kFixedMake =
+    "/// The engine built and validated at compile time: `constexpr Engine e = make();`.\n"
+    "constexpr Engine make() noexcept {\n"
+    "  Engine e{};\n"
+    "  build(e);\n"
+    "  return e;\n"
+    "}\n\n";
 
 std::string c_string(const std::string& s) {
   std::string r = "\"";
@@ -70,11 +139,21 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
   auto spec_r = make_spec(m);
   if (!spec_r) return Expected<std::string>::fail(spec_r.error);
   const EngineSpec& s = *spec_r.value;
-  const bool f = options.type == "float";
-  if (!f && options.type != "double") {
-    return Expected<std::string>::fail({"", 0, 0, "type must be double or float"});
+  if (options.type != "double" && options.type != "float" && options.type != "q16_16") {
+    return Expected<std::string>::fail({"", 0, 0, "type must be double, float or q16_16"});
   }
-  const char* T = f ? "float" : "double";
+  const Scalar f = options.type == "float"    ? Scalar::Float
+                   : options.type == "q16_16" ? Scalar::Q16_16
+                                              : Scalar::Double;
+  const bool fixed = f == Scalar::Q16_16;
+  if (fixed) {
+    const std::string beyond = beyond_q16_16(s);
+    if (!beyond.empty()) {
+      return Expected<std::string>::fail(
+          {"", 0, 0, "--type q16_16 holds values up to ±32767.99998; " + beyond});
+    }
+  }
+  const char* T = type_name(f);
   const std::string ns = identifier(options.name_space.empty() ? m.name : options.name_space);
   std::string guard = "BICOPTER_GENERATED_" + ns + "_HPP";
   for (char& c : guard) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -93,13 +172,13 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
     << " outputs, " << s.terms.size() << " terms, " << s.rules.size() << " rules.\n"
     << "// Builds the model as a tsk::Engine from constants: no parsing, no heap.\n"
     << "// Outputs fall back to the model's `default` when no rule fires (0 for nan).\n"
-    << "#ifndef " << guard << "\n#define " << guard
-    << "\n\n#include <cstddef>\n\n#include <tsk.hpp>\n\n"
+    << "#ifndef " << guard << "\n#define " << guard << "\n\n#include <cstddef>\n"
+    << (fixed ? "#include <cstdint>\n" : "") << "\n#include <tsk.hpp>\n\n"
     << "namespace " << ns << " {\n\n"
     << "using value_type = " << T << ";\n"
-    << "using Engine = tsk::Engine<" << T << ", " << cap(input_capacity) << ", "
-    << cap(s.outputs.size()) << ", " << cap(s.terms.size()) << ", " << cap(s.rules.size())
-    << ">;\n\n"
+    << (fixed ? kFixedHelpers : "") << "using Engine = tsk::Engine<" << T << ", "
+    << cap(input_capacity) << ", " << cap(s.outputs.size()) << ", " << cap(s.terms.size()) << ", "
+    << cap(s.rules.size()) << ">;\n\n"
     << "inline constexpr std::size_t kNumInputs = " << s.inputs.size() << ";\n"
     << "inline constexpr std::size_t kNumOutputs = " << s.outputs.size() << ";\n";
   o << "inline constexpr const char* kInputNames[] = {";
@@ -112,7 +191,7 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
   if (m.outputs.empty()) o << "\"\"";
   o << "};\n\n";
   o << "/// Adds the model to an empty engine and validates it (tsk::Status::Ok on success).\n"
-    << "inline tsk::Status build(Engine& e) noexcept {\n"
+    << (fixed ? "constexpr" : "inline") << " tsk::Status build(Engine& e) noexcept {\n"
     << "  e.set_conjunction(tsk::Conjunction::"
     << (s.conjunction == tsk::Conjunction::Product ? "Product" : "Minimum") << ");\n"
     << "  e.set_firing_threshold(" << literal(s.firing_threshold, f) << ");\n";
@@ -151,7 +230,8 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
     }
     o << "  }\n";
   }
-  o << "  return e.validate();\n}\n\n}  // namespace " << ns << "\n\n#endif  // " << guard << "\n";
+  o << "  return e.validate();\n}\n\n"
+    << (fixed ? kFixedMake : "") << "}  // namespace " << ns << "\n\n#endif  // " << guard << "\n";
   Expected<std::string> out;
   out.value = o.str();
   return out;

@@ -98,12 +98,12 @@ class Engine {
   /// First-order consequent: y_output = constant + sum_i coefficients[i] * x_i, one coefficient
   /// per input in the order the inputs were added (fewer means the rest are 0).
   constexpr Status set_linear(Index rule, Index output, std::initializer_list<T> coefficients,
-                    T constant) noexcept {
+                              T constant) noexcept {
     return set_linear(rule, output, coefficients.begin(), coefficients.size(), constant);
   }
 
   constexpr Status set_linear(Index rule, Index output, const T* coefficients, std::size_t count,
-                    T constant) noexcept {
+                              T constant) noexcept {
     if (rule >= num_rules_ || output >= num_outputs_) return build_.fail(Status::IndexOutOfRange);
     if (count > premises_.num_inputs) return build_.fail(Status::IndexOutOfRange);
     build_.changed();

@@ -15,11 +15,11 @@
 // bits (Q8.24) would overflow a·e + b; more (Q24.8) would cost firing degrees their precision.
 //
 // Arithmetic: + − * / round to nearest, ties away from zero (products are formed in 64 bits,
-// quotients by 32-bit long division) and saturate. The two extreme values ±(2^31 − 1) LSB stand for ±infinity: results that overflow
-// become them, they absorb further arithmetic (inf + x = inf, inf · x = ±inf for x ≠ 0, x / 0 =
-// ±inf, 0 · inf = 0 / 0 = 0), and finite() is false for them, so an engine whose consequent
-// overflows reports NonFiniteOutput and falls back, as it does with float. There is no NaN:
-// converting a NaN gives +infinity, which the engines take as a non-finite input.
+// quotients by 32-bit long division) and saturate. The two extreme values ±(2^31 − 1) LSB stand for
+// ±infinity: results that overflow become them, they absorb further arithmetic (inf + x = inf, inf
+// · x = ±inf for x ≠ 0, x / 0 = ±inf, 0 · inf = 0 / 0 = 0), and finite() is false for them, so an
+// engine whose consequent overflows reports NonFiniteOutput and falls back, as it does with float.
+// There is no NaN: converting a NaN gives +infinity, which the engines take as a non-finite input.
 //
 // exp, pow (via exp2 and log2) are integer-only too, for the Gaussian, Bell and Sigmoid terms;
 // their errors are stated in docs/tsk.md.
@@ -49,7 +49,8 @@ class Fixed {
   /// Rounds to nearest; NaN becomes +infinity. Meant for constants (constexpr): at run time on
   /// a target without an FPU it costs soft-float code.
   constexpr explicit Fixed(double v) noexcept : raw_(from_double(v)) {}
-  constexpr explicit Fixed(float v) noexcept : raw_(from_double(static_cast<double>(v))) {}
+  /// In float arithmetic only (no double helpers on a single-precision or soft-float target).
+  constexpr explicit Fixed(float v) noexcept : raw_(from_float(v)) {}
 
   /// The value raw · 2^-F (the most negative raw is taken as −infinity, so negation is exact).
   static constexpr Fixed from_raw(raw_type raw) noexcept {
@@ -59,8 +60,9 @@ class Fixed {
   }
   constexpr raw_type raw() const noexcept { return raw_; }
   constexpr bool infinite() const noexcept {
-    const raw_type sign = raw_ >> 31;  // 0 or -1: |raw| without a branch
-    return static_cast<std::uint32_t>((raw_ ^ sign) - sign) == static_cast<std::uint32_t>(kInfRaw);
+    // Modulo 2^32, -infinity is +infinity + 2 (and INT32_MIN, between them, never occurs):
+    // one subtraction and one unsigned comparison.
+    return static_cast<std::uint32_t>(raw_) - static_cast<std::uint32_t>(kInfRaw) <= 2u;
   }
 
   constexpr double to_double() const noexcept {
@@ -70,8 +72,9 @@ class Fixed {
   }
   constexpr explicit operator double() const noexcept { return to_double(); }
   constexpr explicit operator float() const noexcept {
-    if (infinite()) return raw_ > 0 ? std::numeric_limits<float>::infinity()
-                                    : -std::numeric_limits<float>::infinity();
+    if (infinite())
+      return raw_ > 0 ? std::numeric_limits<float>::infinity()
+                      : -std::numeric_limits<float>::infinity();
     // The float conversion of the integer, then an exact power-of-two scaling.
     return static_cast<float>(raw_) * (1.0f / static_cast<float>(kOneRaw));
   }
@@ -191,6 +194,16 @@ class Fixed {
   }
   static constexpr Fixed signed_infinity(bool negative) noexcept {
     return make(negative ? -kInfRaw : kInfRaw);
+  }
+  static constexpr raw_type from_float(float v) noexcept {
+    if (!(v == v)) return kInfRaw;
+    const float scaled = v * static_cast<float>(kOneRaw);
+    if (scaled >= 2147483648.0f) return kInfRaw;  // the float nearest kInfRaw is 2^31
+    if (scaled <= -2147483648.0f) return -kInfRaw;
+    // Below 2^23 a float has a fraction to round; above, it is an integer already.
+    const float half = scaled < 0.0f ? -0.5f : 0.5f;
+    const bool fraction = scaled < 8388608.0f && scaled > -8388608.0f;
+    return saturate(static_cast<std::int64_t>(fraction ? scaled + half : scaled));
   }
   static constexpr raw_type from_double(double v) noexcept {
     if (!(v == v)) return kInfRaw;

@@ -192,7 +192,8 @@ constexpr T membership(const Term<T>& t, T x) noexcept {
     }
     case Shape::Bell: {
       // Zero width is the limit w -> 0: |x - c| / w is 0 at the centre and inf elsewhere.
-      const T z = t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : ScalarTraits<T>::abs((x - t.a) / t.b);
+      const T z =
+          t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : ScalarTraits<T>::abs((x - t.a) / t.b);
       return h * (T(1) / (T(1) + ScalarTraits<T>::pow(z, T(2) * t.c)));
     }
     case Shape::Sigmoid:

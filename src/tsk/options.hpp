@@ -85,7 +85,7 @@ struct BuildState {
 /// Writes every output's fallback and passes the reason on.
 template <typename T>
 constexpr Status fall_back(T* outputs, const OutputOptions<T>* options, std::size_t count,
-                        Status why) noexcept {
+                           Status why) noexcept {
   for (std::size_t o = 0; o < count; ++o) outputs[o] = options[o].fallback;
   return why;
 }

@@ -143,8 +143,9 @@ class PartitionEngine {
     Status status = Status::Ok;
     for (std::size_t o = 0; o < num_outputs_; ++o) {
       const OutputOptions<T>& out = outputs_[o];
-      const T y = out.defuzzifier == Defuzzifier::WeightedAverage ? ScalarTraits<T>::quotient(acc[o], total, inv)
-                                                                       : acc[o];
+      const T y = out.defuzzifier == Defuzzifier::WeightedAverage
+                      ? ScalarTraits<T>::quotient(acc[o], total, inv)
+                      : acc[o];
       if (!detail::finite(y)) {
         outputs[o] = out.fallback;
         status = Status::NonFiniteOutput;

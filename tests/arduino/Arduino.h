@@ -25,6 +25,7 @@ class HostSerial {
   static std::string to_text(char c) { return std::string(1, c); }
   static std::string to_text(float v) { return std::to_string(v); }
   static std::string to_text(unsigned long v) { return std::to_string(v); }
+  static std::string to_text(long v) { return std::to_string(v); }
 };
 
 inline HostSerial Serial;

@@ -58,3 +58,22 @@ if(NOT header STREQUAL shipped_header)
                       "bicopter design models/paper_tsk.design.toml --out models/paper_tsk.toml "
                       "--firmware-header firmware/core/models/paper_tsk_model.hpp")
 endif()
+
+# ... and its fixed-point form, for targets without an FPU.
+execute_process(COMMAND "${BICOPTER}" design models/paper_tsk.design.toml
+                        --out "${WORK_DIR}/again_q16.toml"
+                        --firmware-header "${WORK_DIR}/paper_tsk_q16_model.hpp" --scalar q16_16
+                WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "design --firmware-header --scalar q16_16 failed (${rc}): ${err}")
+endif()
+file(READ "${WORK_DIR}/paper_tsk_q16_model.hpp" header)
+file(READ "${SOURCE_DIR}/firmware/core/models/paper_tsk_q16_model.hpp" shipped_header)
+string(REPLACE "${WORK_DIR}/paper_tsk_q16_model.hpp" "firmware/core/models/paper_tsk_q16_model.hpp"
+       header "${header}")
+if(NOT header STREQUAL shipped_header)
+  message(FATAL_ERROR "firmware/core/models/paper_tsk_q16_model.hpp is stale: regenerate it "
+                      "with bicopter design models/paper_tsk.design.toml --out "
+                      "models/paper_tsk.toml --firmware-header "
+                      "firmware/core/models/paper_tsk_q16_model.hpp --scalar q16_16")
+endif()

@@ -9,6 +9,7 @@ add_executable(firmware_unit_tests
   test_command_codec.cpp
   test_params.cpp
   test_control_cycle.cpp
+  test_fixed_point_cycle.cpp
   test_arming.cpp
   test_failsafes.cpp
   test_calibration_flow.cpp

@@ -44,11 +44,12 @@ endfunction()
 _interop_codegen(rig_fll.hpp rig.fll rig_fll)
 _interop_codegen(rig_fis.hpp rig.fis rig_fis)
 _interop_codegen(rig_float.hpp rig.fll rig_float --type float)
+_interop_codegen(rig_q16.hpp rig.fll rig_q16 --type q16_16)
 _interop_codegen(features_model.hpp features.fll features_model)
 
 add_executable(interop_integration_tests
   test_fuzzylite_conformance.cpp test_octave_conformance.cpp test_codegen.cpp test_cli.cpp
-  ${_gen}/rig_fll.hpp ${_gen}/rig_fis.hpp ${_gen}/rig_float.hpp ${_gen}/features_model.hpp)
+  ${_gen}/rig_fll.hpp ${_gen}/rig_fis.hpp ${_gen}/rig_float.hpp ${_gen}/rig_q16.hpp ${_gen}/features_model.hpp)
 target_include_directories(interop_integration_tests PRIVATE ${_gen})
 target_link_libraries(interop_integration_tests PRIVATE bicopter_interop project_warnings
   GTest::gtest_main)

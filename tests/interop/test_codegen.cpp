@@ -113,3 +113,31 @@ TEST(Codegen, FloatHeaderIsCloseToDouble) {
     EXPECT_NEAR(static_cast<double>(yf[0]), yd[0], 1e-4) << e;
   }
 }
+
+// --type q16_16: raw-integer constants, a constexpr engine, and outputs close to double's.
+TEST(Codegen, FixedPointHeaderBuildsAtCompileTimeAndTracksDouble) {
+  static_assert(std::is_same_v<rig_q16::value_type, tsk::q16_16>);
+  static constexpr rig_q16::Engine fixed = rig_q16::make();
+  static_assert(fixed.valid(), "the generated q16_16 model validates at compile time");
+  const auto exact = generated<rig_fll::Engine>(&rig_fll::build);
+  double worst = 0.0;
+  std::size_t compared = 0;
+  for (double e = -41; e <= 41; e += 0.173) {
+    for (double r = -215; r <= 215; r += 1.37) {
+      const tsk::q16_16 xf[2] = {tsk::q16_16(e), tsk::q16_16(r)};
+      const double x[2] = {xf[0].to_double(), xf[1].to_double()};  // the same inputs
+      tsk::q16_16 a[2];
+      double b[2] = {0, 0};
+      const tsk::Status sa = fixed.evaluate(xf, a);
+      const tsk::Status sb = exact->evaluate(x, b);
+      if (sb != tsk::Status::Ok) continue;  // near the firing threshold the two may differ
+      ASSERT_EQ(sa, tsk::Status::Ok) << e << " " << r;
+      for (std::size_t o = 0; o < 2; ++o)
+        worst = std::fmax(worst, std::fabs(a[o].to_double() - b[o]));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 50000u);
+  EXPECT_LE(worst, 0.01) << "largest |q16_16 - double|";
+  EXPECT_GT(worst, 0.0);
+}

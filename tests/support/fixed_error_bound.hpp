@@ -50,8 +50,7 @@ double partition(const tsk::PartitionEngine<double, N, M>& exact, double x, tsk:
     const double eps_mu = lsb * (0.5 + (w > 0.0 ? 0.5 * w + 1.0 / w : 0.0));
     const double eps_z = lsb * (1.0 + 0.5 * std::fabs(x));
     const double z = exact.slope(i, output) * x + exact.offset(i, output);
-    const bool average =
-        exact.output(output).defuzzifier == tsk::Defuzzifier::WeightedAverage;
+    const bool average = exact.output(output).defuzzifier == tsk::Defuzzifier::WeightedAverage;
     total += mu;
     eps_total += eps_mu;
     spread += eps_mu * std::fabs(average ? z - y[output] : z);

@@ -75,7 +75,7 @@ TEST(Fixed, ConversionsRoundSaturateAndHaveNoNaN) {
   EXPECT_EQ(X(1e9).raw(), kInf);
   EXPECT_EQ(X(-1e9).raw(), -kInf);
   EXPECT_EQ(X(std::numeric_limits<double>::quiet_NaN()).raw(), kInf);
-  EXPECT_EQ(X(-40000).raw(), -kInf);  // int beyond the range
+  EXPECT_EQ(X(-40000).raw(), -kInf);                                      // int beyond the range
   EXPECT_EQ(raw(std::numeric_limits<std::int32_t>::min()).raw(), -kInf);  // negation stays exact
   EXPECT_TRUE(std::isinf(raw(kInf).to_double()));
   EXPECT_EQ(static_cast<float>(X(-2.75)), -2.75f);
@@ -111,10 +111,10 @@ TEST(Fixed, ExpAndLog2) {
   }
   for (int k = 1; k < (1 << 30); k += 9973) {
     const X x = raw(k);
-    log2_abs = std::fmax(log2_abs,
-                         std::fabs(tsk::detail::log2(x).to_double() - std::log2(x.to_double())));
+    log2_abs =
+        std::fmax(log2_abs, std::fabs(tsk::detail::log2(x).to_double() - std::log2(x.to_double())));
   }
-  EXPECT_LE(exp_rel, 2.5 * kLsb);  // 1 LSB of 2^f, up to 1.5 LSB from the rounded exponent
+  EXPECT_LE(exp_rel, 2.5 * kLsb);   // 1 LSB of 2^f, up to 1.5 LSB from the rounded exponent
   EXPECT_LE(log2_abs, 1.1 * kLsb);  // truncated fraction bits, squarings rounded in Q30
   EXPECT_EQ(tsk::ScalarTraits<X>::exp(X(11)).raw(), kInf);
   EXPECT_EQ(tsk::ScalarTraits<X>::exp(X(-12)).raw(), 0);
@@ -160,8 +160,8 @@ TEST(Fixed, MembershipErrorWithinStatedBoundOfEachShape) {
     double worst = 0.0;
     for (int k = -20 * 4096; k <= 20 * 4096; ++k) {
       const X x = raw(k * 16 + 3);  // ±20, off the breakpoints' grid
-      const double err = std::fabs(tsk::membership(fixed, x).to_double() -
-                                   tsk::membership(c.term, x.to_double()));
+      const double err =
+          std::fabs(tsk::membership(fixed, x).to_double() - tsk::membership(c.term, x.to_double()));
       worst = std::fmax(worst, err);
     }
     EXPECT_LE(worst, c.bound_lsb * kLsb) << c.what << ": " << worst / kLsb << " LSB";

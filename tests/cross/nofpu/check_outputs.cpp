@@ -49,8 +49,8 @@ int main() {
       }
       const double error = std::fabs(got - y[o]);
       if (!(error <= bound)) {
-        std::fprintf(stderr, "e=%.6f deg u%u: %s %.6f, double %.6f, error %.3g > bound %.3g\n",
-                     x, o + 1, scalar.c_str(), got, y[o], error, bound);
+        std::fprintf(stderr, "e=%.6f deg u%u: %s %.6f, double %.6f, error %.3g > bound %.3g\n", x,
+                     o + 1, scalar.c_str(), got, y[o], error, bound);
         ++violations;
       }
       max_error = std::fmax(max_error, error);

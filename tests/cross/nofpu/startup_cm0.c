@@ -1,9 +1,10 @@
 /* startup_cm0.c — reset and fault entry of the Cortex-M0 images (QEMU -M microbit, nRF51).
  *
  * Reset copies initialised data from flash, zeroes .bss, runs static constructors, opens
- * semihosting I/O when linked, calls main(), then exit() (semihosting SYS_EXIT through newlib's rdimon in the measurement image).
- * Any fault ends the QEMU run with a semihosting "internal error" exit, so a crash fails the
- * measurement instead of hanging it. Plain C: ARMv6-M has no Thumb-2 for the M4F's startup.S.
+ * semihosting I/O when linked, calls main(), then exit() (semihosting SYS_EXIT through newlib's
+ * rdimon in the measurement image). Any fault ends the QEMU run with a semihosting "internal error"
+ * exit, so a crash fails the measurement instead of hanging it. Plain C: ARMv6-M has no Thumb-2 for
+ * the M4F's startup.S.
  */
 #include <stdint.h>
 
@@ -31,8 +32,8 @@ void Reset_Handler(void) {
 }
 
 void Fault_Handler(void) {
-  register uint32_t op __asm__("r0") = 0x18;         /* SYS_EXIT */
-  register uint32_t reason __asm__("r1") = 0x20024;  /* ADP_Stopped_InternalError */
+  register uint32_t op __asm__("r0") = 0x18;        /* SYS_EXIT */
+  register uint32_t reason __asm__("r1") = 0x20024; /* ADP_Stopped_InternalError */
   __asm__ volatile("bkpt 0xAB" : : "r"(op), "r"(reason));
   for (;;) {
   }
@@ -40,6 +41,19 @@ void Fault_Handler(void) {
 
 typedef void (*Handler)(void);
 __attribute__((section(".isr_vector"), used)) const Handler vector_table[16] = {
-    (Handler)__stack_top, Reset_Handler, Fault_Handler /* NMI */, Fault_Handler /* HardFault */,
-    0, 0, 0, 0, 0, 0, 0, Fault_Handler /* SVCall */, 0, 0, Fault_Handler /* PendSV */,
+    (Handler)__stack_top,
+    Reset_Handler,
+    Fault_Handler /* NMI */,
+    Fault_Handler /* HardFault */,
+    0,
+    0,
+    0,
+    0,
+    0,
+    0,
+    0,
+    Fault_Handler /* SVCall */,
+    0,
+    0,
+    Fault_Handler /* PendSV */,
     Fault_Handler /* SysTick: polled, never enabled as an interrupt */};

@@ -1,0 +1,84 @@
+// The control cycle with its TSK engine in Q16.16 (the generated fixed-point form of the
+// paper's design) against the same cycle in double: same IMU samples, same move, the rotor
+// commands within the stated bound of the weighted average, 0.01 duty-%.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/control_cycle.hpp"
+#include "core/models/paper_tsk_model.hpp"
+#include "core/models/paper_tsk_q16_model.hpp"
+
+namespace fw {
+namespace {
+
+// The bar swinging ±20° at 0.5 Hz, sampled at 50 Hz, as the sensor would report it.
+ImuSample swing(int k) {
+  const float w = 3.14159265f;  // rad/s
+  const float t = 0.02f * static_cast<float>(k);
+  const float th = deg_to_rad(20.0f) * std::sin(w * t);
+  ImuSample s;
+  s.accel_m_s2[0] = std::sin(th) * kStandardGravity;
+  s.accel_m_s2[2] = std::cos(th) * kStandardGravity;
+  s.gyro_rad_s[1] = -deg_to_rad(20.0f) * w * std::cos(w * t);  // default mounting: θ' = -g_y
+  return s;
+}
+
+TEST(FixedPointCycle, GeneratedModelIsThePaperDesignInQ16) {
+  // The generator rounds the design's doubles, the conversion the header's floats: both land
+  // on the same Q16.16 numbers or one LSB apart.
+  const BasicTskModel<tsk::q16_16> converted = convert_model<tsk::q16_16>(kPaperTskModel);
+  const BasicTskModel<tsk::q16_16>& generated = kPaperTskQ16Model;
+  for (std::size_t i = 0; i < kTskTerms; ++i) {
+    EXPECT_EQ(generated.peak_deg[i], converted.peak_deg[i]);
+    for (std::size_t j = 0; j < kTskRotors; ++j) {
+      EXPECT_LE(
+          std::abs(generated.rule[i][j].offset_pct.raw() - converted.rule[i][j].offset_pct.raw()),
+          1);
+      EXPECT_LE(std::abs(generated.rule[i][j].error_pct_per_deg.raw() -
+                         converted.rule[i][j].error_pct_per_deg.raw()),
+                1);
+    }
+  }
+}
+
+TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
+  BasicControlCycle<tsk::q16_16> fixed;
+  BasicControlCycle<double> exact;
+  ASSERT_EQ(fixed.configure(kPaperTskQ16Model), tsk::Status::Ok);
+  ASSERT_EQ(exact.configure(convert_model<double>(kPaperTskModel)), tsk::Status::Ok);
+  double worst = 0.0;
+  int compared = 0;
+  for (int k = 0; k < 850; ++k) {  // 17 s: ten moves of 1.7 s
+    if (k % 85 == 0) {
+      fixed.start_move(deg_to_rad(-10.0f), deg_to_rad(10.0f), 1.7f);
+      exact.start_move(deg_to_rad(-10.0f), deg_to_rad(10.0f), 1.7f);
+    }
+    const ImuSample s = swing(k);
+    const CycleOutput a = fixed.run(s, 0.02f);
+    const CycleOutput b = exact.run(s, 0.02f);
+    ASSERT_EQ(a.command.status, b.command.status) << "cycle " << k;
+    ASSERT_EQ(a.theta_rad, b.theta_rad);  // the estimator is float in both
+    worst = std::fmax(worst, std::fabs(static_cast<double>(a.command.u1_pct - b.command.u1_pct)));
+    worst = std::fmax(worst, std::fabs(static_cast<double>(a.command.u2_pct - b.command.u2_pct)));
+    ++compared;
+  }
+  EXPECT_EQ(compared, 850);
+  EXPECT_LE(worst, 0.01) << "largest |q16_16 - double| of a rotor command, duty-%";
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(FixedPointCycle, NonFiniteAngleFallsBack) {
+  BasicControlCycle<tsk::q16_16> fixed;
+  ASSERT_EQ(fixed.configure(kPaperTskQ16Model), tsk::Status::Ok);
+  ImuSample s;
+  s.accel_m_s2[0] = std::nanf("");
+  s.accel_m_s2[2] = kStandardGravity;
+  const CycleOutput out = fixed.run(s, 0.02f);
+  EXPECT_EQ(out.command.status, static_cast<std::uint8_t>(tsk::Status::NonFiniteInput));
+  EXPECT_EQ(out.command.u1_pct, 50.0f);
+  EXPECT_EQ(out.command.u2_pct, 50.0f);
+}
+
+}  // namespace
+}  // namespace fw
