@@ -20,18 +20,10 @@ inline std::uint32_t now() noexcept {
   return v;
 }
 inline std::uint32_t elapsed(std::uint32_t from, std::uint32_t to) noexcept { return to - from; }
-inline std::uint32_t stack_pointer() noexcept {
-  std::uint32_t sp;
-  __asm__ volatile("mv %0, sp" : "=r"(sp));
-  return sp;
-}
-// 2 instructions per iteration (addi, bnez).
-__attribute__((noinline)) inline void known_loop(std::uint32_t iterations) noexcept {
-  __asm__ volatile(
-      "1: addi %0, %0, -1\n"
-      "   bnez %0, 1b\n"
-      : "+r"(iterations));
-}
+#define COUNTER_READ_SP "mv %0, sp"
+// 2 instructions per iteration.
+#define COUNTER_LOOP "1: addi %0, %0, -1\n   bnez %0, 1b\n"
+#define COUNTER_LOOP_REG "+r"
 
 #elif defined(__ARM_ARCH_6M__)
 
@@ -47,25 +39,29 @@ inline std::uint32_t now() noexcept { return reg(0xE000E018); }
 inline std::uint32_t elapsed(std::uint32_t from, std::uint32_t to) noexcept {
   return (from - to) & 0x00FFFFFFu;  // 24-bit down-counter
 }
-inline std::uint32_t stack_pointer() noexcept {
-  std::uint32_t sp;
-  __asm__ volatile("mov %0, sp" : "=r"(sp));
-  return sp;
-}
-// 2 instructions per iteration (subs, bne).
-__attribute__((noinline)) inline void known_loop(std::uint32_t iterations) noexcept {
-  __asm__ volatile(
-      ".syntax unified\n"
-      "1: subs %0, %0, #1\n"
-      "   bne 1b\n"
-      : "+l"(iterations)
-      :
-      : "cc");
-}
+#define COUNTER_READ_SP "mov %0, sp"
+// 2 instructions per iteration.
+#define COUNTER_LOOP ".syntax unified\n1: subs %0, %0, #1\n   bne 1b\n"
+#define COUNTER_LOOP_REG "+l"
 
 #else
 #error "no instruction counter for this target"
 #endif
+
+inline std::uint32_t stack_pointer() noexcept {
+  std::uint32_t sp;
+  __asm__ volatile(COUNTER_READ_SP : "=r"(sp));
+  return sp;
+}
+
+/// Runs `iterations` turns of a two-instruction loop.
+__attribute__((noinline)) inline void known_loop(std::uint32_t iterations) noexcept {
+  __asm__ volatile(COUNTER_LOOP : COUNTER_LOOP_REG(iterations) : : "cc");
+}
+
+#undef COUNTER_READ_SP
+#undef COUNTER_LOOP
+#undef COUNTER_LOOP_REG
 
 }  // namespace counter
 
