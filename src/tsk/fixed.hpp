@@ -10,8 +10,8 @@
 // within 0..100 %; a rule's consequent a·e + b and the products μ·z of the weighted average
 // reach a few hundred, which needs about 10 integer bits (with sign), and Q16.16 leaves a
 // factor ~100 of headroom. Firing degrees in [0, 1] then carry 16 fractional bits; their error
-// enters an output as ε_μ·|z_i − y|/Σμ, about 1e-3 duty-% for the paper's neighbouring
-// consequents (docs/tsk.md, "Fixed point", derives the bounds the tests check). Fewer integer
+// enters an output as ε_μ·|z_i − y|/Σμ: at most 4.9e-4 duty-% on the paper-shaped controller
+// (docs/tsk.md, "Fixed point", derives the bounds the tests check). Fewer integer
 // bits (Q8.24) would overflow a·e + b; more (Q24.8) would cost firing degrees their precision.
 //
 // Arithmetic: + − * / round to nearest, ties away from zero (products are formed in 64 bits,
@@ -203,7 +203,9 @@ class Fixed {
     // Below 2^23 a float has a fraction to round; above, it is an integer already.
     const float half = scaled < 0.0f ? -0.5f : 0.5f;
     const bool fraction = scaled < 8388608.0f && scaled > -8388608.0f;
-    return saturate(static_cast<std::int64_t>(fraction ? scaled + half : scaled));
+    // |scaled| < 2^31 here, so a 32-bit conversion (not a 64-bit one) holds it.
+    const raw_type r = static_cast<raw_type>(fraction ? scaled + half : scaled);
+    return r < -kInfRaw ? -kInfRaw : r;
   }
   static constexpr raw_type from_double(double v) noexcept {
     if (!(v == v)) return kInfRaw;
