@@ -269,7 +269,8 @@ constexpr Fixed<F> log2(Fixed<F> x) noexcept {
       frac |= 1;
     }
   }
-  return X::from_raw(static_cast<std::int32_t>((static_cast<std::int64_t>(n - F) << F) + frac));
+  return X::from_raw(
+      static_cast<std::int32_t>(static_cast<std::int64_t>(n - F) * X::kOneRaw + frac));
 }
 
 }  // namespace detail
