@@ -28,6 +28,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "tsk/scalar.hpp"
 
@@ -44,8 +45,11 @@ class Fixed {
   static constexpr raw_type kOneRaw = raw_type(1) << F;
 
   constexpr Fixed() noexcept = default;
-  // Implicit from int, so that T(0), T(1) and `T weight = 1` work as for float.
-  constexpr Fixed(int v) noexcept : raw_(saturate(static_cast<std::int64_t>(v) * kOneRaw)) {}
+  // Implicit from integers, so that T(0), T(1) and `T weight = 1` work as for float; only from
+  // integers, so that `q16_16 x = 0.5` does not compile (it would truncate through int).
+  template <typename I, std::enable_if_t<std::is_integral_v<I>, int> = 0>
+  constexpr Fixed(I v) noexcept  // NOLINT(google-explicit-constructor)
+      : raw_(from_integer(v)) {}
   /// Rounds to nearest; NaN becomes +infinity. Meant for constants (constexpr): at run time on
   /// a target without an FPU it costs soft-float code.
   constexpr explicit Fixed(double v) noexcept : raw_(from_double(v)) {}
@@ -194,6 +198,20 @@ class Fixed {
   }
   static constexpr Fixed signed_infinity(bool negative) noexcept {
     return make(negative ? -kInfRaw : kInfRaw);
+  }
+  template <typename I>
+  static constexpr raw_type from_integer(I v) noexcept {
+    constexpr std::int64_t kLimit = std::int64_t(1) << (31 - F);  // |v| >= kLimit saturates
+    if constexpr (std::is_signed_v<I>) {
+      if (v < 0) {
+        const auto s = static_cast<std::int64_t>(v);
+        return s <= -kLimit ? -kInfRaw : static_cast<raw_type>(s * kOneRaw);
+      }
+    }
+    const auto u = static_cast<std::uint64_t>(v);
+    return u >= static_cast<std::uint64_t>(kLimit)
+               ? kInfRaw
+               : static_cast<raw_type>(static_cast<std::int64_t>(u) * kOneRaw);
   }
   static constexpr raw_type from_float(float v) noexcept {
     if (!(v == v)) return kInfRaw;
