@@ -13,6 +13,7 @@
 #include "rig_fis.hpp"
 #include "rig_fll.hpp"
 #include "rig_float.hpp"
+#include "rig_q16.hpp"
 #include "support.hpp"
 
 using namespace bicopter::interop;
