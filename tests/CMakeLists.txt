@@ -29,7 +29,7 @@ target_include_directories(tsk_no_alloc_test PRIVATE support)
 gtest_discover_tests(tsk_no_alloc_test PROPERTIES LABELS unit)
 
 add_subdirectory(fuzzylite)  # cross-check against fuzzylite 6.0 (tests only)
-add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check
+add_subdirectory(cross)      # Cortex-M4F, RV32IMC and Cortex-M0 cross-compiles and checks
 add_subdirectory(sim)        # simulator
 add_subdirectory(firmware)   # rig firmware
 add_subdirectory(interop)    # FLL, FIS, FLD and codegen

@@ -1,4 +1,5 @@
-# Cortex-M4F cross-compile check.
+# Cross-compile checks: the Cortex-M4F float controller, and (host part, nofpu/) the RV32IMC
+# and Cortex-M0 float against Q16.16 measurements.
 #
 # Included twice:
 #  * cross build (the arm-cm4 preset, or check_cm4.sh; the root CMakeLists adds only this
