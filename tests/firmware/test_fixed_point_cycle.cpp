@@ -8,6 +8,7 @@
 #include "core/control_cycle.hpp"
 #include "core/models/paper_tsk_model.hpp"
 #include "core/models/paper_tsk_q16_model.hpp"
+#include "fixed_error_bound.hpp"
 
 namespace fw {
 namespace {
@@ -40,6 +41,32 @@ TEST(FixedPointCycle, GeneratedModelIsThePaperDesignInQ16) {
                 1);
     }
   }
+}
+
+// The engine alone, every Q16.16 input of ±30°: the rotors' offset + a_e·e outputs within the
+// derived bound of the weighted average (docs/tsk.md), and that bound within 0.01 duty-%.
+TEST(FixedPointCycle, EngineWithinDerivedBoundOnThePaperDesign) {
+  BasicTskEngine<double> exact;
+  BasicTskEngine<tsk::q16_16> fixed;
+  ASSERT_EQ(build_engine(convert_model<double>(kPaperTskModel), exact), tsk::Status::Ok);
+  ASSERT_EQ(build_engine(kPaperTskQ16Model, fixed), tsk::Status::Ok);
+  double worst = 0.0, worst_bound = 0.0;
+  for (std::int32_t r = -30 * 65536; r <= 30 * 65536; r += 13) {
+    const tsk::q16_16 x = tsk::q16_16::from_raw(r);
+    double ud[kTskOutputs];
+    tsk::q16_16 uf[kTskOutputs];
+    ASSERT_EQ(exact.evaluate(x.to_double(), ud), tsk::Status::Ok);
+    ASSERT_EQ(fixed.evaluate(x, uf), tsk::Status::Ok);
+    for (tsk::Index o = 0; o < kTskRotors; ++o) {
+      const double bound = fixed_error_bound::partition(exact, x.to_double(), o);
+      const double err = std::fabs(uf[o].to_double() - ud[o]);
+      ASSERT_LE(err, bound) << "e = " << x.to_double() << ", rotor " << o + 1;
+      worst = std::fmax(worst, err);
+      worst_bound = std::fmax(worst_bound, bound);
+    }
+  }
+  EXPECT_LE(worst_bound, 0.01);  // duty-%
+  EXPECT_GT(worst, 0.0);
 }
 
 TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
