@@ -115,30 +115,32 @@ TEST(Codegen, FloatHeaderIsCloseToDouble) {
   }
 }
 
-// --type q16_16: raw-integer constants, a constexpr engine, and outputs close to double's.
-TEST(Codegen, FixedPointHeaderBuildsAtCompileTimeAndTracksDouble) {
+// --type q16_16: raw-integer constants and a constexpr engine, identical to the same model
+// converted to Q16.16 at run time. (How close Q16.16 comes to double depends on the firing
+// totals, docs/tsk.md "Fixed point"; tests/tsk/test_fixed.cpp checks the bounds.)
+TEST(Codegen, FixedPointHeaderBuildsAtCompileTimeAndEqualsTheRuntimeConversion) {
   static_assert(std::is_same_v<rig_q16::value_type, tsk::q16_16>);
   static constexpr rig_q16::Engine fixed = rig_q16::make();
   static_assert(fixed.valid(), "the generated q16_16 model validates at compile time");
-  const auto exact = generated<rig_fll::Engine>(&rig_fll::build);
-  double worst = 0.0;
-  std::size_t compared = 0;
+  auto m =
+      read_fll(interop_test::slurp(std::string(BICOPTER_INTEROP_DATA) + "/rig.fll"), "rig.fll");
+  ASSERT_TRUE(m);
+  auto spec = make_spec(*m.value);
+  ASSERT_TRUE(spec);
+  auto converted = std::make_unique<rig_q16::Engine>();
+  ASSERT_EQ(build_engine(*spec.value, *converted), tsk::Status::Ok);
+  std::size_t compared = 0, fired = 0;
   for (double e = -41; e <= 41; e += 0.173) {
     for (double r = -215; r <= 215; r += 1.37) {
       const tsk::q16_16 xf[2] = {tsk::q16_16(e), tsk::q16_16(r)};
-      const double x[2] = {xf[0].to_double(), xf[1].to_double()};  // the same inputs
-      tsk::q16_16 a[2];
-      double b[2] = {0, 0};
-      const tsk::Status sa = fixed.evaluate(xf, a);
-      const tsk::Status sb = exact->evaluate(x, b);
-      if (sb != tsk::Status::Ok) continue;  // near the firing threshold the two may differ
-      ASSERT_EQ(sa, tsk::Status::Ok) << e << " " << r;
-      for (std::size_t o = 0; o < 2; ++o)
-        worst = std::fmax(worst, std::fabs(a[o].to_double() - b[o]));
+      tsk::q16_16 a[2], b[2];
+      const tsk::Status s = fixed.evaluate(xf, a);
+      ASSERT_EQ(s, converted->evaluate(xf, b));
+      for (std::size_t o = 0; o < 2; ++o) ASSERT_EQ(a[o], b[o]) << e << " " << r;
       ++compared;
+      if (s == tsk::Status::Ok) ++fired;
     }
   }
-  EXPECT_GT(compared, 50000u);
-  EXPECT_LE(worst, 0.01) << "largest |q16_16 - double|";
-  EXPECT_GT(worst, 0.0);
+  EXPECT_GT(compared, 100000u);
+  EXPECT_GT(fired, compared / 2);
 }
