@@ -15,26 +15,12 @@ TEST(FixedPointControllerSketch, PrintsTheControlCurveFromRawQ16) {
   setup();
   loop();
   std::istringstream lines(Serial.out);
-  const sketch_output::Curve c = sketch_output::read_curve(lines, 13);
-  EXPECT_EQ(c.build, "build: ok");
-  EXPECT_EQ(c.header, "e_deg u1_pct u2_pct");
-  const std::vector<double>&e = c.e, &u1 = c.u1, &u2 = c.u2;
-  ASSERT_EQ(e.size(), 13u);
-  for (std::size_t i = 0; i < e.size(); ++i) {
-    EXPECT_DOUBLE_EQ(e[i], -30.0 + 5.0 * static_cast<double>(i));
-    EXPECT_TRUE(u1[i] >= 0.0 && u1[i] <= 100.0) << "row " << i;
-    EXPECT_NEAR(u1[i] + u2[i], 100.0, 2e-4);  // mirrored rotors, four printed decimals
-    if (i > 0) {
-      EXPECT_GT(u1[i], u1[i - 1]);
-    }
-  }
-  EXPECT_EQ(u1[6], 50.0);  // e = 0: rule Z alone, offset 50 exactly
+  const sketch_output::Curve c =
+      sketch_output::expect_mirrored_curve(lines, 2e-4);  // four printed decimals
+  ASSERT_EQ(c.u1.size(), 13u);
+  EXPECT_EQ(c.u1[6], 50.0);  // e = 0: rule Z alone, offset 50 exactly
   // Far out only the shoulder fires: u1 = 50 + gain(10°) · 30 with gain = 3 / (1 + 0.3 · 10).
-  EXPECT_NEAR(u1[12], 50.0 + 0.75 * 30.0, 1e-4);
-  std::string line;
-  std::getline(lines, line);
-  EXPECT_EQ(line.rfind("eval_us ", 0), 0u) << line;
-  EXPECT_NE(line.find(" ok"), std::string::npos) << line;
+  EXPECT_NEAR(c.u1[12], 50.0 + 0.75 * 30.0, 1e-4);
 }
 
 }  // namespace
