@@ -7,7 +7,8 @@ set(TSK_UNIT_TESTS
   tsk/test_engine.cpp
   tsk/test_mamdani.cpp
   tsk/test_partition.cpp
-  tsk/test_precision.cpp)
+  tsk/test_precision.cpp
+  tsk/test_fixed.cpp)
 
 add_executable(tsk_unit_tests ${TSK_UNIT_TESTS})
 target_link_libraries(tsk_unit_tests PRIVATE tsk::tsk project_warnings GTest::gtest_main)
@@ -28,7 +29,7 @@ target_include_directories(tsk_no_alloc_test PRIVATE support)
 gtest_discover_tests(tsk_no_alloc_test PROPERTIES LABELS unit)
 
 add_subdirectory(fuzzylite)  # cross-check against fuzzylite 6.0 (tests only)
-add_subdirectory(cross)      # Cortex-M4F cross-compile and symbol check
+add_subdirectory(cross)      # Cortex-M4F, RV32IMC and Cortex-M0 cross-compiles and checks
 add_subdirectory(sim)        # simulator
 add_subdirectory(firmware)   # rig firmware
 add_subdirectory(interop)    # FLL, FIS, FLD and codegen
@@ -38,12 +39,18 @@ add_subdirectory(tune)       # bicopter tune (NLopt)
 add_subdirectory(report)     # reproduce and compare
 add_subdirectory(output)     # the output layer, destinations and signals
 
-# The Arduino example, compiled on the host against a small Arduino stand-in.
+# The Arduino examples, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)
 target_link_libraries(tsk_sketch_tests PRIVATE tsk::tsk project_warnings GTest::gtest_main)
 target_include_directories(tsk_sketch_tests PRIVATE arduino
   ${PROJECT_SOURCE_DIR}/examples/PaperController)
 gtest_discover_tests(tsk_sketch_tests PROPERTIES LABELS unit)
+add_executable(tsk_fixed_point_sketch_tests arduino/test_fixed_point_sketch.cpp)
+target_link_libraries(tsk_fixed_point_sketch_tests PRIVATE tsk::tsk project_warnings
+  GTest::gtest_main)
+target_include_directories(tsk_fixed_point_sketch_tests PRIVATE arduino
+  ${PROJECT_SOURCE_DIR}/examples/FixedPointController)
+gtest_discover_tests(tsk_fixed_point_sketch_tests PROPERTIES LABELS unit)
 
 add_test(NAME manifests.version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P

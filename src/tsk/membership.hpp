@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "tsk/scalar.hpp"
 #include "tsk/status.hpp"
 
 namespace tsk {
@@ -145,19 +146,10 @@ constexpr Term<T> ramp(T start, T end, T h = 1) noexcept {
 
 namespace detail {
 
-template <typename T>
-inline bool finite(T x) noexcept {
-  return std::isfinite(x);
-}
-template <typename T>
-inline bool nan(T x) noexcept {
-  return std::isnan(x);
-}
-
 // True when the rising edge [a, b] and the falling edge [c, d] have finite widths wherever both
 // ends are finite, so (x - a) / (b - a) can neither overflow nor become inf / inf.
 template <typename T>
-inline bool edges_ok(T a, T b, T c, T d) noexcept {
+constexpr bool edges_ok(T a, T b, T c, T d) noexcept {
   const bool rise = !(finite(a) && finite(b)) || finite(b - a);
   const bool fall = !(finite(c) && finite(d)) || finite(d - c);
   return rise && fall;
@@ -165,7 +157,7 @@ inline bool edges_ok(T a, T b, T c, T d) noexcept {
 
 // S-curve from 0 at s to 1 at e; s == e is a step without any division.
 template <typename T>
-inline T s_curve(T x, T s, T e) noexcept {
+constexpr T s_curve(T x, T s, T e) noexcept {
   if (x <= s) return T(0);
   if (x >= e) return T(1);
   const T t = (x - s) / (e - s);  // s < x < e, so e - s > 0 (finite: validate_term checks)
@@ -178,7 +170,7 @@ inline T s_curve(T x, T s, T e) noexcept {
 
 /// Membership degree of x in term t (see the table at the top of this file).
 template <typename T>
-inline T membership(const Term<T>& t, T x) noexcept {
+constexpr T membership(const Term<T>& t, T x) noexcept {
   const T h = t.height;
   switch (t.shape) {
     case Shape::Triangle:
@@ -196,16 +188,17 @@ inline T membership(const Term<T>& t, T x) noexcept {
     case Shape::Gaussian: {
       if (t.b == T(0)) return x == t.a ? h : T(0);
       const T z = (x - t.a) / t.b;
-      return h * std::exp(T(-0.5) * z * z);
+      return h * ScalarTraits<T>::exp(-(z * z) / T(2));
     }
     case Shape::Bell: {
       // Zero width is the limit w -> 0: |x - c| / w is 0 at the centre and inf elsewhere.
-      const T z = t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : std::fabs((x - t.a) / t.b);
-      return h * (T(1) / (T(1) + std::pow(z, T(2) * t.c)));
+      const T z =
+          t.b == T(0) ? (x == t.a ? T(0) : infinity<T>()) : ScalarTraits<T>::abs((x - t.a) / t.b);
+      return h * (T(1) / (T(1) + ScalarTraits<T>::pow(z, T(2) * t.c)));
     }
     case Shape::Sigmoid:
       if (t.b == T(0)) return h / T(2);  // avoids 0 * inf when x - i overflows
-      return h * (T(1) / (T(1) + std::exp(-t.b * (x - t.a))));
+      return h * (T(1) / (T(1) + ScalarTraits<T>::exp(-t.b * (x - t.a))));
     case Shape::SShape: return h * detail::s_curve(x, t.a, t.b);
     case Shape::ZShape: return h * (T(1) - detail::s_curve(x, t.a, t.b));
     case Shape::PiShape:
@@ -227,7 +220,7 @@ inline T membership(const Term<T>& t, T x) noexcept {
 /// Checks a term's parameters: no NaN, breakpoints ascending where the shape needs it, widths
 /// non-negative, height in [0, 1]. Infinite parameters are allowed only as open shoulders.
 template <typename T>
-inline Status validate_term(const Term<T>& t) noexcept {
+constexpr Status validate_term(const Term<T>& t) noexcept {
   using detail::finite;
   using detail::nan;
   if (!finite(t.height) || t.height < T(0) || t.height > T(1)) return Status::InvalidParameter;
@@ -280,7 +273,7 @@ struct Support {
 };
 
 template <typename T>
-inline Support<T> support(const Term<T>& t) noexcept {
+constexpr Support<T> support(const Term<T>& t) noexcept {
   const T inf = infinity<T>();
   switch (t.shape) {
     case Shape::Triangle: return {t.a, t.c};

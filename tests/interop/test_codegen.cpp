@@ -13,6 +13,7 @@
 #include "rig_fis.hpp"
 #include "rig_fll.hpp"
 #include "rig_float.hpp"
+#include "rig_q16.hpp"
 #include "support.hpp"
 
 using namespace bicopter::interop;
@@ -112,4 +113,34 @@ TEST(Codegen, FloatHeaderIsCloseToDouble) {
     d->evaluate(xd, yd);
     EXPECT_NEAR(static_cast<double>(yf[0]), yd[0], 1e-4) << e;
   }
+}
+
+// --type q16_16: raw-integer constants and a constexpr engine, identical to the same model
+// converted to Q16.16 at run time. (How close Q16.16 comes to double depends on the firing
+// totals, docs/tsk.md "Fixed point"; tests/tsk/test_fixed.cpp checks the bounds.)
+TEST(Codegen, FixedPointHeaderBuildsAtCompileTimeAndEqualsTheRuntimeConversion) {
+  static_assert(std::is_same_v<rig_q16::value_type, tsk::q16_16>);
+  static constexpr rig_q16::Engine fixed = rig_q16::make();
+  static_assert(fixed.valid(), "the generated q16_16 model validates at compile time");
+  auto m =
+      read_fll(interop_test::slurp(std::string(BICOPTER_INTEROP_DATA) + "/rig.fll"), "rig.fll");
+  ASSERT_TRUE(m);
+  auto spec = make_spec(*m.value);
+  ASSERT_TRUE(spec);
+  auto converted = std::make_unique<rig_q16::Engine>();
+  ASSERT_EQ(build_engine(*spec.value, *converted), tsk::Status::Ok);
+  std::size_t compared = 0, fired = 0;
+  for (double e = -41; e <= 41; e += 0.173) {
+    for (double r = -215; r <= 215; r += 1.37) {
+      const tsk::q16_16 xf[2] = {tsk::q16_16(e), tsk::q16_16(r)};
+      tsk::q16_16 a[2], b[2];
+      const tsk::Status s = fixed.evaluate(xf, a);
+      ASSERT_EQ(s, converted->evaluate(xf, b));
+      for (std::size_t o = 0; o < 2; ++o) ASSERT_EQ(a[o], b[o]) << e << " " << r;
+      ++compared;
+      if (s == tsk::Status::Ok) ++fired;
+    }
+  }
+  EXPECT_GT(compared, 100000u);
+  EXPECT_GT(fired, compared / 2);
 }
