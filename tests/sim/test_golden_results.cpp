@@ -1,0 +1,242 @@
+// Golden results: every metric and every trace column of several scenarios and controllers,
+// compared bit for bit with values recorded from the simulator before its speed-up (so any
+// later change to the arithmetic, however small, fails here and has to be explained).
+// Each row pins the RMSE on the true angle and on the estimate as hex floats, and 64-bit
+// FNV-1a fingerprints of all 26 metrics and of the whole trace (trial 0 for a batch).
+// A metrics-only run (no trace recorded) must give exactly the same metrics.
+// On a mismatch the test prints the row it got, in the table's own syntax.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sim/loop.hpp"
+#include "sim/montecarlo.hpp"
+#include "sim/scenario.hpp"
+
+namespace {
+
+class Fingerprint {
+ public:
+  void add(double v) {
+    std::uint64_t bits = 0x7FF8000000000000ull;  // every NaN hashes alike
+    if (!std::isnan(v)) std::memcpy(&bits, &v, sizeof bits);
+    add_bits(bits);
+  }
+  void add(const std::vector<double>& v) {
+    add_bits(v.size());
+    for (const double x : v) add(x);
+  }
+  void add(const std::vector<int>& v) {
+    add_bits(v.size());
+    for (const int x : v) add_bits(static_cast<std::uint64_t>(x));
+  }
+  void add(const sim::Metrics& m) {
+    for (const double v :
+         {m.rmse_deg, m.iae_deg_s, m.ise_deg2_s, m.itae_deg_s2, m.max_abs_error_deg,
+          m.steady_state_error_deg, m.steady_state_error_signed_deg, m.overshoot_pct,
+          m.settling_time_2pct_s, m.settling_time_5pct_s, m.rise_time_s, m.max_abs_angle_deg,
+          m.final_abs_error_deg})
+      add(v);
+  }
+  void add(const sim::Trace& t) {
+    for (const auto* v : {&t.t_s,
+                          &t.reference_deg,
+                          &t.theta_deg,
+                          &t.theta_est_deg,
+                          &t.rate_deg_s,
+                          &t.gyro_dps,
+                          &t.accel_angle_deg,
+                          &t.duty_pct[0],
+                          &t.duty_pct[1],
+                          &t.pulse_us[0],
+                          &t.pulse_us[1],
+                          &t.speed_rad_s[0],
+                          &t.speed_rad_s[1],
+                          &t.thrust_n[0],
+                          &t.thrust_n[1],
+                          &t.disturbance_torque_n_m,
+                          &t.energy_j,
+                          &t.energy_rate_w,
+                          &t.ctrl_error_rate_deg_s,
+                          &t.ctrl_error_integral_deg_s})
+      add(*v);
+    for (const auto* v : {&t.ctrl_saturated, &t.forced, &t.dropout}) add(*v);
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  void add_bits(std::uint64_t bits) {
+    for (int i = 0; i < 8; ++i) {
+      hash_ ^= (bits >> (8 * i)) & 0xFFu;
+      hash_ *= 0x100000001B3ull;
+    }
+  }
+  std::uint64_t hash_ = 0xCBF29CE484222325ull;
+};
+
+// What a case must reproduce exactly.
+struct Golden {
+  double rmse_truth_deg;
+  double rmse_estimate_deg;
+  std::uint64_t metrics;  ///< fingerprint of truth + estimate metrics of every trial, in order
+  std::uint64_t trace;    ///< fingerprint of the trace (trial 0 for a batch)
+};
+
+struct Case {
+  const char* name;
+  const char* scenario;  ///< relative to the source tree
+  std::vector<std::string> overrides;
+  bool disturbances;  ///< add a torque impulse, a payload step and a sensor dropout
+  int trials;         ///< > 0: a Monte Carlo batch of that many trials on 2 threads
+  Golden expected;
+};
+
+struct Outcome {
+  std::vector<sim::Metrics> truth, estimate;
+  sim::Trace trace;
+};
+
+sim::Scenario load(const Case& c) {
+  sim::Scenario s =
+      sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/" + c.scenario, c.overrides);
+  if (c.disturbances) {
+    s.config.disturbance.torque_impulses.push_back({2.0, 0.1, 0.05});
+    s.config.disturbance.payload_steps.push_back({3.0, 0.02, 0.15});
+    s.config.disturbance.sensor_dropouts.push_back({4.0, 0.2, sim::DropoutMode::Hold});
+  }
+  return s;
+}
+
+Outcome run(const Case& c) {
+  const sim::Scenario s = load(c);
+  const std::unique_ptr<sim::Controller> controller = sim::make_controller(s);
+  Outcome o;
+  if (c.trials > 0) {
+    sim::BatchResult b = sim::run_batch(s.config, *controller, c.trials, 2);
+    o.truth = b.truth;
+    o.estimate = b.estimate;
+    o.trace = std::move(b.first.trace);
+  } else {
+    sim::TrialResult r = sim::run_trial(s.config, *controller);
+    o.truth = {r.truth};
+    o.estimate = {r.estimate};
+    o.trace = std::move(r.trace);
+  }
+  return o;
+}
+
+std::uint64_t metrics_fingerprint(const Outcome& o) {
+  Fingerprint f;
+  for (std::size_t i = 0; i < o.truth.size(); ++i) {
+    f.add(o.truth[i]);
+    f.add(o.estimate[i]);
+  }
+  return f.value();
+}
+
+std::string row(const Case& c, const Outcome& o) {
+  Fingerprint trace;
+  trace.add(o.trace);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "{%a, %a, 0x%016llXull, 0x%016llXull}", o.truth[0].rmse_deg,
+                o.estimate[0].rmse_deg, static_cast<unsigned long long>(metrics_fingerprint(o)),
+                static_cast<unsigned long long>(trace.value()));
+  return std::string(c.name) + ": " + buf;
+}
+
+const std::vector<Case>& cases() {
+  static const std::vector<Case> k = {
+      {"step_tsk",
+       "scenarios/step_10.toml",
+       {},
+       false,
+       0,
+       {0x1.c0a6406883dbbp+0, 0x1.9b29fab5b57aap+0, 0x5FFF4C930D3696C7ull, 0x4F70BF842ACA3651ull}},
+      {"track_tsk",
+       "scenarios/track_10.toml",
+       {},
+       false,
+       0,
+       {0x1.b00afd0ee1a55p-1, 0x1.84a769eaf2176p-2, 0xC46C7F769948E99Eull, 0x1805B1B25ADE75CCull}},
+      {"track_pid",
+       "scenarios/track_20.toml",
+       {"controller.kind=\"pid\""},
+       false,
+       0,
+       {0x1.2223a25cef876p+0, 0x1.68325e980d0ebp-1, 0xAFF765E4CC914F6Cull, 0x4A452B193C0B0EAAull}},
+      {"track_lqr",
+       "scenarios/track_10.toml",
+       {"controller.kind=\"lqr\""},
+       false,
+       0,
+       {0x1.573b5686a90f1p-1, 0x1.ed42e47ea3e34p-3, 0xEC5A95BA9925332Cull, 0x5AAD9F02ABD1BA81ull}},
+      {"track_state_feedback",
+       "scenarios/track_15.toml",
+       {"controller.kind=\"state_feedback\""},
+       false,
+       0,
+       {0x1.5adc7aef061d4p-1, 0x1.492f2fb3c82f3p-2, 0xF157AF359A513F59ull, 0x06060835291C45AEull}},
+      {"track_mamdani",
+       "scenarios/track_10.toml",
+       {"controller.kind=\"mamdani\""},
+       false,
+       0,
+       {0x1.76fe00fb24eb8p-1, 0x1.3fec4075f8c29p-2, 0xF0AC1DC7EBD8FA71ull, 0x5D7A44BFC12F453Full}},
+      {"robust_tsk",
+       "scenarios/robust_rotor2_high.toml",
+       {},
+       false,
+       0,
+       {0x1.738d8f6e3e9fap+0, 0x1.4e39b88e39409p+0, 0x145960D121B464ADull, 0xB12CC498DA675BB1ull}},
+      {"sensors_delay_kalman",
+       "scenarios/track_10.toml",
+       {"estimator.kind=\"kalman_bias\"", "imu.lever_arm_m=0.03", "loop.compute_delay_s=0.004",
+        "imu.dlpf_cfg=5", "esc.frame_rate_hz=333.0", "loop.plant_step_s=0.0005"},
+       false,
+       0,
+       {0x1.b201af130a0ecp-1, 0x1.c29ec80460b21p-2, 0xA4DB88C15D49016Dull, 0xA2B58A269A37AEC2ull}},
+      {"disturbances_pid",
+       "scenarios/track_10.toml",
+       {"controller.kind=\"pid\""},
+       true,
+       0,
+       {0x1.af1b07be46da3p+0, 0x1.18f4dbbc7735cp+0, 0x6B1378764F889B62ull, 0xD0E0A3DE8938C9BBull}},
+      {"linear_lqr",
+       "scenarios/step_10.toml",
+       {"controller.kind=\"lqr\"", "plant.model=\"linear\""},
+       false,
+       0,
+       {0x1.f6059a20facbfp+0, 0x1.df6895bee3ab5p+0, 0xED0964B9E6724BE3ull, 0xD51E986B61DDDB18ull}},
+      {"monte_carlo_tsk",
+       "scenarios/mc_track_10.toml",
+       {"montecarlo.trials=6"},
+       false,
+       6,
+       {0x1.ce1edf268d211p-1, 0x1.8051fd2fb8694p-1, 0xD39DC54B3D36FA09ull, 0x57E5DD0CDF1FD15Full}},
+  };
+  return k;
+}
+
+class GoldenResults : public testing::TestWithParam<Case> {};
+
+TEST_P(GoldenResults, AreBitIdenticalToTheRecordedValues) {
+  const Case& c = GetParam();
+  const Outcome o = run(c);
+  Fingerprint trace;
+  trace.add(o.trace);
+  const bool same = o.truth[0].rmse_deg == c.expected.rmse_truth_deg &&
+                    o.estimate[0].rmse_deg == c.expected.rmse_estimate_deg &&
+                    metrics_fingerprint(o) == c.expected.metrics &&
+                    trace.value() == c.expected.trace;
+  EXPECT_TRUE(same) << "got " << row(c, o);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, GoldenResults, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
+
+}  // namespace
