@@ -1,4 +1,6 @@
-# Simulator benchmarks: one closed-loop trial vs real time, Monte Carlo thread scaling.
+# Simulator benchmarks: one closed-loop trial vs real time (trace on and off), Monte Carlo thread
+# scaling, one cost evaluation of the tuner.
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE bicopter::sim benchmark::benchmark project_warnings)
+target_link_libraries(bench_sim PRIVATE bicopter::sim bicopter::tune benchmark::benchmark
+                                        project_warnings)
 target_compile_definitions(bench_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,38 +1,56 @@
-// bench_sim.cpp — simulator speed (issue 3's targets; run on demand, never as a test).
+// bench_sim.cpp — simulator speed (run on demand, never as a test). Every benchmark reports
+// x_real_time = simulated seconds per second (per CPU second of the benchmark thread for one
+// trial; per wall second for the multi-threaded batch and the tuner). Five repetitions each;
+// compare the medians.
 //   BM_ClosedLoopTrial   one 9 s closed-loop trial (−10 → 10°, TSK, full plant + rotor + ESC +
-//                        MPU6050 + estimator models); the counter x_real_time must be ≥ 5000.
-//   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads; compare real times
-//                        (the target is ≥ 1.7× from one to two threads).
+//                        MPU6050 + estimator models), with_settle: the 5 s pre-trial settling
+//                        simulated too; trace: 1 = every column recorded, 0 = metrics only (as
+//                        tuning and Monte Carlo batches run), into a reused result.
+//   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads (the ratio of the two
+//                        medians is the thread scaling).
+//   BM_TunerCost         one cost evaluation of the PID tuning spec (tuning/pid.toml: 18 trials)
+//                        at its start profile, on 1 and 2 threads.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <string>
 
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/scenario.hpp"
+#include "tune/evaluate.hpp"
+#include "tune/spec.hpp"
 
 namespace {
 
-sim::Scenario tracking() {
-  return sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/scenarios/track_10.toml");
+const std::string kSource = BICOPTER_SOURCE_DIR;
+
+sim::Scenario tracking() { return sim::load_scenario(kSource + "/scenarios/track_10.toml"); }
+
+double simulated_s(const sim::SimConfig& c) { return c.loop.duration_s + c.loop.settle_s; }
+
+benchmark::Counter real_time_ratio(double simulated_per_iteration, const benchmark::State& s) {
+  return benchmark::Counter(simulated_per_iteration * static_cast<double>(s.iterations()),
+                            benchmark::Counter::kIsRate);
 }
 
-// range(0) = 1: the scenario's 5 s pre-trial settling is simulated too (14 s of dynamics);
-// range(0) = 0: the 9 s trial alone (settle_s = 0). x_real_time counts simulated seconds.
 void BM_ClosedLoopTrial(benchmark::State& state) {
   sim::Scenario s = tracking();
   if (state.range(0) == 0) s.config.loop.settle_s = 0.0;
+  const sim::Recording recording =
+      state.range(1) == 1 ? sim::Recording::Trace : sim::Recording::MetricsOnly;
   auto controller = sim::make_controller(s);
-  const double simulated_s = s.config.loop.duration_s + s.config.loop.settle_s;
+  sim::TrialResult r;
   for (auto _ : state) {
-    sim::TrialResult r = sim::run_trial(s.config, *controller);
+    sim::run_trial(s.config, *controller, recording, r);
     benchmark::DoNotOptimize(r.truth.rmse_deg);
   }
-  state.counters["x_real_time"] = benchmark::Counter(
-      simulated_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = real_time_ratio(simulated_s(s.config), state);
 }
 BENCHMARK(BM_ClosedLoopTrial)
-    ->ArgName("with_settle")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"with_settle", "trace"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Repetitions(5)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_MonteCarlo150(benchmark::State& state) {
@@ -44,10 +62,37 @@ void BM_MonteCarlo150(benchmark::State& state) {
     sim::BatchResult b = sim::run_batch(s.config, *controller, 150, threads);
     benchmark::DoNotOptimize(b.truth.back().rmse_deg);
   }
-  state.counters["trials_per_s"] = benchmark::Counter(
-      150.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = real_time_ratio(150.0 * simulated_s(s.config), state);
 }
-BENCHMARK(BM_MonteCarlo150)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MonteCarlo150)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Repetitions(5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_TunerCost(benchmark::State& state) {
+  const tune::Spec spec = tune::load_spec(kSource + "/tuning/pid.toml");
+  double simulated = 0.0;  // per evaluation, over every scenario and trial
+  for (const tune::ScenarioRef& sc : spec.scenarios) {
+    const sim::Scenario s = sim::load_scenario(sc.path, {}, {spec.start_profile});
+    simulated += simulated_s(s.config) * std::max(s.config.montecarlo.trials, 1);
+  }
+  const tune::Evaluator evaluator(spec, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const tune::Evaluation e = evaluator.evaluate_profile(spec.start_profile);
+    benchmark::DoNotOptimize(e.cost);
+  }
+  state.counters["x_real_time"] = real_time_ratio(simulated, state);
+}
+BENCHMARK(BM_TunerCost)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Repetitions(5)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

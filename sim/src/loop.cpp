@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "sim/rig.hpp"
-#include "sim/rk4.hpp"
 #include "sim/rng.hpp"
 #include "sim/units.hpp"
 
@@ -25,7 +24,7 @@ class History {
       : step_s_(step_s),
         samples_(static_cast<std::size_t>(std::ceil(max_delay_s / step_s)) + 3, initial) {}
   void push(const TruthSample& s) noexcept {
-    head_ = (head_ + 1) % samples_.size();
+    if (++head_ == samples_.size()) head_ = 0;  // every plant step: no division
     samples_[head_] = s;
   }
   // Linear interpolation between the two plant steps around now − delay.
@@ -88,6 +87,13 @@ MetricsWindow metrics_window(const SimConfig& c) {
 }
 
 TrialResult run_trial(const SimConfig& c, Controller& controller) {
+  TrialResult result;
+  run_trial(c, controller, Recording::Trace, result);
+  return result;
+}
+
+void run_trial(const SimConfig& c, Controller& controller, Recording recording,
+               TrialResult& result) {
   const LoopParams& lp = c.loop;
   const double h = lp.plant_step_s;
   const double ts = lp.control_period_s;
@@ -140,8 +146,9 @@ TrialResult run_trial(const SimConfig& c, Controller& controller) {
   const Trajectory trajectory(c.trajectory);
   controller.reset();
 
-  TrialResult result;
+  const bool full_trace = recording == Recording::Trace;
   Trace& tr = result.trace;
+  tr.clear();
   tr.reserve(samples);
   const PayloadStep* payload = nullptr;
   ImuSample last_good{};
@@ -188,11 +195,14 @@ TrialResult run_trial(const SimConfig& c, Controller& controller) {
       tr.reference_deg.push_back(rad_to_deg(reference));
       tr.theta_deg.push_back(rad_to_deg(x.theta_rad));
       tr.theta_est_deg.push_back(rad_to_deg(estimate));
+      for (int i = 0; i < 2; ++i)
+        tr.duty_pct[i].push_back(std::clamp(command.duty_pct[i], 0.0, 100.0));
+    }
+    if (record && full_trace) {
       tr.rate_deg_s.push_back(rad_to_deg(x.rate_rad_s));
       tr.gyro_dps.push_back(rad_to_deg(sample.gyro_rad_s));
       tr.accel_angle_deg.push_back(rad_to_deg(sample.accel_angle_rad));
       for (int i = 0; i < 2; ++i) {
-        tr.duty_pct[i].push_back(std::clamp(command.duty_pct[i], 0.0, 100.0));
         tr.pulse_us[i].push_back(new_pulse[i]);
         tr.speed_rad_s[i].push_back(x.speed_rad_s[i]);
         tr.thrust_n[i].push_back(thrust_n(x.speed_rad_s[i], c.rotor[i]));
@@ -226,7 +236,7 @@ TrialResult run_trial(const SimConfig& c, Controller& controller) {
         }
       }
       hold.disturbance_torque_n_m = disturbance_torque_n_m(c.disturbance, tj);
-      x = rk4_step(x, h, [&](const RigState& s) { return model.derivatives(s, hold); });
+      x = model.step(x, h, hold);
       history.push(truth_of(x, hold.disturbance_torque_n_m));
     }
   }
@@ -234,7 +244,6 @@ TrialResult run_trial(const SimConfig& c, Controller& controller) {
   const MetricsWindow w = metrics_window(c);
   result.truth = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_deg, w);
   result.estimate = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_est_deg, w);
-  return result;
 }
 
 }  // namespace sim

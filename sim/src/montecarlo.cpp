@@ -33,11 +33,13 @@ BatchResult run_batch(const SimConfig& base, const Controller& prototype, int tr
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     std::unique_ptr<Controller> controller = prototype.clone();
+    TrialResult scratch;  // this worker's buffers, reused by every trial it runs
     for (std::size_t i = next++; i < n; i = next++) {
-      TrialResult r = run_trial(b.configs[i], *controller);
+      // Trial 0 is kept in full (plots, trace.csv); the others only give their metrics.
+      TrialResult& r = i == 0 ? b.first : scratch;
+      run_trial(b.configs[i], *controller, i == 0 ? Recording::Trace : Recording::MetricsOnly, r);
       b.truth[i] = r.truth;
       b.estimate[i] = r.estimate;
-      if (i == 0) b.first = std::move(r);
       if (done != nullptr) ++*done;
     }
   };

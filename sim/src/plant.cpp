@@ -6,37 +6,6 @@
 
 namespace sim {
 
-namespace {
-
-// C¹ saturation: s·(1.5 − 0.5 s²) inside |s| < 1, sign(s) outside. Cheaper than tanh and exact
-// Coulomb friction once |θ'| > ε.
-double smooth_sign(double s) noexcept {
-  if (s >= 1.0) return 1.0;
-  if (s <= -1.0) return -1.0;
-  return s * (1.5 - 0.5 * s * s);
-}
-
-// sin x for the bar's working range: the Taylor series to x¹⁵ (Horner form) is within 1e-11 of
-// std::sin for |x| ≤ 1.6 rad (stops at ±45° plus penetration) and about 4× cheaper; sin θ is the
-// costliest term of the RK4 inner loop. Outside that range std::sin is used.
-double bar_sin(double x) noexcept {
-  if (!(std::fabs(x) <= 1.6)) return std::sin(x);
-  const double x2 = x * x;
-  double p = -1.0 / 1307674368000.0;  // −1/15!
-  p = p * x2 + 1.0 / 6227020800.0;    // 1/13!
-  p = p * x2 - 1.0 / 39916800.0;      // −1/11!
-  p = p * x2 + 1.0 / 362880.0;        // 1/9!
-  p = p * x2 - 1.0 / 5040.0;          // −1/7!
-  p = p * x2 + 1.0 / 120.0;           // 1/5!
-  p = p * x2 - 1.0 / 6.0;             // −1/3!
-  p = p * x2 + 1.0;
-  return x * p;
-}
-
-}  // namespace
-
-double bar_sine(double theta_rad) noexcept { return bar_sin(theta_rad); }
-
 BarConstants bar_constants(const PlantParams& p, const RotorAero& aero) {
   BarConstants c;
   const double j =
@@ -51,35 +20,6 @@ BarConstants bar_constants(const PlantParams& p, const RotorAero& aero) {
   }
   c.payload_torque = p.payload_mass_kg * kGravity_m_s2 * p.payload_position_m;
   return c;
-}
-
-double aero_damping(const BarInput& u, const PlantParams& p, const BarConstants& c) noexcept {
-  if (p.model == PlantModel::Linear || !p.aero_damping) return 0.0;
-  return c.aero_per_speed[0] * std::fabs(u.speed_rad_s[0]) +
-         c.aero_per_speed[1] * std::fabs(u.speed_rad_s[1]);
-}
-
-BarState derivatives(const BarState& x, const BarInput& u, const PlantParams& p,
-                     const BarConstants& c) noexcept {
-  const double thrust_torque = p.arm_m * (u.thrust_n[0] - u.thrust_n[1]);
-  double torque = thrust_torque + u.disturbance_torque_n_m;
-  if (p.model == PlantModel::Linear) {
-    torque -=
-        p.bearing_damping_n_m_s_per_rad * x.rate_rad_s + p.restoring_n_m_per_rad * x.theta_rad;
-    return {x.rate_rad_s, torque * c.inv_inertia};
-  }
-  const double damping = p.bearing_damping_n_m_s_per_rad + aero_damping(u, p, c);
-  torque -= damping * x.rate_rad_s;
-  torque -= p.restoring_n_m_per_rad * bar_sin(x.theta_rad);
-  if (c.payload_torque != 0.0) torque -= c.payload_torque * std::cos(x.theta_rad);
-  torque -= p.coulomb_torque_n_m * smooth_sign(x.rate_rad_s / p.coulomb_smoothing_rad_s);
-  const double beyond = std::fabs(x.theta_rad) - p.stop_angle_rad;
-  if (beyond > 0.0) {
-    const double side = x.theta_rad > 0.0 ? 1.0 : -1.0;
-    torque -=
-        side * p.stop_stiffness_n_m_per_rad * beyond + p.stop_damping_n_m_s_per_rad * x.rate_rad_s;
-  }
-  return {x.rate_rad_s, torque * c.inv_inertia};
 }
 
 void validate(const PlantParams& p, Issues& issues, const std::string& prefix) {

@@ -2,18 +2,43 @@
 
 namespace sim {
 
+namespace {
+
+// Applies f (a generic lambda) to every column.
+template <typename F>
+void for_each_column(Trace& t, F&& f) {
+  for (auto* v : {&t.t_s,
+                  &t.reference_deg,
+                  &t.theta_deg,
+                  &t.theta_est_deg,
+                  &t.rate_deg_s,
+                  &t.gyro_dps,
+                  &t.accel_angle_deg,
+                  &t.duty_pct[0],
+                  &t.duty_pct[1],
+                  &t.pulse_us[0],
+                  &t.pulse_us[1],
+                  &t.speed_rad_s[0],
+                  &t.speed_rad_s[1],
+                  &t.thrust_n[0],
+                  &t.thrust_n[1],
+                  &t.disturbance_torque_n_m,
+                  &t.energy_j,
+                  &t.energy_rate_w,
+                  &t.ctrl_error_rate_deg_s,
+                  &t.ctrl_error_integral_deg_s})
+    f(*v);
+  for (auto* v : {&t.ctrl_saturated, &t.forced, &t.dropout}) f(*v);
+}
+
+}  // namespace
+
 void Trace::reserve(std::size_t n) {
-  for (auto* v :
-       {&t_s, &reference_deg, &theta_deg, &theta_est_deg, &rate_deg_s, &gyro_dps, &accel_angle_deg,
-        &duty_pct[0], &duty_pct[1], &pulse_us[0], &pulse_us[1], &speed_rad_s[0], &speed_rad_s[1],
-        &thrust_n[0], &thrust_n[1], &disturbance_torque_n_m}) {
-    v->reserve(n);
-  }
-  for (auto* v : {&energy_j, &energy_rate_w, &ctrl_error_rate_deg_s, &ctrl_error_integral_deg_s})
-    v->reserve(n);
-  ctrl_saturated.reserve(n);
-  forced.reserve(n);
-  dropout.reserve(n);
+  for_each_column(*this, [n](auto& v) { v.reserve(n); });
+}
+
+void Trace::clear() noexcept {
+  for_each_column(*this, [](auto& v) { v.clear(); });
 }
 
 }  // namespace sim

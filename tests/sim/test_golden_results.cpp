@@ -3,7 +3,7 @@
 // later change to the arithmetic, however small, fails here and has to be explained).
 // Each row pins the RMSE on the true angle and on the estimate as hex floats, and 64-bit
 // FNV-1a fingerprints of all 26 metrics and of the whole trace (trial 0 for a batch).
-// A metrics-only run (no trace recorded) must give exactly the same metrics.
+// A metrics-only trial (no full trace recorded) must give exactly the same metrics.
 // On a mismatch the test prints the row it got, in the table's own syntax.
 #include <gtest/gtest.h>
 
@@ -234,6 +234,24 @@ TEST_P(GoldenResults, AreBitIdenticalToTheRecordedValues) {
                     metrics_fingerprint(o) == c.expected.metrics &&
                     trace.value() == c.expected.trace;
   EXPECT_TRUE(same) << "got " << row(c, o);
+}
+
+// Metrics-only trials, run back to back into one reused result (as a Monte Carlo worker does),
+// give the metrics of the full trace exactly.
+TEST_P(GoldenResults, MetricsOnlyTrialsGiveTheSameMetrics) {
+  const Case& c = GetParam();
+  if (c.trials > 0) GTEST_SKIP() << "a batch records metrics only for its trials 1..n−1";
+  const sim::Scenario s = load(c);
+  const std::unique_ptr<sim::Controller> controller = sim::make_controller(s);
+  sim::TrialResult reused;
+  for (int pass = 0; pass < 2; ++pass) {
+    sim::run_trial(s.config, *controller, sim::Recording::MetricsOnly, reused);
+    Outcome o;
+    o.truth = {reused.truth};
+    o.estimate = {reused.estimate};
+    EXPECT_EQ(metrics_fingerprint(o), c.expected.metrics) << "pass " << pass;
+    EXPECT_TRUE(reused.trace.rate_deg_s.empty());  // the full columns are not recorded
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, GoldenResults, testing::ValuesIn(cases()),

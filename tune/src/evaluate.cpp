@@ -118,9 +118,10 @@ Evaluation Evaluator::run(const std::string& profile,
   std::atomic<std::size_t> next{0};
   const bool estimate = spec_.signal == Signal::Estimate;
   auto worker = [&] {
+    sim::TrialResult r;  // reused by this worker's trials; the cost needs no full trace
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       Job& j = jobs[i];
-      const sim::TrialResult r = sim::run_trial(j.config, *j.controller);
+      sim::run_trial(j.config, *j.controller, sim::Recording::MetricsOnly, r);
       j.metrics = metric_map(estimate ? r.estimate : r.truth);
       for (auto& [k, v] : trace_metrics(r.trace, sim::rad_to_deg(j.config.plant.stop_angle_rad),
                                         j.config.loop.control_period_s))

@@ -15,6 +15,12 @@
 
 namespace sim {
 
+/// What a trial keeps of its signals. The metrics are the same bit for bit either way.
+enum class Recording {
+  Trace,        ///< every column of the trace (plots, trace.csv)
+  MetricsOnly,  ///< only t, r, θ, θ̂ and the duties: what the metrics and the tuner read
+};
+
 struct TrialResult {
   Trace trace;
   Metrics truth;     ///< metrics on the true angle
@@ -24,6 +30,11 @@ struct TrialResult {
 /// Runs one trial; the config must have passed validate(). The controller is reset first.
 /// Deterministic: the same config (seed included) gives bit-identical results.
 TrialResult run_trial(const SimConfig& config, Controller& controller);
+
+/// The same trial into `out`, reusing its trace's buffers: run back to back (a Monte Carlo
+/// worker, the tuner), trials allocate nothing for their trace once it has grown to full length.
+void run_trial(const SimConfig& config, Controller& controller, Recording recording,
+               TrialResult& out);
 
 /// The metrics window of a config (t0, θ0, θf from the last move of its trajectory).
 MetricsWindow metrics_window(const SimConfig& config);

@@ -3,6 +3,7 @@
 #define SIM_RIG_HPP
 
 #include "sim/plant.hpp"
+#include "sim/rk4.hpp"
 #include "sim/rotor.hpp"
 
 namespace sim {
@@ -50,6 +51,14 @@ struct RigModel {
             d.rate_rad_s,
             {speed_derivative(x.speed_rad_s[0], h.steady_speed_rad_s[0], *rotor[0]),
              speed_derivative(x.speed_rad_s[1], h.steady_speed_rad_s[1], *rotor[1])}};
+  }
+
+  /// One RK4 step of size `step_s` with the inputs held. Flattened (everything it calls is
+  /// inlined) so the four derivative evaluations stay in registers: the plant step is the
+  /// trial's dominant cost, and without this it spends half its time passing arguments.
+  [[gnu::flatten]] RigState step(const RigState& x, double step_s,
+                                 const RigHold& h) const noexcept {
+    return rk4_step(x, step_s, [&](const RigState& s) { return derivatives(s, h); });
   }
 };
 

@@ -32,6 +32,7 @@ struct Trace {
 
   std::size_t size() const noexcept { return t_s.size(); }
   void reserve(std::size_t n);
+  void clear() noexcept;  ///< empties every column and keeps its capacity
 };
 
 }  // namespace sim

@@ -44,8 +44,9 @@ constexpr double kFailureCost = 1e9;
 /// "key=value" with a value that reads back as exactly the same double.
 std::string override_for(const std::string& key, double value);
 
-/// The tuner's own metrics, from the trace: max |θ| [deg], time beyond the stops [s] (true
-/// angle, sampled at Ts), mean |Δduty| per period over both rotors [%].
+/// The tuner's own metrics, from the trace (the columns a metrics-only trial keeps suffice):
+/// max |θ| [deg], time beyond the stops [s] (true angle, sampled at Ts), mean |Δduty| per
+/// period over both rotors [%].
 MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sample_period_s);
 
 class Evaluator {
