@@ -14,7 +14,8 @@ set(SIM_UNIT_TESTS
   test_batch_summary.cpp
   test_mamdani_controller.cpp
   test_lyapunov.cpp
-  test_golden_results.cpp)
+  test_golden_results.cpp
+  test_allocations.cpp)
 
 add_executable(sim_unit_tests ${SIM_UNIT_TESTS})
 target_link_libraries(sim_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
