@@ -6,6 +6,8 @@
 //                        MPU6050 + estimator models), with_settle: the 5 s pre-trial settling
 //                        simulated too; trace: 1 = every column recorded, 0 = metrics only (as
 //                        tuning and Monte Carlo batches run), into a reused result.
+//   BM_PlantSteps        the plant alone (the trial's 9000 RK4 steps, inputs switched every
+//                        control period): what a trial cannot go below.
 //   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads (the ratio of the two
 //                        medians is the thread scaling).
 //   BM_TunerCost         one cost evaluation of the PID tuning spec (tuning/pid.toml: 18 trials)
@@ -13,10 +15,12 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
+#include "sim/rig.hpp"
 #include "sim/scenario.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/spec.hpp"
@@ -52,6 +56,38 @@ BENCHMARK(BM_ClosedLoopTrial)
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->Repetitions(5)
     ->Unit(benchmark::kMicrosecond);
+
+// The plant alone: the 9 s trial's 9000 RK4 steps of bar and rotors, with the pulses switched
+// between 1295/1305 and 1305/1295 µs every control period and nothing else (no sensor,
+// estimator, controller or ESC frames). The floor under BM_ClosedLoopTrial/with_settle:0.
+void BM_PlantSteps(benchmark::State& state) {
+  const sim::SimConfig c = tracking().config;
+  sim::RigModel model{&c.plant, {&c.rotor[0], &c.rotor[1]}, {}};
+  model.bar =
+      sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}});
+  const double h = c.loop.plant_step_s;
+  const auto substeps = static_cast<int>(std::lround(c.loop.control_period_s / h));
+  const auto periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
+  double speed[2][2];  // [phase][rotor]
+  for (int i = 0; i < 2; ++i) {
+    speed[0][i] = sim::steady_speed_rad_s(i == 0 ? 1295.0 : 1305.0, c.rotor[i]);
+    speed[1][i] = sim::steady_speed_rad_s(i == 0 ? 1305.0 : 1295.0, c.rotor[i]);
+  }
+  for (auto _ : state) {
+    sim::RigState x;
+    x.speed_rad_s[0] = speed[0][0];
+    x.speed_rad_s[1] = speed[0][1];
+    sim::RigHold hold;
+    for (int k = 0; k < periods; ++k) {
+      hold.steady_speed_rad_s[0] = speed[k % 2][0];
+      hold.steady_speed_rad_s[1] = speed[k % 2][1];
+      for (int j = 0; j < substeps; ++j) x = model.step(x, h, hold);
+    }
+    benchmark::DoNotOptimize(x.theta_rad);
+  }
+  state.counters["x_real_time"] = real_time_ratio(c.loop.duration_s, state);
+}
+BENCHMARK(BM_PlantSteps)->Repetitions(5)->Unit(benchmark::kMicrosecond);
 
 void BM_MonteCarlo150(benchmark::State& state) {
   sim::Scenario s = tracking();
