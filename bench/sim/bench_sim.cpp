@@ -38,6 +38,12 @@ benchmark::Counter real_time_ratio(double simulated_per_iteration, const benchma
                             benchmark::Counter::kIsRate);
 }
 
+// The threaded benchmarks: range(0) = threads, timed by the wall clock.
+void on_one_and_two_threads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->Repetitions(5)->Unit(benchmark::kMillisecond);
+  b->UseRealTime();
+}
+
 void BM_ClosedLoopTrial(benchmark::State& state) {
   sim::Scenario s = tracking();
   if (state.range(0) == 0) s.config.loop.settle_s = 0.0;
@@ -100,13 +106,7 @@ void BM_MonteCarlo150(benchmark::State& state) {
   }
   state.counters["x_real_time"] = real_time_ratio(150.0 * simulated_s(s.config), state);
 }
-BENCHMARK(BM_MonteCarlo150)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Repetitions(5)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_MonteCarlo150)->Apply(on_one_and_two_threads);
 
 void BM_TunerCost(benchmark::State& state) {
   const tune::Spec spec = tune::load_spec(kSource + "/tuning/pid.toml");
@@ -122,13 +122,7 @@ void BM_TunerCost(benchmark::State& state) {
   }
   state.counters["x_real_time"] = real_time_ratio(simulated, state);
 }
-BENCHMARK(BM_TunerCost)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Repetitions(5)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_TunerCost)->Apply(on_one_and_two_threads);
 
 }  // namespace
 

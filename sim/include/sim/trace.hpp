@@ -35,6 +35,34 @@ struct Trace {
   void clear() noexcept;  ///< empties every column and keeps its capacity
 };
 
+/// Calls f on every column of `t` (a Trace or a const Trace): the real-valued ones in
+/// declaration order, then the flags; f must take both std::vector<double> and std::vector<int>.
+template <typename T, typename F>
+void for_each_column(T& t, F&& f) {
+  for (auto* v : {&t.t_s,
+                  &t.reference_deg,
+                  &t.theta_deg,
+                  &t.theta_est_deg,
+                  &t.rate_deg_s,
+                  &t.gyro_dps,
+                  &t.accel_angle_deg,
+                  &t.duty_pct[0],
+                  &t.duty_pct[1],
+                  &t.pulse_us[0],
+                  &t.pulse_us[1],
+                  &t.speed_rad_s[0],
+                  &t.speed_rad_s[1],
+                  &t.thrust_n[0],
+                  &t.thrust_n[1],
+                  &t.disturbance_torque_n_m,
+                  &t.energy_j,
+                  &t.energy_rate_w,
+                  &t.ctrl_error_rate_deg_s,
+                  &t.ctrl_error_integral_deg_s})
+    f(*v);
+  for (auto* v : {&t.ctrl_saturated, &t.forced, &t.dropout}) f(*v);
+}
+
 }  // namespace sim
 
 #endif  // SIM_TRACE_HPP
