@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -201,7 +202,19 @@ const std::vector<Case>& cases() {
   return k;
 }
 
+// Single trials only: in a batch, trials 1..n−1 already run metrics-only, and the batch's
+// fingerprint covers them.
+std::vector<Case> single_trial_cases() {
+  std::vector<Case> out;
+  for (const Case& c : cases())
+    if (c.trials == 0) out.push_back(c);
+  return out;
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class GoldenResults : public testing::TestWithParam<Case> {};
+class GoldenMetricsOnly : public testing::TestWithParam<Case> {};
 
 TEST_P(GoldenResults, AreBitIdenticalToTheRecordedValues) {
   const Case& c = GetParam();
@@ -217,9 +230,8 @@ TEST_P(GoldenResults, AreBitIdenticalToTheRecordedValues) {
 
 // Metrics-only trials, run back to back into one reused result (as a Monte Carlo worker does),
 // give the metrics of the full trace exactly.
-TEST_P(GoldenResults, MetricsOnlyTrialsGiveTheSameMetrics) {
+TEST_P(GoldenMetricsOnly, TrialsGiveTheSameMetrics) {
   const Case& c = GetParam();
-  if (c.trials > 0) GTEST_SKIP() << "a batch records metrics only for its trials 1..n−1";
   const sim::Scenario s = load(c);
   const std::unique_ptr<sim::Controller> controller = sim::make_controller(s);
   sim::TrialResult reused;
@@ -233,7 +245,10 @@ TEST_P(GoldenResults, MetricsOnlyTrialsGiveTheSameMetrics) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, GoldenResults, testing::ValuesIn(cases()),
-                         [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
+std::string case_name(const testing::TestParamInfo<Case>& i) { return i.param.name; }
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, GoldenResults, testing::ValuesIn(cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Scenarios, GoldenMetricsOnly, testing::ValuesIn(single_trial_cases()),
+                         case_name);
 
 }  // namespace
