@@ -4,7 +4,9 @@
 // Each row pins the RMSE on the true angle and on the estimate as hex floats, and 64-bit
 // FNV-1a fingerprints of all 26 metrics and of the whole trace (trial 0 for a batch).
 // A metrics-only trial (no full trace recorded) must give exactly the same metrics.
-// On a mismatch the test prints the row it got, in the table's own syntax.
+// On a mismatch the test prints the row it got, in the table's own syntax. The values are those
+// of x86-64 (SSE2 arithmetic, Debian 12's libm for sin, cos, atan2, log): another libm, or
+// compiling with FMA contraction, changes them, and this test says so.
 #include <gtest/gtest.h>
 
 #include <cmath>
