@@ -9,7 +9,7 @@
 //   BM_PlantSteps        the plant alone (the trial's 9000 RK4 steps, inputs switched every
 //                        control period): what a trial cannot go below.
 //   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads (the ratio of the two
-//                        medians is the thread scaling).
+//                        medians is the thread scaling, given two otherwise idle cores).
 //   BM_TunerCost         one cost evaluation of the PID tuning spec (tuning/pid.toml: 18 trials)
 //                        at its start profile, on 1 and 2 threads.
 #include <benchmark/benchmark.h>
