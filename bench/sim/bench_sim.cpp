@@ -1,39 +1,99 @@
-// bench_sim.cpp — simulator speed against its targets (run on demand, never as a test).
+// bench_sim.cpp — simulator speed (run on demand, never as a test). Every benchmark reports
+// x_real_time = simulated seconds per second (per CPU second of the benchmark thread for one
+// trial; per wall second for the multi-threaded batch and the tuner). Five repetitions each;
+// compare the medians.
 //   BM_ClosedLoopTrial   one 9 s closed-loop trial (−10 → 10°, TSK, full plant + rotor + ESC +
-//                        MPU6050 + estimator models); the counter x_real_time must be ≥ 5000.
-//   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads; compare real times
-//                        (the target is ≥ 1.7× from one to two threads).
+//                        MPU6050 + estimator models), with_settle: the 5 s pre-trial settling
+//                        simulated too; trace: 1 = every column recorded, 0 = metrics only (as
+//                        tuning and Monte Carlo batches run), into a reused result.
+//   BM_PlantSteps        the plant alone (the trial's 9000 RK4 steps, inputs switched every
+//                        control period): what a trial cannot go below.
+//   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads (the ratio of the two
+//                        medians is the thread scaling, given two otherwise idle cores).
+//   BM_TunerCost         one cost evaluation of the PID tuning spec (tuning/pid.toml: 18 trials)
+//                        at its start profile, on 1 and 2 threads.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
+#include "sim/rig.hpp"
 #include "sim/scenario.hpp"
+#include "tune/evaluate.hpp"
+#include "tune/spec.hpp"
 
 namespace {
 
-sim::Scenario tracking() {
-  return sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/scenarios/track_10.toml");
+const std::string kSource = BICOPTER_SOURCE_DIR;
+
+sim::Scenario tracking() { return sim::load_scenario(kSource + "/scenarios/track_10.toml"); }
+
+double simulated_s(const sim::SimConfig& c) { return c.loop.duration_s + c.loop.settle_s; }
+
+benchmark::Counter real_time_ratio(double simulated_per_iteration, const benchmark::State& s) {
+  return benchmark::Counter(simulated_per_iteration * static_cast<double>(s.iterations()),
+                            benchmark::Counter::kIsRate);
 }
 
-// range(0) = 1: the scenario's 5 s pre-trial settling is simulated too (14 s of dynamics);
-// range(0) = 0: the 9 s trial alone (settle_s = 0). x_real_time counts simulated seconds.
+// The threaded benchmarks: range(0) = threads, timed by the wall clock.
+void on_one_and_two_threads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->Repetitions(5)->Unit(benchmark::kMillisecond);
+  b->UseRealTime();
+}
+
 void BM_ClosedLoopTrial(benchmark::State& state) {
   sim::Scenario s = tracking();
   if (state.range(0) == 0) s.config.loop.settle_s = 0.0;
+  const sim::Recording recording =
+      state.range(1) == 1 ? sim::Recording::Trace : sim::Recording::MetricsOnly;
   auto controller = sim::make_controller(s);
-  const double simulated_s = s.config.loop.duration_s + s.config.loop.settle_s;
+  sim::TrialResult r;
   for (auto _ : state) {
-    sim::TrialResult r = sim::run_trial(s.config, *controller);
+    sim::run_trial(s.config, *controller, recording, r);
     benchmark::DoNotOptimize(r.truth.rmse_deg);
   }
-  state.counters["x_real_time"] = benchmark::Counter(
-      simulated_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = real_time_ratio(simulated_s(s.config), state);
 }
 BENCHMARK(BM_ClosedLoopTrial)
-    ->ArgName("with_settle")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"with_settle", "trace"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Repetitions(5)
     ->Unit(benchmark::kMicrosecond);
+
+// The plant alone: the 9 s trial's 9000 RK4 steps of bar and rotors, with the pulses switched
+// between 1295/1305 and 1305/1295 µs every control period and nothing else (no sensor,
+// estimator, controller or ESC frames). The floor under BM_ClosedLoopTrial/with_settle:0.
+void BM_PlantSteps(benchmark::State& state) {
+  const sim::SimConfig c = tracking().config;
+  sim::RigModel model{&c.plant, {&c.rotor[0], &c.rotor[1]}, {}};
+  model.bar =
+      sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}});
+  const double h = c.loop.plant_step_s;
+  const auto substeps = static_cast<int>(std::lround(c.loop.control_period_s / h));
+  const auto periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
+  double speed[2][2];  // [phase][rotor]
+  for (int i = 0; i < 2; ++i) {
+    speed[0][i] = sim::steady_speed_rad_s(i == 0 ? 1295.0 : 1305.0, c.rotor[i]);
+    speed[1][i] = sim::steady_speed_rad_s(i == 0 ? 1305.0 : 1295.0, c.rotor[i]);
+  }
+  for (auto _ : state) {
+    sim::RigState x;
+    x.speed_rad_s[0] = speed[0][0];
+    x.speed_rad_s[1] = speed[0][1];
+    sim::RigHold hold;
+    for (int k = 0; k < periods; ++k) {
+      hold.steady_speed_rad_s[0] = speed[k % 2][0];
+      hold.steady_speed_rad_s[1] = speed[k % 2][1];
+      for (int j = 0; j < substeps; ++j) x = model.step(x, h, hold);
+    }
+    benchmark::DoNotOptimize(x.theta_rad);
+  }
+  state.counters["x_real_time"] = real_time_ratio(c.loop.duration_s, state);
+}
+BENCHMARK(BM_PlantSteps)->Repetitions(5)->Unit(benchmark::kMicrosecond);
 
 void BM_MonteCarlo150(benchmark::State& state) {
   sim::Scenario s = tracking();
@@ -44,10 +104,25 @@ void BM_MonteCarlo150(benchmark::State& state) {
     sim::BatchResult b = sim::run_batch(s.config, *controller, 150, threads);
     benchmark::DoNotOptimize(b.truth.back().rmse_deg);
   }
-  state.counters["trials_per_s"] = benchmark::Counter(
-      150.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = real_time_ratio(150.0 * simulated_s(s.config), state);
 }
-BENCHMARK(BM_MonteCarlo150)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MonteCarlo150)->Apply(on_one_and_two_threads);
+
+void BM_TunerCost(benchmark::State& state) {
+  const tune::Spec spec = tune::load_spec(kSource + "/tuning/pid.toml");
+  double simulated = 0.0;  // per evaluation, over every scenario and trial
+  for (const tune::ScenarioRef& sc : spec.scenarios) {
+    const sim::Scenario s = sim::load_scenario(sc.path, {}, {spec.start_profile});
+    simulated += simulated_s(s.config) * std::max(s.config.montecarlo.trials, 1);
+  }
+  const tune::Evaluator evaluator(spec, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const tune::Evaluation e = evaluator.evaluate_profile(spec.start_profile);
+    benchmark::DoNotOptimize(e.cost);
+  }
+  state.counters["x_real_time"] = real_time_ratio(simulated, state);
+}
+BENCHMARK(BM_TunerCost)->Apply(on_one_and_two_threads);
 
 }  // namespace
 
