@@ -60,6 +60,7 @@ install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PA
 install(TARGETS tsk EXPORT tskTargets)
 install(EXPORT tskTargets NAMESPACE tsk:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tsk)
 
+add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(interop)
 add_subdirectory(design)

@@ -16,7 +16,7 @@ add_library(bicopter_interop STATIC
   src/surface.cpp)
 add_library(bicopter::interop ALIAS bicopter_interop)
 target_include_directories(bicopter_interop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bicopter_interop PUBLIC tsk::tsk PRIVATE project_warnings)
+target_link_libraries(bicopter_interop PUBLIC tsk::tsk PRIVATE bicopter::input_file project_warnings)
 target_compile_features(bicopter_interop PUBLIC cxx_std_17)
 
 # The `fis` subcommand, for any CLI11 program (apps/bicopter wires it in).

@@ -30,6 +30,7 @@ add_library(bicopter_sim STATIC
   src/fields.cpp
   src/config_fields.cpp
   src/scenario.cpp
+  src/toml_file.cpp
   src/tsk_model_io.cpp
   src/randomise.cpp
   src/montecarlo.cpp
@@ -40,7 +41,7 @@ target_compile_features(bicopter_sim PUBLIC cxx_std_17)
 target_link_libraries(bicopter_sim
   PUBLIC tsk::tsk tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
     Eigen3::Eigen
-  PRIVATE project_warnings)
+  PRIVATE bicopter::input_file project_warnings)
 target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # GCC's -Wnull-dereference misfires inside inlined Eigen allocations (dynamic-size matrices that
 # are never empty here); only the files that do the matrix algebra opt out of that one warning.

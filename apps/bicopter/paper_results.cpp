@@ -1,12 +1,12 @@
 #include "paper_results.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <set>
 
 #include <toml++/toml.h>
 
 #include "sim/diagnostics.hpp"
+#include "sim/toml_file.hpp"
 
 namespace bicopter {
 
@@ -155,16 +155,7 @@ const PaperValue* PaperResults::find(const std::string& experiment,
 }
 
 PaperResults load_paper_results(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw sim::InputError({{{path, 1, 1}, "cannot open the paper-results file"}});
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw sim::InputError({{{path, static_cast<long>(b.line), static_cast<long>(b.column)},
-                            "malformed TOML: " + std::string(e.description())}});
-  }
+  const toml::table root = sim::parse_toml_file(path, "the paper-results file");
   const Reader r(path);
   PaperResults out;
   bool have_targets = false;

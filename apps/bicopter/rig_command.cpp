@@ -21,6 +21,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Bytes read from the port per loop iteration, at most: 64 KiB is over 0.3 s of traffic at
+// 2 Mbaud, so the budget never limits a working link, and decoding it takes milliseconds.
+constexpr std::size_t kReadBudget = 64 * 1024;
+
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
@@ -118,8 +122,10 @@ struct Session {
     const std::size_t n = fw::frame_command(body.c_str(), line, sizeof line);
     if (n == 0) {
       clear_status();
-      std::fprintf(stderr, "rig: not sent (empty or longer than %zu characters): %s\n",
-                   fw::kMaxLine - 3, body.c_str());
+      std::fprintf(stderr,
+                   "rig: not sent (empty, longer than %zu characters or with a control "
+                   "character)\n",
+                   fw::kMaxLine - 3);
       return;
     }
     if (port.write_all(line, n)) {
@@ -163,6 +169,21 @@ struct Session {
   }
 };
 
+// `text` with every byte outside printable ASCII as \xHH, for a message about it.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (fw::is_line_char(c)) {
+      out += c;
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned char>(c));
+      out += hex;
+    }
+  }
+  return out;
+}
+
 double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -191,6 +212,10 @@ CLI::App* add_rig_command(CLI::App& parent, RigOptions& o) {
                   "sent in order, the first once telemetry flows)")
       ->allow_extra_args(false)
       ->check([](const std::string& body) {
+        for (const char c : body) {
+          if (!fw::is_line_char(c))
+            return std::string("a control character or non-ASCII byte in: ") + printable(body);
+        }
         char line[fw::kMaxLine + 8];
         return fw::frame_command(body.c_str(), line, sizeof line) > 0
                    ? std::string()
@@ -228,6 +253,7 @@ int rig_command(const RigOptions& o) {
   sa.sa_handler = on_signal;  // no SA_RESTART: poll() returns at once
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);  // the terminal closed: end the session, keep the CSV
 
   Session s{o, port, csv};
   bool stdin_open = port.is_terminal();
@@ -244,15 +270,20 @@ int rig_command(const RigOptions& o) {
     if (ready < 0 && errno != EINTR) break;
 
     if (ready > 0 && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
+      // At most kReadBudget bytes per iteration: a port that streams without pause (a wrong
+      // baud rate does) must not keep the loop from its --duration and signal checks.
       long n = 0;
-      while ((n = port.read_some(buf, sizeof buf)) > 0) {
+      std::size_t taken = 0;
+      while (taken < kReadBudget && (n = port.read_some(buf, sizeof buf)) > 0) {
+        taken += static_cast<std::size_t>(n);
         for (long i = 0; i < n; ++i) {
           s.decoder.feed(buf[i]);
           fw::Frame f;
           while (s.decoder.take(f)) s.on_frame(f);
         }
       }
-      closed = n < 0 || ((fds[0].revents & POLLIN) == 0 && (fds[0].revents & POLLHUP) != 0);
+      // A hung-up terminal polls readable for ever and reads 0: that is the end, not "nothing".
+      closed = n < 0 || (n == 0 && (fds[0].revents & (POLLHUP | POLLERR)) != 0);
     }
     if (stdin_open && ready > 0 && (fds[1].revents & (POLLIN | POLLHUP)) != 0) {
       const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
@@ -263,7 +294,7 @@ int rig_command(const RigOptions& o) {
           if (!typed.empty() && typed.back() == '\r') typed.pop_back();
           if (!typed.empty()) s.send(typed);
           typed.clear();
-        } else {
+        } else if (typed.size() <= fw::kMaxLine) {  // longer is refused by send() anyway
           typed += ch;
         }
       }

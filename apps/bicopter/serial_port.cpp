@@ -30,6 +30,11 @@ speed_t speed_of(int baud) noexcept {
   }
 }
 
+// A full output queue is waited for at most 10 x 50 ms: a device that stopped reading fails
+// the write instead of stalling the session (and its --duration and signal checks).
+constexpr int kWriteWaits = 10;
+constexpr int kWriteWaitMs = 50;
+
 }  // namespace
 
 bool SerialPort::supported_baud(int baud) noexcept { return speed_of(baud) != B0; }
@@ -84,13 +89,14 @@ long SerialPort::read_some(std::uint8_t* data, std::size_t size) noexcept {
 bool SerialPort::write_all(const char* data, std::size_t size) noexcept {
   if (!terminal_) return false;
   std::size_t done = 0;
+  int waits = 0;
   while (done < size) {
     const ssize_t n = ::write(fd_, data + done, size - done);
     if (n > 0) {
       done += static_cast<std::size_t>(n);
-    } else if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
+    } else if (n < 0 && (errno == EAGAIN || errno == EINTR) && waits++ < kWriteWaits) {
       pollfd p{fd_, POLLOUT, 0};
-      if (::poll(&p, 1, 100) < 0 && errno != EINTR) return false;
+      if (::poll(&p, 1, kWriteWaitMs) < 0 && errno != EINTR) return false;
     } else {
       return false;
     }

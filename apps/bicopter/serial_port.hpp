@@ -27,7 +27,8 @@ class SerialPort {
 
   /// Reads what is available (0 when nothing is); -1 when the device is gone (hang-up, EOF).
   long read_some(std::uint8_t* data, std::size_t size) noexcept;
-  /// Writes everything (waiting while the output queue is full); false on an error.
+  /// Writes everything, waiting up to 0.5 s in all while the output queue is full; false on an
+  /// error or when the queue stays full.
   bool write_all(const char* data, std::size_t size) noexcept;
 
   /// True if `baud` is a rate the termios interface can set.

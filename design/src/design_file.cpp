@@ -7,13 +7,13 @@
 //              rate_pct_per_deg_s, integral_pct_per_deg_s (optional, common to every rule)
 //   [rotor2]   the same
 #include <cmath>
-#include <filesystem>
 #include <functional>
 
 #include "design/design.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/fields.hpp"
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 
 namespace design {
 
@@ -188,28 +188,17 @@ class DesignReader {
 };
 
 Design read_design(const std::string& name, const std::function<toml::table()>& parse) {
-  toml::table root;
-  try {
-    root = parse();
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw sim::InputError({{{name, static_cast<long>(b.line), static_cast<long>(b.column)},
-                            "malformed TOML: " + std::string(e.description())}});
-  }
-  return DesignReader(name).read(root);
+  return DesignReader(name).read(parse());
 }
 
 }  // namespace
 
 Design load_design(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw sim::InputError({{{path, 1, 1}, "cannot open design file"}});
-  }
-  return read_design(path, [&] { return toml::parse_file(path); });
+  return read_design(path, [&] { return sim::parse_toml_file(path, "design file"); });
 }
 
 Design load_design_text(const std::string& text, const std::string& name) {
-  return read_design(name, [&] { return toml::parse(text, name); });
+  return read_design(name, [&] { return sim::parse_toml_text(text, name); });
 }
 
 }  // namespace design

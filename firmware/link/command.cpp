@@ -154,7 +154,7 @@ ParseError parse_command(const char* line, std::size_t size, Command& out) noexc
   if (size > 0 && line[size - 1] == '\r') --size;
   if (size > kMaxLine) return ParseError::TooLong;
   for (std::size_t i = 0; i < size; ++i) {
-    if (line[i] < 0x20 || line[i] > 0x7E) return ParseError::NonPrintable;
+    if (!is_line_char(line[i])) return ParseError::NonPrintable;
   }
   if (size < 4 || line[size - 3] != '*') return ParseError::NoChecksum;
   const int hi = hex_digit(line[size - 2]), lo = hex_digit(line[size - 1]);
@@ -177,6 +177,9 @@ ParseError parse_command(const char* line, std::size_t size, Command& out) noexc
 std::size_t frame_command(const char* body, char* out, std::size_t capacity) noexcept {
   const std::size_t n = std::strlen(body);
   if (n == 0 || n + 3 > kMaxLine || capacity < n + 5) return 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_line_char(body[i])) return 0;
+  }
   std::memcpy(out, body, n);
   const std::uint8_t crc = crc8(body, n);
   constexpr char kHex[] = "0123456789ABCDEF";

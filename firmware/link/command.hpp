@@ -56,8 +56,12 @@ ParseError parse_command(const char* line, std::size_t size, Command& out) noexc
 /// finite float; false for anything else (empty, trailing garbage, overflow, "nan", "inf").
 bool parse_float(const char* text, std::size_t size, float& out) noexcept;
 
+/// True for the bytes a command line may hold: printable ASCII (0x20 to 0x7E).
+constexpr bool is_line_char(char c) noexcept { return c >= 0x20 && c <= 0x7E; }
+
 /// Writes "BODY*HH\n" into out (NUL-terminated); returns its length without the NUL, or 0 if
-/// the body is empty, too long or does not fit. Host side (bicopter rig) and tests use it.
+/// the body is empty, too long, holds a byte other than printable ASCII, or does not fit.
+/// Host side (bicopter rig) and tests use it.
 std::size_t frame_command(const char* body, char* out, std::size_t capacity) noexcept;
 
 struct CommandStats {

@@ -23,6 +23,10 @@ struct Options {
   int resolution = 101;
 };
 
+// The largest --values grid: a million rows print as about 30 MB of FLD, ample for a surface
+// or a conformance check, and bounded (the grid is built in memory before it is printed).
+constexpr int kMaxGridValues = 1000000;
+
 [[noreturn]] void fail(const Diagnostic& d) {
   std::fprintf(stderr, "%s\n", d.str().c_str());
   throw CLI::RuntimeError(2);
@@ -160,8 +164,9 @@ CLI::App* add_fis_command(CLI::App& parent) {
   eval->add_option("--data,-d", o->data, "FLD file of inputs (the first columns of each row)");
   eval->add_option("--values", o->values,
                    "without --data: evaluate a grid of about N points (fuzzylite -values N "
-                   "-scope AllVariables)")
-      ->check(CLI::PositiveNumber);
+                   "-scope AllVariables), 1 to " +
+                       std::to_string(kMaxGridValues) + " (default 1024)")
+      ->check(CLI::Range(1, kMaxGridValues));
   eval->add_option("--decimals", o->decimals, "decimals of the values (default 9)");
   eval->callback([o] { eval_command(*o); });
 

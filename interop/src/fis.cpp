@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <type_traits>
 
@@ -103,10 +104,8 @@ class FisReader {
                  "]' (expected [System], [InputN], "
                  "[OutputN] or [Rules])");
       }
-      for (const auto& other : sections_) {
-        if (other.name == s.name && other.index == s.index) {
-          fail(l.number, col, "duplicate section '[" + name + "]'");
-        }
+      if (!section_index_.emplace(std::make_pair(s.name, s.index), sections_.size()).second) {
+        fail(l.number, col, "duplicate section '[" + name + "]'");
       }
       sections_.push_back(s);
       return;
@@ -353,11 +352,10 @@ class FisReader {
         fail(m.second, "MF" + std::to_string(m.first) + " outside 1..NumMFs");
       by_index[static_cast<std::size_t>(m.first - 1)] = &m.second;
     }
+    std::set<std::string> names;
     for (std::size_t k = 0; k < by_index.size(); ++k) {
       Term t = mf(*by_index[k], output, num_inputs);
-      for (const auto& other : var.terms) {
-        if (other.name == t.name) fail(*by_index[k], "duplicate MF name '" + t.name + "'");
-      }
+      if (!names.insert(t.name).second) fail(*by_index[k], "duplicate MF name '" + t.name + "'");
       var.terms.push_back(std::move(t));
     }
   }
@@ -532,10 +530,8 @@ class FisReader {
   }
 
   const Section* find(const char* name, int index) const {
-    for (const auto& s : sections_) {
-      if (s.name == name && s.index == index) return &s;
-    }
-    return nullptr;
+    const auto it = section_index_.find(std::make_pair(std::string(name), index));
+    return it == section_index_.end() ? nullptr : &sections_[it->second];
   }
 
   struct PendingRule {
@@ -546,6 +542,7 @@ class FisReader {
   const std::string& text_;
   const std::string& file_;
   std::vector<Section> sections_;
+  std::map<std::pair<std::string, int>, std::size_t> section_index_;  // (name, index) -> position
   std::vector<PendingRule> rules_;
   int end_line_ = 1;
 };

@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "convert.hpp"
 #include "text.hpp"
@@ -64,6 +66,7 @@ class FllReader {
       fail(static_cast<int>(lines.size()) + 1, 1,
            "missing 'Engine: <name>' (empty or truncated file?)");
     for (const auto& p : linears_) check_linear(p);
+    if (!rules_.empty()) index_names();
     for (const auto& r : rules_) parse_rule(r);
     return std::move(m_);
   }
@@ -140,6 +143,7 @@ class FllReader {
       m_.inputs.back().name = name;
       section_ = Section::Input;
       seen_.clear();
+      term_names_.clear();
       return;
     }
     if (key == "OutputVariable") {
@@ -149,6 +153,7 @@ class FllReader {
       m_.outputs.back().name = name;
       section_ = Section::Output;
       seen_.clear();
+      term_names_.clear();
       return;
     }
     if (key == "RuleBlock") {
@@ -249,8 +254,8 @@ class FllReader {
       fail(line_, toks[0].column,
            "term name '" + t.name + "' contains a parenthesis (rules could not name it)");
     }
-    for (const auto& other : terms) {
-      if (other.name == t.name) fail(line_, toks[0].column, "duplicate term name '" + t.name + "'");
+    if (!term_names_.insert(t.name).second) {
+      fail(line_, toks[0].column, "duplicate term name '" + t.name + "'");
     }
     const std::string& cls = toks[1].text;
     static const std::map<std::string, TermKind> kinds = {
@@ -434,6 +439,29 @@ class FllReader {
 
   // ---- rules ------------------------------------------------------------------------------
 
+  // Rules name variables and terms; hashed indexes keep each lookup O(1) on average, so a file
+  // with n terms and m rules reads in O(n + m) rather than O(n m).
+  using NameIndex = std::unordered_map<std::string, std::size_t>;
+
+  template <typename Named>
+  static NameIndex index_by_name(const std::vector<Named>& items) {
+    NameIndex index;
+    index.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) index.emplace(items[i].name, i);
+    return index;
+  }
+  static std::size_t index_of(const NameIndex& index, const std::string& name,
+                              std::size_t missing) {
+    const auto it = index.find(name);
+    return it == index.end() ? missing : it->second;
+  }
+  void index_names() {
+    inputs_ = index_by_name(m_.inputs);
+    outputs_ = index_by_name(m_.outputs);
+    for (const auto& v : m_.inputs) input_terms_.push_back(index_by_name(v.terms));
+    for (const auto& v : m_.outputs) output_terms_.push_back(index_by_name(v.terms));
+  }
+
   struct RuleParser {
     const FllReader& r;
     const Model& m;
@@ -480,16 +508,11 @@ class FllReader {
       }
       const std::size_t vi = pos;
       const Token& var = next("a variable");
-      std::size_t input = m.inputs.size();
-      for (std::size_t i = 0; i < m.inputs.size(); ++i) {
-        if (m.inputs[i].name == var.text) input = i;
-      }
+      const std::size_t input = index_of(r.inputs_, var.text, m.inputs.size());
       if (input == m.inputs.size()) {
-        for (const auto& o : m.outputs) {
-          if (o.name == var.text) {
-            fail_at(vi, "unsupported feature: output variable '" + var.text +
-                            "' in an antecedent (chained engines)");
-          }
+        if (r.outputs_.count(var.text) != 0) {
+          fail_at(vi, "unsupported feature: output variable '" + var.text +
+                          "' in an antecedent (chained engines)");
         }
         fail_at(vi, "undefined input variable '" + var.text + "'");
       }
@@ -510,12 +533,9 @@ class FllReader {
       hedge_check();
       const std::size_t ti = pos;
       const Token& term = next("a term");
-      const auto& terms = m.inputs[input].terms;
-      p.term = terms.size();
-      for (std::size_t t = 0; t < terms.size(); ++t) {
-        if (terms[t].name == term.text) p.term = t;
-      }
-      if (p.term == terms.size()) {
+      const std::size_t missing = m.inputs[input].terms.size();
+      p.term = index_of(r.input_terms_[input], term.text, missing);
+      if (p.term == missing) {
         fail_at(ti, "undefined term '" + term.text + "' of variable '" + var.text + "'");
       }
       out.push_back(p);
@@ -569,14 +589,10 @@ class FllReader {
     for (;;) {
       const std::size_t vi = p.pos;
       const Token& var = p.next("an output variable");
-      std::size_t output = m_.outputs.size();
-      for (std::size_t o = 0; o < m_.outputs.size(); ++o) {
-        if (m_.outputs[o].name == var.text) output = o;
-      }
+      const std::size_t output = index_of(outputs_, var.text, m_.outputs.size());
       if (output == m_.outputs.size()) {
-        for (const auto& in : m_.inputs) {
-          if (in.name == var.text)
-            p.fail_at(vi, "input variable '" + var.text + "' in a consequent");
+        if (inputs_.count(var.text) != 0) {
+          p.fail_at(vi, "input variable '" + var.text + "' in a consequent");
         }
         p.fail_at(vi, "undefined output variable '" + var.text + "'");
       }
@@ -589,12 +605,9 @@ class FllReader {
       }
       const std::size_t ti = p.pos;
       const Token& term = p.next("a term");
-      const auto& terms = m_.outputs[output].terms;
-      Conclusion c{output, terms.size()};
-      for (std::size_t t = 0; t < terms.size(); ++t) {
-        if (terms[t].name == term.text) c.term = t;
-      }
-      if (c.term == terms.size()) {
+      const std::size_t missing = m_.outputs[output].terms.size();
+      Conclusion c{output, index_of(output_terms_[output], term.text, missing)};
+      if (c.term == missing) {
         p.fail_at(ti, "undefined term '" + term.text + "' of variable '" + var.text + "'");
       }
       rule.consequent.push_back(c);
@@ -631,6 +644,9 @@ class FllReader {
   Section section_ = Section::None;
   bool have_engine_ = false;
   std::set<std::string> seen_, variables_;
+  std::unordered_set<std::string> term_names_;  // of the variable being read
+  NameIndex inputs_, outputs_;
+  std::vector<NameIndex> input_terms_, output_terms_;
   int line_ = 0, key_col_ = 0, value_col_ = 0, raw_value_offset_ = 0;
   std::string raw_value_;
   std::vector<PendingRule> rules_;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bicopter/input_file.hpp"
 #include "bicopter/interop/fis.hpp"
 #include "bicopter/interop/fll.hpp"
 
@@ -86,13 +87,10 @@ std::optional<Format> format_of(const std::string& path) {
 }
 
 Expected<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Expected<std::string>::fail({path, 0, 0, "cannot open file"});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return Expected<std::string>::fail({path, 0, 0, "cannot read file"});
   Expected<std::string> r;
-  r.value = ss.str();
+  r.value.emplace();
+  const std::string why = read_input_file(path, *r.value);
+  if (!why.empty()) return Expected<std::string>::fail({path, 0, 0, "cannot open file: " + why});
   return r;
 }
 

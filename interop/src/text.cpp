@@ -3,9 +3,13 @@
 
 namespace bicopter::interop::detail {
 
+std::size_t bom_size(const std::string& text) {
+  return text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+}
+
 std::vector<Line> split_lines(const std::string& text) {
   std::vector<Line> lines;
-  std::size_t start = 0;
+  std::size_t start = bom_size(text);
   int n = 1;
   while (start <= text.size()) {
     std::size_t end = text.find('\n', start);
@@ -23,7 +27,7 @@ std::vector<Line> split_lines(const std::string& text) {
 
 std::optional<Diagnostic> check_text(const std::string& text, const std::string& file) {
   int line = 1, column = 1;
-  std::size_t i = 0;
+  std::size_t i = bom_size(text);
   while (i < text.size()) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c == '\n') {

@@ -15,10 +15,15 @@ struct Line {
   int number = 0;
 };
 
-/// Splits at '\n' (dropping a '\r' before it).
+/// 3 if text starts with a UTF-8 byte order mark, else 0. Every reader skips it (as TOML and
+/// JSON readers do): editors on Windows write one.
+std::size_t bom_size(const std::string& text);
+
+/// Splits at '\n' (dropping a '\r' before it), after a byte order mark.
 std::vector<Line> split_lines(const std::string& text);
 
-/// Rejects NUL bytes, control characters other than tab/CR/LF, and invalid UTF-8.
+/// Rejects NUL bytes, control characters other than tab/CR/LF, and invalid UTF-8 (after a
+/// byte order mark).
 std::optional<Diagnostic> check_text(const std::string& text, const std::string& file);
 
 struct Token {

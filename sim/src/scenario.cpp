@@ -3,10 +3,12 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 #include <utility>
 
 #include "sim/diagnostics.hpp"
+#include "sim/toml_file.hpp"
 #include "sim/units.hpp"
 
 #ifndef BICOPTER_SOURCE_DIR
@@ -100,8 +102,10 @@ class Loader {
         load_array(*a, node, key);
       } else if (const auto* sub = node.as_table()) {
         load_table(*sub, key);
-      } else {
+      } else if (diagnostics_.has_room()) {  // a suggestion costs a search of every key
         error(place_of(node, file_), "unknown key '" + key + "'" + suggestion(key));
+      } else {
+        error(place_of(node, file_), {});
       }
     }
   }
@@ -132,6 +136,12 @@ class Loader {
     }
     const std::string key = trim(text.substr(0, eq));
     const std::string value = trim(text.substr(eq + 1));
+    if (const auto nl = text.find_first_of("\r\n"); nl != std::string::npos) {
+      // TOML would take a second line as a second key, which --set would then drop.
+      error({where.file, 1, static_cast<long>(nl + 1)},
+            "a --set value is one line; found a line break after '" + text.substr(0, nl) + "'");
+      return;
+    }
     toml::table parsed;
     try {
       parsed = toml::parse("v = " + value);
@@ -169,6 +179,7 @@ class Loader {
 
   void report_issues(const Issues& issues) {
     for (const Issue& i : issues) {
+      if (rejected_.count(i.key) != 0) continue;  // its value was refused: already reported
       auto it = origin_.find(i.key);
       if (it != origin_.end()) {
         error(it->second, i.key + " " + i.message);
@@ -180,17 +191,18 @@ class Loader {
   }
 
   void error(SourcePlace p, std::string message) {
-    diagnostics_.push_back({std::move(p), std::move(message)});
+    diagnostics_.add(std::move(p), std::move(message));
   }
-  void throw_if_errors() const {
-    if (!diagnostics_.empty()) throw InputError(diagnostics_);
-  }
+  void throw_if_errors() const { diagnostics_.throw_if_any(); }
   const std::map<std::string, SourcePlace>& origin() const { return origin_; }
 
  private:
   void apply(const Field& f, const toml::node& n, const std::string& key, const SourcePlace& at) {
     const std::string why = f.set(n);
-    if (!why.empty()) error(at, key + ": " + why);
+    if (!why.empty()) {
+      error(at, key + ": " + why);
+      rejected_.insert(key);
+    }
     origin_[key] = at;
   }
 
@@ -249,7 +261,8 @@ class Loader {
   std::vector<ArrayKey> arrays_ = array_keys(config_);
   std::map<std::string, Field*> by_key_;
   std::map<std::string, SourcePlace> origin_;
-  std::vector<Diagnostic> diagnostics_;
+  DiagnosticList diagnostics_;
+  std::set<std::string> rejected_;  // keys whose value had the wrong type
 };
 
 std::string resolve_model_path(const std::string& model, const std::string& scenario_file) {
@@ -265,25 +278,12 @@ std::string resolve_model_path(const std::string& model, const std::string& scen
   return (fs::path(scenario_file).parent_path() / m).string();
 }
 
-toml::table parse_toml_file(const std::string& path, const char* what) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw InputError({{{path, 1, 1}, std::string("cannot open ") + what}});
-  }
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError({{{path, static_cast<long>(b.line), static_cast<long>(b.column)},
-                       "malformed TOML: " + std::string(e.description())}});
-  }
-}
-
 void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides,
             const std::vector<std::string>& profiles) {
   for (const std::string& p : profiles)
     loader.load_profile(parse_toml_file(p, "controller profile"), p);
   for (std::size_t i = 0; i < overrides.size(); ++i) loader.apply_override(overrides[i], i);
-  loader.throw_if_errors();
+  // Range checks run even after type errors, so one pass reports every error in the file.
   loader.report_issues(validate(s.config));
   loader.throw_if_errors();
   if (s.config.controller.kind == ControllerKind::Tsk) {
@@ -303,14 +303,7 @@ Scenario load_parsed(const std::string& name, const std::function<toml::table()>
                      const std::vector<std::string>& profiles) {
   Scenario s;
   s.file = name;
-  toml::table table;
-  try {
-    table = parse();
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError({{{name, static_cast<long>(b.line), static_cast<long>(b.column)},
-                       "malformed TOML: " + std::string(e.description())}});
-  }
+  const toml::table table = parse();
   Loader loader(s.config, name);
   loader.load_table(table, "");
   finish(s, loader, overrides, profiles);
@@ -321,18 +314,15 @@ Scenario load_parsed(const std::string& name, const std::function<toml::table()>
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
                        const std::vector<std::string>& profiles) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw InputError({{{path, 1, 1}, "cannot open scenario file"}});
-  }
   return load_parsed(
-      path, [&] { return toml::parse_file(path); }, overrides, profiles);
+      path, [&] { return parse_toml_file(path, "scenario file"); }, overrides, profiles);
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& overrides,
                             const std::vector<std::string>& profiles) {
   return load_parsed(
-      name, [&] { return toml::parse(text, name); }, overrides, profiles);
+      name, [&] { return parse_toml_text(text, name); }, overrides, profiles);
 }
 
 std::unique_ptr<Controller> make_controller(const Scenario& s) {

@@ -6,12 +6,12 @@
 //            rotor1 = { offset_pct, error_pct_per_deg, rate_pct_per_deg_s, integral_pct_per_deg_s }
 //            rotor2 = { ... }   (missing coefficients are 0)
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <ostream>
 
 #include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 
 namespace sim {
 
@@ -149,27 +149,17 @@ void write_consequent(std::ostream& out, const char* rotor, const double (&c)[4]
 }
 
 TskModel read_model(const std::string& name, const std::function<toml::table()>& parse) {
-  toml::table root;
-  try {
-    root = parse();
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError({{{name, static_cast<long>(b.line), static_cast<long>(b.column)},
-                       "malformed TOML: " + std::string(e.description())}});
-  }
-  return ModelReader(name).read(root);
+  return ModelReader(name).read(parse());
 }
 
 }  // namespace
 
 TskModel load_tsk_model(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError({{{path, 1, 1}, "cannot open TSK model file"}});
-  return read_model(path, [&] { return toml::parse_file(path); });
+  return read_model(path, [&] { return parse_toml_file(path, "TSK model file"); });
 }
 
 TskModel load_tsk_model_text(const std::string& text, const std::string& name) {
-  return read_model(name, [&] { return toml::parse(text, name); });
+  return read_model(name, [&] { return parse_toml_text(text, name); });
 }
 
 }  // namespace sim

@@ -75,6 +75,18 @@ if(TARGET bicopter-sil AND TARGET bicopter)
                        PROPERTIES LABELS integration TIMEOUT 30)
 endif()
 
+# `bicopter rig` against a flooding and a hung-up pseudo-terminal: deadlines of 1 s.
+if(TARGET bicopter)
+  find_package(Threads REQUIRED)
+  add_executable(firmware_rig_pty_tests test_rig_pty.cpp)
+  target_link_libraries(firmware_rig_pty_tests PRIVATE bicopter::link project_warnings
+                                                       GTest::gtest_main Threads::Threads)
+  target_compile_definitions(firmware_rig_pty_tests PRIVATE BICOPTER_EXE="$<TARGET_FILE:bicopter>")
+  add_dependencies(firmware_rig_pty_tests bicopter)
+  gtest_discover_tests(firmware_rig_pty_tests TEST_PREFIX "firmware."
+                       PROPERTIES LABELS integration TIMEOUT 30)
+endif()
+
 # `bicopter rig` on a port that does not exist: a message and exit code 1.
 if(TARGET bicopter)
   add_test(NAME firmware.rig_cannot_open_port

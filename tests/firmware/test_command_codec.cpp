@@ -39,6 +39,17 @@ TEST(CommandCodec, FramesWithCrc8InUpperCaseHex) {
   EXPECT_EQ(frame_command(long_body.c_str(), buf, sizeof buf), 0u);
 }
 
+// A body the firmware would reject as non-printable is never framed: no control character
+// (a newline would even split it into two commands), no byte above 0x7E.
+TEST(CommandCodec, RefusesToFrameBytesOutsidePrintableAscii) {
+  char buf[kMaxLine + 8];
+  for (const char* body :
+       {"arm\ndisarm", "arm\r", "traj\t0 10 1.7", "\x1b[Aarm", "arm\x7f", "caf\xc3\xa9", "\x01"}) {
+    EXPECT_EQ(frame_command(body, buf, sizeof buf), 0u) << body;
+  }
+  EXPECT_EQ(framed(" ~").size(), 6u);  // the two ends of the printable range
+}
+
 TEST(CommandCodec, ParsesEveryCommand) {
   struct Case {
     const char* body;

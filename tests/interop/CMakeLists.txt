@@ -26,8 +26,10 @@ set(_interop_defs
   BICOPTER_FIS_EXE="$<TARGET_FILE:bicopter>")
 
 add_executable(interop_unit_tests
-  test_fll.cpp test_fis.cpp test_fld_eval.cpp test_errors.cpp test_regressions.cpp)
-target_link_libraries(interop_unit_tests PRIVATE bicopter_interop project_warnings GTest::gtest_main)
+  test_fll.cpp test_fis.cpp test_fld_eval.cpp test_errors.cpp test_regressions.cpp
+  test_input_files.cpp)
+target_link_libraries(interop_unit_tests PRIVATE bicopter_interop bicopter::input_file
+  project_warnings GTest::gtest_main)
 target_compile_definitions(interop_unit_tests PRIVATE ${_interop_defs})
 gtest_discover_tests(interop_unit_tests PROPERTIES LABELS unit)
 

@@ -13,6 +13,8 @@
 
 #include <toml++/toml.h>
 
+#include "sim/toml_file.hpp"
+
 namespace tune {
 
 namespace fs = std::filesystem;
@@ -97,7 +99,8 @@ std::string exact_number(double v) {
 std::string tuned_profile(const Spec& spec, const std::vector<double>& values,
                           const std::vector<std::string>& header, const std::string& output_path) {
   std::vector<Table> tables;
-  flatten(toml::parse_file(spec.start_profile), "", tables, spec, output_path);
+  flatten(sim::parse_toml_file(spec.start_profile, "controller profile"), "", tables, spec,
+          output_path);
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const std::string& key = spec.parameters[i].key;
     const auto dot = key.rfind('.');

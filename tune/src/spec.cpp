@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 #include "tune/evaluate.hpp"
 
 namespace tune {
@@ -426,16 +427,7 @@ void check_against_scenarios(Reader& r, Spec& s) {
 Spec load_spec(const std::string& path, const std::string& start_override) {
   Spec s;
   s.file = path;
-  if (!fs::is_regular_file(path))
-    throw sim::InputError({{{path, 1, 1}, "cannot open tuning spec"}});
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw sim::InputError({{{path, static_cast<long>(b.line), static_cast<long>(b.column)},
-                            "malformed TOML: " + std::string(e.description())}});
-  }
+  const toml::table root = sim::parse_toml_file(path, "tuning spec");
   Reader r(path);
   r.keys(root, "the spec", {"tune", "parameter", "scenario", "cost", "constraint"});
   read_tune_table(r, root, s, start_override);

@@ -2,11 +2,15 @@
 #ifndef SIM_DIAGNOSTICS_HPP
 #define SIM_DIAGNOSTICS_HPP
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace sim {
+
+/// At most this many diagnostics are reported for one input; the rest are counted.
+inline constexpr std::size_t kMaxDiagnostics = 100;
 
 struct SourcePlace {
   std::string file;
@@ -20,14 +24,37 @@ struct Diagnostic {
   std::string format() const;  ///< "file:line:col: error: message"
 };
 
-/// Thrown by the loaders when the user's input is wrong (never for internal faults).
+/// Thrown by the loaders when the user's input is wrong (never for internal faults). Of more
+/// than kMaxDiagnostics diagnostics the first kMaxDiagnostics are kept, followed by one at the
+/// first left-out place: "N more errors not shown".
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics);
   const std::vector<Diagnostic>& diagnostics() const noexcept { return diagnostics_; }
 
  private:
+  InputError(std::vector<Diagnostic> capped, int);
   std::vector<Diagnostic> diagnostics_;
+};
+
+/// Collects a reader's diagnostics: keeps the first kMaxDiagnostics and only counts the rest,
+/// so a file with a million errors costs neither a million messages nor their memory.
+class DiagnosticList {
+ public:
+  /// False once kMaxDiagnostics are kept: a caller can then skip composing the message.
+  bool has_room() const noexcept { return kept_.size() < kMaxDiagnostics; }
+  void add(SourcePlace place, std::string message);
+  bool empty() const noexcept { return kept_.empty(); }
+  /// The kept diagnostics, and one "N more errors not shown" for the rest.
+  std::vector<Diagnostic> all() const;
+  void throw_if_any() const {
+    if (!empty()) throw InputError(all());
+  }
+
+ private:
+  std::vector<Diagnostic> kept_;
+  std::size_t omitted_ = 0;
+  SourcePlace first_omitted_;
 };
 
 }  // namespace sim
