@@ -4,7 +4,10 @@
 //
 // The gyro carries the fast motion, the accelerometer's gravity direction removes the drift
 // (time constant alpha*dt/(1-alpha): 0.98 s at alpha = 0.98 and 50 Hz). The first sample after
-// reset() starts the estimate at the accelerometer angle instead of at zero.
+// reset() starts the estimate at the accelerometer angle instead of at zero. An update that
+// would make the estimate non-finite (finite but extreme inputs can overflow) is refused: the
+// estimate keeps its last finite value, valid() turns false and the filter restarts at the
+// next sample, so NaN never reaches the law, the telemetry or the next update.
 #ifndef FW_CORE_COMPLEMENTARY_FILTER_HPP
 #define FW_CORE_COMPLEMENTARY_FILTER_HPP
 
@@ -19,14 +22,16 @@ class ComplementaryFilter {
 
   /// gyro_rad_s: rate about the pivot; accel_angle_rad: tilt from gravity; returns the estimate.
   float update(float gyro_rad_s, float accel_angle_rad, float dt_s) noexcept {
-    if (!started_) {
-      theta_ = accel_angle_rad;
-      started_ = true;
-    } else {
-      theta_ = alpha_ * (theta_ + gyro_rad_s * dt_s) + (1.0f - alpha_) * accel_angle_rad;
-    }
+    const float next =
+        started_ ? alpha_ * (theta_ + gyro_rad_s * dt_s) + (1.0f - alpha_) * accel_angle_rad
+                 : accel_angle_rad;
+    valid_ = next - next == 0.0f;  // false for inf and NaN
+    if (valid_) theta_ = next;
+    started_ = valid_;
     return theta_;
   }
+  /// False after an update that was refused as non-finite.
+  bool valid() const noexcept { return valid_; }
 
   float angle_rad() const noexcept { return theta_; }
   bool started() const noexcept { return started_; }
@@ -35,6 +40,7 @@ class ComplementaryFilter {
   float alpha_ = 0.98f;
   float theta_ = 0.0f;
   bool started_ = false;
+  bool valid_ = true;
 };
 
 }  // namespace fw

@@ -13,6 +13,7 @@ CycleOutput ControlCycle::run(const ImuSample& s, float dt_s) noexcept {
   CycleOutput out;
   out.rate_rad_s = mounting_.gyro_sign * s.gyro_rad_s[mounting_.gyro_axis];
   out.theta_rad = filter_.update(out.rate_rad_s, accel_angle_rad(s), dt_s);
+  out.estimate_valid = filter_.valid();
 
   out.ref_rad = trajectory_.at(move_elapsed_s_);
   if (trajectory_.running()) move_elapsed_s_ += dt_s;

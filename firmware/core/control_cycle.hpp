@@ -21,6 +21,7 @@ namespace fw {
 struct CycleOutput {
   float ref_rad = 0.0f;
   float theta_rad = 0.0f;
+  bool estimate_valid = true;  // false: the estimator refused a non-finite update
   float rate_rad_s = 0.0f;
   RotorCommand command{};
   float pulse_us[2] = {0.0f, 0.0f};

@@ -21,6 +21,8 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
   cycle_.set_mounting(config.mounting);
   ok = cycle_.configure(model) == tsk::Status::Ok && ok;
 
+  last_command_us_ = ports_.clock.micros();  // link-loss timers count from boot
+  watchdog_.start(last_command_us_, config.watchdog_timeout_us);
   calibration_loaded_ = load_calibration(ports_.storage, calibration_);
   if (!calibration_loaded_) calibration_ = Calibration{};
   ports_.imu.set_gyro_bias(calibration_.gyro_bias_rad_s);
@@ -58,6 +60,7 @@ bool FlightComputer::poll() noexcept {
 
 void FlightComputer::run_cycle() noexcept {
   const std::uint32_t start = ports_.clock.micros();
+  watchdog_.feed(start);
   const bool on_time = timer_.start_cycle(start);
   if (started_) elapsed_us_ += start - last_start_us_;
   started_ = true;
@@ -75,7 +78,7 @@ void FlightComputer::run_cycle() noexcept {
   if (calibrator_.active()) calibration_step(s);
 
   check_faults(out, !on_time, start);
-  drive_outputs(out);
+  drive_outputs(out, start);
 
   // The period's budget covers sensing, control and output; telemetry (a buffered UART write)
   // goes last so its frame already shows this cycle's time and any overrun failsafe.
@@ -94,10 +97,12 @@ void FlightComputer::check_faults(const CycleOutput& out, bool late,
     supervisor_.trip(Fault::ImuRead);
   } else if (health_ != ImuHealth::Ok) {
     supervisor_.trip(Fault::ImuImplausible);
+  } else if (!out.estimate_valid) {
+    supervisor_.trip(Fault::Estimate);
   } else {
     const float theta_deg = rad_to_deg(out.theta_rad);
     if (!finite(theta_deg)) {
-      supervisor_.trip(Fault::ImuImplausible);
+      supervisor_.trip(Fault::Estimate);
     } else if (theta_deg > params_.angle_limit_deg || theta_deg < -params_.angle_limit_deg) {
       supervisor_.trip(Fault::AngleLimit);
     }
@@ -108,11 +113,26 @@ void FlightComputer::check_faults(const CycleOutput& out, bool late,
     const auto timeout_us = static_cast<std::uint32_t>(params_.link_timeout_s * 1e6f);
     if (now_us - last_command_us_ > timeout_us) supervisor_.trip(Fault::LinkTimeout);
   }
+  // Link loss while holding: land, as a flight controller does on RC loss, rather than hold
+  // on for ever with nobody able to stop it, and rather than drop the bar by cutting the
+  // motors.
+  if (supervisor_.motors_enabled() && !cycle_.move_running() && !landing_) {
+    const auto loss_us = static_cast<std::uint32_t>(params_.link_loss_s * 1e6f);
+    if (now_us - last_command_us_ > loss_us) {
+      landing_ = true;
+      land_start_us_ = now_us;
+      land_from_us_[0] = ports_.esc1.last_us();
+      land_from_us_[1] = ports_.esc2.last_us();
+    }
+  }
+  if (!supervisor_.motors_enabled()) landing_ = false;
   if (!supervisor_.motors_enabled() && cycle_.move_running()) cycle_.hold(0.0f);
 }
 
-void FlightComputer::drive_outputs(const CycleOutput& out) noexcept {
-  if (supervisor_.motors_enabled()) {
+void FlightComputer::drive_outputs(const CycleOutput& out, std::uint32_t now_us) noexcept {
+  if (supervisor_.motors_enabled() && landing_) {
+    land_step(now_us);
+  } else if (supervisor_.motors_enabled()) {
     ports_.esc1.write_us(out.pulse_us[0]);
     ports_.esc2.write_us(out.pulse_us[1]);
   } else if (esc_calibration_.active()) {
@@ -121,6 +141,24 @@ void FlightComputer::drive_outputs(const CycleOutput& out) noexcept {
     }
   } else {
     idle_outputs();
+  }
+}
+
+// The landing ramps both pulses linearly from where they were to idle over land_ramp_ms, then
+// disarms and records Fault::LinkLost (telemetry shows it; no failsafe to clear).
+void FlightComputer::land_step(std::uint32_t now_us) noexcept {
+  const std::uint32_t ramp_us = config_.land_ramp_ms * 1000u;
+  const std::uint32_t t = now_us - land_start_us_;
+  if (t >= ramp_us) {
+    disarm();
+    supervisor_.trip(Fault::LinkLost);
+    return;
+  }
+  const float left = 1.0f - static_cast<float>(t) / static_cast<float>(ramp_us);
+  const float idle = static_cast<float>(config_.esc.idle_us);
+  Esc* esc[2] = {&ports_.esc1, &ports_.esc2};
+  for (int i = 0; i < 2; ++i) {
+    esc[i]->write_us(idle + (static_cast<float>(land_from_us_[i]) - idle) * left);
   }
 }
 
@@ -152,6 +190,7 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
   if (imu_ready_) f |= kFlagImuReady;
   if (calibrator_.kind() == Calibrator::Kind::Gyro) f |= kFlagGyroCalibration;
   if (calibrator_.kind() == Calibrator::Kind::Level) f |= kFlagLevelCalibration;
+  if (landing_) f |= kFlagLanding;
   t.flags = f;
   t.cycle_us = cycle_us_;
   const std::uint32_t rejected = reader_.stats().rejected_total();
@@ -219,6 +258,7 @@ Result FlightComputer::arm() noexcept {
 
 void FlightComputer::disarm() noexcept {
   supervisor_.disarm();
+  landing_ = false;
   esc_calibration_.abort();
   calibrator_.cancel();
   idle_outputs();
@@ -227,7 +267,7 @@ void FlightComputer::disarm() noexcept {
 }
 
 Result FlightComputer::start_move(const Command& c) noexcept {
-  if (supervisor_.state() != State::Armed) return Result::WrongState;
+  if (supervisor_.state() != State::Armed || landing_) return Result::WrongState;
   float limit = config_.max_move_deg;
   if (params_.angle_limit_deg < limit) limit = params_.angle_limit_deg;
   for (int i = 0; i < 2; ++i) {

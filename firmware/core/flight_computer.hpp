@@ -24,6 +24,7 @@
 #include "params.hpp"
 #include "ports.hpp"
 #include "supervisor.hpp"
+#include "watchdog.hpp"
 
 namespace fw {
 
@@ -39,6 +40,8 @@ struct FlightConfig {
   std::uint32_t esc_cal_high_ms = 8000, esc_cal_low_ms = 4000;
   float max_move_deg = 30.0f;  // |theta0|, |thetaf| of a trajectory
   float max_move_time_s = 20.0f;
+  std::uint32_t land_ramp_ms = 2000;           // link-loss landing: pulses ramp to idle
+  std::uint32_t watchdog_timeout_us = 100000;  // 5 periods without a cycle start
 };
 
 struct Ports {
@@ -75,6 +78,9 @@ class FlightComputer {
   const CommandStats& command_stats() const noexcept { return reader_.stats(); }
   Result last_result() const noexcept { return last_result_; }
   const ControlCycle& cycle() const noexcept { return cycle_; }
+  /// Fed at the start of every cycle; whoever can reset the processor checks it.
+  const Watchdog& watchdog() const noexcept { return watchdog_; }
+  bool landing() const noexcept { return landing_; }
 
  private:
   Result execute(const Command& c) noexcept;
@@ -87,7 +93,8 @@ class FlightComputer {
   void calibration_step(const ImuSample& s) noexcept;
   void finish_calibration(CommandCode code, Result r) noexcept;
   void check_faults(const CycleOutput& out, bool late, std::uint32_t now_us) noexcept;
-  void drive_outputs(const CycleOutput& out) noexcept;
+  void drive_outputs(const CycleOutput& out, std::uint32_t now_us) noexcept;
+  void land_step(std::uint32_t now_us) noexcept;
   void idle_outputs() noexcept;
   void send_telemetry(const CycleOutput& out) noexcept;
   void send_ack(CommandCode code, std::uint8_t result) noexcept;
@@ -106,11 +113,15 @@ class FlightComputer {
   Calibration calibration_{};
   Telemetry telemetry_{};
   CycleOutput last_out_{};
+  Watchdog watchdog_{};
   ImuHealth health_ = ImuHealth::ReadError;
   Result last_result_ = Result::Ok;
   std::uint64_t elapsed_us_ = 0;
   std::uint32_t last_start_us_ = 0;
   std::uint32_t last_command_us_ = 0;
+  std::uint32_t land_start_us_ = 0;
+  std::uint16_t land_from_us_[2] = {0, 0};
+  bool landing_ = false;
   std::uint16_t seq_ = 0;
   std::uint16_t cycle_us_ = 0;
   bool imu_ready_ = false;

@@ -10,6 +10,7 @@ constexpr ParamInfo kParams[] = {
     {"angle_limit_deg", &Params::angle_limit_deg, 5.0f, 60.0f, false},
     {"arm_level_deg", &Params::arm_level_deg, 0.5f, 15.0f, false},
     {"link_timeout_s", &Params::link_timeout_s, 0.1f, 5.0f, false},
+    {"link_loss_s", &Params::link_loss_s, 0.5f, 30.0f, false},
     {"ctrl", &Params::controller, 0.0f, 1.0f, true},
     {"kp", &Params::kp, 0.0f, 100.0f, false},
     {"ki", &Params::ki, 0.0f, 100.0f, false},

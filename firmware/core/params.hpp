@@ -17,6 +17,7 @@ struct Params {
   float angle_limit_deg = 35.0f;  // failsafe: |theta| beyond this cuts the motors
   float arm_level_deg = 5.0f;     // arming needs |theta| below this
   float link_timeout_s = 0.5f;    // failsafe while a trajectory runs without valid commands
+  float link_loss_s = 2.0f;       // armed and holding without valid commands: land, disarm
   float controller = 0.0f;        // 0 = TSK, 1 = PID (ControllerKind)
   float kp = 15.0f, ki = 7.5f, kd = 3.0f;  // PID, duty-% per degree (see pid_law.hpp)
   float pid_base_pct = 50.0f, pid_limit_pct = 50.0f;

@@ -25,6 +25,8 @@ enum class Fault : std::uint8_t {
   LoopOverrun = 4,     // a cycle took longer than the period or started a period late
   LinkTimeout = 5,     // no valid command for link_timeout_s while a trajectory runs
   Controller = 6,      // the control law reported an unusable result
+  Estimate = 7,        // the angle estimate would have been non-finite
+  LinkLost = 8,        // no valid command for link_loss_s while armed: landed and disarmed
 };
 
 constexpr const char* to_string(Fault f) noexcept {
@@ -36,6 +38,8 @@ constexpr const char* to_string(Fault f) noexcept {
     case Fault::LoopOverrun: return "loop overrun";
     case Fault::LinkTimeout: return "link timeout";
     case Fault::Controller: return "controller fault";
+    case Fault::Estimate: return "estimate not finite";
+    case Fault::LinkLost: return "link lost (landed)";
   }
   return "unknown";
 }

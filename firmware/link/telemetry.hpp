@@ -33,6 +33,7 @@ enum TelemetryFlag : std::uint8_t {
   kFlagImuReady = 1u << 3,
   kFlagGyroCalibration = 1u << 4,
   kFlagLevelCalibration = 1u << 5,
+  kFlagLanding = 1u << 6,  // the link-loss landing runs (see docs/firmware.md)
 };
 
 /// One control cycle as seen from the ground. Resolutions: angles 0.01°, rate 0.1 °/s,

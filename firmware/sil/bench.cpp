@@ -12,8 +12,15 @@ Bench::Bench(const ::sim::SimConfig& config, const WorldStart& start, ByteSink& 
       esc1_(world_.pwm(0)),
       esc2_(world_.pwm(1)),
       firmware_(firmware),
-      fc_(Ports{imu_, esc1_, esc2_, storage_, link, world_.clock()}) {
+      link_(link) {
+  fc_.emplace(Ports{imu_, esc1_, esc2_, storage_, link_, world_.clock()});
   world_.set_mounting(firmware.mounting);
+}
+
+void Bench::reset() noexcept {
+  stalled_ = 0;  // a reset ends whatever hung the loop
+  fc_.emplace(Ports{imu_, esc1_, esc2_, storage_, link_, world_.clock()});
+  if (model_ != nullptr) fc_->begin(firmware_, *model_);
 }
 
 bool Bench::cycle() {
@@ -22,9 +29,18 @@ bool Bench::cycle() {
   last_.theta_deg = ::sim::rad_to_deg(world_.state().theta_rad);
   last_.rate_deg_s = ::sim::rad_to_deg(world_.state().rate_rad_s);
   for (int i = 0; i < 2; ++i) last_.speed_rad_s[i] = world_.state().speed_rad_s[i];
-  const bool ran = fc_.poll();
-  last_.telemetry = fc_.last_telemetry();
+  bool ran = true;  // a stall is injected, not a scheduler bug
+  if (stalled_ > 0) {
+    --stalled_;
+  } else {
+    ran = fc_->poll();
+  }
+  last_.telemetry = fc_->last_telemetry();
   world_.advance_period();
+  if (fc_->watchdog().expired(world_.clock().now_us())) {
+    ++watchdog_resets_;
+    reset();
+  }
   return ran;
 }
 
@@ -36,7 +52,7 @@ bool Bench::send(const char* body) noexcept {
 }
 
 void Bench::feed(const std::uint8_t* data, std::size_t size) noexcept {
-  for (std::size_t i = 0; i < size; ++i) fc_.on_byte(data[i]);
+  for (std::size_t i = 0; i < size; ++i) fc_->on_byte(data[i]);
 }
 
 }  // namespace fw::sil

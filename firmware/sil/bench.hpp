@@ -6,11 +6,16 @@
 // the pulses the firmware wrote. Command lines go in through the firmware's byte input, framed
 // with the link's CRC-8 exactly as `bicopter rig` frames them; telemetry and acknowledgements
 // come out of the firmware's ByteSink, which the caller provides (a buffer, a pseudo-terminal).
+// The bench is also the firmware's watchdog checker: stall() keeps the loop from running (a
+// hung loop or a bus read that blocks) while the plant goes on, and when the firmware's
+// watchdog expires the bench resets the processor as the ESP32's task watchdog does: a new
+// FlightComputer on the same hardware and storage, begun again. reset() is a brown-out.
 #ifndef FW_SIL_BENCH_HPP
 #define FW_SIL_BENCH_HPP
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "core/flight_computer.hpp"
 #include "core/ports.hpp"
@@ -34,7 +39,10 @@ class Bench {
         const FlightConfig& firmware = {});
 
   /// The firmware's begin(); false if a part failed (the loop still runs, disarmed).
-  bool begin(const TskModel& model) noexcept { return fc_.begin(firmware_, model); }
+  bool begin(const TskModel& model) noexcept {
+    model_ = &model;
+    return fc_->begin(firmware_, model);
+  }
   /// One control period; false if the firmware's scheduler did not run a cycle (a bug).
   bool cycle();
   /// Frames `body` as a command line (BODY*HH\n) and feeds it byte by byte; false if the body
@@ -42,9 +50,16 @@ class Bench {
   bool send(const char* body) noexcept;
   /// Raw bytes into the firmware's command input (a line, noise, corruption).
   void feed(const std::uint8_t* data, std::size_t size) noexcept;
+  /// The next `cycles` periods the firmware's loop is stuck: no cycle runs, the plant goes on.
+  void stall(int cycles) noexcept { stalled_ = cycles; }
+  /// A processor reset (brown-out, watchdog): the firmware starts again from begin().
+  void reset() noexcept;
+  /// Resets so far done by the watchdog.
+  int watchdog_resets() const noexcept { return watchdog_resets_; }
+  Mpu6050& imu() noexcept { return imu_; }
 
   World& world() noexcept { return world_; }
-  FlightComputer& firmware() noexcept { return fc_; }
+  FlightComputer& firmware() noexcept { return *fc_; }
   const CycleRecord& last() const noexcept { return last_; }
   bool motors_idle() const noexcept { return esc1_.at_idle() && esc2_.at_idle(); }
 
@@ -55,8 +70,12 @@ class Bench {
   Mpu6050 imu_;
   Esc esc1_, esc2_;
   FlightConfig firmware_;
-  FlightComputer fc_;
+  ByteSink& link_;
+  std::optional<FlightComputer> fc_;
+  const TskModel* model_ = nullptr;
   CycleRecord last_{};
+  int stalled_ = 0;
+  int watchdog_resets_ = 0;
 };
 
 }  // namespace fw::sil

@@ -53,6 +53,7 @@ bool Mpu6050Model::write_register(std::uint8_t address, std::uint8_t reg,
 
 bool Mpu6050Model::read_registers(std::uint8_t address, std::uint8_t reg, std::uint8_t* data,
                                   std::size_t size) noexcept {
+  if (on_read_) on_read_();
   if (address != address_ || transfer_fails()) return false;
   if (reg + size > sizeof regs_) return false;
   ++reads_;

@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "../drivers/i2c_bus.hpp"
@@ -42,6 +44,8 @@ class Mpu6050Model final : public I2cBus {
   void fail_next(int transfers) { fail_next_ = transfers; }  // NAK the next n transfers
   void fail_always(bool on) { fail_always_ = on; }
   void freeze(bool on) { frozen_ = on; }  // data registers stop updating (a hung sensor)
+  /// Runs before every register read: a test makes the read block (advance its clock).
+  void on_read(std::function<void()> hook) { on_read_ = std::move(hook); }
   void set_who_am_i(std::uint8_t v) {
     who_am_i_ = v;
     regs_[0x75] = v;
@@ -67,6 +71,7 @@ class Mpu6050Model final : public I2cBus {
   std::size_t reads_ = 0, resets_ = 0;
   int fail_next_ = 0;
   bool fail_always_ = false, frozen_ = false, ignore_config_ = false;
+  std::function<void()> on_read_;
 };
 
 }  // namespace fw::sim

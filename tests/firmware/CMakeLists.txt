@@ -14,7 +14,9 @@ add_executable(firmware_unit_tests
   test_calibration_flow.cpp
   test_loop_telemetry.cpp
   test_imu_monitor.cpp
-  test_supervisor.cpp)
+  test_supervisor.cpp
+  test_link_loss.cpp
+  test_fault_injection.cpp)
 target_link_libraries(firmware_unit_tests PRIVATE bicopter::fw_sim_hw project_warnings
                                                   GTest::gtest_main)
 # tests/support: the paper-shaped system (a reference shape for the TSK law's tests).

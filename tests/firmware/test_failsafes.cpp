@@ -40,6 +40,7 @@ void expect_latched_until_disarm(Rig& r) {
 
 TEST(Failsafe, AngleBeyondTheLimit) {
   Rig r;
+  r.send("set link_loss_s 30");  // 8 s of silence follow: no link-loss landing meanwhile
   fly(r);
   r.theta_deg = 34.0;  // inside the 35° limit: estimate lags, give it time
   r.rate_dps = 0.0;
@@ -162,12 +163,15 @@ TEST(Failsafe, NoLinkTimeoutWhileCommandsKeepComing) {
   EXPECT_EQ(r.fc.state(), State::Armed);
 }
 
+// Holding, the link timeout does not apply; the link-loss landing does, after link_loss_s
+// (2 s, test_link_loss.cpp).
 TEST(Failsafe, NoLinkTimeoutWhenHoldingWithoutATrajectory) {
   Rig r;
   fly(r);
-  r.cycles(200);  // 4 s of silence, no move running
+  r.cycles(90);  // 1.8 s of silence, no move running
   EXPECT_EQ(r.fc.state(), State::Armed);
   EXPECT_FALSE(r.motors_idle());
+  EXPECT_FALSE(r.fc.landing());
 }
 
 TEST(Failsafe, CorruptedCommandsDoNotKeepTheLinkAlive) {

@@ -3,9 +3,11 @@
 // scenario with the same TSK model, and flights driven by link command lines.
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "core/default_model.hpp"
@@ -195,6 +197,89 @@ TEST(SilFlight, NoHeartbeatDuringATrajectoryCutsTheMotors) {
   EXPECT_EQ(f.bench.firmware().fault(), Fault::LinkTimeout);
   EXPECT_TRUE(f.bench.motors_idle());
   EXPECT_EQ(f.bench.world().latched_pulse_us(0), 1000.0);
+}
+
+// ---- faults injected into the firmware flying the simulator ----------------------------------
+
+// Armed and holding level with a heartbeat, rotors spun up.
+void hold_level(Flight& f) {
+  f.fly(0.5);
+  ASSERT_EQ(f.send("arm"), Result::Ok);
+  f.fly(2.0);
+  ASSERT_EQ(f.bench.firmware().state(), State::Armed);
+  ASSERT_GT(f.bench.world().state().speed_rad_s[0], 150.0);
+}
+
+TEST(SilFaults, LinkLossWhileHoldingLandsThenDisarms) {
+  Flight f;
+  hold_level(f);
+  f.fly(1.9, false);  // under link_loss_s (2 s) of silence: still flying
+  EXPECT_EQ(f.bench.firmware().state(), State::Armed);
+  EXPECT_FALSE(f.bench.firmware().landing());
+  f.fly(0.2, false);
+  EXPECT_TRUE(f.bench.firmware().landing());
+  EXPECT_NE(f.bench.last().telemetry.flags & kFlagLanding, 0);
+  f.fly(1.0, false);  // half-way down the 2 s ramp: the rotors slow, they are not cut
+  EXPECT_EQ(f.bench.firmware().state(), State::Armed);
+  EXPECT_GT(f.bench.world().latched_pulse_us(0), 1000.0);
+  EXPECT_LT(f.bench.world().latched_pulse_us(0), 1280.0);  // below the flight window
+  f.fly(1.5, false);
+  EXPECT_EQ(f.bench.firmware().state(), State::Disarmed);
+  EXPECT_EQ(f.bench.firmware().fault(), Fault::LinkLost);
+  EXPECT_EQ(f.bench.world().latched_pulse_us(0), 1000.0);
+  EXPECT_EQ(f.bench.world().latched_pulse_us(1), 1000.0);
+}
+
+TEST(SilFaults, NanImuSampleWhileArmedCutsTheMotors) {
+  Flight f;
+  hold_level(f);
+  const float nan_bias[3] = {0.0f, std::numeric_limits<float>::quiet_NaN(), 0.0f};
+  f.bench.imu().set_gyro_bias(nan_bias);
+  f.fly(0.02);
+  EXPECT_EQ(f.bench.firmware().state(), State::Failsafe);
+  EXPECT_EQ(f.bench.firmware().fault(), Fault::ImuImplausible);
+  EXPECT_TRUE(f.bench.motors_idle());
+  EXPECT_TRUE(std::isfinite(f.bench.last().telemetry.theta_deg));
+}
+
+TEST(SilFaults, NonFiniteEstimateWhileArmedCutsTheMotors) {
+  Flight f;
+  hold_level(f);
+  const_cast<ControlCycle&>(f.bench.firmware().cycle()).set_level_offset_rad(-FLT_MAX);
+  f.fly(0.02);
+  EXPECT_EQ(f.bench.firmware().state(), State::Failsafe);
+  EXPECT_EQ(f.bench.firmware().fault(), Fault::Estimate);
+  EXPECT_TRUE(f.bench.motors_idle());
+}
+
+TEST(SilFaults, StalledLoopIsResetByTheWatchdogAndComesBackDisarmed) {
+  Flight f;
+  hold_level(f);
+  f.bench.stall(4);  // under the 5-period watchdog timeout: no reset
+  f.fly(0.2);
+  EXPECT_EQ(f.bench.watchdog_resets(), 0);
+  f.bench.stall(50);  // a second of a hung loop (or a bus read that blocks)
+  f.fly(0.2, false);
+  EXPECT_EQ(f.bench.watchdog_resets(), 1);
+  f.fly(1.0, false);
+  EXPECT_EQ(f.bench.firmware().state(), State::Disarmed);
+  EXPECT_TRUE(f.bench.motors_idle());
+  EXPECT_EQ(f.bench.world().latched_pulse_us(0), 1000.0);
+  EXPECT_EQ(f.bench.world().latched_pulse_us(1), 1000.0);
+  EXPECT_EQ(f.bench.watchdog_resets(), 1);  // and it runs again normally
+  ASSERT_EQ(f.send("arm"), Result::Ok);
+}
+
+TEST(SilFaults, BrownOutWhileArmedComesBackDisarmed) {
+  Flight f;
+  hold_level(f);
+  f.bench.reset();
+  EXPECT_EQ(f.bench.firmware().state(), State::Disarmed);
+  EXPECT_TRUE(f.bench.motors_idle());
+  f.fly(1.0);  // heartbeat and all: it does not re-arm by itself
+  EXPECT_EQ(f.bench.firmware().state(), State::Disarmed);
+  EXPECT_EQ(f.bench.world().latched_pulse_us(0), 1000.0);
+  EXPECT_LT(f.bench.world().state().speed_rad_s[0], 60.0);  // spinning down
 }
 
 }  // namespace

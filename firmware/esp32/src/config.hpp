@@ -28,6 +28,12 @@ constexpr std::uint8_t kLedcChannelEsc1 = 0;   // Arduino-ESP32 2.x LEDC channel
 constexpr std::uint8_t kLedcChannelEsc2 = 1;
 constexpr std::uint8_t kLedcBits = 16;  // 65536 steps per 20 ms frame: 0.3 µs
 
+// ---- watchdog ------------------------------------------------------------------------------
+// The task watchdog resets the chip when no control cycle ran for this long (a stalled loop,
+// a bus read that blocks despite kI2cTimeoutMs). ESP-IDF 4.4's API counts whole seconds; 1 s
+// is its shortest. The rig then boots disarmed with the ESCs at idle.
+constexpr std::uint32_t kWatchdogTimeoutS = 1;
+
 // ---- loop, sensor, ESCs --------------------------------------------------------------------
 inline fw::FlightConfig flight_config() {
   fw::FlightConfig c;

@@ -2,9 +2,11 @@
 //
 // setup() brings the ESCs up at idle first (1000 µs, motors stopped), then the MPU6050, then
 // the link. loop() feeds received command bytes to the flight computer and lets it run a
-// control cycle whenever one is due (every 20 ms). Nothing here decides anything about flight.
+// control cycle whenever one is due (every 20 ms), feeding the task watchdog after each one.
+// Nothing here decides anything about flight.
 #include <Arduino.h>
 #include <Wire.h>
+#include <esp_task_wdt.h>
 
 #include "config.hpp"
 #include "core/default_model.hpp"
@@ -37,9 +39,15 @@ void setup() {
   // Starts the ESCs at idle before touching the IMU; a failed part leaves the loop running
   // disarmed so telemetry reports what is wrong.
   g_fc.begin(rig::flight_config(), fw::kDefaultModel);
+  // Watch the loop task from here on: panic = true resets the chip when it stalls.
+  esp_task_wdt_init(rig::kWatchdogTimeoutS, true);
+  esp_task_wdt_add(nullptr);
 }
 
 void loop() {
   while (Serial.available() > 0) g_fc.on_byte(static_cast<std::uint8_t>(Serial.read()));
-  if (g_fc.poll()) digitalWrite(rig::kPinLed, g_fc.state() == fw::State::Armed ? HIGH : LOW);
+  if (g_fc.poll()) {
+    esp_task_wdt_reset();  // only a cycle that ran feeds it, not a loop that spins without one
+    digitalWrite(rig::kPinLed, g_fc.state() == fw::State::Armed ? HIGH : LOW);
+  }
 }
