@@ -81,7 +81,8 @@ TEST_F(Profiles, UnknownControllerKeyAndMissingFile) {
     FAIL() << "expected InputError";
   } catch (const sim::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
-              path("missing.toml") + ":1:1: error: cannot open controller profile");
+              path("missing.toml") +
+                  ":1:1: error: cannot open controller profile: No such file or directory");
   }
 }
 
