@@ -104,6 +104,13 @@ struct Rig {
     send("arm");
     return last_ack_result();
   }
+
+  /// Arms and flies 5 cycles; true if it is then armed with the motors running.
+  bool fly_level() {
+    if (arm_level() != Result::Ok) return false;
+    cycles(5);
+    return fc.state() == State::Armed && !motors_idle();
+  }
 };
 
 }  // namespace fw::test

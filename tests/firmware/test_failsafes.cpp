@@ -12,12 +12,7 @@ namespace {
 using test::Rig;
 
 // Armed and flying for a few cycles.
-void fly(Rig& r) {
-  ASSERT_EQ(r.arm_level(), Result::Ok);
-  r.cycles(5);
-  ASSERT_EQ(r.fc.state(), State::Armed);
-  ASSERT_FALSE(r.motors_idle());
-}
+void fly(Rig& r) { ASSERT_TRUE(r.fly_level()); }
 
 void expect_failsafe(Rig& r, Fault f) {
   EXPECT_EQ(r.fc.state(), State::Failsafe);

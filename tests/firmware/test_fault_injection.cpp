@@ -17,16 +17,9 @@ namespace {
 
 using test::Rig;
 
-void fly(Rig& r) {
-  ASSERT_EQ(r.arm_level(), Result::Ok);
-  r.cycles(5);
-  ASSERT_EQ(r.fc.state(), State::Armed);
-  ASSERT_FALSE(r.motors_idle());
-}
-
 TEST(FaultInjection, NanImuSampleWhileArmedCutsTheMotorsInThatCycle) {
   Rig r;
-  fly(r);
+  ASSERT_TRUE(r.fly_level());
   const float nan_bias[3] = {0.0f, std::numeric_limits<float>::quiet_NaN(), 0.0f};
   r.imu.set_gyro_bias(nan_bias);  // every sample's pitch rate is NaN from now on
   r.cycle();
@@ -70,7 +63,7 @@ TEST(FaultInjection, FiniteSamplesThatWouldMakeTheEstimateNonFiniteAreRefused) {
 // anything but a measured, bounded offset.
 TEST(FaultInjection, NonFiniteEstimateWhileArmedCutsTheMotors) {
   Rig r;
-  fly(r);
+  ASSERT_TRUE(r.fly_level());
   const_cast<ControlCycle&>(r.fc.cycle()).set_level_offset_rad(-FLT_MAX);
   r.cycle();
   EXPECT_EQ(r.fc.state(), State::Failsafe);
@@ -89,7 +82,7 @@ void reset(Rig& r, std::optional<FlightComputer>& fc) {
 
 TEST(FaultInjection, ResetWhileArmedComesBackDisarmedAtIdle) {
   Rig r;
-  fly(r);
+  ASSERT_TRUE(r.fly_level());
   std::optional<FlightComputer> after;
   reset(r, after);
   EXPECT_EQ(after->state(), State::Disarmed);
@@ -105,7 +98,7 @@ TEST(FaultInjection, ResetWhileArmedComesBackDisarmedAtIdle) {
 
 TEST(FaultInjection, WatchdogCatchesAStalledLoop) {
   Rig r;
-  fly(r);
+  ASSERT_TRUE(r.fly_level());
   const std::uint32_t timeout = r.fc.watchdog().timeout_us();
   ASSERT_EQ(timeout, 5 * r.config.period_us);
   EXPECT_FALSE(r.fc.watchdog().expired(r.clock.now_us()));
@@ -129,7 +122,7 @@ TEST(FaultInjection, WatchdogCatchesAStalledLoop) {
 
 TEST(FaultInjection, WatchdogCatchesABlockingBusRead) {
   Rig r;
-  fly(r);
+  ASSERT_TRUE(r.fly_level());
   bool expired_during_read = false;
   bool block = true;
   r.mpu.on_read([&] {

@@ -105,23 +105,27 @@ TEST(InputFile, ProcFilesOfSizeZeroAreReadUpToTheLimit) {
 // The same model with and without a byte order mark reads the same, in every format.
 const std::string kBom = "\xEF\xBB\xBF";
 
-TEST(ByteOrderMark, IsSkippedByTheFllReader) {
-  const std::string text = interop_test::slurp(kData + "/demo.fll");
-  const auto plain = read_fll(text, "demo.fll");
-  const auto marked = read_fll(kBom + text, "demo.fll");
+struct ModelFormat {
+  const char* file;
+  Expected<Model> (*read)(const std::string&, const std::string&);
+  Expected<std::string> (*write)(const Model&);
+};
+
+class ByteOrderMarkInModels : public ::testing::TestWithParam<ModelFormat> {};
+
+TEST_P(ByteOrderMarkInModels, IsSkipped) {
+  const ModelFormat& f = GetParam();
+  const std::string text = interop_test::slurp(kData + "/" + f.file);
+  const auto plain = f.read(text, f.file);
+  const auto marked = f.read(kBom + text, f.file);
   ASSERT_TRUE(plain) << plain.error.str();
   ASSERT_TRUE(marked) << marked.error.str();
-  EXPECT_EQ(*write_fll(*marked.value).value, *write_fll(*plain.value).value);
+  EXPECT_EQ(*f.write(*marked.value).value, *f.write(*plain.value).value);
 }
 
-TEST(ByteOrderMark, IsSkippedByTheFisReader) {
-  const std::string text = interop_test::slurp(kData + "/rig.fis");
-  const auto plain = read_fis(text, "rig.fis");
-  const auto marked = read_fis(kBom + text, "rig.fis");
-  ASSERT_TRUE(plain) << plain.error.str();
-  ASSERT_TRUE(marked) << marked.error.str();
-  EXPECT_EQ(*write_fis(*marked.value).value, *write_fis(*plain.value).value);
-}
+INSTANTIATE_TEST_SUITE_P(FllAndFis, ByteOrderMarkInModels,
+                         ::testing::Values(ModelFormat{"demo.fll", &read_fll, &write_fll},
+                                           ModelFormat{"rig.fis", &read_fis, &write_fis}));
 
 TEST(ByteOrderMark, IsSkippedByTheFldReaderAndIsNoHeader) {
   const auto d = read_fld(kBom + "1 2\n3 4\n", "in.fld", 2);
