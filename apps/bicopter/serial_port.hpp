@@ -25,7 +25,8 @@ class SerialPort {
   bool is_terminal() const noexcept { return terminal_; }
   int fd() const noexcept { return fd_; }
 
-  /// Reads what is available (0 when nothing is); -1 when the device is gone (hang-up, EOF).
+  /// Reads what is available (0 when nothing is); -1 when the device is gone (EOF of a FIFO or
+  /// a file, EIO). A hung-up terminal may also read 0: poll() then reports POLLHUP.
   long read_some(std::uint8_t* data, std::size_t size) noexcept;
   /// Writes everything, waiting up to 0.5 s in all while the output queue is full; false on an
   /// error or when the queue stays full.
