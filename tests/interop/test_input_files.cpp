@@ -106,10 +106,13 @@ TEST(InputFile, ProcFilesOfSizeZeroAreReadUpToTheLimit) {
 const std::string kBom = "\xEF\xBB\xBF";
 
 struct ModelFormat {
+  const char* name;
   const char* file;
   Expected<Model> (*read)(const std::string&, const std::string&);
   Expected<std::string> (*write)(const Model&);
 };
+
+void PrintTo(const ModelFormat& f, std::ostream* os) { *os << f.name; }
 
 class ByteOrderMarkInModels : public ::testing::TestWithParam<ModelFormat> {};
 
@@ -124,8 +127,11 @@ TEST_P(ByteOrderMarkInModels, IsSkipped) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FllAndFis, ByteOrderMarkInModels,
-                         ::testing::Values(ModelFormat{"demo.fll", &read_fll, &write_fll},
-                                           ModelFormat{"rig.fis", &read_fis, &write_fis}));
+                         ::testing::Values(ModelFormat{"fll", "demo.fll", &read_fll, &write_fll},
+                                           ModelFormat{"fis", "rig.fis", &read_fis, &write_fis}),
+                         [](const ::testing::TestParamInfo<ModelFormat>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST(ByteOrderMark, IsSkippedByTheFldReaderAndIsNoHeader) {
   const auto d = read_fld(kBom + "1 2\n3 4\n", "in.fld", 2);
