@@ -129,8 +129,8 @@ TEST_P(ByteOrderMarkInModels, IsSkipped) {
 INSTANTIATE_TEST_SUITE_P(FllAndFis, ByteOrderMarkInModels,
                          ::testing::Values(ModelFormat{"fll", "demo.fll", &read_fll, &write_fll},
                                            ModelFormat{"fis", "rig.fis", &read_fis, &write_fis}),
-                         [](const ::testing::TestParamInfo<ModelFormat>& info) {
-                           return std::string(info.param.name);
+                         [](const ::testing::TestParamInfo<ModelFormat>& p) {
+                           return std::string(p.param.name);
                          });
 
 TEST(ByteOrderMark, IsSkippedByTheFldReaderAndIsNoHeader) {
