@@ -62,6 +62,7 @@ if(BICOPTER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+add_subdirectory(common)
 add_subdirectory(output)
 add_subdirectory(sim)
 add_subdirectory(interop)

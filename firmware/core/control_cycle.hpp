@@ -23,6 +23,7 @@ namespace fw {
 struct CycleOutput {
   float ref_rad = 0.0f;
   float theta_rad = 0.0f;
+  bool estimate_valid = true;  // false: the estimator refused a non-finite update
   float rate_rad_s = 0.0f;
   RotorCommand command{};
   float pulse_us[2] = {0.0f, 0.0f};
@@ -72,6 +73,7 @@ class BasicControlCycle {
     CycleOutput out;
     out.rate_rad_s = mounting_.gyro_sign * s.gyro_rad_s[mounting_.gyro_axis];
     out.theta_rad = filter_.update(out.rate_rad_s, accel_angle_rad(s), dt_s);
+    out.estimate_valid = filter_.valid();
 
     out.ref_rad = trajectory_.at(move_elapsed_s_);
     if (trajectory_.running()) move_elapsed_s_ += dt_s;

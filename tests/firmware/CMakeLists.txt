@@ -15,7 +15,9 @@ add_executable(firmware_unit_tests
   test_calibration_flow.cpp
   test_loop_telemetry.cpp
   test_imu_monitor.cpp
-  test_supervisor.cpp)
+  test_supervisor.cpp
+  test_link_loss.cpp
+  test_fault_injection.cpp)
 target_link_libraries(firmware_unit_tests PRIVATE bicopter::fw_sim_hw project_warnings
                                                   GTest::gtest_main)
 # tests/support: the paper-shaped system (a reference shape for the TSK law's tests).
@@ -73,6 +75,18 @@ if(TARGET bicopter-sil AND TARGET bicopter)
     BICOPTER_EXE="$<TARGET_FILE:bicopter>" BICOPTER_SIL_EXE="$<TARGET_FILE:bicopter-sil>")
   add_dependencies(firmware_sil_pty_tests bicopter bicopter-sil)
   gtest_discover_tests(firmware_sil_pty_tests TEST_PREFIX "firmware."
+                       PROPERTIES LABELS integration TIMEOUT 30)
+endif()
+
+# `bicopter rig` against a flooding and a hung-up pseudo-terminal: deadlines of 1 s.
+if(TARGET bicopter)
+  find_package(Threads REQUIRED)
+  add_executable(firmware_rig_pty_tests test_rig_pty.cpp)
+  target_link_libraries(firmware_rig_pty_tests PRIVATE bicopter::link project_warnings
+                                                       GTest::gtest_main Threads::Threads)
+  target_compile_definitions(firmware_rig_pty_tests PRIVATE BICOPTER_EXE="$<TARGET_FILE:bicopter>")
+  add_dependencies(firmware_rig_pty_tests bicopter)
+  gtest_discover_tests(firmware_rig_pty_tests TEST_PREFIX "firmware."
                        PROPERTIES LABELS integration TIMEOUT 30)
 endif()
 

@@ -26,8 +26,10 @@ set(_interop_defs
   BICOPTER_FIS_EXE="$<TARGET_FILE:bicopter>")
 
 add_executable(interop_unit_tests
-  test_fll.cpp test_fis.cpp test_fld_eval.cpp test_errors.cpp test_regressions.cpp)
-target_link_libraries(interop_unit_tests PRIVATE bicopter_interop project_warnings GTest::gtest_main)
+  test_fll.cpp test_fis.cpp test_fld_eval.cpp test_errors.cpp test_regressions.cpp
+  test_input_files.cpp)
+target_link_libraries(interop_unit_tests PRIVATE bicopter_interop bicopter::input_file
+  project_warnings GTest::gtest_main)
 target_compile_definitions(interop_unit_tests PRIVATE ${_interop_defs})
 gtest_discover_tests(interop_unit_tests PROPERTIES LABELS unit)
 
@@ -49,6 +51,7 @@ _interop_codegen(features_model.hpp features.fll features_model)
 
 add_executable(interop_integration_tests
   test_fuzzylite_conformance.cpp test_octave_conformance.cpp test_codegen.cpp test_cli.cpp
+  test_cli_inputs.cpp
   ${_gen}/rig_fll.hpp ${_gen}/rig_fis.hpp ${_gen}/rig_float.hpp ${_gen}/rig_q16.hpp ${_gen}/features_model.hpp)
 target_include_directories(interop_integration_tests PRIVATE ${_gen})
 target_link_libraries(interop_integration_tests PRIVATE bicopter_interop project_warnings
