@@ -15,6 +15,7 @@ add_library(bicopter_sim STATIC
   src/estimator.cpp
   src/trajectory.cpp
   src/metrics.cpp
+  src/metric_fields.cpp
   src/disturbance.cpp
   src/pid_controller.cpp
   src/mamdani_controller.cpp

@@ -13,11 +13,6 @@ std::string deg(double x) {
   return std::isfinite(x) ? buf : "n/a";
 }
 
-double metric(const ExperimentOutcome& o, const char* key, bool estimate) {
-  const nlohmann::json& m = estimate ? o.result.metrics.at("estimate") : o.result.metrics;
-  return m.contains(key) && m.at(key).is_number() ? m.at(key).get<double>() : std::nan("");
-}
-
 }  // namespace
 
 const std::vector<std::string>& kalman_bias_overrides() {
@@ -40,12 +35,12 @@ void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& 
   std::vector<std::vector<std::string>> rows;
   for (const ExperimentOutcome& o : main.outcomes) {
     if (o.spec.kind != ExperimentKind::Tracking) continue;
-    std::vector<std::string> row = {o.spec.id, deg(metric(o, "rmse_deg", false)),
-                                    deg(metric(o, "rmse_deg", true)),
+    std::vector<std::string> row = {o.spec.id, deg(o.result.truth.rmse_deg),
+                                    deg(o.result.estimate.rmse_deg),
                                     deg(estimation_rms_deg(o.result.trace))};
     if (const ExperimentOutcome* k = with_kalman.find(o.spec.id)) {
-      row.push_back(deg(metric(*k, "rmse_deg", false)));
-      row.push_back(deg(metric(*k, "rmse_deg", true)));
+      row.push_back(deg(k->result.truth.rmse_deg));
+      row.push_back(deg(k->result.estimate.rmse_deg));
       row.push_back(deg(estimation_rms_deg(k->result.trace)));
     }
     rows.push_back(row);

@@ -10,18 +10,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/metric_fields.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/scenario.hpp"
 
 namespace bicopter {
 
 struct ExperimentResult {
-  nlohmann::json metrics;  ///< metrics.json (trial or batch form)
-  sim::Trace trace;        ///< the trial, or trial 0 of a batch
-  int trials = 0;          ///< 0 for a single trial
+  sim::MetricsWindow window;
+  sim::Metrics truth;     ///< the trial's metrics, or a batch's means over its trials
+  sim::Metrics estimate;  ///< the same on the estimated angle
+  sim::MetricsSummary truth_spread, estimate_spread;  ///< a batch's mean and std (batches only)
+  sim::Trace trace;                                   ///< the trial, or trial 0 of a batch
+  int trials = 0;                                     ///< 0 for a single trial
   sim::BatchResult batch;  ///< per-trial configs and metrics (empty for a single trial)
   double wall_time_s = 0.0;
 };
+
+/// metrics.json of a result (the trial or the batch form of sim/output.hpp).
+nlohmann::json metrics_json(const ExperimentResult& r);
 
 /// Runs the scenario under `controller` (a batch when montecarlo.trials > 0, on `threads`
 /// threads, counting finished trials in `done` when given).

@@ -2,20 +2,15 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <set>
 
 #include <toml++/toml.h>
 
 #include "sim/diagnostics.hpp"
+#include "sim/metric_fields.hpp"
 
 namespace bicopter {
 
 namespace {
-
-// The metrics.json keys a reported number may be attached to.
-const std::set<std::string> kMetricKeys = {
-    "rmse_deg",      "iae_deg_s",       "steady_state_error_deg",
-    "overshoot_pct", "settling_time_s", "max_abs_error_deg"};
 
 class Reader {
  public:
@@ -71,7 +66,7 @@ class Reader {
       if (key == "notes") {
         if (!node.is_array()) fail(node, what + ".notes: expected an array of strings");
         for (const toml::node& s : *node.as_array()) e.notes.push_back(text(s, what + ".notes"));
-      } else if (kMetricKeys.count(key) != 0) {
+      } else if (sim::find_metric(key) != nullptr) {
         e.metrics[key] = value(node, what + "." + key);
       } else {
         fail(node, "unknown metric '" + what + "." + key + "'");

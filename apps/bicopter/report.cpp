@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 
+#include "sim/metric_fields.hpp"
 #include "svg_chart.hpp"
 
 namespace bicopter {
@@ -16,7 +17,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct MetricRow {
-  const char* key;
+  const char* key;  ///< the metric's name in sim::kMetricFields
   const char* label;
   const char* unit;
   const char* format;
@@ -32,11 +33,6 @@ constexpr MetricRow kRows[] = {
     {"max_abs_error_deg", "max |e|", "°", "%.4f"},
 };
 
-double num(const nlohmann::json& j, const std::string& key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
-}
-
 std::string fmt(const char* f, double v) {
   if (!std::isfinite(v)) return "n/a";
   char buf[64];
@@ -46,15 +42,14 @@ std::string fmt(const char* f, double v) {
 
 // "mean ± std" for a batch, the value for a single trial. `estimate` picks the estimate's keys.
 std::string value_cell(const ExperimentResult& r, const MetricRow& m, bool estimate) {
-  const nlohmann::json& top = estimate ? r.metrics.at("estimate") : r.metrics;
-  const std::string v = fmt(m.format, num(top, m.key));
+  const std::string v = fmt(m.format, sim::metric_value(estimate ? r.estimate : r.truth, m.key));
   if (r.trials == 0) return v;
-  const nlohmann::json& sd = r.metrics.at(estimate ? "estimate_std" : "std");
-  return v + " ± " + fmt(m.format, num(sd, m.key));
+  const sim::Metrics& sd = (estimate ? r.estimate_spread : r.truth_spread).std;
+  return v + " ± " + fmt(m.format, sim::metric_value(sd, m.key));
 }
 
-double metric(const ExperimentOutcome& o, const std::string& key) {
-  return num(o.result.metrics, key);
+double metric(const ExperimentOutcome& o, const char* key) {
+  return sim::metric_value(o.result.truth, key);
 }
 
 std::string verdict_cell(const ExperimentOutcome& o) {
@@ -446,7 +441,7 @@ nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) 
     e["kind"] = to_string(o.spec.kind);
     e["title"] = o.spec.title;
     e["trials"] = o.result.trials;
-    e["metrics"] = o.result.metrics;
+    e["metrics"] = metrics_json(o.result);
     e["effort"] = {{"total_variation_pct", o.effort.total_variation_pct},
                    {"rms_differential_pct", o.effort.rms_differential_pct}};
     if (o.verdict.checks.empty()) {

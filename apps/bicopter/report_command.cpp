@@ -157,11 +157,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double number_at(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
-}
-
 std::string fixed(double v, const char* f) {
   char buf[32];
   std::snprintf(buf, sizeof buf, f, v);
@@ -253,8 +248,8 @@ int reproduce_command(const ReportOptions& o) {
     if (!o.quiet) {
       for (const ExperimentOutcome& e : main.outcomes) {
         std::printf("%-20s RMSE %s deg  max|e| %s deg  %s\n", e.spec.id.c_str(),
-                    fixed(number_at(e.result.metrics, "rmse_deg"), "%.4f").c_str(),
-                    fixed(number_at(e.result.metrics, "max_abs_error_deg"), "%.4f").c_str(),
+                    fixed(e.result.truth.rmse_deg, "%.4f").c_str(),
+                    fixed(e.result.truth.max_abs_error_deg, "%.4f").c_str(),
                     e.verdict.checks.empty() ? "no target" : e.verdict.summary().c_str());
       }
       std::printf("report: %s/report.html, %s/report.md (%.1f s)\n", out.c_str(), out.c_str(),

@@ -34,20 +34,13 @@ void show_progress(const std::atomic<int>& done, int total, const std::atomic<bo
   std::fprintf(stderr, "\r  trials %d/%d\n", done.load(), total);
 }
 
-void print_summary(const nlohmann::json& m, const std::string& dir) {
-  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
+// One line per signal; a batch prints its means.
+void print_metrics(const char* signal, const sim::Metrics& m) {
   std::printf(
-      "true angle: RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
+      "%-11s RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
       "ST(2%%) %.3f s\n",
-      num(m["rmse_deg"]), num(m["iae_deg_s"]), num(m["max_abs_error_deg"]),
-      num(m["steady_state_error_deg"]), num(m["overshoot_pct"]), num(m["settling_time_s"]));
-  const nlohmann::json& e = m["estimate"];
-  std::printf(
-      "estimate:   RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
-      "ST(2%%) %.3f s\n",
-      num(e["rmse_deg"]), num(e["iae_deg_s"]), num(e["max_abs_error_deg"]),
-      num(e["steady_state_error_deg"]), num(e["overshoot_pct"]), num(e["settling_time_s"]));
-  std::printf("written to %s\n", dir.c_str());
+      signal, m.rmse_deg, m.iae_deg_s, m.max_abs_error_deg, m.steady_state_error_deg,
+      m.overshoot_pct, m.settling_time_2pct_s);
 }
 
 }  // namespace
@@ -85,6 +78,10 @@ int run_command(const RunOptions& o) {
     if (!bicopter::write_run_files(dir.path(), s, r, {o.profiles, o.overrides}, o.plots, message))
       std::fprintf(stderr, "warning: %s\n", message.c_str());
     dir.commit();
-    if (!o.quiet) print_summary(r.metrics, out);
+    if (!o.quiet) {
+      print_metrics("true angle:", r.truth);
+      print_metrics("estimate:", r.estimate);
+      std::printf("written to %s\n", out.c_str());
+    }
   });
 }

@@ -92,7 +92,7 @@ ExperimentOutcome judge(const ExperimentSpec& spec, const sim::Scenario& s, Expe
   o.effort = control_effort(r.trace);
   switch (spec.kind) {
     case ExperimentKind::Step: break;
-    case ExperimentKind::Tracking: o.verdict = check_tracking(r.metrics, t); break;
+    case ExperimentKind::Tracking: o.verdict = check_tracking(r.truth, t); break;
     case ExperimentKind::Robustness:
       o.verdict = check_robustness(
           r.trace, disturbance_events(s.config.disturbance, s.config.loop.duration_s), t);

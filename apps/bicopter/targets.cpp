@@ -11,11 +11,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double number_at(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
-}
-
 std::string format(const char* fmt, double v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, fmt, v);
@@ -44,17 +39,16 @@ std::string Verdict::summary() const {
   return s;
 }
 
-Verdict check_tracking(const nlohmann::json& m, const Targets& t) {
+Verdict check_tracking(const sim::Metrics& m, const Targets& t) {
   Verdict v;
-  v.checks.push_back(at_most(format("RMSE ≤ %g°", t.tracking_rmse_deg), number_at(m, "rmse_deg"),
-                             t.tracking_rmse_deg));
-  v.checks.push_back(at_most(format("OS ≤ %g %%", t.tracking_overshoot_pct),
-                             number_at(m, "overshoot_pct"), t.tracking_overshoot_pct));
+  v.checks.push_back(
+      at_most(format("RMSE ≤ %g°", t.tracking_rmse_deg), m.rmse_deg, t.tracking_rmse_deg));
+  v.checks.push_back(at_most(format("OS ≤ %g %%", t.tracking_overshoot_pct), m.overshoot_pct,
+                             t.tracking_overshoot_pct));
   v.checks.push_back(at_most(format("SE ≤ %g°", t.tracking_steady_state_error_deg),
-                             number_at(m, "steady_state_error_deg"),
-                             t.tracking_steady_state_error_deg));
+                             m.steady_state_error_deg, t.tracking_steady_state_error_deg));
   v.checks.push_back(at_most(format("max|e| ≤ %g°", t.tracking_max_abs_error_deg),
-                             number_at(m, "max_abs_error_deg"), t.tracking_max_abs_error_deg));
+                             m.max_abs_error_deg, t.tracking_max_abs_error_deg));
   return v;
 }
 

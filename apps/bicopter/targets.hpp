@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "sim/disturbance.hpp"
 #include "sim/metrics.hpp"
 #include "sim/trace.hpp"
@@ -43,8 +41,8 @@ struct Verdict {
   std::string summary() const;  ///< "pass" or "miss: <failed criteria>"
 };
 
-/// From a metrics.json object (true-angle keys at the top level).
-Verdict check_tracking(const nlohmann::json& metrics, const Targets& t);
+/// From the true angle's metrics.
+Verdict check_tracking(const sim::Metrics& truth, const Targets& t);
 
 /// The start and end of every disturbance event (forced rotors, torque impulses) in [0, end).
 struct Event {

@@ -1,8 +1,7 @@
 #include "sim/montecarlo.hpp"
 
 #include <cmath>
-#include <thread>
-
+#include "sim/parallel.hpp"
 #include "sim/rng.hpp"
 
 namespace sim {
@@ -26,25 +25,15 @@ BatchResult run_batch(const SimConfig& base, const Controller& prototype, int tr
   b.estimate.resize(n);
   for (int i = 0; i < trials; ++i) b.configs[static_cast<std::size_t>(i)] = trial_config(base, i);
 
-  unsigned workers =
-      threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
-  if (workers == 0) workers = 1;
-  if (workers > n) workers = static_cast<unsigned>(n > 0 ? n : 1);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    std::unique_ptr<Controller> controller = prototype.clone();
-    for (std::size_t i = next++; i < n; i = next++) {
+  run_parallel(n, threads, [&] {
+    return [&, controller = prototype.clone()](std::size_t i) {
       TrialResult r = run_trial(b.configs[i], *controller);
       b.truth[i] = r.truth;
       b.estimate[i] = r.estimate;
       if (i == 0) b.first = std::move(r);
       if (done != nullptr) ++*done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+    };
+  });
   return b;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bicopter/output/gnuplot.hpp"
+#include "sim/metric_fields.hpp"
 #include "sim/units.hpp"
 
 namespace sim {
@@ -78,56 +79,26 @@ std::string trace_csv(const Trace& t) {
 }
 
 nlohmann::json metrics_json(const Metrics& m) {
-  return {{"rmse_deg", number(m.rmse_deg)},
-          {"iae_deg_s", number(m.iae_deg_s)},
-          {"ise_deg2_s", number(m.ise_deg2_s)},
-          {"itae_deg_s2", number(m.itae_deg_s2)},
-          {"max_abs_error_deg", number(m.max_abs_error_deg)},
-          {"steady_state_error_deg", number(m.steady_state_error_deg)},
-          {"steady_state_error_signed_deg", number(m.steady_state_error_signed_deg)},
-          {"overshoot_pct", number(m.overshoot_pct)},
-          {"settling_time_s", number(m.settling_time_2pct_s)},
-          {"settling_time_2pct_s", number(m.settling_time_2pct_s)},
-          {"settling_time_5pct_s", number(m.settling_time_5pct_s)},
-          {"rise_time_s", number(m.rise_time_s)},
-          {"max_abs_angle_deg", number(m.max_abs_angle_deg)},
-          {"final_abs_error_deg", number(m.final_abs_error_deg)}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricField& f : kMetricFields) j[f.name] = number(m.*f.member);
+  return j;
 }
 
-nlohmann::json trial_metrics_json(const TrialResult& r, const MetricsWindow& w) {
-  nlohmann::json j = metrics_json(r.truth);
+nlohmann::json trial_metrics_json(const Metrics& truth, const Metrics& estimate,
+                                  const MetricsWindow& w) {
+  nlohmann::json j = metrics_json(truth);
   j["signal"] = "true angle (the estimate's metrics are under \"estimate\")";
-  j["estimate"] = metrics_json(r.estimate);
+  j["estimate"] = metrics_json(estimate);
   j["window"] = window_json(w);
   return j;
 }
 
 namespace {
-struct NamedField {
-  const char* name;
-  double Metrics::*field;
-};
-constexpr NamedField kFields[] = {
-    {"rmse_deg", &Metrics::rmse_deg},
-    {"iae_deg_s", &Metrics::iae_deg_s},
-    {"ise_deg2_s", &Metrics::ise_deg2_s},
-    {"itae_deg_s2", &Metrics::itae_deg_s2},
-    {"max_abs_error_deg", &Metrics::max_abs_error_deg},
-    {"steady_state_error_deg", &Metrics::steady_state_error_deg},
-    {"steady_state_error_signed_deg", &Metrics::steady_state_error_signed_deg},
-    {"overshoot_pct", &Metrics::overshoot_pct},
-    {"settling_time_s", &Metrics::settling_time_2pct_s},
-    {"settling_time_2pct_s", &Metrics::settling_time_2pct_s},
-    {"settling_time_5pct_s", &Metrics::settling_time_5pct_s},
-    {"rise_time_s", &Metrics::rise_time_s},
-    {"max_abs_angle_deg", &Metrics::max_abs_angle_deg},
-    {"final_abs_error_deg", &Metrics::final_abs_error_deg},
-};
 
 void summaries(const std::vector<Metrics>& m, nlohmann::json& mean, nlohmann::json& sd,
                nlohmann::json& count) {
-  for (const NamedField& f : kFields) {
-    const Summary s = summarise(m, f.field);
+  for (const MetricField& f : kMetricFields) {
+    const Summary s = summarise(m, f.member);
     mean[f.name] = number(s.mean);
     sd[f.name] = number(s.std);
     count[f.name] = s.count;
@@ -156,8 +127,8 @@ std::string trials_csv(const BatchResult& b) {
       "coulomb_torque_n_m,rotor1_max_thrust_n,rotor2_max_thrust_n,rotor1_tau_up_s,"
       "rotor1_start_pulse_us,rotor2_start_pulse_us,imu_dlpf_cfg,accel_offset_deg,"
       "gyro_bias_dps,vibration_g_rms,estimator_alpha";
-  for (const NamedField& f : kFields) s += std::string(",") + f.name;
-  for (const NamedField& f : kFields) s += std::string(",estimate_") + f.name;
+  for (const MetricField& f : kMetricFields) s += std::string(",") + f.name;
+  for (const MetricField& f : kMetricFields) s += std::string(",estimate_") + f.name;
   s += '\n';
   for (std::size_t i = 0; i < b.truth.size(); ++i) {
     const SimConfig& c = b.configs[i];
@@ -171,13 +142,13 @@ std::string trials_csv(const BatchResult& b) {
       s += ',';
       append_number(s, v);
     }
-    for (const NamedField& f : kFields) {
+    for (const MetricField& f : kMetricFields) {
       s += ',';
-      append_number(s, b.truth[i].*f.field);
+      append_number(s, b.truth[i].*f.member);
     }
-    for (const NamedField& f : kFields) {
+    for (const MetricField& f : kMetricFields) {
       s += ',';
-      append_number(s, b.estimate[i].*f.field);
+      append_number(s, b.estimate[i].*f.member);
     }
     s += '\n';
   }

@@ -12,7 +12,8 @@ namespace {
 ExperimentOutcome tracking(const std::string& id, double rmse_true, double rmse_est) {
   ExperimentOutcome o;
   o.spec = {id, ExperimentKind::Tracking, id};
-  o.result.metrics = {{"rmse_deg", rmse_true}, {"estimate", {{"rmse_deg", rmse_est}}}};
+  o.result.truth.rmse_deg = rmse_true;
+  o.result.estimate.rmse_deg = rmse_est;
   o.result.trace.theta_deg = {0.0, 1.0, 2.0, 3.0};
   o.result.trace.theta_est_deg = {0.3, 0.7, 2.3, 2.7};  // ±0.3° off
   return o;

@@ -92,9 +92,12 @@ bicopter::SuiteRun run(const std::string& label, const std::string& kind, double
   r.profile = label + ".toml";
   bicopter::ExperimentOutcome o;
   o.spec = bicopter::paper_suite()[1];  // track_10
-  o.result.metrics = {
-      {"rmse_deg", rmse},    {"iae_deg_s", 1.0},           {"steady_state_error_deg", 0.1},
-      {"overshoot_pct", os}, {"settling_time_s", nullptr}, {"max_abs_error_deg", 0.5}};
+  o.result.truth.rmse_deg = rmse;
+  o.result.truth.iae_deg_s = 1.0;
+  o.result.truth.steady_state_error_deg = 0.1;
+  o.result.truth.overshoot_pct = os;
+  o.result.truth.settling_time_2pct_s = std::nan("");  // undefined: counts as the worst
+  o.result.truth.max_abs_error_deg = 0.5;
   o.effort.total_variation_pct = 10.0;
   r.outcomes.push_back(o);
   return r;

@@ -9,11 +9,13 @@ namespace {
 
 using bicopter::Targets;
 
-nlohmann::json tracking(double rmse, double os, double se, double max_e) {
-  return {{"rmse_deg", rmse},
-          {"overshoot_pct", os},
-          {"steady_state_error_deg", se},
-          {"max_abs_error_deg", max_e}};
+sim::Metrics tracking(double rmse, double os, double se, double max_e) {
+  sim::Metrics m;
+  m.rmse_deg = rmse;
+  m.overshoot_pct = os;
+  m.steady_state_error_deg = se;
+  m.max_abs_error_deg = max_e;
+  return m;
 }
 
 TEST(Targets, TrackingPassesAtTheLimitsAndMissesJustBeyondEach) {
@@ -32,8 +34,8 @@ TEST(Targets, TrackingPassesAtTheLimitsAndMissesJustBeyondEach) {
 }
 
 TEST(Targets, AMissingMetricIsAMissNotAPass) {
-  nlohmann::json m = tracking(0.1, 1.0, 0.1, 0.1);
-  m["overshoot_pct"] = nullptr;  // what metrics.json holds for NaN
+  sim::Metrics m = tracking(0.1, 1.0, 0.1, 0.1);
+  m.overshoot_pct = std::nan("");  // undefined (null in metrics.json)
   const bicopter::Verdict v = bicopter::check_tracking(m, Targets{});
   EXPECT_FALSE(v.pass());
   EXPECT_FALSE(v.checks[1].pass);

@@ -12,6 +12,8 @@ set(SIM_UNIT_TESTS
   test_determinism.cpp
   test_loop_timing.cpp
   test_batch_summary.cpp
+  test_metric_fields.cpp
+  test_parallel.cpp
   test_mamdani_controller.cpp
   test_lyapunov.cpp)
 

@@ -2,15 +2,14 @@
 #include "tune/evaluate.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <thread>
 
 #include "sim/loop.hpp"
+#include "sim/metric_fields.hpp"
 #include "sim/montecarlo.hpp"
-#include "sim/output.hpp"
+#include "sim/parallel.hpp"
 #include "sim/scenario.hpp"
 #include "sim/units.hpp"
 
@@ -22,9 +21,10 @@ const double kNaN = std::nan("");
 
 MetricMap metric_map(const sim::Metrics& m) {
   MetricMap out;
-  const nlohmann::json j = sim::metrics_json(m);
-  for (auto it = j.begin(); it != j.end(); ++it)
-    out[it.key()] = it->is_number() ? it->get<double>() : kNaN;
+  for (const sim::MetricField& f : sim::kMetricFields) {
+    const double v = m.*f.member;
+    out[f.name] = std::isfinite(v) ? v : kNaN;  // as metrics.json has it: undefined is NaN
+  }
   return out;
 }
 
@@ -74,10 +74,11 @@ MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sampl
                           std::abs(t.duty_pct[1][k] - t.duty_pct[1][k - 1]));
     }
   }
-  return {
-      {"max_abs_angle_deg", max_abs},
-      {"stop_contact_s", beyond * sample_period_s},
-      {"duty_variation_pct", t.size() > 1 ? variation / static_cast<double>(t.size() - 1) : 0.0}};
+  const double values[] = {max_abs, beyond * sample_period_s,
+                           t.size() > 1 ? variation / static_cast<double>(t.size() - 1) : 0.0};
+  MetricMap out;
+  for (std::size_t i = 0; i < std::size(values); ++i) out[kTraceMetricNames[i]] = values[i];
+  return out;
 }
 
 Evaluation Evaluator::evaluate(const std::vector<double>& x) const {
@@ -115,25 +116,17 @@ Evaluation Evaluator::run(const std::string& profile,
     }
   }
 
-  std::atomic<std::size_t> next{0};
   const bool estimate = spec_.signal == Signal::Estimate;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+  sim::run_parallel(jobs.size(), threads_, [&] {
+    return [&](std::size_t i) {
       Job& j = jobs[i];
       const sim::TrialResult r = sim::run_trial(j.config, *j.controller);
       j.metrics = metric_map(estimate ? r.estimate : r.truth);
       for (auto& [k, v] : trace_metrics(r.trace, sim::rad_to_deg(j.config.plant.stop_angle_rad),
                                         j.config.loop.control_period_s))
         j.metrics[k] = v;
-    }
-  };
-  const unsigned hw = std::max(1U, std::thread::hardware_concurrency());
-  const std::size_t n_threads =
-      std::min<std::size_t>(jobs.size(), threads_ > 0 ? static_cast<std::size_t>(threads_) : hw);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < n_threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+    };
+  });
 
   // Aggregate in job order (= scenario order, trial order): independent of the threads.
   std::vector<int> counts(spec_.scenarios.size(), 0);

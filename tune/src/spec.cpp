@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "sim/metric_fields.hpp"
 #include "sim/scenario.hpp"
 #include "tune/evaluate.hpp"
 
@@ -31,21 +32,14 @@ const std::vector<std::string>& global_algorithms() {
 }
 
 const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> names = {"rmse_deg",
-                                                 "iae_deg_s",
-                                                 "ise_deg2_s",
-                                                 "itae_deg_s2",
-                                                 "max_abs_error_deg",
-                                                 "steady_state_error_deg",
-                                                 "steady_state_error_signed_deg",
-                                                 "overshoot_pct",
-                                                 "settling_time_s",
-                                                 "settling_time_2pct_s",
-                                                 "settling_time_5pct_s",
-                                                 "rise_time_s",
-                                                 "max_abs_angle_deg",
-                                                 "stop_contact_s",
-                                                 "duty_variation_pct"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const sim::MetricField& f : sim::kMetricFields) v.emplace_back(f.name);
+    for (const char* name : kTraceMetricNames) {
+      if (std::find(v.begin(), v.end(), name) == v.end()) v.emplace_back(name);
+    }
+    return v;
+  }();
   return names;
 }
 

@@ -19,7 +19,8 @@ std::string trace_csv(const Trace& t);
 /// One metrics object; NaN becomes null.
 nlohmann::json metrics_json(const Metrics& m);
 /// metrics.json of a single trial: true-angle keys at the top level, the same under "estimate".
-nlohmann::json trial_metrics_json(const TrialResult& r, const MetricsWindow& w);
+nlohmann::json trial_metrics_json(const Metrics& truth, const Metrics& estimate,
+                                  const MetricsWindow& w);
 /// metrics.json of a batch: means at the top level, "std", "estimate", "estimate_std", counts.
 nlohmann::json batch_metrics_json(const BatchResult& b, const MetricsWindow& w);
 /// trials.csv of a batch: trial index, seed, the randomised parameters and every metric.

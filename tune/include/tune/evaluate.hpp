@@ -45,7 +45,10 @@ constexpr double kFailureCost = 1e9;
 std::string override_for(const std::string& key, double value);
 
 /// The tuner's own metrics, from the trace: max |θ| [deg], time beyond the stops [s] (true
-/// angle, sampled at Ts), mean |Δduty| per period over both rotors [%].
+/// angle, sampled at Ts), mean |Δduty| per period over both rotors [%]. They sit beside
+/// sim::kMetricFields; max_abs_angle_deg replaces that table's value with the true angle's.
+constexpr const char* kTraceMetricNames[] = {"max_abs_angle_deg", "stop_contact_s",
+                                             "duty_variation_pct"};
 MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sample_period_s);
 
 class Evaluator {
