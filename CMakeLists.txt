@@ -62,11 +62,21 @@ if(BICOPTER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The revision is read once at configure time, for the program and the reports it writes
+# (re-run cmake to refresh it).
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE BICOPTER_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_result)
+if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
+  set(BICOPTER_GIT_REVISION "unknown")
+endif()
+
 add_subdirectory(output)
 add_subdirectory(sim)
 add_subdirectory(interop)
 add_subdirectory(design)
 add_subdirectory(tune)
+add_subdirectory(report)
 add_subdirectory(apps/bicopter)
 add_subdirectory(firmware)
 

@@ -13,8 +13,8 @@
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/text.hpp"
+#include "bicopter/report/exit_code.hpp"
 #include "design/design.hpp"
-#include "exit_code.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
 

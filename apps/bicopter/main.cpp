@@ -12,10 +12,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "bicopter/report/report_command.hpp"
 #include "design_command.hpp"
 #include "fis_command.hpp"
 #include "mamdani_fll_command.hpp"
-#include "report_command.hpp"
 #include "rig_command.hpp"
 #include "run_command.hpp"
 #include "sim/scenario.hpp"

@@ -10,7 +10,7 @@
 
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
-#include "exit_code.hpp"
+#include "bicopter/report/exit_code.hpp"
 #include "sim/diagnostics.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/optimise.hpp"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "estimator_section.hpp"
+#include "bicopter/report/estimator_section.hpp"
 
 namespace bicopter {
 namespace {

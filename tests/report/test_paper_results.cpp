@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "paper_results.hpp"
+#include "bicopter/report/paper_results.hpp"
+#include "bicopter/report/suite.hpp"
 #include "sim/diagnostics.hpp"
-#include "suite.hpp"
 
 namespace {
 

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "document.hpp"
-#include "report.hpp"
-#include "suite.hpp"
-#include "suite_run.hpp"
-#include "svg_chart.hpp"
+#include "bicopter/report/document.hpp"
+#include "bicopter/report/report.hpp"
+#include "bicopter/report/suite.hpp"
+#include "bicopter/report/suite_run.hpp"
+#include "bicopter/report/svg_chart.hpp"
 
 namespace {
 

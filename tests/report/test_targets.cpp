@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "targets.hpp"
+#include "bicopter/report/targets.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
-#include "document.hpp"
+#include "bicopter/report/document.hpp"
 
-#include "svg_chart.hpp"
+#include "bicopter/report/svg_chart.hpp"
 
 namespace bicopter {
 

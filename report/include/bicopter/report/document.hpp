@@ -1,9 +1,9 @@
-// document.hpp — the report as a list of blocks, rendered both to Markdown and to one
-// self-contained HTML page (figures inline as SVG), so the two can never say different things.
+// bicopter/report/document.hpp — the report as a list of blocks, rendered both to Markdown and to
+// one self-contained HTML page (figures inline as SVG), so the two can never say different things.
 //
 // Text may hold Markdown links [label](href) and **bold**; both renderers understand them.
-#ifndef BICOPTER_DOCUMENT_HPP
-#define BICOPTER_DOCUMENT_HPP
+#ifndef BICOPTER_REPORT_DOCUMENT_HPP
+#define BICOPTER_REPORT_DOCUMENT_HPP
 
 #include <string>
 #include <vector>
@@ -42,4 +42,4 @@ std::string inline_html(const std::string& text);
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_DOCUMENT_HPP
+#endif  // BICOPTER_REPORT_DOCUMENT_HPP

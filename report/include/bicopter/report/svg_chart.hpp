@@ -1,7 +1,7 @@
-// svg_chart.hpp — small line charts as standalone SVG text, so the report needs no plotting tool
-// and its HTML embeds every figure inline (no external files to render).
-#ifndef BICOPTER_SVG_CHART_HPP
-#define BICOPTER_SVG_CHART_HPP
+// bicopter/report/svg_chart.hpp — small line charts as standalone SVG text, so the report needs no
+// plotting tool and its HTML embeds every figure inline (no external files to render).
+#ifndef BICOPTER_REPORT_SVG_CHART_HPP
+#define BICOPTER_REPORT_SVG_CHART_HPP
 
 #include <string>
 #include <vector>
@@ -29,4 +29,4 @@ std::string escape_xml(const std::string& s);
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_SVG_CHART_HPP
+#endif  // BICOPTER_REPORT_SVG_CHART_HPP

@@ -1,4 +1,4 @@
-#include "design_section.hpp"
+#include "bicopter/report/design_section.hpp"
 
 #include <cstdio>
 #include <filesystem>

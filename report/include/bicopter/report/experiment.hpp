@@ -1,8 +1,8 @@
-// experiment.hpp — one scenario (or its Monte Carlo batch) run in-process, and the run
-// directory `bicopter run` writes for it (trace.csv, metrics.json, manifest.json, plots).
+// bicopter/report/experiment.hpp — one scenario (or its Monte Carlo batch) run in-process, and the
+// run directory `bicopter run` writes for it (trace.csv, metrics.json, manifest.json, plots).
 // Shared by `run`, `reproduce` and `compare` so all three write the same files.
-#ifndef BICOPTER_EXPERIMENT_HPP
-#define BICOPTER_EXPERIMENT_HPP
+#ifndef BICOPTER_REPORT_EXPERIMENT_HPP
+#define BICOPTER_REPORT_EXPERIMENT_HPP
 
 #include <atomic>
 #include <string>
@@ -53,4 +53,4 @@ bool write_run_files(const std::string& dir, const sim::Scenario& s, const Exper
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_EXPERIMENT_HPP
+#endif  // BICOPTER_REPORT_EXPERIMENT_HPP

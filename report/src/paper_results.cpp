@@ -1,4 +1,4 @@
-#include "paper_results.hpp"
+#include "bicopter/report/paper_results.hpp"
 
 #include <cstdio>
 #include <filesystem>

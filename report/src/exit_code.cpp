@@ -1,4 +1,4 @@
-#include "exit_code.hpp"
+#include "bicopter/report/exit_code.hpp"
 
 #include <cstdio>
 

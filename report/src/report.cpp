@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "bicopter/report/report.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <limits>
 
+#include "bicopter/report/svg_chart.hpp"
 #include "sim/metric_fields.hpp"
-#include "svg_chart.hpp"
 
 namespace bicopter {
 

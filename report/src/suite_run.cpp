@@ -1,4 +1,4 @@
-#include "suite_run.hpp"
+#include "bicopter/report/suite_run.hpp"
 
 #include <algorithm>
 #include <chrono>

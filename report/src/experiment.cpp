@@ -1,4 +1,4 @@
-#include "experiment.hpp"
+#include "bicopter/report/experiment.hpp"
 
 #include <chrono>
 

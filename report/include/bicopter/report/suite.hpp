@@ -1,7 +1,7 @@
-// suite.hpp — the paper's experiments, in report order: the one list `reproduce` and `compare`
-// both run (each entry is a scenario file in scenarios/).
-#ifndef BICOPTER_SUITE_HPP
-#define BICOPTER_SUITE_HPP
+// bicopter/report/suite.hpp — the paper's experiments, in report order: the one list `reproduce`
+// and `compare` both run (each entry is a scenario file in scenarios/).
+#ifndef BICOPTER_REPORT_SUITE_HPP
+#define BICOPTER_REPORT_SUITE_HPP
 
 #include <string>
 #include <vector>
@@ -28,4 +28,4 @@ const char* to_string(ExperimentKind k) noexcept;
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_SUITE_HPP
+#endif  // BICOPTER_REPORT_SUITE_HPP

@@ -1,4 +1,4 @@
-#include "estimator_section.hpp"
+#include "bicopter/report/estimator_section.hpp"
 
 #include <cmath>
 #include <cstdio>

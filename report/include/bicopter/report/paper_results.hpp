@@ -1,14 +1,14 @@
-// paper_results.hpp — the paper's reported numbers and the project's targets, read from
-// data/paper_results.toml (one source note per number; see that file's header).
-#ifndef BICOPTER_PAPER_RESULTS_HPP
-#define BICOPTER_PAPER_RESULTS_HPP
+// bicopter/report/paper_results.hpp — the paper's reported numbers and the project's targets, read
+// from data/paper_results.toml (one source note per number; see that file's header).
+#ifndef BICOPTER_REPORT_PAPER_RESULTS_HPP
+#define BICOPTER_REPORT_PAPER_RESULTS_HPP
 
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "targets.hpp"
+#include "bicopter/report/targets.hpp"
 
 namespace bicopter {
 
@@ -45,4 +45,4 @@ PaperResults load_paper_results(const std::string& path);
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_PAPER_RESULTS_HPP
+#endif  // BICOPTER_REPORT_PAPER_RESULTS_HPP

@@ -1,9 +1,9 @@
-// suite_run.hpp — one controller through the whole suite: load every scenario under its profile
-// (all input checked before anything runs), run them, and judge each run against the targets.
-// Also the two comparison figures that are not in metrics.json: control effort and the
+// bicopter/report/suite_run.hpp — one controller through the whole suite: load every scenario under
+// its profile (all input checked before anything runs), run them, and judge each run against the
+// targets. Also the two comparison figures that are not in metrics.json: control effort and the
 // measured cost of one controller update.
-#ifndef BICOPTER_SUITE_RUN_HPP
-#define BICOPTER_SUITE_RUN_HPP
+#ifndef BICOPTER_REPORT_SUITE_RUN_HPP
+#define BICOPTER_REPORT_SUITE_RUN_HPP
 
 #include <functional>
 #include <memory>
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment.hpp"
-#include "suite.hpp"
-#include "targets.hpp"
+#include "bicopter/report/experiment.hpp"
+#include "bicopter/report/suite.hpp"
+#include "bicopter/report/targets.hpp"
 
 namespace bicopter {
 
@@ -71,4 +71,4 @@ SuiteRun run_suite(const LoadedController& c, const Targets& targets, int thread
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_SUITE_RUN_HPP
+#endif  // BICOPTER_REPORT_SUITE_RUN_HPP

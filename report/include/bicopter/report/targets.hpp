@@ -1,4 +1,5 @@
-// targets.hpp — pass/miss of a run against the project's targets, computed from the numbers.
+// bicopter/report/targets.hpp — pass/miss of a run against the project's targets, computed from the
+// numbers.
 //
 //   tracking     true-angle RMSE, overshoot, |SE| and max |e| each at most its target
 //   robustness   max |θd − θ| from the first disturbance on at most the target, and after every
@@ -6,8 +7,8 @@
 //                before the next disturbance (or the end of the run)
 //   Monte Carlo  every trial stable: |θ| stayed below the hard stop and the final |e| < limit
 // A missing (null/NaN) metric is a miss, never a pass.
-#ifndef BICOPTER_TARGETS_HPP
-#define BICOPTER_TARGETS_HPP
+#ifndef BICOPTER_REPORT_TARGETS_HPP
+#define BICOPTER_REPORT_TARGETS_HPP
 
 #include <string>
 #include <vector>
@@ -63,4 +64,4 @@ Verdict check_monte_carlo(const StabilityCount& c);
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_TARGETS_HPP
+#endif  // BICOPTER_REPORT_TARGETS_HPP

@@ -1,4 +1,4 @@
-#include "targets.hpp"
+#include "bicopter/report/targets.hpp"
 
 #include <algorithm>
 #include <cmath>

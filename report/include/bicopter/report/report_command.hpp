@@ -1,7 +1,7 @@
-// report_command.hpp — `bicopter reproduce` (the paper's experiments, one report) and
-// `bicopter compare` (every controller on the same experiments), both written atomically.
-#ifndef BICOPTER_REPORT_COMMAND_HPP
-#define BICOPTER_REPORT_COMMAND_HPP
+// bicopter/report/report_command.hpp — `bicopter reproduce` (the paper's experiments, one report)
+// and `bicopter compare` (every controller on the same experiments), both written atomically.
+#ifndef BICOPTER_REPORT_REPORT_COMMAND_HPP
+#define BICOPTER_REPORT_REPORT_COMMAND_HPP
 
 #include <string>
 #include <vector>
@@ -29,4 +29,4 @@ int compare_command(const ReportOptions& options);
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_REPORT_COMMAND_HPP
+#endif  // BICOPTER_REPORT_REPORT_COMMAND_HPP

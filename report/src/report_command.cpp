@@ -1,4 +1,4 @@
-#include "report_command.hpp"
+#include "bicopter/report/report_command.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,10 +10,10 @@
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
-#include "design_section.hpp"
-#include "estimator_section.hpp"
-#include "exit_code.hpp"
-#include "report.hpp"
+#include "bicopter/report/design_section.hpp"
+#include "bicopter/report/estimator_section.hpp"
+#include "bicopter/report/exit_code.hpp"
+#include "bicopter/report/report.hpp"
 #include "sim/diagnostics.hpp"
 
 namespace bicopter {

@@ -1,12 +1,12 @@
-// design_section.hpp — the report's section on the controller's design (the paper's Figures
-// 8–10): when the TSK model `<name>.toml` has its design file `<name>.design.toml` beside it,
-// the design is rerun and its membership layout and control curves are shown with the gaps.
-#ifndef BICOPTER_DESIGN_SECTION_HPP
-#define BICOPTER_DESIGN_SECTION_HPP
+// bicopter/report/design_section.hpp — the report's section on the controller's design (the paper's
+// Figures 8–10): when the TSK model `<name>.toml` has its design file `<name>.design.toml` beside
+// it, the design is rerun and its membership layout and control curves are shown with the gaps.
+#ifndef BICOPTER_REPORT_DESIGN_SECTION_HPP
+#define BICOPTER_REPORT_DESIGN_SECTION_HPP
 
 #include <string>
 
-#include "document.hpp"
+#include "bicopter/report/document.hpp"
 
 namespace bicopter {
 
@@ -20,4 +20,4 @@ bool add_design_section(Document& doc, const std::string& design_file,
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_DESIGN_SECTION_HPP
+#endif  // BICOPTER_REPORT_DESIGN_SECTION_HPP

@@ -1,19 +1,20 @@
-// report.hpp — the reproduce report and the comparison, as Documents plus summary JSON.
+// bicopter/report/report.hpp — the reproduce report and the comparison, as Documents plus summary
+// JSON.
 //
 // Run directories: the reference controller's runs live in <out>/<id>/; every compared
 // controller's runs in <out>/compare/<label>/<id>/ (the reference's comparison entries point
 // at its own <id>/ directories when `reproduce` wrote them). Figures go to <out>/figures/.
-#ifndef BICOPTER_REPORT_HPP
-#define BICOPTER_REPORT_HPP
+#ifndef BICOPTER_REPORT_REPORT_HPP
+#define BICOPTER_REPORT_REPORT_HPP
 
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "document.hpp"
-#include "paper_results.hpp"
-#include "suite_run.hpp"
+#include "bicopter/report/document.hpp"
+#include "bicopter/report/paper_results.hpp"
+#include "bicopter/report/suite_run.hpp"
 
 namespace bicopter {
 
@@ -49,4 +50,4 @@ std::string host_cpu();
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_REPORT_HPP
+#endif  // BICOPTER_REPORT_REPORT_HPP

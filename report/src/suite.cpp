@@ -1,4 +1,4 @@
-#include "suite.hpp"
+#include "bicopter/report/suite.hpp"
 
 #include <algorithm>
 #include <stdexcept>

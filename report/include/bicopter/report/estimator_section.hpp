@@ -1,14 +1,15 @@
-// estimator_section.hpp — the report's "what limits the true-angle figures" section: how far
-// the estimate the controller sees is from the true angle, and the same tracking cases rerun
-// with a bias-estimating Kalman filter (a sensitivity study; the defaults stay as they are).
-#ifndef BICOPTER_ESTIMATOR_SECTION_HPP
-#define BICOPTER_ESTIMATOR_SECTION_HPP
+// bicopter/report/estimator_section.hpp — the report's "what limits the true-angle figures"
+// section: how far the estimate the controller sees is from the true angle, and the same tracking
+// cases rerun with a bias-estimating Kalman filter (a sensitivity study; the defaults stay as they
+// are).
+#ifndef BICOPTER_REPORT_ESTIMATOR_SECTION_HPP
+#define BICOPTER_REPORT_ESTIMATOR_SECTION_HPP
 
 #include <string>
 #include <vector>
 
-#include "document.hpp"
-#include "suite_run.hpp"
+#include "bicopter/report/document.hpp"
+#include "bicopter/report/suite_run.hpp"
 
 namespace bicopter {
 
@@ -24,4 +25,4 @@ void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& 
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_ESTIMATOR_SECTION_HPP
+#endif  // BICOPTER_REPORT_ESTIMATOR_SECTION_HPP
