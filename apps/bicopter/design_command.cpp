@@ -140,9 +140,9 @@ int run(const DesignOptions& o) {
 
 }  // namespace
 
-CLI::App* add_design_command(CLI::App& app, int& exit_code) {
+Command register_design(CLI::App& parent) {
   auto o = std::make_shared<DesignOptions>();
-  CLI::App* cmd = app.add_subcommand(
+  CLI::App* cmd = parent.add_subcommand(
       "design",
       "Design a TSK model from a membership layout and per-rotor control curves (the paper's "
       "control-curve method): compute the consequents (local rule or least squares), report "
@@ -158,6 +158,5 @@ CLI::App* add_design_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--fit", o->fit, "override the design file's fit")
       ->check(CLI::IsMember({"local", "least_squares"}));
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
-  cmd->callback([o, &exit_code] { exit_code = run(*o); });
-  return cmd;
+  return {cmd, [o] { return run(*o); }};
 }

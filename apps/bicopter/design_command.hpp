@@ -2,9 +2,8 @@
 #ifndef BICOPTER_DESIGN_COMMAND_HPP
 #define BICOPTER_DESIGN_COMMAND_HPP
 
-#include <CLI/CLI.hpp>
+#include "command.hpp"
 
-/// Adds the `design` subcommand; it runs from its callback and sets `exit_code`.
-CLI::App* add_design_command(CLI::App& app, int& exit_code);
+Command register_design(CLI::App& parent);
 
 #endif  // BICOPTER_DESIGN_COMMAND_HPP

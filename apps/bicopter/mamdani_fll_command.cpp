@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <memory>
 
 #include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
@@ -17,6 +18,19 @@ bicopter::interop::MamdaniNames mamdani_fll_names() {
     }
   }
   return n;
+}
+
+Command register_mamdani_fll(CLI::App& parent) {
+  auto fll = std::make_shared<MamdaniFllOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "mamdani-fll",
+      "Write the scenario's Mamdani controller (controller.kind = \"mamdani\") as a fuzzylite "
+      "FLL file, to standard output or --out.");
+  cmd->add_option("scenario", fll->scenario, "scenario file (TOML)")->required();
+  cmd->add_option("--set", fll->overrides, "override a scenario key (as for run)")
+      ->allow_extra_args(false);
+  cmd->add_option("--out", fll->out, "FLL file to write (default: standard output)");
+  return {cmd, [fll] { return mamdani_fll_command(*fll); }};
 }
 
 int mamdani_fll_command(const MamdaniFllOptions& options) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bicopter/interop/mamdani_fll.hpp"
+#include "command.hpp"
 #include "sim/mamdani_controller.hpp"
 
 struct MamdaniFllOptions {
@@ -16,6 +17,8 @@ struct MamdaniFllOptions {
 
 /// The names the FLL file uses: inputs e, de [deg/s], output u [µs], terms NVB … PVB.
 bicopter::interop::MamdaniNames mamdani_fll_names();
+
+Command register_mamdani_fll(CLI::App& parent);
 
 /// Returns the process exit code (0 ok, 2 bad input, 1 internal failure).
 int mamdani_fll_command(const MamdaniFllOptions& options);

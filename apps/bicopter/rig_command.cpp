@@ -165,7 +165,9 @@ double seconds_between(Clock::time_point a, Clock::time_point b) {
 
 }  // namespace
 
-CLI::App* add_rig_command(CLI::App& parent, RigOptions& o) {
+Command register_rig(CLI::App& parent) {
+  auto options = std::make_shared<RigOptions>();
+  RigOptions& o = *options;
   CLI::App* rig = parent.add_subcommand(
       "rig",
       "Talk to the rig firmware over a serial port: log its telemetry to CSV, show it live, "
@@ -201,7 +203,7 @@ CLI::App* add_rig_command(CLI::App& parent, RigOptions& o) {
   rig->add_option("--duration", o.duration_s, "stop after this many seconds (default: Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
   rig->add_flag("--quiet", o.quiet, "no live status and no acknowledgement lines");
-  return rig;
+  return {rig, [options] { return rig_command(*options); }};
 }
 
 int rig_command(const RigOptions& o) {

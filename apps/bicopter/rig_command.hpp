@@ -8,9 +8,9 @@
 #ifndef BICOPTER_RIG_COMMAND_HPP
 #define BICOPTER_RIG_COMMAND_HPP
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+#include "command.hpp"
 
 namespace bicopter {
 
@@ -25,8 +25,7 @@ struct RigOptions {
   bool quiet = false;
 };
 
-/// Registers `rig` under `parent`; the options are filled during parsing.
-CLI::App* add_rig_command(CLI::App& parent, RigOptions& options);
+Command register_rig(CLI::App& parent);
 
 /// Runs the session. Exit code: 0 done, 1 the port cannot be opened or fails, 2 bad input.
 int rig_command(const RigOptions& options);

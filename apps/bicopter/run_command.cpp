@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "bicopter/output/directory_output.hpp"
@@ -44,6 +45,33 @@ void print_metrics(const char* signal, const sim::Metrics& m) {
 }
 
 }  // namespace
+
+Command register_run(CLI::App& parent) {
+  auto run = std::make_shared<RunOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "run",
+      "Run one scenario (or its Monte Carlo batch) and write trace.csv, metrics.json, "
+      "manifest.json and plots into the output directory, atomically.");
+  cmd->add_option("scenario", run->scenario, "scenario file (TOML), e.g. scenarios/track_10.toml")
+      ->required();
+  cmd->add_option("--controller", run->profiles,
+                  "controller profile: a TOML file of [controller...] tables, e.g. "
+                  "controllers/pid.toml (repeatable; applied before --set)");
+  cmd->add_option("--set", run->overrides,
+                  "override a scenario key, e.g. --set plant.inertia_kg_m2=0.02 "
+                  "(value in TOML syntax; repeatable; see `bicopter keys`)")
+      ->allow_extra_args(false);
+  cmd->add_option("--out", run->out_dir,
+                  "output directory (default runs/<scenario name>); "
+                  "replaced only when the run is complete");
+  cmd->add_option("--threads", run->threads, "worker threads for Monte Carlo (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag_callback(
+      "--no-plots", [run] { run->plots = false; }, "do not run gnuplot");
+  cmd->add_flag("--quiet", run->quiet, "no progress or summary");
+
+  return {cmd, [run] { return run_command(*run); }};
+}
 
 int run_command(const RunOptions& o) {
   bicopter::output::stop_on_signals();

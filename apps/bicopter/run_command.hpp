@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "command.hpp"
+
 struct RunOptions {
   std::string scenario;
   std::vector<std::string> profiles;  ///< controller profiles, applied before the overrides
@@ -14,6 +16,8 @@ struct RunOptions {
   bool plots = true;
   bool quiet = false;
 };
+
+Command register_run(CLI::App& parent);
 
 /// Returns the process exit code (0 ok, 2 bad input, 1 internal failure).
 int run_command(const RunOptions& options);

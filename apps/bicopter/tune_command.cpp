@@ -159,7 +159,7 @@ void tune_command(const TuneOptions& o) {
 
 }  // namespace
 
-CLI::App* add_tune_command(CLI::App& parent) {
+Command register_tune(CLI::App& parent) {
   auto o = std::make_shared<TuneOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "tune",
@@ -181,5 +181,5 @@ CLI::App* add_tune_command(CLI::App& parent) {
       "--evaluate", o->evaluate,
       "only print the cost of the start profile (or --start), per scenario; write nothing");
   cmd->callback([o] { tune_command(*o); });
-  return cmd;
+  return {cmd, ran_during_parsing};
 }

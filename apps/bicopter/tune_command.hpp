@@ -6,9 +6,8 @@
 #ifndef BICOPTER_TUNE_COMMAND_HPP
 #define BICOPTER_TUNE_COMMAND_HPP
 
-#include <CLI/CLI.hpp>
+#include "command.hpp"
 
-/// Registers `tune` under `parent` and returns it.
-CLI::App* add_tune_command(CLI::App& parent);
+Command register_tune(CLI::App& parent);
 
 #endif  // BICOPTER_TUNE_COMMAND_HPP
