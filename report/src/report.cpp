@@ -19,18 +19,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct MetricRow {
   const char* key;  ///< the metric's name in sim::kMetricFields
   const char* label;
+  const char* short_label;  ///< in the comparison's table and sentences
   const char* unit;
   const char* format;
 };
 
 // The paper's metrics, in the order of its Table 9 plus the maximum error.
 constexpr MetricRow kRows[] = {
-    {"rmse_deg", "RMSE", "°", "%.4f"},
-    {"iae_deg_s", "IAE", "°·s", "%.4f"},
-    {"steady_state_error_deg", "SE", "°", "%.4f"},
-    {"overshoot_pct", "OS", "%", "%.3f"},
-    {"settling_time_s", "ST (2 %)", "s", "%.3f"},
-    {"max_abs_error_deg", "max |e|", "°", "%.4f"},
+    {"rmse_deg", "RMSE", "RMSE", "°", "%.4f"},
+    {"iae_deg_s", "IAE", "IAE", "°·s", "%.4f"},
+    {"steady_state_error_deg", "SE", "SE", "°", "%.4f"},
+    {"overshoot_pct", "OS", "OS", "%", "%.3f"},
+    {"settling_time_s", "ST (2 %)", "ST", "s", "%.3f"},
+    {"max_abs_error_deg", "max |e|", "max |e|", "°", "%.4f"},
 };
 
 std::string fmt(const char* f, double v) {
@@ -85,9 +86,6 @@ std::string links(const ExperimentOutcome& o, const std::string& dir) {
   if (o.result.trials > 0) s += ", [trials.csv](" + dir + "/trials.csv)";
   return s + ".";
 }
-
-const char* const kCompareMetrics[] = {"rmse_deg",      "iae_deg_s",       "steady_state_error_deg",
-                                       "overshoot_pct", "settling_time_s", "max_abs_error_deg"};
 
 }  // namespace
 
@@ -228,15 +226,17 @@ double stable_pct(const ExperimentOutcome& o, const char*) {
                                                 : kNaN;
 }
 
-const Scored kScored[] = {
-    {"RMSE", "°", "%.4f", from_metrics, "rmse_deg"},
-    {"IAE", "°·s", "%.4f", from_metrics, "iae_deg_s"},
-    {"SE", "°", "%.4f", from_metrics, "steady_state_error_deg"},
-    {"OS", "%", "%.3f", from_metrics, "overshoot_pct"},
-    {"ST", "s", "%.3f", from_metrics, "settling_time_s"},
-    {"max |e|", "°", "%.4f", from_metrics, "max_abs_error_deg"},
-    {"effort (Σ|Δu|)", "%", "%.1f", from_effort, ""},
-};
+// The paper's metrics (kRows) and the control effort.
+const std::vector<Scored>& scored() {
+  static const std::vector<Scored> all = [] {
+    std::vector<Scored> v;
+    for (const MetricRow& m : kRows)
+      v.push_back({m.short_label, m.unit, m.format, from_metrics, m.key});
+    v.push_back({"effort (Σ|Δu|)", "%", "%.1f", from_effort, ""});
+    return v;
+  }();
+  return all;
+}
 
 double worst_if_missing(double v) { return std::isfinite(v) ? v : kInf; }
 
@@ -286,7 +286,7 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
         "mean RMSE", "°", "%.4f", metric(*mine, "rmse_deg"),
         [](const ExperimentOutcome& o) { return metric(o, "rmse_deg"); }, false);
   } else {
-    for (const Scored& s : kScored) {
+    for (const Scored& s : scored()) {
       judge(
           s.name, s.unit, s.format, s.get(*mine, s.key),
           [&s](const ExperimentOutcome& o) { return s.get(o, s.key); }, false);
@@ -347,7 +347,7 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
                   runs[cheapest].label + ").");
   }
   std::vector<std::string> header = {"controller"};
-  for (const Scored& s : kScored) header.push_back(std::string(s.name) + " [" + s.unit + "]");
+  for (const Scored& s : scored()) header.push_back(std::string(s.name) + " [" + s.unit + "]");
   header.push_back("cost [ns/update]");
   header.push_back("run");
   for (const ExperimentOutcome& ro : runs[reference].outcomes) {
@@ -359,7 +359,7 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
       const ExperimentOutcome* o = runs[i].find(id);
       if (o == nullptr) continue;
       std::vector<std::string> row = {runs[i].label};
-      for (const Scored& s : kScored) row.push_back(fmt(s.format, s.get(*o, s.key)));
+      for (const Scored& s : scored()) row.push_back(fmt(s.format, s.get(*o, s.key)));
       row.push_back(fmt("%.0f", runs[i].update_ns));
       const std::string dir = run_dir(runs[i], id, reproduce_layout && i == reference);
       row.push_back("[" + dir + "](" + dir + "/metrics.json)");
@@ -498,9 +498,9 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
         {"timed_on", r.timed_on}};
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
-      for (const char* k : kCompareMetrics) {
-        const double v = metric(o, k);
-        e[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+      for (const MetricRow& m : kRows) {
+        const double v = metric(o, m.key);
+        e[m.key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
       }
       e["effort_total_variation_pct"] = o.effort.total_variation_pct;
       e["effort_rms_differential_pct"] = o.effort.rms_differential_pct;
