@@ -5,13 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
-#include "exit_code.hpp"
-#include "experiment.hpp"
+#include "bicopter/report/exit_code.hpp"
+#include "bicopter/report/experiment.hpp"
 #include "sim/diagnostics.hpp"
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
@@ -34,23 +35,43 @@ void show_progress(const std::atomic<int>& done, int total, const std::atomic<bo
   std::fprintf(stderr, "\r  trials %d/%d\n", done.load(), total);
 }
 
-void print_summary(const nlohmann::json& m, const std::string& dir) {
-  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
+// One line per signal; a batch prints its means.
+void print_metrics(const char* signal, const sim::Metrics& m) {
   std::printf(
-      "true angle: RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
+      "%-11s RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
       "ST(2%%) %.3f s\n",
-      num(m["rmse_deg"]), num(m["iae_deg_s"]), num(m["max_abs_error_deg"]),
-      num(m["steady_state_error_deg"]), num(m["overshoot_pct"]), num(m["settling_time_s"]));
-  const nlohmann::json& e = m["estimate"];
-  std::printf(
-      "estimate:   RMSE %.4f deg, IAE %.4f deg*s, max|e| %.4f deg, SE %.4f deg, OS %.3f %%, "
-      "ST(2%%) %.3f s\n",
-      num(e["rmse_deg"]), num(e["iae_deg_s"]), num(e["max_abs_error_deg"]),
-      num(e["steady_state_error_deg"]), num(e["overshoot_pct"]), num(e["settling_time_s"]));
-  std::printf("written to %s\n", dir.c_str());
+      signal, m.rmse_deg, m.iae_deg_s, m.max_abs_error_deg, m.steady_state_error_deg,
+      m.overshoot_pct, m.settling_time_2pct_s);
 }
 
 }  // namespace
+
+Command register_run(CLI::App& parent) {
+  auto run = std::make_shared<RunOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "run",
+      "Run one scenario (or its Monte Carlo batch) and write trace.csv, metrics.json, "
+      "manifest.json and plots into the output directory, atomically.");
+  cmd->add_option("scenario", run->scenario, "scenario file (TOML), e.g. scenarios/track_10.toml")
+      ->required();
+  cmd->add_option("--controller", run->profiles,
+                  "controller profile: a TOML file of [controller...] tables, e.g. "
+                  "controllers/pid.toml (repeatable; applied before --set)");
+  cmd->add_option("--set", run->overrides,
+                  "override a scenario key, e.g. --set plant.inertia_kg_m2=0.02 "
+                  "(value in TOML syntax; repeatable; see `bicopter keys`)")
+      ->allow_extra_args(false);
+  cmd->add_option("--out", run->out_dir,
+                  "output directory (default runs/<scenario name>); "
+                  "replaced only when the run is complete");
+  cmd->add_option("--threads", run->threads, "worker threads for Monte Carlo (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag_callback(
+      "--no-plots", [run] { run->plots = false; }, "do not run gnuplot");
+  cmd->add_flag("--quiet", run->quiet, "no progress or summary");
+
+  return {cmd, [run] { return run_command(*run); }};
+}
 
 int run_command(const RunOptions& o) {
   bicopter::output::stop_on_signals();
@@ -85,6 +106,10 @@ int run_command(const RunOptions& o) {
     if (!bicopter::write_run_files(dir.path(), s, r, {o.profiles, o.overrides}, o.plots, message))
       std::fprintf(stderr, "warning: %s\n", message.c_str());
     dir.commit();
-    if (!o.quiet) print_summary(r.metrics, out);
+    if (!o.quiet) {
+      print_metrics("true angle:", r.truth);
+      print_metrics("estimate:", r.estimate);
+      std::printf("written to %s\n", out.c_str());
+    }
   });
 }

@@ -1,4 +1,5 @@
-// targets.hpp — pass/miss of a run against the project's targets, computed from the numbers.
+// bicopter/report/targets.hpp — pass/miss of a run against the project's targets, computed from the
+// numbers.
 //
 //   tracking     true-angle RMSE, overshoot, |SE| and max |e| each at most its target
 //   robustness   max |θd − θ| from the first disturbance on at most the target, and after every
@@ -6,13 +7,11 @@
 //                before the next disturbance (or the end of the run)
 //   Monte Carlo  every trial stable: |θ| stayed below the hard stop and the final |e| < limit
 // A missing (null/NaN) metric is a miss, never a pass.
-#ifndef BICOPTER_TARGETS_HPP
-#define BICOPTER_TARGETS_HPP
+#ifndef BICOPTER_REPORT_TARGETS_HPP
+#define BICOPTER_REPORT_TARGETS_HPP
 
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/disturbance.hpp"
 #include "sim/metrics.hpp"
@@ -43,8 +42,8 @@ struct Verdict {
   std::string summary() const;  ///< "pass" or "miss: <failed criteria>"
 };
 
-/// From a metrics.json object (true-angle keys at the top level).
-Verdict check_tracking(const nlohmann::json& metrics, const Targets& t);
+/// From the true angle's metrics.
+Verdict check_tracking(const sim::Metrics& truth, const Targets& t);
 
 /// The start and end of every disturbance event (forced rotors, torque impulses) in [0, end).
 struct Event {
@@ -65,4 +64,4 @@ Verdict check_monte_carlo(const StabilityCount& c);
 
 }  // namespace bicopter
 
-#endif  // BICOPTER_TARGETS_HPP
+#endif  // BICOPTER_REPORT_TARGETS_HPP

@@ -1,4 +1,4 @@
-#include "report_command.hpp"
+#include "bicopter/report/report_command.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,10 +10,10 @@
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
-#include "design_section.hpp"
-#include "estimator_section.hpp"
-#include "exit_code.hpp"
-#include "report.hpp"
+#include "bicopter/report/design_section.hpp"
+#include "bicopter/report/estimator_section.hpp"
+#include "bicopter/report/exit_code.hpp"
+#include "bicopter/report/report.hpp"
 #include "sim/diagnostics.hpp"
 
 namespace bicopter {
@@ -157,11 +157,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double number_at(const nlohmann::json& j, const char* key) {
-  const auto it = j.find(key);
-  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
-}
-
 std::string fixed(double v, const char* f) {
   char buf[32];
   std::snprintf(buf, sizeof buf, f, v);
@@ -253,8 +248,8 @@ int reproduce_command(const ReportOptions& o) {
     if (!o.quiet) {
       for (const ExperimentOutcome& e : main.outcomes) {
         std::printf("%-20s RMSE %s deg  max|e| %s deg  %s\n", e.spec.id.c_str(),
-                    fixed(number_at(e.result.metrics, "rmse_deg"), "%.4f").c_str(),
-                    fixed(number_at(e.result.metrics, "max_abs_error_deg"), "%.4f").c_str(),
+                    fixed(e.result.truth.rmse_deg, "%.4f").c_str(),
+                    fixed(e.result.truth.max_abs_error_deg, "%.4f").c_str(),
                     e.verdict.checks.empty() ? "no target" : e.verdict.summary().c_str());
       }
       std::printf("report: %s/report.html, %s/report.md (%.1f s)\n", out.c_str(), out.c_str(),
