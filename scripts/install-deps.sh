@@ -15,9 +15,14 @@ packages=(
   libtomlplusplus-dev libeigen3-dev nlohmann-json3-dev libcli11-dev gnuplot-nox jq
   # the tuner (bicopter tune)
   libnlopt-cxx-dev
-  # the report's HTML check (headless rendering)
+  # the report's HTML check (headless rendering); the station's tests drive it too
   chromium
+  # bicopter station: the web server
+  libcpp-httplib-dev
 )
+# The station's page fetches uPlot from the npm registry at build time (web/package-lock.json).
+# Debian's nodejs and npm, unless a Node.js with its own npm is already installed.
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -7,6 +7,7 @@
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 //   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
 //   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
+//   bicopter station [--port D | --sil] [RUN...] the ground station in the browser (station/)
 //   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
 //   bicopter tune SPEC [--out PROFILE] ...      tune a controller profile (docs/tuning.md)
 #include <CLI/CLI.hpp>
@@ -17,6 +18,9 @@
 #include "mamdani_fll_command.hpp"
 #include "report_command.hpp"
 #include "rig_command.hpp"
+#if BICOPTER_HAS_STATION
+#include "station/station_command.hpp"
+#endif
 #include "run_command.hpp"
 #include "sim/scenario.hpp"
 #include "tune_command.hpp"
@@ -118,6 +122,10 @@ int main(int argc, char** argv) {
   CLI::App* design_cmd = add_design_command(app, design_exit);
   bicopter::RigOptions rig;
   CLI::App* rig_cmd = bicopter::add_rig_command(app, rig);
+#if BICOPTER_HAS_STATION
+  bicopter::StationOptions station;
+  CLI::App* station_cmd = bicopter::add_station_command(app, station);
+#endif
   MamdaniFllOptions fll;
   CLI::App* fll_cmd = app.add_subcommand(
       "mamdani-fll",
@@ -149,6 +157,9 @@ int main(int argc, char** argv) {
   if (fis_cmd->parsed() || tune_cmd->parsed()) return 0;  // they ran during parsing
   if (design_cmd->parsed()) return design_exit;
   if (rig_cmd->parsed()) return bicopter::rig_command(rig);
+#if BICOPTER_HAS_STATION
+  if (station_cmd->parsed()) return bicopter::station_command(station);
+#endif
   if (fll_cmd->parsed()) return mamdani_fll_command(fll);
   return run_command(run);
 }
