@@ -37,6 +37,7 @@ add_subdirectory(baselines)  # PID, LQR and pole-placement baselines
 add_subdirectory(tune)       # bicopter tune (NLopt)
 add_subdirectory(report)     # reproduce and compare
 add_subdirectory(output)     # the output layer, destinations and signals
+add_subdirectory(station)    # bicopter station, the ground station in the browser
 
 # The Arduino example, compiled on the host against a small Arduino stand-in.
 add_executable(tsk_sketch_tests arduino/test_sketches.cpp)

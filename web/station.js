@@ -235,6 +235,7 @@ function drawReplay() {
     c.setData(data);
     replayCharts.push(c);
   }
+  station.replayCharts = replayCharts;
   station.replay.points = points;
   station.replay.traces = traces.length;
   return performance.now() - t0;

@@ -1,0 +1,38 @@
+# bicopter station: the request guard (unit) and the page in headless Chromium against the
+# SIL rig (integration; playwright-core from the build's `npm ci` drives /usr/bin/chromium).
+if(NOT TARGET bicopter_station)
+  return()
+endif()
+
+add_executable(station_tests test_request_guard.cpp test_event_stream.cpp
+                             "${PROJECT_SOURCE_DIR}/apps/bicopter/serial_port.cpp")
+target_link_libraries(station_tests PRIVATE bicopter_station project_warnings GTest::gtest_main)
+gtest_discover_tests(station_tests TEST_PREFIX "station." PROPERTIES LABELS unit)
+
+find_program(NODE_PROGRAM node)
+if(NOT NODE_PROGRAM OR NOT EXISTS /usr/bin/chromium OR NOT TARGET bicopter-sil)
+  message(STATUS "station browser tests: not registered (need node, chromium and bicopter-sil)")
+  return()
+endif()
+
+# A simulated 14 s run (the paper's 10-degree step, run longer) for the replay.
+set(_run "${CMAKE_CURRENT_BINARY_DIR}/run14")
+add_test(NAME station.make_run
+         COMMAND bicopter run "${PROJECT_SOURCE_DIR}/scenarios/step_10.toml"
+                 --set loop.duration_s=14 --out "${_run}" --no-plots --quiet)
+set_tests_properties(station.make_run PROPERTIES FIXTURES_SETUP station_run LABELS integration)
+
+set(_env "NODE_PATH=${STATION_NODE_DIR}/node_modules" "BICOPTER_EXE=$<TARGET_FILE:bicopter>"
+         "BICOPTER_SIL_EXE=$<TARGET_FILE:bicopter-sil>" "STATION_RUN_DIR=${_run}")
+set(_script "${CMAKE_CURRENT_SOURCE_DIR}/station_browser.js")
+foreach(case live arming cross_origin corrupted replay)
+  add_test(NAME station.browser.${case} COMMAND ${NODE_PROGRAM} "${_script}" ${case})
+  set_tests_properties(station.browser.${case} PROPERTIES
+    ENVIRONMENT "${_env}" FIXTURES_REQUIRED station_run LABELS integration TIMEOUT 90
+    RESOURCE_LOCK chromium)
+endforeach()
+# The figures of docs/station.md (10 s of telemetry, five replays): on demand.
+add_test(NAME station.browser.measure COMMAND ${NODE_PROGRAM} "${_script}" measure)
+set_tests_properties(station.browser.measure PROPERTIES
+  ENVIRONMENT "${_env}" FIXTURES_REQUIRED station_run LABELS slow TIMEOUT 120
+  RESOURCE_LOCK chromium)

@@ -1,0 +1,298 @@
+// The station's page in headless Chromium (playwright-core driving /usr/bin/chromium) against
+// the SIL rig: bicopter station --sil, which runs bicopter-sil on a pseudo-terminal.
+//   node station_browser.js CASE      CASE: live | arming | cross_origin | corrupted | replay |
+//                                           measure | screenshots DIR
+// Environment: BICOPTER_EXE, BICOPTER_SIL_EXE, STATION_RUN_DIR (a simulated 14 s run).
+// Exit 0 when every check of the case holds; each failed check is printed.
+'use strict';
+
+const { chromium } = require('playwright-core');
+const { spawn } = require('child_process');
+const fs = require('fs');
+const http = require('http');
+const os = require('os');
+const path = require('path');
+
+const EXE = process.env.BICOPTER_EXE;
+const SIL = process.env.BICOPTER_SIL_EXE;
+const RUN_DIR = process.env.STATION_RUN_DIR;
+let failures = 0;
+
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function until(what, fn, timeoutMs = 15000) {
+  const end = Date.now() + timeoutMs;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error('timed out waiting for ' + what);
+    await sleep(50);
+  }
+}
+
+// Starts `bicopter station ARGS --http-port 0` and reads its address and token.
+async function startStation(args) {
+  const proc = spawn(EXE, ['station', '--http-port', '0', '--sil-program', SIL, ...args],
+                     { stdio: ['ignore', 'pipe', 'inherit'] });
+  let out = '';
+  proc.stdout.on('data', (d) => { out += d; });
+  await until('the station to start', () => /token (\w+)/.test(out) && /http:\/\/\S+\//.test(out));
+  return { proc, url: out.match(/(http:\/\/\S+\/)/)[1], token: out.match(/token (\w+)/)[1] };
+}
+
+async function stopStation(s) {
+  const exited = new Promise((r) => s.proc.on('exit', (code) => r(code)));
+  s.proc.kill('SIGTERM');
+  return exited;
+}
+
+async function browser() {
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'station-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: '/usr/bin/chromium', headless: true,
+    viewport: { width: 1200, height: 1000 },
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+           '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+  const close = async () => { await context.close(); fs.rmSync(profile, { recursive: true, force: true }); };
+  return { context, page: context.pages()[0] || await context.newPage(), close };
+}
+
+// Requests from outside the browser (Node), with the headers given.
+function request(url, { method = 'GET', headers = {}, body = '' } = {}) {
+  return new Promise((resolve, reject) => {
+    const req = http.request(url, { method, headers }, (res) => {
+      let text = '';
+      res.on('data', (d) => { text += d; });
+      res.on('end', () => resolve({ status: res.statusCode, text }));
+    });
+    req.on('error', reject);
+    req.end(body);
+  });
+}
+
+const counters = async (s) => JSON.parse((await request(s.url + 'api/counters')).text);
+const pageState = (page) => page.evaluate(() => document.getElementById('state').textContent);
+const message = (page) => page.evaluate(() => document.getElementById('message').textContent);
+const median = (a) => { const b = [...a].sort((x, y) => x - y); return b[Math.floor(b.length / 2)]; };
+const quantile = (a, q) => { const b = [...a].sort((x, y) => x - y); return b[Math.min(b.length - 1, Math.floor(q * b.length))]; };
+
+async function openLive(args = []) {
+  const s = await startStation(['--sil', ...args]);
+  const b = await browser();
+  await b.page.goto(s.url);
+  await until('telemetry on the page', () => b.page.evaluate(() => window.station.drawn > 5));
+  return { s, b };
+}
+
+const cases = {
+  // The page loads and its plots advance at the telemetry rate (50 Hz at --sil-speed 1).
+  async live() {
+    const { s, b } = await openLive();
+    const first = await b.page.evaluate(() => ({ seq: window.station.lastSeq, n: window.station.live.cols[0].length, t: performance.now(), x: window.station.live.angle.data[0].length }));
+    await sleep(2000);
+    const last = await b.page.evaluate(() => ({ seq: window.station.lastSeq, n: window.station.live.cols[0].length, t: performance.now(), x: window.station.live.angle.data[0].length }));
+    const rate = 1000 * ((last.seq - first.seq) & 0xffff) / (last.t - first.t);
+    check(rate > 35 && rate < 65, `frames reach the page at ${rate.toFixed(1)} Hz (telemetry: 50 Hz)`);
+    check(last.x - first.x > 70, `the angle plot drew ${last.x - first.x} new points in 2 s`);
+    check(last.x >= last.n - 60, 'the plot holds the received frames (up to a display frame behind)');
+    const status = await pageState(b.page);
+    check(status === 'disarmed', `the page shows the arming state (${status})`);
+    await b.close();
+    check(await stopStation(s) === 0, 'the station stops with exit code 0 on SIGTERM');
+  },
+
+  // Arming needs the session token and the page's confirmation; a recording holds the flight.
+  async arming() {
+    const { s, b } = await openLive();
+    const page = b.page;
+    let dialogs = [], accept = true;
+    page.on('dialog', (d) => { dialogs.push(d.message()); accept ? d.accept() : d.dismiss(); });
+    await page.click('#arm');  // no token
+    await until('a refusal', async () => /token is missing/.test(await message(page)));
+    await page.fill('#token', '0'.repeat(32));
+    await page.click('#arm');
+    await until('a refusal', async () => /wrong session token/.test(await message(page)));
+    check((await counters(s)).sent === 0, 'without the right token nothing reaches the rig');
+    await page.fill('#token', s.token);
+    accept = false;
+    await page.click('#arm');  // the confirmation is dismissed
+    await until('the page to give up', async () => /not sent: arm/.test(await message(page)));
+    check(dialogs.length === 3 && /Arm the rig/.test(dialogs[2]), 'each arm asks for a confirmation');
+    await sleep(300);
+    const armAcks = await page.evaluate(() => window.station.acks.filter((a) => a.command === 1).length);
+    check(armAcks === 0 && await pageState(page) === 'disarmed',
+          'a dismissed confirmation sends nothing and leaves the rig disarmed');
+    await page.click('#rec_start');
+    await until('a recording', async () => /recording to/.test(await message(page)));
+    accept = true;
+    await page.click('#arm');
+    await until('armed', async () => await pageState(page) === 'armed', 5000);
+    check(true, 'with the token and the confirmation the firmware arms');
+    const acks = await page.evaluate(() => window.station.acks.filter((a) => a.command === 1));
+    check(acks.length === 1 && acks[0].result === 0, 'the firmware acknowledged one arm with ok');
+    await sleep(500);
+    await page.click('#disarm');
+    await until('disarmed', async () => await pageState(page) === 'disarmed', 5000);
+    await page.click('#rec_stop');
+    const saved = await until('the recording', async () => (await message(page)).match(/saved (\S+) \((\d+) rows\)/));
+    const rows = fs.readFileSync(saved[1], 'utf8').trim().split('\n');
+    check(rows[0].startsWith('host_time_s,time_s,seq,ref_deg,theta_est_deg'), 'the recording has named columns, time first');
+    check(rows.length - 1 === +saved[2] && rows.length > 20, `the recording holds ${rows.length - 1} rows`);
+    check(rows.some((r) => r.split(',')[10] === '1'), 'the recording shows the armed state');
+    fs.rmSync(saved[1]);
+    await b.close();
+    await stopStation(s);
+  },
+
+  // A page on another origin cannot drive the rig, even with the token; nor can a rebound name.
+  async cross_origin() {
+    const { s, b } = await openLive();
+    const evil = http.createServer((req, res) => { res.setHeader('Content-Type', 'text/html'); res.end('<p>elsewhere</p>'); });
+    await new Promise((r) => evil.listen(0, '127.0.0.1', r));
+    const other = b.context.pages()[0] === b.page ? await b.context.newPage() : b.page;
+    await other.goto(`http://127.0.0.1:${evil.address().port}/`);
+    const simple = await other.evaluate(async (u) => {
+      try { await fetch(u + 'api/command', { method: 'POST', mode: 'no-cors', body: 'arm' }); return 'sent'; } catch (e) { return 'blocked'; }
+    }, s.url);
+    const withToken = await other.evaluate(async ([u, t]) => {
+      try { const r = await fetch(u + 'api/command', { method: 'POST', body: 'arm', headers: { 'X-Station-Token': t } }); return 'answered ' + r.status; } catch (e) { return 'blocked'; }
+    }, [s.url, s.token]);
+    check(withToken === 'blocked', `a cross-origin request with the token is blocked (${withToken})`);
+    const direct = await request(s.url + 'api/command', { method: 'POST', body: 'arm', headers: { Origin: 'http://evil.example', 'X-Station-Token': s.token } });
+    check(direct.status === 403, `a forged Origin is refused (${direct.status}: ${direct.text})`);
+    const rebound = await request(s.url + 'api/info', { headers: { Host: 'evil.example' } });
+    check(rebound.status === 403, `a foreign Host name is refused (${rebound.status})`);
+    await sleep(300);
+    const c = await counters(s);
+    check(c.sent === 0 && c.acks === 0, `nothing was sent to the rig (${simple} no-cors POST; sent=${c.sent})`);
+    check(await pageState(b.page) === 'disarmed', 'the rig stays disarmed');
+    evil.close();
+    await b.close();
+    await stopStation(s);
+  },
+
+  // Corrupted frames (one bit flipped in every 7th) show in the page's counters.
+  async corrupted() {
+    const { s, b } = await openLive(['--sil-corrupt', '7']);
+    await sleep(1500);
+    const shown = await b.page.evaluate(() => ['frames', 'bad_crc', 'bad_length', 'unknown_type', 'lost'].map((k) => +document.getElementById(k).textContent));
+    const [frames, badCrc, badLength, unknownType, lost] = shown;
+    check(badCrc + badLength + unknownType > 5, `the page counts ${badCrc} bad CRC, ${badLength} bad length, ${unknownType} unknown type`);
+    check(lost >= badCrc + badLength + unknownType - 2, `the page counts the frames lost to them (${lost})`);
+    check(frames > 50, `good frames still flow (${frames})`);
+    const c = await counters(s);
+    check(c.bad_crc >= badCrc, 'the station agrees');
+    await b.close();
+    await stopStation(s);
+  },
+
+  // Replaying a simulated run draws its trace; a second trace overlays it.
+  async replay() {
+    const s = await startStation([RUN_DIR]);
+    const b = await browser();
+    await b.page.goto(s.url);
+    await b.page.click('button.run');
+    await until('the replay', () => b.page.evaluate(() => window.station.replay.ms !== null));
+    const csv = fs.readFileSync(path.join(RUN_DIR, 'trace.csv'), 'utf8').trim().split('\n');
+    const head = csv[0].split(','), last = csv[csv.length - 1].split(',');
+    const drawn = await b.page.evaluate(() => window.station.replay);
+    check(drawn.traces === 1 && drawn.points === (csv.length - 1) * 5, `the replay drew ${drawn.points} points of ${csv.length - 1} rows`);
+    const plotted = await b.page.evaluate(() => { const c = window.station.replayCharts[0]; return [c.data[0].length, c.data[0][c.data[0].length - 1], c.data[3][c.data[0].length - 1]]; });
+    check(plotted[0] === csv.length - 1 && Math.abs(plotted[1] - +last[0]) < 1e-9, `its time axis ends at ${plotted[1]} s`);
+    check(Math.abs(plotted[2] - +last[head.indexOf('theta_est_deg')]) < 1e-9, 'its estimate matches the file');
+    await b.page.setInputFiles('#file', path.join(RUN_DIR, 'trace.csv'));
+    await until('the overlay', () => b.page.evaluate(() => window.station.replay.traces === 2));
+    check(true, 'a second trace overlays the first');
+    console.log(`replay of ${head.length} columns x ${csv.length - 1} rows: ${drawn.ms.toFixed(1)} ms`);
+    await b.close();
+    await stopStation(s);
+  },
+
+  // Figures for the docs: latency at 50 Hz over 10 s, replay time of the 14 s run (5 times).
+  async measure() {
+    const { s, b } = await openLive();
+    await b.page.evaluate(() => { window.station.latencies.length = 0; window.station.rates.length = 0; });
+    await sleep(10000);
+    const lat = await b.page.evaluate(() => window.station.latencies);
+    const rates = await b.page.evaluate(() => window.station.rates);
+    console.log(`latency (station read -> plot drawn), ${lat.length} draws: median ${median(lat).toFixed(1)} ms, p95 ${quantile(lat, 0.95).toFixed(1)} ms, max ${Math.max(...lat).toFixed(1)} ms`);
+    console.log(`page rate: median ${median(rates).toFixed(1)} Hz over ${rates.length} windows of 50 frames`);
+    const rtt = [];
+    await b.page.fill('#token', s.token);
+    for (let i = 0; i < 20; i++) {
+      rtt.push(await b.page.evaluate(async (t) => {
+        const n = window.station.acks.length, t0 = performance.now();
+        await fetch('/api/command', { method: 'POST', body: 'stop', headers: { 'X-Station-Token': t } });
+        while (!window.station.acks.slice(n).some((a) => a.command === 3)) await new Promise((r) => setTimeout(r, 1));
+        return performance.now() - t0;
+      }, s.token));
+    }
+    console.log(`command round trip (page -> firmware -> ack on the page), 20 x stop: median ${median(rtt).toFixed(1)} ms, max ${Math.max(...rtt).toFixed(1)} ms`);
+    await b.close();
+    await stopStation(s);
+    const r = await startStation([RUN_DIR]);
+    const c = await browser();
+    await c.page.goto(r.url);
+    const times = [];
+    for (let i = 0; i < 5; i++) {
+      await c.page.click('#clear');
+      await c.page.evaluate(() => { window.station.replay.ms = null; });
+      await c.page.click('button.run');
+      times.push(await until('the replay', () => c.page.evaluate(() => window.station.replay.ms)));
+    }
+    console.log(`replay of the 14 s run: median ${median(times).toFixed(1)} ms, max ${Math.max(...times).toFixed(1)} ms (5 runs)`);
+    await c.close();
+    await stopStation(r);
+  },
+
+  // docs/figures/station.png (live, armed, a move) and station_replay.png.
+  async screenshots(dir) {
+    const { s, b } = await openLive();
+    const page = b.page;
+    page.on('dialog', (d) => d.accept());
+    await page.fill('#token', s.token);
+    await page.click('#rec_start');
+    await page.click('#arm');
+    await until('armed', async () => await pageState(page) === 'armed', 5000);
+    await sleep(1000);
+    await page.click('#traj');
+    await sleep(8000);
+    await page.screenshot({ path: path.join(dir, 'station.png'), fullPage: false });
+    await page.click('#disarm');
+    await page.click('#rec_stop');
+    const saved = await until('the recording', async () => (await message(page)).match(/saved (\S+) \(/));
+    await b.close();
+    await stopStation(s);
+    const r = await startStation([RUN_DIR]);
+    const c = await browser();
+    await c.page.goto(r.url);
+    await c.page.click('button.run');
+    await c.page.setInputFiles('#file', saved[1]);
+    await until('the overlay', () => c.page.evaluate(() => window.station.replay.traces === 2));
+    await sleep(300);
+    await c.page.screenshot({ path: path.join(dir, 'station_replay.png'), fullPage: true });
+    await c.close();
+    await stopStation(r);
+    fs.rmSync(saved[1]);
+  },
+};
+
+(async () => {
+  const name = process.argv[2];
+  if (!cases[name]) { console.error('unknown case ' + name); process.exit(2); }
+  const guard = setTimeout(() => { console.error('FAIL timed out'); process.exit(1); }, 60000);
+  try {
+    await cases[name](process.argv[3]);
+  } catch (e) {
+    console.error('FAIL ' + (e.stack || e));
+    failures++;
+  }
+  clearTimeout(guard);
+  process.exit(failures ? 1 : 0);
+})();
