@@ -106,6 +106,17 @@ void answer(httplib::Response& res, int status, const std::string& json) {
   res.set_content(json, "application/json");
 }
 
+// A body with its length is sent as it is: cpp-httplib compresses set_content() bodies with
+// brotli at its default (highest) quality, 0.8 s for a 330 kB trace, for nothing on loopback.
+void send_uncompressed(httplib::Response& res, std::string body, const char* type) {
+  auto shared = std::make_shared<const std::string>(std::move(body));
+  res.set_content_provider(
+      shared->size(), type,
+      [shared](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+        return sink.write(shared->data() + offset, length);
+      });
+}
+
 void refuse(httplib::Response& res, int status, const std::string& reason) {
   answer(res, status, "{\"error\":" + json_string(reason) + "}");
 }
@@ -197,7 +208,8 @@ class Station {
       const station::WebAsset& a = station::kWebAssets[i];
       const std::string path = std::string(a.path) == "/index.html" ? "/" : a.path;
       server_.Get(path, [&a](const httplib::Request&, httplib::Response& res) {
-        res.set_content(reinterpret_cast<const char*>(a.data), a.size, a.content_type);
+        send_uncompressed(res, std::string(reinterpret_cast<const char*>(a.data), a.size),
+                          a.content_type);
       });
     }
     server_.Get("/api/info", [this](const httplib::Request&, httplib::Response& res) {
@@ -213,7 +225,7 @@ class Station {
       std::ostringstream text;
       text << in.rdbuf();
       if (!in) return refuse(res, 500, "cannot read " + runs_[id].trace.string());
-      res.set_content(text.str(), "text/csv");
+      send_uncompressed(res, text.str(), "text/csv; charset=utf-8");
     });
     server_.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
       res.set_header("X-Accel-Buffering", "no");
