@@ -15,7 +15,8 @@ const path = require('path');
 
 const EXE = process.env.BICOPTER_EXE;
 const SIL = process.env.BICOPTER_SIL_EXE;
-const RUN_DIR = process.env.STATION_RUN_DIR;
+// As the user would name it (relative), so the page shows no build machine's path.
+const RUN_DIR = process.env.STATION_RUN_DIR && path.relative(process.cwd(), process.env.STATION_RUN_DIR);
 let failures = 0;
 
 function check(ok, what) {
@@ -173,6 +174,40 @@ const cases = {
     check(c.sent === 0 && c.acks === 0, `nothing was sent to the rig (${simple} no-cors POST; sent=${c.sent})`);
     check(await pageState(b.page) === 'disarmed', 'the rig stays disarmed');
     evil.close();
+    await b.close();
+    await stopStation(s);
+  },
+
+  // When the page is gone, its heartbeats stop and the firmware's link timeout (0.5 s) stops
+  // the running trajectory: the station sends nothing on the page's behalf.
+  async page_loss() {
+    const { s, b } = await openLive();
+    const page = b.page;
+    page.on('dialog', (d) => d.accept());
+    await page.fill('#token', s.token);
+    await page.click('#arm');
+    await until('armed', async () => await pageState(page) === 'armed', 5000);
+    await page.fill('#tf', '20');
+    await page.click('#traj');
+    await until('the move', () => page.evaluate(() => window.station.acks.some((a) => a.command === 9 && a.result === 0)), 5000);
+    await sleep(1000);
+    check(await pageState(page) === 'armed', 'the heartbeats of the page keep the move running for 1 s');
+    const events = [];
+    const stream = http.get(s.url + 'api/events', (res) => res.on('data', (d) => {
+      for (const m of String(d).matchAll(/^data: (.*)$/gm)) events.push([Date.now(), JSON.parse(m[1])]);
+    }));
+    await sleep(200);
+    const closed = Date.now();
+    const sentBefore = (await counters(s)).sent;
+    await page.close();
+    const fault = await until('the failsafe', () => events.find(([, e]) => e.type === 't' && e.state === 2), 5000);
+    const after = (fault[0] - closed) / 1000;
+    check(fault[1].fault === 5, `the firmware reports a link timeout (fault ${fault[1].fault})`);
+    check(after > 0.3 && after < 2.0, `${after.toFixed(2)} s after the page closed (link_timeout_s = 0.5)`);
+    check(fault[1].p1 === 1000 && fault[1].p2 === 1000, 'both pulses at 1000 us');
+    await sleep(500);
+    check((await counters(s)).sent <= sentBefore + 1, 'no heartbeat after the page closed');
+    stream.destroy();
     await b.close();
     await stopStation(s);
   },
