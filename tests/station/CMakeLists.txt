@@ -9,6 +9,13 @@ add_executable(station_tests test_request_guard.cpp test_event_stream.cpp
 target_link_libraries(station_tests PRIVATE bicopter_station project_warnings GTest::gtest_main)
 gtest_discover_tests(station_tests TEST_PREFIX "station." PROPERTIES LABELS unit)
 
+# Bad input exits 2 with PATH:1:1: error: ..., an unusable port or SIL program exits 1.
+add_test(NAME station.bad_input
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bicopter>
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/station_bad_input.cmake")
+set_tests_properties(station.bad_input PROPERTIES LABELS integration)
+
 find_program(NODE_PROGRAM node)
 if(NOT NODE_PROGRAM OR NOT EXISTS /usr/bin/chromium OR NOT TARGET bicopter-sil)
   message(STATUS "station browser tests: not registered (need node, chromium and bicopter-sil)")

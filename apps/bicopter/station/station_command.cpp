@@ -13,9 +13,9 @@
 #include <sstream>
 #include <thread>
 
+#include "baud_option.hpp"
 #include "core/params.hpp"
 #include "exit_code.hpp"
-#include "serial_port.hpp"
 #include "sim/diagnostics.hpp"
 #include "station/event_stream.hpp"
 #include "station/request_guard.hpp"
@@ -293,14 +293,7 @@ CLI::App* add_station_command(CLI::App& parent, StationOptions& o) {
       "parameters, trajectories, recording, and replay of trace.csv files (RUN...).");
   cmd->add_option("runs", o.runs, "run directories (holding trace.csv) or CSV files to replay");
   cmd->add_option("--port", o.port, "the rig's serial device, e.g. /dev/ttyUSB0");
-  cmd->add_option("--baud", o.baud, "baud rate (default 115200)")->check([](const std::string& v) {
-    try {
-      return SerialPort::supported_baud(std::stoi(v)) ? std::string()
-                                                      : "unsupported baud rate " + v;
-    } catch (const std::exception&) {
-      return "not a baud rate: " + v;
-    }
-  });
+  add_baud_option(cmd, o.baud);
   cmd->add_flag("--sil", o.sil, "fly the SIL rig (bicopter-sil on a pseudo-terminal)")
       ->excludes(cmd->get_option("--port"));
   cmd->add_option("--sil-program", o.sil_program,
