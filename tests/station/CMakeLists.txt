@@ -38,8 +38,11 @@ foreach(case live arming cross_origin page_loss corrupted replay)
     ENVIRONMENT "${_env}" FIXTURES_REQUIRED station_run LABELS integration TIMEOUT 90
     RESOURCE_LOCK chromium)
 endforeach()
-# The figures of docs/station.md (10 s of telemetry, five replays): on demand.
-add_test(NAME station.browser.measure COMMAND ${NODE_PROGRAM} "${_script}" measure)
-set_tests_properties(station.browser.measure PROPERTIES
-  ENVIRONMENT "${_env}" FIXTURES_REQUIRED station_run LABELS slow TIMEOUT 120
-  RESOURCE_LOCK chromium)
+# The figures of docs/station.md (10 s of telemetry, 20 commands, five replays; about 25 s):
+# on demand, `cmake --build --preset ci --target station_measure`.
+add_custom_target(station_measure
+  COMMAND bicopter run "${PROJECT_SOURCE_DIR}/scenarios/step_10.toml" --set loop.duration_s=14
+          --out "${_run}" --no-plots --quiet
+  COMMAND ${CMAKE_COMMAND} -E env ${_env} ${NODE_PROGRAM} "${_script}" measure
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+  DEPENDS bicopter bicopter-sil USES_TERMINAL VERBATIM)
