@@ -142,6 +142,19 @@ const cases = {
     await until('disarmed', async () => await pageState(page) === 'disarmed', 5000);
     await page.click('#rec_stop');
     const saved = await until('the recording', async () => (await message(page)).match(/saved (\S+) \((\d+) rows\)/));
+    // The parameter panel: the firmware refuses a value outside the range and takes one inside.
+    const setAcks = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 8).map((a) => a.result));
+    const kp = page.locator('#params tr', { hasText: 'kp' }).first();
+    await page.click('#params_panel summary');
+    await kp.locator('input').fill('200');
+    await kp.locator('button').click();
+    await until('the refusal', async () => (await setAcks()).length === 1);
+    check((await setAcks())[0] === 5 && /set: out of range/.test(await message(page)), 'set kp 200 is refused by the firmware (out of range)');
+    await kp.locator('input').fill('12');
+    await kp.locator('button').click();
+    await until('the acceptance', async () => (await setAcks()).length === 2);
+    check((await setAcks())[1] === 0, 'set kp 12 is taken');
+    check(/12 \(sent\)/.test(await kp.locator('.saved').textContent()), 'the panel shows the value sent');
     const rows = fs.readFileSync(saved[1], 'utf8').trim().split('\n');
     check(rows[0].startsWith('host_time_s,time_s,seq,ref_deg,theta_est_deg'), 'the recording has named columns, time first');
     check(rows.length - 1 === +saved[2] && rows.length > 20, `the recording holds ${rows.length - 1} rows`);
