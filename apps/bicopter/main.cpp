@@ -8,6 +8,7 @@
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 //   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
 //   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
+//   bicopter station [--port D | --sil] [RUN...] the ground station in the browser (station/)
 //   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
 //   bicopter tune SPEC [--out PROFILE] ...      tune a controller profile (docs/tuning.md)
 #include <CLI/CLI.hpp>
@@ -21,6 +22,9 @@
 #include "report_cli.hpp"
 #include "rig_command.hpp"
 #include "run_command.hpp"
+#if BICOPTER_HAS_STATION
+#include "station/station_command.hpp"
+#endif
 #include "tune_command.hpp"
 
 namespace {
@@ -40,6 +44,9 @@ constexpr RegisterCommand kCommands[] = {
     register_fis,
     register_design,
     bicopter::register_rig,
+#if BICOPTER_HAS_STATION
+    bicopter::register_station,
+#endif
     register_mamdani_fll,
     register_tune,
 };

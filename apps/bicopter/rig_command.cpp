@@ -1,5 +1,7 @@
 #include "rig_command.hpp"
 
+#include "baud_option.hpp"
+
 #include <poll.h>
 #include <unistd.h>
 
@@ -195,14 +197,7 @@ Command register_rig(CLI::App& parent) {
       "send command lines (from --send and stdin); corrupted frames are counted, not used.");
   rig->add_option("--port", o.port, "serial device, e.g. /dev/ttyUSB0 or a pseudo-terminal")
       ->required();
-  rig->add_option("--baud", o.baud, "baud rate (default 115200)")->check([](const std::string& v) {
-    try {
-      return SerialPort::supported_baud(std::stoi(v)) ? std::string()
-                                                      : "unsupported baud rate " + v;
-    } catch (const std::exception&) {
-      return "not a baud rate: " + v;
-    }
-  });
+  add_baud_option(rig, o.baud);
   rig->add_option("--csv", o.csv,
                   "write the telemetry to this CSV file (replaced when the session ends)");
   rig->add_option("--send", o.send,
