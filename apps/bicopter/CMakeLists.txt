@@ -57,7 +57,7 @@ if(HTTPLIB_FOUND AND NPM_PROGRAM)
     "${_generated}")  # SerialPort: serial_port.cpp, compiled into the program
   target_include_directories(bicopter_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(bicopter_station PUBLIC CLI11::CLI11 bicopter::link
-                                         PRIVATE bicopter_report bicopter::fw_core bicopter::output
+                                         PRIVATE bicopter::report bicopter::fw_core bicopter::output
                                                  PkgConfig::HTTPLIB Threads::Threads
                                                  project_warnings)
   target_link_libraries(bicopter PRIVATE bicopter_station)

@@ -14,8 +14,8 @@
 #include <thread>
 
 #include "baud_option.hpp"
+#include "bicopter/report/exit_code.hpp"
 #include "core/params.hpp"
-#include "exit_code.hpp"
 #include "sim/diagnostics.hpp"
 #include "station/event_stream.hpp"
 #include "station/request_guard.hpp"
