@@ -50,10 +50,19 @@ async function post(path, body) {
   return { ok: res.ok, status: res.status, reply };
 }
 
+// Posts a command line and says what happened. The firmware's ack can arrive on the stream
+// before the POST's reply does: then the ack is the newer news and "sent" must not cover it.
+async function send(body) {
+  const acksBefore = station.acks.length;
+  const r = await post('/api/command', body);
+  if (!r.ok) say(r.reply.error || 'refused (' + r.status + ')');
+  else if (station.acks.length === acksBefore) say('sent: ' + body);
+  return r;
+}
+
 async function command(body, confirmText) {
   if (confirmText && !window.confirm(confirmText)) { say('not sent: ' + body); return; }
-  const r = await post('/api/command', body);
-  say(r.ok ? 'sent: ' + body : (r.reply.error || 'refused (' + r.status + ')'));
+  await send(body);
 }
 
 let heartbeat = null;
@@ -174,8 +183,7 @@ function paramPanel(params) {
     row.querySelector('button').onclick = async () => {
       const body = `set ${p.name} ${input.value.trim()}`;
       if (!window.confirm(`Save "${body}" to the rig?`)) { say('not sent: ' + body); return; }
-      const r = await post('/api/command', body);
-      say(r.ok ? 'sent: ' + body : (r.reply.error || 'refused'));
+      const r = await send(body);
       if (r.ok) row.querySelector('.saved').textContent = input.value.trim() + ' (sent)';
     };
     body.appendChild(row);

@@ -8,6 +8,7 @@
 #include "core/control_cycle.hpp"
 #include "core/models/paper_tsk_model.hpp"
 #include "core/models/paper_tsk_q16_model.hpp"
+#include "core/tsk_law.hpp"
 #include "fixed_error_bound.hpp"
 
 namespace fw {
@@ -95,16 +96,26 @@ TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
   EXPECT_GT(worst, 0.0);
 }
 
-TEST(FixedPointCycle, NonFiniteAngleFallsBack) {
+// A non-finite sample never reaches the law: the estimator keeps its last finite angle and
+// says so (the supervisor trips on it); the law itself falls back on a non-finite angle.
+TEST(FixedPointCycle, NonFiniteSampleStopsAtTheEstimatorAndTheLawFallsBack) {
   BasicControlCycle<tsk::q16_16> fixed;
   ASSERT_EQ(fixed.configure(kPaperTskQ16Model), tsk::Status::Ok);
   ImuSample s;
   s.accel_m_s2[0] = std::nanf("");
   s.accel_m_s2[2] = kStandardGravity;
   const CycleOutput out = fixed.run(s, 0.02f);
-  EXPECT_EQ(out.command.status, static_cast<std::uint8_t>(tsk::Status::NonFiniteInput));
-  EXPECT_EQ(out.command.u1_pct, 50.0f);
-  EXPECT_EQ(out.command.u2_pct, 50.0f);
+  EXPECT_FALSE(out.estimate_valid);
+  EXPECT_TRUE(std::isfinite(out.theta_rad));
+  EXPECT_TRUE(std::isfinite(out.command.u1_pct));
+  EXPECT_TRUE(std::isfinite(out.command.u2_pct));
+
+  BasicTskLaw<tsk::q16_16> law;
+  ASSERT_EQ(law.configure(kPaperTskQ16Model), tsk::Status::Ok);
+  const RotorCommand c = law.update(0.0f, std::nanf(""), 0.02f);
+  EXPECT_EQ(c.status, static_cast<std::uint8_t>(tsk::Status::NonFiniteInput));
+  EXPECT_EQ(c.u1_pct, 50.0f);
+  EXPECT_EQ(c.u2_pct, 50.0f);
 }
 
 }  // namespace
