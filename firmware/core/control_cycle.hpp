@@ -44,6 +44,7 @@ class BasicControlCycle {
   void select(ControllerKind kind) noexcept { kind_ = kind; }
   ControllerKind controller() const noexcept { return kind_; }
   bool controller_valid() const noexcept { return kind_ == ControllerKind::Pid || tsk_.valid(); }
+  const BasicTskLaw<S>& tsk_law() const noexcept { return tsk_; }
 
   /// Forgets the laws' memory (integrals, previous error); done at arming.
   void reset_law() noexcept {

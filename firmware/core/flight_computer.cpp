@@ -5,6 +5,24 @@
 #include "units.hpp"
 
 namespace fw {
+namespace {
+
+static_assert(kTskTerms <= kMaxRules, "the rule-degrees frame holds every rule of the law");
+
+// Each rule's firing degree at the law's input e, as the engine weighs it: the term's
+// membership at the (clamped) input times the rule's weight, 0 below the firing threshold.
+void rule_degrees(const TskEngine& engine, float e_deg, RuleDegrees& r) noexcept {
+  const tsk::InputOptions<float>& in = engine.input();
+  const float x = in.clamp ? clampf(e_deg, in.min, in.max) : e_deg;
+  r.count = static_cast<std::uint8_t>(engine.num_terms());
+  for (std::size_t i = 0; i < engine.num_terms(); ++i) {
+    const auto t = static_cast<tsk::Index>(i);
+    const float w = finite(x) ? tsk::membership(engine.term(t), x) * engine.weight(t) : 0.0f;
+    r.degree[i] = tsk::detail::fires(w, engine.firing_threshold()) ? w : 0.0f;
+  }
+}
+
+}  // namespace
 
 FlightComputer::FlightComputer(const Ports& ports) noexcept
     : ports_(ports), esc_calibration_(ports.esc1, ports.esc2) {}
@@ -41,12 +59,11 @@ void FlightComputer::apply_params() noexcept {
   g.base_pct = params_.pid_base_pct;
   g.limit_pct = params_.pid_limit_pct;
   cycle_.set_pid_gains(g);
-  PulseMap map;
-  map.zero_us = params_.pulse_zero_us;
-  map.us_per_pct = params_.us_per_pct;
-  map.min_us = params_.pulse_min_us;
-  map.max_us = params_.pulse_max_us;
-  cycle_.set_pulse_map(map);
+  pulse_map_.zero_us = params_.pulse_zero_us;
+  pulse_map_.us_per_pct = params_.us_per_pct;
+  pulse_map_.min_us = params_.pulse_min_us;
+  pulse_map_.max_us = params_.pulse_max_us;
+  cycle_.set_pulse_map(pulse_map_);
   monitor_.configure(static_cast<std::uint32_t>(params_.stuck_cycles), params_.accel_min_g,
                      params_.accel_max_g);
   supervisor_.set_arm_level_deg(params_.arm_level_deg);
@@ -86,9 +103,13 @@ void FlightComputer::run_cycle() noexcept {
   cycle_us_ = static_cast<std::uint16_t>(took > 0xFFFFu ? 0xFFFFu : took);
   if (took > config_.period_us) {
     supervisor_.trip(Fault::LoopOverrun);
+    motor_test_.abort();
     if (!supervisor_.motors_enabled() && !esc_calibration_.active()) idle_outputs();
   }
   send_telemetry(out);
+  if (cycle_.controller() == ControllerKind::Tsk && cycle_.controller_valid()) {
+    send_rule_degrees(out);
+  }
 }
 
 void FlightComputer::check_faults(const CycleOutput& out, bool late,
@@ -127,6 +148,13 @@ void FlightComputer::check_faults(const CycleOutput& out, bool late,
   }
   if (!supervisor_.motors_enabled()) landing_ = false;
   if (!supervisor_.motors_enabled() && cycle_.move_running()) cycle_.hold(0.0f);
+  // The motor test stops at any failsafe (remembered while disarmed) and when the station
+  // that started it has gone quiet.
+  if (motor_test_.active()) {
+    const auto timeout_us = static_cast<std::uint32_t>(params_.link_timeout_s * 1e6f);
+    if (now_us - last_command_us_ > timeout_us) supervisor_.trip(Fault::LinkTimeout);
+    if (supervisor_.fault() != Fault::None) motor_test_.abort();
+  }
 }
 
 void FlightComputer::drive_outputs(const CycleOutput& out, std::uint32_t now_us) noexcept {
@@ -139,6 +167,10 @@ void FlightComputer::drive_outputs(const CycleOutput& out, std::uint32_t now_us)
     if (esc_calibration_.tick(now_ms()) == EscCalibration::Phase::Done) {
       finish_calibration(CommandCode::CalEsc, Result::Ok);
     }
+  } else if (motor_test_.tick(now_ms())) {
+    Esc* esc[2] = {&ports_.esc1, &ports_.esc2};
+    esc[motor_test_.motor_index()]->write_us(pulse_map_.pulse_us(motor_test_.pct()));
+    esc[1 - motor_test_.motor_index()]->idle();
   } else {
     idle_outputs();
   }
@@ -191,12 +223,22 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
   if (calibrator_.kind() == Calibrator::Kind::Gyro) f |= kFlagGyroCalibration;
   if (calibrator_.kind() == Calibrator::Kind::Level) f |= kFlagLevelCalibration;
   if (landing_) f |= kFlagLanding;
+  if (motor_test_.active()) f |= kFlagMotorTest;
   t.flags = f;
   t.cycle_us = cycle_us_;
   const std::uint32_t rejected = reader_.stats().rejected_total();
   t.rejected = static_cast<std::uint16_t>(rejected > 0xFFFFu ? 0xFFFFu : rejected);
   std::uint8_t frame[kTelemetryFrameSize];
   ports_.link.write(frame, encode_telemetry(t, frame));
+}
+
+// Sent after the telemetry frame of the same cycle (same seq), from the law's input e.
+void FlightComputer::send_rule_degrees(const CycleOutput& out) noexcept {
+  RuleDegrees r;
+  r.seq = telemetry_.seq;
+  rule_degrees(cycle_.tsk_law().engine(), rad_to_deg(out.ref_rad - out.theta_rad), r);
+  std::uint8_t frame[kRuleDegreesFrameSize];
+  ports_.link.write(frame, encode_rule_degrees(r, frame));
 }
 
 // ---- commands -----------------------------------------------------------------------------------
@@ -219,6 +261,10 @@ Result FlightComputer::execute(const Command& c) noexcept {
     case CommandCode::Disarm: disarm(); return Result::Ok;
     case CommandCode::Stop:
       if (cycle_.move_running()) cycle_.hold(cycle_.last_ref_rad());
+      if (motor_test_.active()) {
+        motor_test_.abort();
+        idle_outputs();
+      }
       if (supervisor_.state() == State::Calibrating) {
         esc_calibration_.abort();
         calibrator_.cancel();
@@ -237,6 +283,8 @@ Result FlightComputer::execute(const Command& c) noexcept {
       return r;
     }
     case CommandCode::Traj: return start_move(c);
+    case CommandCode::Get: return read_param(c.name);
+    case CommandCode::Motor: return start_motor_test(c);
     case CommandCode::None: break;
   }
   return Result::WrongState;
@@ -259,6 +307,7 @@ Result FlightComputer::arm() noexcept {
 void FlightComputer::disarm() noexcept {
   supervisor_.disarm();
   landing_ = false;
+  motor_test_.abort();
   esc_calibration_.abort();
   calibrator_.cancel();
   idle_outputs();
@@ -278,10 +327,34 @@ Result FlightComputer::start_move(const Command& c) noexcept {
   return Result::Ok;
 }
 
+// Only a disarmed, quiet rig: no failsafe remembered since the last disarm, the IMU healthy
+// (so the angle limit can stop a bar that swings), no calibration, no landing, no other test.
+Result FlightComputer::start_motor_test(const Command& c) noexcept {
+  if (supervisor_.state() != State::Disarmed || supervisor_.fault() != Fault::None) {
+    return Result::WrongState;
+  }
+  if (health_ != ImuHealth::Ok) return Result::ImuUnhealthy;
+  if (motor_test_.active() || esc_calibration_.active()) return Result::Busy;
+  return motor_test_.start(c.value[0], c.value[1], c.value[2], config_.motor_test);
+}
+
+// The value goes out in a parameter frame before the command's acknowledgement.
+Result FlightComputer::read_param(const char* name) noexcept {
+  std::size_t index = 0;
+  ParamValue p;
+  const Result r = get_param(params_, name, index, p.value);
+  if (r != Result::Ok) return r;
+  p.index = static_cast<std::uint8_t>(index);
+  std::uint8_t frame[kParamFrameSize];
+  ports_.link.write(frame, encode_param(p, frame));
+  return Result::Ok;
+}
+
 Result FlightComputer::start_calibration(Calibrator::Kind kind) noexcept {
   if (supervisor_.state() == State::Disarmed && health_ != ImuHealth::Ok) {
     return Result::ImuUnhealthy;
   }
+  if (motor_test_.active()) return Result::Busy;  // a spinning rotor shakes the samples
   const Result r = supervisor_.begin_calibration();
   if (r != Result::Ok) return r;
   calibrator_.start(

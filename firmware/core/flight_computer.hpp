@@ -21,6 +21,7 @@
 #include "control_cycle.hpp"
 #include "imu_monitor.hpp"
 #include "loop_timer.hpp"
+#include "motor_test.hpp"
 #include "params.hpp"
 #include "ports.hpp"
 #include "supervisor.hpp"
@@ -42,6 +43,7 @@ struct FlightConfig {
   float max_move_time_s = 20.0f;
   std::uint32_t land_ramp_ms = 2000;           // link-loss landing: pulses ramp to idle
   std::uint32_t watchdog_timeout_us = 100000;  // 5 periods without a cycle start
+  MotorTestLimits motor_test{};
 };
 
 struct Ports {
@@ -81,6 +83,7 @@ class FlightComputer {
   /// Fed at the start of every cycle; whoever can reset the processor checks it.
   const Watchdog& watchdog() const noexcept { return watchdog_; }
   bool landing() const noexcept { return landing_; }
+  const MotorTest& motor_test() const noexcept { return motor_test_; }
 
  private:
   Result execute(const Command& c) noexcept;
@@ -88,6 +91,8 @@ class FlightComputer {
   Result start_move(const Command& c) noexcept;
   Result start_calibration(Calibrator::Kind kind) noexcept;
   Result start_esc_calibration(const char* token) noexcept;
+  Result start_motor_test(const Command& c) noexcept;
+  Result read_param(const char* name) noexcept;
   void disarm() noexcept;
   void apply_params() noexcept;
   void calibration_step(const ImuSample& s) noexcept;
@@ -97,6 +102,7 @@ class FlightComputer {
   void land_step(std::uint32_t now_us) noexcept;
   void idle_outputs() noexcept;
   void send_telemetry(const CycleOutput& out) noexcept;
+  void send_rule_degrees(const CycleOutput& out) noexcept;
   void send_ack(CommandCode code, std::uint8_t result) noexcept;
   std::uint32_t now_ms() const noexcept { return static_cast<std::uint32_t>(elapsed_us_ / 1000u); }
 
@@ -109,6 +115,8 @@ class FlightComputer {
   LoopTimer timer_{};
   Calibrator calibrator_{};
   EscCalibration esc_calibration_;
+  MotorTest motor_test_{};
+  PulseMap pulse_map_{};  // the flight map; the motor test's pulses go through it too
   CommandReader reader_{};
   Calibration calibration_{};
   Telemetry telemetry_{};

@@ -53,4 +53,12 @@ Result set_param(Params& p, const char* name, float value, bool armed) noexcept 
   return Result::Ok;
 }
 
+Result get_param(const Params& p, const char* name, std::size_t& index, float& value) noexcept {
+  const ParamInfo* info = find_param(name);
+  if (info == nullptr) return Result::UnknownParam;
+  index = static_cast<std::size_t>(info - kParams);
+  value = p.*(info->field);
+  return Result::Ok;
+}
+
 }  // namespace fw

@@ -42,6 +42,10 @@ const ParamInfo* find_param(const char* name) noexcept;
 /// refuses combinations that break an invariant (pulse_min_us >= pulse_max_us).
 Result set_param(Params& p, const char* name, float value, bool armed) noexcept;
 
+/// Reads a parameter of the table: its row in param_table() and its value; UnknownParam for a
+/// name the table does not hold (nothing written then).
+Result get_param(const Params& p, const char* name, std::size_t& index, float& value) noexcept;
+
 }  // namespace fw
 
 #endif  // FW_CORE_PARAMS_HPP

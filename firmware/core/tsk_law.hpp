@@ -38,6 +38,7 @@ class BasicTskLaw {
     saturated_ = false;
   }
   const ErrorSignals& signals() const noexcept { return signals_; }
+  const BasicTskEngine<S>& engine() const noexcept { return engine_; }
 
   RotorCommand update(float ref_rad, float theta_rad, float dt_s) noexcept {
     const float e = rad_to_deg(ref_rad - theta_rad);

@@ -81,14 +81,20 @@ ParseError parse_body(const Token* tok, std::size_t n, Command& c) noexcept {
     c.code = CommandCode::Set;
     return ParseError::Ok;
   }
-  if (equals(w, "traj")) {
+  if (equals(w, "get")) {
+    if (n != 2 || !copy_name(tok[1], c)) return ParseError::BadArguments;
+    c.code = CommandCode::Get;
+    return ParseError::Ok;
+  }
+  const bool traj = equals(w, "traj");
+  if (traj || equals(w, "motor")) {  // three numbers; their ranges are the executor's
     if (n != 4) return ParseError::BadArguments;
     for (std::size_t i = 0; i < 3; ++i) {
       if (!parse_float(tok[i + 1].text, tok[i + 1].size, c.value[i])) {
         return ParseError::BadArguments;
       }
     }
-    c.code = CommandCode::Traj;
+    c.code = traj ? CommandCode::Traj : CommandCode::Motor;
     return ParseError::Ok;
   }
   return ParseError::Unknown;

@@ -5,6 +5,9 @@
 //   arm | disarm | stop | ping
 //   cal gyro | cal level | cal esc CONFIRM
 //   set NAME VALUE                       (range-checked by fw::set_param)
+//   get NAME                             (answered by a parameter-value frame and the ack)
+//   motor MOTOR PCT DURATION_S           (single-motor test, disarmed only; see
+//                                         core/motor_test.hpp)
 //   traj THETA0_DEG THETAF_DEG TF_S      (parabolic move; TF_S = 0 is a step)
 // with single spaces between tokens. Anything else — bad checksum, unknown word, wrong number
 // of arguments, a number that does not parse, a non-printable byte, a line longer than
@@ -31,6 +34,8 @@ enum class CommandCode : std::uint8_t {
   CalEsc = 7,
   Set = 8,
   Traj = 9,
+  Get = 10,
+  Motor = 11,
 };
 
 enum class ParseError : std::uint8_t {
@@ -45,7 +50,7 @@ enum class ParseError : std::uint8_t {
 
 struct Command {
   CommandCode code = CommandCode::None;
-  char name[kMaxName + 1] = {};  // `set` parameter name or `cal esc` token
+  char name[kMaxName + 1] = {};  // `set`/`get` parameter name or `cal esc` token
   float value[3] = {0.0f, 0.0f, 0.0f};
 };
 

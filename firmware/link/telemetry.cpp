@@ -22,6 +22,8 @@ std::size_t expected_size(std::uint8_t type) noexcept {
   switch (static_cast<FrameType>(type)) {
     case FrameType::Telemetry: return kTelemetryPayload;
     case FrameType::Ack: return kAckPayload;
+    case FrameType::RuleDegrees: return kRuleDegreesPayload;
+    case FrameType::Param: return kParamPayload;
   }
   return 0;  // unknown: any length up to kMaxPayload passes until the CRC says otherwise
 }
@@ -58,6 +60,26 @@ std::size_t encode_ack(const Ack& a, std::uint8_t (&out)[kAckFrameSize]) noexcep
   return finish_frame(FrameType::Ack, out);
 }
 
+std::size_t encode_rule_degrees(const RuleDegrees& r,
+                                std::uint8_t (&out)[kRuleDegreesFrameSize]) noexcept {
+  wire::put_u16(out + 4, r.seq);
+  const std::size_t n = r.count < kMaxRules ? r.count : kMaxRules;
+  out[6] = static_cast<std::uint8_t>(n);
+  for (std::size_t i = 0; i < kMaxRules; ++i) {
+    const float d = i < n ? r.degree[i] : 0.0f;
+    // Clamped to [0, 1] (NaN to 0) and rounded to the nearest 1/255.
+    const float x = d > 0.0f ? (d < 1.0f ? d * 255.0f + 0.5f : 255.0f) : 0.0f;
+    out[7 + i] = static_cast<std::uint8_t>(x);
+  }
+  return finish_frame(FrameType::RuleDegrees, out);
+}
+
+std::size_t encode_param(const ParamValue& p, std::uint8_t (&out)[kParamFrameSize]) noexcept {
+  out[4] = p.index;
+  wire::put_f32(out + 5, p.value);
+  return finish_frame(FrameType::Param, out);
+}
+
 bool decode_telemetry(const Frame& f, Telemetry& t) noexcept {
   if (f.type != static_cast<std::uint8_t>(FrameType::Telemetry) || f.size != kTelemetryPayload) {
     return false;
@@ -88,6 +110,28 @@ bool decode_ack(const Frame& f, Ack& a) noexcept {
   a.command = f.payload[0];
   a.result = f.payload[1];
   a.rejected = wire::get_u16(f.payload + 2);
+  return true;
+}
+
+bool decode_rule_degrees(const Frame& f, RuleDegrees& r) noexcept {
+  if (f.type != static_cast<std::uint8_t>(FrameType::RuleDegrees) ||
+      f.size != kRuleDegreesPayload || f.payload[2] > kMaxRules) {
+    return false;
+  }
+  r.seq = wire::get_u16(f.payload);
+  r.count = f.payload[2];
+  for (std::size_t i = 0; i < kMaxRules; ++i) {
+    r.degree[i] = i < r.count ? static_cast<float>(f.payload[3 + i]) / 255.0f : 0.0f;
+  }
+  return true;
+}
+
+bool decode_param(const Frame& f, ParamValue& p) noexcept {
+  if (f.type != static_cast<std::uint8_t>(FrameType::Param) || f.size != kParamPayload) {
+    return false;
+  }
+  p.index = f.payload[0];
+  p.value = wire::get_f32(f.payload + 1);
   return true;
 }
 

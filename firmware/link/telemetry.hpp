@@ -3,7 +3,10 @@
 // Frame:  A5 5A | type | len | payload[len] | crc16 lo hi     (CRC-16/CCITT-FALSE over
 //                                                            type, len and payload)
 // Types:  0x01 telemetry (30 bytes, one per control cycle: 50 Hz at Ts = 20 ms, 36 bytes a
-//         frame = 1800 B/s, 16 % of a 115200 baud line), 0x02 acknowledgement (4 bytes).
+//         frame = 1800 B/s, 16 % of a 115200 baud line), 0x02 acknowledgement (4 bytes),
+//         0x03 rule degrees (18 bytes, one per cycle while the TSK law flies: 24 bytes a frame
+//         = 1200 B/s more, 26 % of the line with the telemetry), 0x04 parameter value
+//         (5 bytes, the reply to `get NAME`).
 // Fields are little-endian fixed point; the units are in the names (see docs/firmware.md).
 // The decoder resynchronises after garbage, truncation or corruption and counts every
 // rejected candidate; a frame is delivered only when its CRC, type and length all agree.
@@ -19,11 +22,21 @@ constexpr std::uint8_t kSync0 = 0xA5, kSync1 = 0x5A;
 constexpr std::size_t kMaxPayload = 32;
 constexpr std::size_t kFrameOverhead = 6;  // sync(2) type len crc(2)
 
-enum class FrameType : std::uint8_t { Telemetry = 0x01, Ack = 0x02 };
+enum class FrameType : std::uint8_t {
+  Telemetry = 0x01,
+  Ack = 0x02,
+  RuleDegrees = 0x03,
+  Param = 0x04
+};
 constexpr std::size_t kTelemetryPayload = 30;
 constexpr std::size_t kAckPayload = 4;
+constexpr std::size_t kMaxRules = 15;  // the firmware's TSK law (core/tsk_model.hpp)
+constexpr std::size_t kRuleDegreesPayload = 3 + kMaxRules;
+constexpr std::size_t kParamPayload = 5;
 constexpr std::size_t kTelemetryFrameSize = kTelemetryPayload + kFrameOverhead;
 constexpr std::size_t kAckFrameSize = kAckPayload + kFrameOverhead;
+constexpr std::size_t kRuleDegreesFrameSize = kRuleDegreesPayload + kFrameOverhead;
+constexpr std::size_t kParamFrameSize = kParamPayload + kFrameOverhead;
 
 /// Flag bits of Telemetry::flags.
 enum TelemetryFlag : std::uint8_t {
@@ -33,7 +46,8 @@ enum TelemetryFlag : std::uint8_t {
   kFlagImuReady = 1u << 3,
   kFlagGyroCalibration = 1u << 4,
   kFlagLevelCalibration = 1u << 5,
-  kFlagLanding = 1u << 6,  // the link-loss landing runs (see docs/firmware.md)
+  kFlagLanding = 1u << 6,    // the link-loss landing runs (see docs/firmware.md)
+  kFlagMotorTest = 1u << 7,  // a single-motor test spins (`motor`, see docs/firmware.md)
 };
 
 /// One control cycle as seen from the ground. Resolutions: angles 0.01°, rate 0.1 °/s,
@@ -62,6 +76,20 @@ struct Ack {
   std::uint16_t rejected = 0;
 };
 
+/// The firing degree of every rule of the TSK law in the cycle of telemetry frame `seq`, in
+/// [0, 1] at a resolution of 1/255 (one byte each; a plot needs no more).
+struct RuleDegrees {
+  std::uint16_t seq = 0;
+  std::uint8_t count = 0;  // rules in use, up to kMaxRules
+  float degree[kMaxRules] = {};
+};
+
+/// A parameter's value as the firmware holds it; `index` is its row in fw::param_table().
+struct ParamValue {
+  std::uint8_t index = 0;
+  float value = 0.0f;  // sent bit for bit
+};
+
 struct Frame {
   std::uint8_t type = 0;
   std::uint8_t size = 0;
@@ -71,10 +99,16 @@ struct Frame {
 /// Encoders: write a whole frame into `out` and return its size.
 std::size_t encode_telemetry(const Telemetry& t, std::uint8_t (&out)[kTelemetryFrameSize]) noexcept;
 std::size_t encode_ack(const Ack& a, std::uint8_t (&out)[kAckFrameSize]) noexcept;
+std::size_t encode_rule_degrees(const RuleDegrees& r,
+                                std::uint8_t (&out)[kRuleDegreesFrameSize]) noexcept;
+std::size_t encode_param(const ParamValue& p, std::uint8_t (&out)[kParamFrameSize]) noexcept;
 
 /// Payload decoders for a delivered frame; false if the type or size does not match.
 bool decode_telemetry(const Frame& f, Telemetry& t) noexcept;
 bool decode_ack(const Frame& f, Ack& a) noexcept;
+/// false also for a count above kMaxRules.
+bool decode_rule_degrees(const Frame& f, RuleDegrees& r) noexcept;
+bool decode_param(const Frame& f, ParamValue& p) noexcept;
 
 struct DecoderStats {
   std::uint32_t frames = 0;      // delivered

@@ -17,7 +17,10 @@ add_executable(firmware_unit_tests
   test_imu_monitor.cpp
   test_supervisor.cpp
   test_link_loss.cpp
-  test_fault_injection.cpp)
+  test_fault_injection.cpp
+  test_rule_degrees.cpp
+  test_param_read.cpp
+  test_motor_test.cpp)
 target_link_libraries(firmware_unit_tests PRIVATE bicopter::fw_sim_hw project_warnings
                                                   GTest::gtest_main)
 # tests/support: the paper-shaped system (a reference shape for the TSK law's tests).

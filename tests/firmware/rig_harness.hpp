@@ -36,6 +36,8 @@ struct Rig {
   FrameDecoder decoder;
   std::vector<Telemetry> telemetry;
   std::vector<Ack> acks;
+  std::vector<RuleDegrees> degrees;
+  std::vector<ParamValue> params;
 
   explicit Rig(bool start = true) {
     clock.set_us(1000000);
@@ -87,6 +89,10 @@ struct Rig {
         Ack a;
         if (decode_telemetry(f, t)) telemetry.push_back(t);
         if (decode_ack(f, a)) acks.push_back(a);
+        RuleDegrees r;
+        ParamValue p;
+        if (decode_rule_degrees(f, r)) degrees.push_back(r);
+        if (decode_param(f, p)) params.push_back(p);
       }
     }
   }

@@ -18,8 +18,11 @@ TEST(LoopTelemetry, OneFramePerCycleInOrder) {
     EXPECT_EQ(r.telemetry[k].time_ms, 20u * k);
   }
   EXPECT_EQ(r.decoder.stats().rejected(), 0u);
-  // 50 frames a second of 36 bytes.
-  EXPECT_EQ(r.sink.bytes().size(), 100u * kTelemetryFrameSize);
+  // The TSK law flies by default: each cycle a telemetry frame of 36 bytes and the rule
+  // degrees of 24, 3000 B/s at 50 Hz.
+  ASSERT_EQ(r.degrees.size(), 100u);
+  for (std::size_t k = 0; k < r.degrees.size(); ++k) EXPECT_EQ(r.degrees[k].seq, k);
+  EXPECT_EQ(r.sink.bytes().size(), 100u * (kTelemetryFrameSize + kRuleDegreesFrameSize));
 }
 
 TEST(LoopTelemetry, ReportsReferenceEstimateAndPulsesWhileFlying) {
