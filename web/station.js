@@ -5,22 +5,25 @@
 
 const STATES = ['disarmed', 'armed', 'failsafe', 'calibrating'];
 const FAULTS = ['none', 'angle limit', 'IMU read error', 'IMU implausible', 'loop overrun',
-                'link timeout', 'controller fault'];
+                'link timeout', 'controller fault', 'estimate not finite', 'link lost (landed)'];
 const IMU = ['ok', 'read error', 'non-finite', '|a| out of band', 'saturated', 'stuck'];
 const CONTROLLERS = ['TSK', 'PID'];
 const FLAGS = ['move', 'calibration loaded', 'ESC calibration', 'IMU ready', 'gyro cal',
-               'level cal'];
+               'level cal', 'landing', 'motor test'];
 const COMMANDS = ['(not understood)', 'arm', 'disarm', 'stop', 'ping', 'cal gyro', 'cal level',
-                  'cal esc', 'set', 'traj'];
+                  'cal esc', 'set', 'traj', 'get', 'motor'];
+const QUIET_ACKS = [4, 10];  // ping and get: not news for the message line
 const PARSE_ERRORS = ['ok', 'line too long', 'non-printable byte', 'no checksum', 'bad checksum',
                       'unknown command', 'bad arguments'];
 const WINDOW_S = 20;      // seconds of live history shown
+const STRIP_COLUMNS = 500; // firing-degree columns shown: 10 s at 50 Hz
 const HEARTBEAT_MS = 200; // the page's keep-alive, forwarded to the firmware as `ping`
 
 const $ = (id) => document.getElementById(id);
 const station = window.station = {
   events: 0, drawn: 0, lastSeq: null, latencies: [], rates: [], acks: [],
   replay: { ms: null, points: 0, traces: 0 }, live: null,
+  degrees: { frames: 0, drawn: 0, last: null }, params: {},
 };
 
 function say(text) { $('message').textContent = text; }
@@ -87,6 +90,7 @@ function startLive(info) {
   const cols = [[], [], [], [], [], []];  // t, ref, est, rate/10, u1, u2
   let dirty = false, newestRx = 0, rateStart = null, rateFrames = 0;
   station.live = { cols, angle, rotor };
+  const strip = degreeStrip($('degrees'));
 
   const source = new EventSource('/api/events');
   source.onmessage = (m) => {
@@ -106,9 +110,15 @@ function startLive(info) {
         rateStart = now; rateFrames = 0;
       }
       showStatus(e);
+    } else if (e.type === 'deg') {
+      strip.push(e.d);
+      station.degrees.frames++;
+      station.degrees.last = e.d;
+    } else if (e.type === 'param') {
+      showParam(e);
     } else if (e.type === 'ack') {
       station.acks.push(e);
-      if (e.command !== 4) {
+      if (!QUIET_ACKS.includes(e.command)) {
         const result = e.result >= 100 ? 'rejected: ' + PARSE_ERRORS[e.result - 100] : e.text;
         say('firmware: ' + (COMMANDS[e.command] || 'command') + ': ' + result);
       }
@@ -118,6 +128,8 @@ function startLive(info) {
     }
   };
   source.onerror = () => say('telemetry stream lost; reconnecting');
+  // Read the rig's parameters each time the stream (re)connects: the answers come on it.
+  source.onopen = () => { if (info.writable) readParams(); };
   keepAlive(source);
 
   // Draw once per display frame; the latency is from the station reading the frame off the
@@ -133,6 +145,7 @@ function startLive(info) {
       if (station.latencies.length > 2000) station.latencies.shift();
       $('latency').textContent = lat.toFixed(1) + ' ms';
     }
+    strip.draw();
     requestAnimationFrame(draw);
   };
   requestAnimationFrame(draw);
@@ -143,6 +156,10 @@ function startLive(info) {
   $('traj').onclick = () => {
     const body = `traj ${$('th0').value.trim()} ${$('thf').value.trim()} ${$('tf').value.trim()}`;
     command(body, `Launch "${body}" on the rig?`);
+  };
+  $('motor_test').onclick = () => {
+    const body = `motor ${$('mt_motor').value} ${$('mt_pct').value.trim()} ${$('mt_s').value.trim()}`;
+    command(body, `Spin motor ${$('mt_motor').value} ("${body}")? Keep clear of the rotor.`);
   };
   $('rec_start').onclick = async () => {
     const r = await post('/api/record/start');
@@ -157,6 +174,56 @@ function startLive(info) {
   paramPanel(info.params);
 }
 
+// The firing degrees as a heat strip: one row per rule (rule 1 on top), one column per frame,
+// white 0 to black 1. Columns arrive with the frames and are painted once per display frame.
+function degreeStrip(canvas) {
+  const ctx = canvas.getContext('2d');
+  const columns = [];
+  let dirty = false, rules = 0;
+  return {
+    push(d) {
+      columns.push(d);
+      if (columns.length > STRIP_COLUMNS) columns.shift();
+      if (d.length !== rules) labels(rules = d.length);
+      dirty = true;
+    },
+    draw() {
+      if (!dirty || !rules) return;
+      dirty = false;
+      const rowH = Math.floor(canvas.height / rules);
+      const img = ctx.createImageData(STRIP_COLUMNS, rules * rowH);
+      const x0 = STRIP_COLUMNS - columns.length;
+      columns.forEach((d, c) => {
+        for (let r = 0; r < rules; r++) {
+          const v = 255 - Math.round(255 * (d[r] || 0));
+          for (let y = r * rowH; y < (r + 1) * rowH; y++) {
+            const i = 4 * (y * STRIP_COLUMNS + x0 + c);
+            img.data[i] = img.data[i + 1] = img.data[i + 2] = v;
+            img.data[i + 3] = 255;
+          }
+        }
+      });
+      if (canvas.width !== STRIP_COLUMNS) canvas.width = STRIP_COLUMNS;
+      if (canvas.height !== rules * rowH) canvas.height = rules * rowH;
+      ctx.putImageData(img, 0, 0);
+      station.degrees.drawn++;
+      const last = columns[columns.length - 1];
+      $('degrees_now').textContent = 'now: ' + last.map((v, i) => v > 0 ? `rule ${i + 1} ${v.toFixed(2)}` : '')
+        .filter(Boolean).join(', ');
+    },
+  };
+}
+
+function labels(rules) {
+  const el = $('degrees_labels');
+  el.textContent = '';
+  for (let r = 1; r <= rules; r++) {
+    const s = document.createElement('span');
+    s.textContent = r;
+    el.appendChild(s);
+  }
+}
+
 function showStatus(e) {
   const state = $('state');
   state.textContent = STATES[e.state] || 'state ' + e.state;
@@ -169,25 +236,46 @@ function showStatus(e) {
   $('flags').textContent = FLAGS.filter((_, i) => e.flags & (1 << i)).join(', ') || 'none';
   $('cycle').textContent = e.cycle_us + ' µs';
   for (const k of ['frames', 'bad_crc', 'bad_length', 'unknown_type', 'skipped', 'lost',
-                   'rejected_cmds']) $(k).textContent = e[k];
+                   'lost_degrees', 'rejected_cmds']) $(k).textContent = e[k];
 }
 
+// Asks the firmware for every parameter; the answers arrive as 'param' events. Needs no
+// token (it changes nothing), only the station's own origin.
+async function readParams() {
+  const res = await fetch('/api/params/read', { method: 'POST' });
+  if (!res.ok) say('parameter read refused (' + res.status + ')');
+}
+
+const paramRows = {};
 function paramPanel(params) {
   const body = $('params').querySelector('tbody');
   for (const p of params) {
     const row = document.createElement('tr');
     row.innerHTML = `<td>${p.name}</td><td>${p.default}</td><td>${p.min} – ${p.max}` +
-      `${p.disarmed_only ? ' (disarmed)' : ''}</td><td class="saved">–</td>` +
+      `${p.disarmed_only ? ' (disarmed)' : ''}</td><td class="rig">–</td>` +
       `<td><input size="8" value="${p.default}"></td><td><button>Save to rig…</button></td>`;
     const input = row.querySelector('input');
+    input.oninput = () => { input.dataset.edited = '1'; };
     row.querySelector('button').onclick = async () => {
       const body = `set ${p.name} ${input.value.trim()}`;
       if (!window.confirm(`Save "${body}" to the rig?`)) { say('not sent: ' + body); return; }
       const r = await send(body);
-      if (r.ok) row.querySelector('.saved').textContent = input.value.trim() + ' (sent)';
+      if (r.ok) { delete input.dataset.edited; readParams(); }  // show what the rig took
     };
+    paramRows[p.name] = row;
     body.appendChild(row);
   }
+  $('params_read').onclick = readParams;
+}
+
+function showParam(e) {
+  station.params[e.name] = e.value;
+  const row = paramRows[e.name];
+  if (!row) return;
+  const text = String(+e.value.toPrecision(7));
+  row.querySelector('.rig').textContent = text;
+  const input = row.querySelector('input');
+  if (!input.dataset.edited) input.value = text;
 }
 
 // --- replay --------------------------------------------------------------------------------

@@ -4,11 +4,18 @@ find_package(CLI11 REQUIRED)
 
 # rig_command + serial_port: `bicopter rig`, over the firmware's link codec (bicopter::link).
 # One file per subcommand, each exposing register_<name> (command.hpp); main.cpp lists them.
+# The telemetry CSV of `bicopter rig --csv` and of the station's recordings, built always.
+add_library(bicopter_telemetry_csv STATIC telemetry_csv.cpp)
+target_include_directories(bicopter_telemetry_csv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bicopter_telemetry_csv PUBLIC bicopter::link
+                                             PRIVATE bicopter::output project_warnings)
+
 add_executable(bicopter main.cpp run_command.cpp report_cli.cpp keys_command.cpp
                         design_command.cpp rig_command.cpp serial_port.cpp
                         mamdani_fll_command.cpp tune_command.cpp)
 target_link_libraries(bicopter PRIVATE bicopter::report bicopter::sim bicopter::design
                                        bicopter::interop_cli bicopter::link bicopter::tune
+                                       bicopter_telemetry_csv
                                        CLI11::CLI11
                                        project_warnings)
 target_compile_definitions(bicopter PRIVATE
@@ -53,10 +60,10 @@ if(HTTPLIB_FOUND AND NPM_PROGRAM)
     COMMENT "Embedding the station's page" VERBATIM)
   add_library(bicopter_station STATIC
     station/station_command.cpp station/rig_link.cpp station/event_stream.cpp
-    station/request_guard.cpp station/sil_process.cpp station/telemetry_csv.cpp
+    station/request_guard.cpp station/sil_process.cpp
     "${_generated}")  # SerialPort: serial_port.cpp, compiled into the program
   target_include_directories(bicopter_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(bicopter_station PUBLIC CLI11::CLI11 bicopter::link
+  target_link_libraries(bicopter_station PUBLIC CLI11::CLI11 bicopter::link bicopter_telemetry_csv
                                          PRIVATE bicopter::report bicopter::fw_core bicopter::output
                                                  PkgConfig::HTTPLIB Threads::Threads
                                                  project_warnings)

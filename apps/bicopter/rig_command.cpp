@@ -10,15 +10,15 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <optional>
+#include <memory>
 #include <string>
 
-#include "bicopter/output/file_output.hpp"
 #include "core/result.hpp"
 #include "core/supervisor.hpp"
 #include "link/command.hpp"
 #include "link/telemetry.hpp"
 #include "serial_port.hpp"
+#include "telemetry_csv.hpp"
 
 namespace bicopter {
 namespace {
@@ -38,9 +38,10 @@ const char* state_name(std::uint8_t s) {
 }
 
 const char* command_name(std::uint8_t c) {
-  static const char* const kNames[] = {"(not understood)", "arm",       "disarm",  "stop", "ping",
-                                       "cal gyro",         "cal level", "cal esc", "set",  "traj"};
-  return c < 10 ? kNames[c] : "command?";
+  static const char* const kNames[] = {
+      "(not understood)", "arm",     "disarm", "stop", "ping", "cal gyro",
+      "cal level",        "cal esc", "set",    "traj", "get",  "motor"};
+  return c < 12 ? kNames[c] : "command?";
 }
 
 std::string result_text(std::uint8_t r) {
@@ -51,57 +52,12 @@ std::string result_text(std::uint8_t r) {
   return fw::to_string(static_cast<fw::Result>(r));
 }
 
-// The CSV log: rows go to a temporary file (bicopter/output/file_output.hpp), which replaces
-// PATH only when the session ends, so a reader never sees a half-written log under the final
-// name, and only a regular file is ever replaced.
-class CsvLog {
- public:
-  bool open(const std::string& path, std::string& error) {
-    try {
-      out_.emplace(path);
-    } catch (const std::exception& e) {
-      error = e.what();
-      return false;
-    }
-    file_ = out_->stream();
-    std::fputs(
-        "host_time_s,time_s,seq,ref_deg,theta_est_deg,rate_deg_s,u1_pct,u2_pct,pulse1_us,"
-        "pulse2_us,state,fault,controller,law_status,imu_health,flags,cycle_us,"
-        "rejected_commands\n",
-        file_);
-    return true;
-  }
-  void row(double host_s, const fw::Telemetry& t) {
-    if (file_ == nullptr) return;
-    std::fprintf(file_, "%.4f,%.3f,%u,%.2f,%.2f,%.1f,%.2f,%.2f,%u,%u,%u,%u,%u,%u,%u,%u,%u,%u\n",
-                 host_s, t.time_ms * 1e-3, t.seq, static_cast<double>(t.ref_deg),
-                 static_cast<double>(t.theta_deg), static_cast<double>(t.rate_dps),
-                 static_cast<double>(t.u1_pct), static_cast<double>(t.u2_pct), t.pulse1_us,
-                 t.pulse2_us, t.state, t.fault, t.controller, t.law_status, t.imu_health, t.flags,
-                 t.cycle_us, t.rejected);
-  }
-  bool commit(std::string& error) {
-    if (!out_) return true;
-    file_ = nullptr;
-    try {
-      out_->commit();
-    } catch (const std::exception& e) {
-      error = e.what();
-      return false;
-    }
-    return true;
-  }
-
- private:
-  std::optional<bicopter::output::FileOutput> out_;
-  std::FILE* file_ = nullptr;
-};
-
 struct Session {
-  Session(const RigOptions& options, SerialPort& p, CsvLog& log) : o(options), port(p), csv(log) {}
+  Session(const RigOptions& options, SerialPort& p, TelemetryCsv* log)
+      : o(options), port(p), csv(log) {}
   const RigOptions& o;
   SerialPort& port;
-  CsvLog& csv;
+  TelemetryCsv* csv;  // null without --csv
   fw::FrameDecoder decoder;
   Clock::time_point start = Clock::now();
   bool have_frame = false;
@@ -142,7 +98,7 @@ struct Session {
       if (!have_frame) first_frame = Clock::now();
       have_frame = true;
       last = t;
-      csv.row(since_start(), t);
+      if (csv != nullptr) csv->row(since_start(), t);
     } else if (fw::decode_ack(f, a)) {
       ++acks;
       if (!o.quiet && a.command != static_cast<std::uint8_t>(fw::CommandCode::Ping)) {
@@ -237,9 +193,12 @@ int rig_command(const RigOptions& o) {
     std::fprintf(stderr, "bicopter rig: %s is not a terminal: reading only, nothing is sent\n",
                  o.port.c_str());
   }
-  CsvLog csv;
-  if (!o.csv.empty() && !csv.open(o.csv, error)) {
-    std::fprintf(stderr, "%s\n", error.c_str());
+  // Rows go to a temporary file that replaces the CSV only when the session ends.
+  std::unique_ptr<TelemetryCsv> csv;
+  try {
+    if (!o.csv.empty()) csv = std::make_unique<TelemetryCsv>(o.csv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
   struct sigaction sa {};
@@ -248,7 +207,7 @@ int rig_command(const RigOptions& o) {
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGHUP, &sa, nullptr);  // the terminal closed: end the session, keep the CSV
 
-  Session s{o, port, csv};
+  Session s{o, port, csv.get()};
   bool stdin_open = port.is_terminal();
   std::string typed;
   std::size_t next_send = 0;
@@ -312,8 +271,13 @@ int rig_command(const RigOptions& o) {
     s.show_status();
     std::fputc('\n', stderr);
   }
-  const bool saved = csv.commit(error);
-  if (!saved) std::fprintf(stderr, "bicopter rig: cannot write %s\n", error.c_str());
+  bool saved = true;
+  try {
+    if (csv) csv->commit();
+  } catch (const std::exception& e) {
+    saved = false;
+    std::fprintf(stderr, "bicopter rig: cannot write %s\n", e.what());
+  }
   const fw::DecoderStats& d = s.decoder.stats();
   std::printf(
       "rig: frames_ok=%u frames_rejected=%u bad_crc=%u bad_length=%u unknown_type=%u "

@@ -1,6 +1,7 @@
 // The station's page in headless Chromium (playwright-core driving /usr/bin/chromium) against
 // the SIL rig: bicopter station --sil, which runs bicopter-sil on a pseudo-terminal.
-//   node station_browser.js CASE      CASE: live | arming | cross_origin | corrupted | replay |
+//   node station_browser.js CASE      CASE: live | arming | params | degrees | motor_test |
+//                                           cross_origin | page_loss | corrupted | replay |
 //                                           measure | screenshots DIR
 // Environment: BICOPTER_EXE, BICOPTER_SIL_EXE, STATION_RUN_DIR (a simulated 14 s run).
 // Exit 0 when every check of the case holds; each failed check is printed.
@@ -114,12 +115,15 @@ const cases = {
     const page = b.page;
     let dialogs = [], accept = true;
     page.on('dialog', (d) => { dialogs.push(d.message()); accept ? d.accept() : d.dismiss(); });
+    await until('the parameter read on connect', () => page.evaluate(() => Object.keys(window.station.params).length > 0));
+    await sleep(300);
+    const before = await counters(s);
     await page.click('#arm');  // no token
     await until('a refusal', async () => /token is missing/.test(await message(page)));
     await page.fill('#token', '0'.repeat(32));
     await page.click('#arm');
     await until('a refusal', async () => /wrong session token/.test(await message(page)));
-    check((await counters(s)).sent === 0, 'without the right token nothing reaches the rig');
+    check((await counters(s)).sent === before.sent, 'without the right token nothing reaches the rig');
     await page.fill('#token', s.token);
     accept = false;
     await page.click('#arm');  // the confirmation is dismissed
@@ -142,24 +146,118 @@ const cases = {
     await until('disarmed', async () => await pageState(page) === 'disarmed', 5000);
     await page.click('#rec_stop');
     const saved = await until('the recording', async () => (await message(page)).match(/saved (\S+) \((\d+) rows\)/));
-    // The parameter panel: the firmware refuses a value outside the range and takes one inside.
-    const setAcks = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 8).map((a) => a.result));
-    const kp = page.locator('#params tr', { hasText: 'kp' }).first();
-    await page.click('#params_panel summary');
-    await kp.locator('input').fill('200');
-    await kp.locator('button').click();
-    await until('the refusal', async () => (await setAcks()).length === 1);
-    check((await setAcks())[0] === 5 && /set: out of range/.test(await message(page)), 'set kp 200 is refused by the firmware (out of range)');
-    await kp.locator('input').fill('12');
-    await kp.locator('button').click();
-    await until('the acceptance', async () => (await setAcks()).length === 2);
-    check((await setAcks())[1] === 0, 'set kp 12 is taken');
-    check(/12 \(sent\)/.test(await kp.locator('.saved').textContent()), 'the panel shows the value sent');
     const rows = fs.readFileSync(saved[1], 'utf8').trim().split('\n');
     check(rows[0].startsWith('host_time_s,time_s,seq,ref_deg,theta_est_deg'), 'the recording has named columns, time first');
     check(rows.length - 1 === +saved[2] && rows.length > 20, `the recording holds ${rows.length - 1} rows`);
     check(rows.some((r) => r.split(',')[10] === '1'), 'the recording shows the armed state');
     fs.rmSync(saved[1]);
+    await b.close();
+    await stopStation(s);
+  },
+
+  // The parameter panel shows what the firmware holds: read on connect, and again after each
+  // write, so a refused value leaves the rig's value on the page and a taken one shows.
+  async params() {
+    const { s, b } = await openLive();
+    const page = b.page;
+    page.on('dialog', (d) => d.accept());
+    const table = await page.evaluate(() => window.station.info.params.length);
+    await until('the read on connect', () => page.evaluate((n) => Object.keys(window.station.params).length === n, table));
+    check(true, `the page read all ${table} parameters on connect, without the token`);
+    const kp = page.locator('#params tr', { hasText: 'kp' }).first();
+    const onRig = () => kp.locator('.rig').textContent();
+    check(await onRig() === '15', `kp on the rig: ${await onRig()} (the firmware's default)`);
+    await page.fill('#token', s.token);
+    const setAcks = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 8).map((a) => a.result));
+    const gets = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 10).length);
+    await page.click('#params_panel summary');
+    await kp.locator('input').fill('200');
+    let before = await gets();
+    await kp.locator('button').click();
+    await until('the refusal and the read after it', async () => (await setAcks()).length === 1 && await gets() >= before + table);
+    check((await setAcks())[0] === 5 && await onRig() === '15', `set kp 200 is refused (out of range) and the rig still holds ${await onRig()}`);
+    check(await kp.locator('input').inputValue() === '15', 'the edit field shows the rig\'s value again');
+    await kp.locator('input').fill('12.5');
+    before = await gets();
+    await kp.locator('button').click();
+    await until('the acceptance and the read after it', async () => (await setAcks()).length === 2 && await gets() >= before + table);
+    check((await setAcks())[1] === 0, 'set kp 12.5 is taken');
+    check(await onRig() === '12.5' && await page.evaluate(() => window.station.params.kp) === 12.5, `the rig holds kp = ${await onRig()}, read back after the write`);
+    const crossRead = await request(s.url + 'api/params/read', { method: 'POST', headers: { Origin: 'http://evil.example' } });
+    check(crossRead.status === 403, `a parameter read from another origin is refused (${crossRead.status})`);
+    await b.close();
+    await stopStation(s);
+  },
+
+  // The TSK law's firing degrees reach the page and are drawn, one row per rule.
+  async degrees() {
+    const { s, b } = await openLive();
+    const page = b.page;
+    await until('drawn degrees', () => page.evaluate(() => window.station.degrees.drawn > 20));
+    const got = await page.evaluate(() => {
+      const d = window.station.degrees, strip = document.getElementById('degrees');
+      const ctx = strip.getContext('2d');
+      const rowH = strip.height / d.last.length;
+      const col = strip.width - 1;  // the newest column
+      const ink = d.last.map((_, r) => 255 - ctx.getImageData(col, Math.floor((r + 0.5) * rowH), 1, 1).data[0]);
+      return { frames: d.frames, telemetry: window.station.events, last: d.last, ink };
+    });
+    const sum = got.last.reduce((a, v) => a + v, 0);
+    check(got.last.length === 15, `degrees of ${got.last.length} rules`);
+    check(Math.abs(sum - 1) < 0.01, `they sum to ${sum.toFixed(3)} (the partition of unity)`);
+    check(got.last.filter((v) => v > 0).length <= 2, 'at most two neighbouring rules fire');
+    const ink = got.ink.map((v, r) => Math.abs(v - Math.round(255 * got.last[r])) <= 3);
+    check(ink.every(Boolean), `the newest column of the strip is the degrees (ink ${got.ink.join(' ')})`);
+    const c = await counters(s);
+    check(c.lost_degrees === 0, 'no degree frame was lost');
+    await b.close();
+    await stopStation(s);
+  },
+
+  // The motor test spins one motor only with the token and the confirmation, and stops by
+  // itself; from another origin it is refused. (In the SIL one rotor against an idle one tips
+  // the bar past the angle limit in under 0.5 s, so the test is short.)
+  async motor_test() {
+    const { s, b } = await openLive();
+    const page = b.page;
+    let dialogs = [], accept = true;
+    page.on('dialog', (d) => { dialogs.push(d.message()); accept ? d.accept() : d.dismiss(); });
+    const motorAcks = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 11));
+    await page.fill('#mt_pct', '20');
+    await page.fill('#mt_s', '0.3');
+    await page.selectOption('#mt_motor', '2');
+    await page.click('#motor_test');  // no token
+    await until('a refusal', async () => /token is missing/.test(await message(page)));
+    await page.fill('#token', '0'.repeat(32));
+    await page.click('#motor_test');
+    await until('a refusal', async () => /wrong session token/.test(await message(page)));
+    await page.fill('#token', s.token);
+    accept = false;
+    await page.click('#motor_test');
+    await until('the page to give up', async () => /not sent: motor/.test(await message(page)));
+    check(dialogs.length === 3 && /Spin motor 2/.test(dialogs[2]), 'the motor test asks for a confirmation');
+    await sleep(300);
+    check((await motorAcks()).length === 0, 'without the token or the confirmation nothing reaches the rig');
+    const events = [];
+    const stream = http.get(s.url + 'api/events', (res) => res.on('data', (d) => {
+      for (const m of String(d).matchAll(/^data: (.*)$/gm)) events.push([Date.now(), JSON.parse(m[1])]);
+    }));
+    await sleep(200);
+    accept = true;
+    await page.click('#motor_test');
+    await until('the acknowledgement', async () => (await motorAcks()).length === 1);
+    check((await motorAcks())[0].result === 0, 'with the token and the confirmation the firmware takes "motor 2 20 0.3"');
+    const spin = await until('the spin', () => events.find(([, e]) => e.type === 't' && (e.flags & 128)), 3000);
+    check(spin[1].p1 === 1000 && spin[1].p2 === 1288 && spin[1].state === 0,
+          `motor 2 at ${spin[1].p2} us (1280 + 20 % x 0.4), motor 1 at ${spin[1].p1} us, disarmed`);
+    const end = await until('the end', () => events.find(([t, e]) => t > spin[0] && e.type === 't' && !(e.flags & 128)), 4000);
+    const ran = events.filter(([, e]) => e.type === 't' && (e.flags & 128)).length;
+    check(end[1].p2 === 1000 && end[1].fault === 0 && ran >= 14 && ran <= 16, `it stops by itself after ${ran} frames (0.3 s at 50 Hz), no failsafe`);
+    const evil = await request(s.url + 'api/command', { method: 'POST', body: 'motor 1 10 1', headers: { Origin: 'http://evil.example', 'X-Station-Token': s.token } });
+    check(evil.status === 403, `a motor test from another origin is refused (${evil.status})`);
+    await sleep(300);
+    check((await motorAcks()).length === 1, 'it reached nothing');
+    stream.destroy();
     await b.close();
     await stopStation(s);
   },
@@ -171,8 +269,15 @@ const cases = {
     await new Promise((r) => evil.listen(0, '127.0.0.1', r));
     const other = b.context.pages()[0] === b.page ? await b.context.newPage() : b.page;
     await other.goto(`http://127.0.0.1:${evil.address().port}/`);
+    await until('the parameter read on connect', () => b.page.evaluate(() => Object.keys(window.station.params).length > 0));
+    await sleep(300);
+    const before = await counters(s);
     const simple = await other.evaluate(async (u) => {
-      try { await fetch(u + 'api/command', { method: 'POST', mode: 'no-cors', body: 'arm' }); return 'sent'; } catch (e) { return 'blocked'; }
+      try {
+        for (const body of ['arm', 'motor 1 10 1']) await fetch(u + 'api/command', { method: 'POST', mode: 'no-cors', body });
+        await fetch(u + 'api/params/read', { method: 'POST', mode: 'no-cors' });
+        return 'sent';
+      } catch (e) { return 'blocked'; }
     }, s.url);
     const withToken = await other.evaluate(async ([u, t]) => {
       try { const r = await fetch(u + 'api/command', { method: 'POST', body: 'arm', headers: { 'X-Station-Token': t } }); return 'answered ' + r.status; } catch (e) { return 'blocked'; }
@@ -184,7 +289,7 @@ const cases = {
     check(rebound.status === 403, `a foreign Host name is refused (${rebound.status})`);
     await sleep(300);
     const c = await counters(s);
-    check(c.sent === 0 && c.acks === 0, `nothing was sent to the rig (${simple} no-cors POST; sent=${c.sent})`);
+    check(c.sent === before.sent && c.acks === before.acks, `nothing was sent to the rig (${simple} no-cors POSTs of arm, a motor test and a parameter read; sent ${before.sent} -> ${c.sent}, the page's own read)`);
     check(await pageState(b.page) === 'disarmed', 'the rig stays disarmed');
     evil.close();
     await b.close();
@@ -229,10 +334,13 @@ const cases = {
   async corrupted() {
     const { s, b } = await openLive(['--sil-corrupt', '7']);
     await sleep(1500);
-    const shown = await b.page.evaluate(() => ['frames', 'bad_crc', 'bad_length', 'unknown_type', 'lost'].map((k) => +document.getElementById(k).textContent));
-    const [frames, badCrc, badLength, unknownType, lost] = shown;
+    const shown = await b.page.evaluate(() => ['frames', 'bad_crc', 'bad_length', 'unknown_type', 'lost', 'lost_degrees'].map((k) => +document.getElementById(k).textContent));
+    const [frames, badCrc, badLength, unknownType, lost, lostDegrees] = shown;
     check(badCrc + badLength + unknownType > 5, `the page counts ${badCrc} bad CRC, ${badLength} bad length, ${unknownType} unknown type`);
-    check(lost >= badCrc + badLength + unknownType - 2, `the page counts the frames lost to them (${lost})`);
+    // Every rejected frame is a lost telemetry or rule-degrees frame, or one of the 32 replies
+    // (16 values, 16 acks) to the parameter read on connect, of which one in seven is hit.
+    check(lost + lostDegrees >= badCrc + badLength + unknownType - 3 - 6 && lost > 0 && lostDegrees > 0,
+          `the page counts the frames lost to them (${lost} telemetry, ${lostDegrees} degrees)`);
     check(frames > 50, `good frames still flow (${frames})`);
     const c = await counters(s);
     check(c.bad_crc >= badCrc, 'the station agrees');

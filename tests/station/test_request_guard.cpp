@@ -31,7 +31,7 @@ TEST(RequestGuard, HostMustNameTheStation) {
   for (const auto& c : cases) EXPECT_EQ(g.check_read(c.host).status, c.status) << c.host;
 }
 
-TEST(RequestGuard, WritesNeedTheOwnOriginAndTheToken) {
+TEST(RequestGuard, WritesNeedTheOwnOriginAndTheTokenReadsTheOrigin) {
   const RequestGuard g(kToken, "127.0.0.1", 8470);
   const struct {
     const char *host, *origin, *token;
@@ -49,9 +49,13 @@ TEST(RequestGuard, WritesNeedTheOwnOriginAndTheToken) {
       {"127.0.0.1:8470", "http://127.0.0.1:8470", "0123456789abcdef", 401},
       {"evil.example:8470", "http://127.0.0.1:8470", kToken.c_str(), 403},
   };
-  for (const auto& c : cases)
+  for (const auto& c : cases) {
     EXPECT_EQ(g.check_write(c.host, c.origin, c.token).status, c.status)
         << c.host << " " << c.origin << " " << c.token;
+    // A parameter read needs the page's own Host and Origin, not the token.
+    EXPECT_EQ(g.check_origin(c.host, c.origin).status, c.status == 401 ? 200 : c.status)
+        << c.host << " " << c.origin;
+  }
 }
 
 TEST(RequestGuard, AnotherBindAddressIsAllowedBesideLoopback) {

@@ -45,13 +45,19 @@ Verdict RequestGuard::check_read(const std::string& host) const {
   return {403, "refused: the Host header does not name this station"};
 }
 
-Verdict RequestGuard::check_write(const std::string& host, const std::string& origin,
-                                  const std::string& token) const {
+Verdict RequestGuard::check_origin(const std::string& host, const std::string& origin) const {
   Verdict v = check_read(host);
   if (v.status != 200) return v;
   bool own_origin = false;
   for (const std::string& h : hosts_) own_origin = own_origin || origin == "http://" + h;
   if (!own_origin) return {403, "refused: the request does not come from the station's page"};
+  return {};
+}
+
+Verdict RequestGuard::check_write(const std::string& host, const std::string& origin,
+                                  const std::string& token) const {
+  Verdict v = check_origin(host, origin);
+  if (v.status != 200) return v;
   if (token.empty()) return {401, "refused: the session token is missing"};
   if (!same_secret(token, token_)) return {401, "refused: wrong session token"};
   return {};

@@ -28,6 +28,9 @@ class RequestGuard {
   RequestGuard(std::string token, const std::string& bind_address, int port);
 
   Verdict check_read(const std::string& host) const;
+  /// A request from the station's own page that changes nothing on the rig (a parameter
+  /// read): Host and Origin, no token.
+  Verdict check_origin(const std::string& host, const std::string& origin) const;
   Verdict check_write(const std::string& host, const std::string& origin,
                       const std::string& token) const;
   const std::vector<std::string>& hosts() const noexcept { return hosts_; }

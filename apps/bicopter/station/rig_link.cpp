@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "core/params.hpp"
 #include "core/result.hpp"
 #include "link/command.hpp"
 
@@ -50,6 +51,14 @@ bool RigLink::send(const std::string& body) {
   return ok;
 }
 
+bool RigLink::read_params() {
+  std::size_t count = 0;
+  const fw::ParamInfo* table = fw::param_table(count);
+  bool ok = true;
+  for (std::size_t i = 0; i < count; ++i) ok = send(std::string("get ") + table[i].name) && ok;
+  return ok;
+}
+
 void RigLink::start_recording(const std::string& path) {
   auto csv = std::make_unique<TelemetryCsv>(path);
   std::lock_guard<std::mutex> lock(state_mutex_);
@@ -71,14 +80,15 @@ std::string RigLink::stop_recording(long& rows) {
 
 std::string RigLink::counters_json() const {
   std::lock_guard<std::mutex> lock(state_mutex_);
-  char text[320];
+  char text[360];
   std::snprintf(text, sizeof text,
                 "{\"frames\":%u,\"bad_crc\":%u,\"bad_length\":%u,\"unknown_type\":%u,"
-                "\"skipped_bytes\":%u,\"lost\":%u,\"acks\":%u,\"sent\":%u,\"send_errors\":%u,"
+                "\"skipped_bytes\":%u,\"lost\":%u,\"lost_degrees\":%u,\"acks\":%u,\"sent\":%u,"
+                "\"send_errors\":%u,"
                 "\"closed\":%s,\"recording\":%s}",
                 stats_.frames, stats_.bad_crc, stats_.bad_length, stats_.unknown_type,
-                stats_.skipped_bytes, lost_, acks_, sent_, send_errors_, closed_ ? "true" : "false",
-                recording_ ? "true" : "false");
+                stats_.skipped_bytes, lost_, lost_degrees_, acks_, sent_, send_errors_,
+                closed_ ? "true" : "false", recording_ ? "true" : "false");
   return text;
 }
 
@@ -113,12 +123,18 @@ void RigLink::run() {
 void RigLink::on_frame(const fw::Frame& f) {
   fw::Telemetry t;
   fw::Ack a;
+  fw::RuleDegrees d;
+  fw::ParamValue p;
   char json[640];
   if (fw::decode_telemetry(f, t)) {
     const fw::DecoderStats s = decoder_.stats();
     std::lock_guard<std::mutex> lock(state_mutex_);
     if (have_frame_ && t.seq != static_cast<std::uint16_t>(last_.seq + 1))
       lost_ += static_cast<std::uint16_t>(t.seq - last_.seq - 1);
+    // The TSK law's cycles send their rule degrees after the telemetry frame: one missing
+    // behind a frame that arrived was lost.
+    if (have_frame_ && last_.controller == 0 && !degrees_seen_) ++lost_degrees_;
+    degrees_seen_ = false;
     have_frame_ = true;
     last_ = t;
     const double host_s =
@@ -129,13 +145,14 @@ void RigLink::on_frame(const fw::Frame& f) {
                   "\"rate\":%.1f,\"u1\":%.2f,\"u2\":%.2f,\"p1\":%u,\"p2\":%u,\"state\":%u,"
                   "\"fault\":%u,\"ctrl\":%u,\"law\":%u,\"imu\":%u,\"flags\":%u,\"cycle_us\":%u,"
                   "\"rejected_cmds\":%u,\"frames\":%u,\"bad_crc\":%u,\"bad_length\":%u,"
-                  "\"unknown_type\":%u,\"skipped\":%u,\"lost\":%u,\"rec\":%s}",
+                  "\"unknown_type\":%u,\"skipped\":%u,\"lost\":%u,\"lost_degrees\":%u,"
+                  "\"rec\":%s}",
                   wall_ms(), t.time_ms * 1e-3, t.seq, static_cast<double>(t.ref_deg),
                   static_cast<double>(t.theta_deg), static_cast<double>(t.rate_dps),
                   static_cast<double>(t.u1_pct), static_cast<double>(t.u2_pct), t.pulse1_us,
                   t.pulse2_us, t.state, t.fault, t.controller, t.law_status, t.imu_health, t.flags,
                   t.cycle_us, t.rejected, s.frames, s.bad_crc, s.bad_length, s.unknown_type,
-                  s.skipped_bytes, lost_, recording_ ? "true" : "false");
+                  s.skipped_bytes, lost_, lost_degrees_, recording_ ? "true" : "false");
   } else if (fw::decode_ack(f, a)) {
     {
       std::lock_guard<std::mutex> lock(state_mutex_);
@@ -147,6 +164,23 @@ void RigLink::on_frame(const fw::Frame& f) {
                   "{\"type\":\"ack\",\"rx_ms\":%.3f,\"command\":%u,\"result\":%u,"
                   "\"text\":\"%s\",\"rejected_cmds\":%u}",
                   wall_ms(), a.command, a.result, result, a.rejected);
+  } else if (fw::decode_rule_degrees(f, d)) {
+    {
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      degrees_seen_ = degrees_seen_ || (have_frame_ && d.seq == last_.seq);
+    }
+    int n = std::snprintf(json, sizeof json, "{\"type\":\"deg\",\"seq\":%u,\"d\":[", d.seq);
+    for (std::size_t i = 0; i < d.count; ++i)
+      n += std::snprintf(json + n, sizeof json - static_cast<std::size_t>(n), "%s%.3f",
+                         i ? "," : "", static_cast<double>(d.degree[i]));
+    std::snprintf(json + n, sizeof json - static_cast<std::size_t>(n), "]}");
+  } else if (fw::decode_param(f, p)) {
+    std::size_t count = 0;
+    const fw::ParamInfo* table = fw::param_table(count);
+    if (p.index >= count) return;  // a firmware with another table: nothing to show it in
+    std::snprintf(json, sizeof json,
+                  "{\"type\":\"param\",\"index\":%u,\"name\":\"%s\",\"value\":%.9g}", p.index,
+                  table[p.index].name, static_cast<double>(p.value));
   } else {
     return;
   }

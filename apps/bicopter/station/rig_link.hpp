@@ -1,7 +1,8 @@
 // station/rig_link.hpp — the station's side of the firmware link: one reader thread.
 //
 // The thread reads the serial port, decodes frames with the firmware's codec (link/telemetry),
-// publishes every telemetry frame and acknowledgement as an event for the pages, counts lost
+// publishes every telemetry, rule-degrees and parameter frame and every acknowledgement as an
+// event for the pages, counts lost
 // and corrupted frames and writes the recording when one runs. Commands are framed with the
 // link's CRC-8 and written as they come; the firmware validates each one. The link never sends
 // anything on its own: a `ping` goes out only when a page asks for it (heartbeats are the
@@ -19,7 +20,7 @@
 #include "link/telemetry.hpp"
 #include "serial_port.hpp"
 #include "station/event_stream.hpp"
-#include "station/telemetry_csv.hpp"
+#include "telemetry_csv.hpp"
 
 namespace bicopter::station {
 
@@ -38,6 +39,9 @@ class RigLink {
   /// Frames and writes one command line; false when the port refuses it.
   bool send(const std::string& body);
   bool writable() const noexcept { return port_.is_terminal(); }
+  /// Sends `get NAME` for every parameter of the firmware's table; the values come back as
+  /// "param" events. False when the port refused a line.
+  bool read_params();
 
   /// Starts recording to `path` (throws like output::FileOutput) / stops and commits it.
   void start_recording(const std::string& path);
@@ -62,6 +66,8 @@ class RigLink {
   bool have_frame_ = false, closed_ = false;
   fw::Telemetry last_{};
   std::uint32_t lost_ = 0, acks_ = 0, sent_ = 0, send_errors_ = 0;
+  std::uint32_t lost_degrees_ = 0;  ///< rule-degrees frames missing behind a TSK telemetry frame
+  bool degrees_seen_ = false;       ///< the last telemetry frame's degrees arrived
   std::unique_ptr<TelemetryCsv> recording_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };

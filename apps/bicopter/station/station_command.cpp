@@ -121,6 +121,8 @@ void refuse(httplib::Response& res, int status, const std::string& reason) {
   answer(res, status, "{\"error\":" + json_string(reason) + "}");
 }
 
+constexpr const char* kParamsReadPath = "/api/params/read";
+
 class Station {
  public:
   Station(const StationOptions& o, std::vector<Run> runs) : o_(o), runs_(std::move(runs)) {}
@@ -186,16 +188,19 @@ class Station {
            ",\"params\":" + params_json() + "}";
   }
 
-  // The Host check of every request, and the Origin and token check of every POST.
+  // The Host check of every request, the Origin check of every POST and the token check of
+  // every POST but the parameter read (which changes nothing on the rig).
   httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
     res.set_header("X-Content-Type-Options", "nosniff");
     res.set_header("X-Frame-Options", "DENY");
+    const std::string host = req.get_header_value("Host");
+    const std::string origin = req.get_header_value("Origin");
     const station::Verdict v =
-        req.method == "GET" || req.method == "HEAD"
-            ? guard_->check_read(req.get_header_value("Host"))
-            : guard_->check_write(req.get_header_value("Host"), req.get_header_value("Origin"),
-                                  req.get_header_value("X-Station-Token"));
+        req.method == "GET" || req.method == "HEAD" ? guard_->check_read(host)
+        : req.path == kParamsReadPath
+            ? guard_->check_origin(host, origin)
+            : guard_->check_write(host, origin, req.get_header_value("X-Station-Token"));
     if (v.status == 200) return httplib::Server::HandlerResponse::Unhandled;
     refuse(res, v.status, v.reason);
     return httplib::Server::HandlerResponse::Handled;
@@ -244,6 +249,11 @@ class Station {
       if (!problem.empty()) return refuse(res, 400, problem);
       if (!link_->send(req.body)) return refuse(res, 502, "the port refused the command");
       answer(res, 202, "{\"sent\":" + json_string(req.body) + "}");
+    });
+    server_.Post(kParamsReadPath, [this](const httplib::Request&, httplib::Response& res) {
+      if (!link_ || !link_->writable()) return refuse(res, 409, "no rig to read");
+      if (!link_->read_params()) return refuse(res, 502, "the port refused the read");
+      answer(res, 202, "{\"sent\":\"get\"}");
     });
     server_.Post("/api/alive", [this](const httplib::Request&, httplib::Response& res) {
       if (!link_ || !link_->writable()) return refuse(res, 409, "no rig to command");

@@ -1,10 +1,10 @@
-#include "station/telemetry_csv.hpp"
+#include "telemetry_csv.hpp"
 
 #include <cstdio>
 
 #include "bicopter/output/file_output.hpp"
 
-namespace bicopter::station {
+namespace bicopter {
 
 TelemetryCsv::TelemetryCsv(const std::string& destination)
     : out_(std::make_unique<output::FileOutput>(destination)) {
@@ -33,4 +33,4 @@ void TelemetryCsv::commit() { out_->commit(); }
 
 const std::string& TelemetryCsv::destination() const noexcept { return out_->destination(); }
 
-}  // namespace bicopter::station
+}  // namespace bicopter

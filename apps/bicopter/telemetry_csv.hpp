@@ -1,11 +1,12 @@
-// station/telemetry_csv.hpp — a telemetry recording in CSV, written through the output layer.
+// telemetry_csv.hpp — a telemetry recording in CSV, written through the output layer: the
+// log of `bicopter rig --csv` and the recordings of `bicopter station`.
 //
-// The columns are those of `bicopter rig --csv` (host time first, so PlotJuggler takes it as
-// the time axis; one header line of names). Rows go to a temporary file that replaces the
-// destination only on commit() (bicopter/output/file_output.hpp): a reader never sees half a
-// recording under its final name, and only a regular file is ever replaced.
-#ifndef BICOPTER_STATION_TELEMETRY_CSV_HPP
-#define BICOPTER_STATION_TELEMETRY_CSV_HPP
+// Host time first, so PlotJuggler takes it as the time axis; one header line of names. Rows go to a
+// temporary file that replaces the destination only on commit() (bicopter/output/file_output.hpp):
+// a reader never sees half a recording under its final name, and only a regular file is ever
+// replaced.
+#ifndef BICOPTER_TELEMETRY_CSV_HPP
+#define BICOPTER_TELEMETRY_CSV_HPP
 
 #include <memory>
 #include <string>
@@ -16,7 +17,7 @@ namespace bicopter::output {
 class FileOutput;
 }
 
-namespace bicopter::station {
+namespace bicopter {
 
 class TelemetryCsv {
  public:
@@ -38,6 +39,6 @@ class TelemetryCsv {
   long rows_ = 0;
 };
 
-}  // namespace bicopter::station
+}  // namespace bicopter
 
-#endif  // BICOPTER_STATION_TELEMETRY_CSV_HPP
+#endif  // BICOPTER_TELEMETRY_CSV_HPP
