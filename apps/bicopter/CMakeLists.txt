@@ -15,7 +15,7 @@ add_executable(bicopter main.cpp run_command.cpp report_cli.cpp keys_command.cpp
                         mamdani_fll_command.cpp tune_command.cpp)
 target_link_libraries(bicopter PRIVATE bicopter::report bicopter::sim bicopter::design
                                        bicopter::interop_cli bicopter::link bicopter::tune
-                                       bicopter_telemetry_csv
+                                       bicopter::fw_core bicopter_telemetry_csv
                                        CLI11::CLI11
                                        project_warnings)
 target_compile_definitions(bicopter PRIVATE

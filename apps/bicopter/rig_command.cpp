@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "core/params.hpp"
 #include "core/result.hpp"
 #include "core/supervisor.hpp"
 #include "link/command.hpp"
@@ -91,6 +92,7 @@ struct Session {
   void on_frame(const fw::Frame& f) {
     fw::Telemetry t;
     fw::Ack a;
+    fw::ParamValue p;
     if (fw::decode_telemetry(f, t)) {
       if (have_frame && t.seq != static_cast<std::uint16_t>(last.seq + 1)) {
         lost += static_cast<std::uint16_t>(t.seq - last.seq - 1);
@@ -106,6 +108,12 @@ struct Session {
         std::fprintf(stderr, "ack %s: %s\n", command_name(a.command),
                      result_text(a.result).c_str());
       }
+    } else if (fw::decode_param(f, p) && !o.quiet) {  // the answer to `get NAME`
+      std::size_t count = 0;
+      const fw::ParamInfo* table = fw::param_table(count);
+      clear_status();
+      std::fprintf(stderr, "param %s = %.9g\n", p.index < count ? table[p.index].name : "?",
+                   static_cast<double>(p.value));
     }
   }
   void show_status() {

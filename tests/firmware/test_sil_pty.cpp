@@ -153,6 +153,27 @@ TEST(SilPty, ArmTrajectoryDisarmThroughBicopterRig) {
   std::remove(csv_path.c_str());
 }
 
+// `get NAME` through bicopter rig: the firmware's answer is printed with the parameter's name
+// (on stderr, with the acknowledgements; the shell joins it to stdout for the test).
+TEST(SilPty, GetPrintsTheValueTheFirmwareHolds) {
+  Sil sil({});
+  ASSERT_FALSE(sil.pty.empty()) << "bicopter-sil did not print its pseudo-terminal";
+  const std::string command = std::string("exec '") + BICOPTER_EXE + "' rig --port " + sil.pty +
+                              " --heartbeat 0.02 --send 'get kd' --send 'set kd 4.5' --send "
+                              "'get kd' --interval 0.2 --duration 1 2>&1";
+  Child rig = spawn({"/bin/sh", "-c", command});
+  const std::string out = read_until(rig.out, "rig: frames_ok", 20000);
+  ASSERT_EQ(wait_exit(rig.pid, 10000), 0) << out;
+  ::close(rig.out);
+  const std::size_t before = out.find("param kd = 3\n");
+  const std::size_t set = out.find("ack set: ok");
+  const std::size_t after = out.find("param kd = 4.5\n");
+  ASSERT_NE(before, std::string::npos) << out;
+  ASSERT_NE(after, std::string::npos) << out;
+  EXPECT_LT(before, set) << out;
+  EXPECT_LT(set, after) << out;
+}
+
 TEST(SilPty, CorruptedBytesAreCountedAndNeverActedOn) {
   Sil sil({"--corrupt", "7"});  // one bit flipped in every 7th frame the firmware sends
   ASSERT_FALSE(sil.pty.empty());
