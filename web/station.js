@@ -23,7 +23,7 @@ const $ = (id) => document.getElementById(id);
 const station = window.station = {
   events: 0, drawn: 0, lastSeq: null, latencies: [], rates: [], acks: [],
   replay: { ms: null, points: 0, traces: 0 }, live: null,
-  degrees: { frames: 0, drawn: 0, last: null }, params: {},
+  degrees: { frames: 0, drawn: 0, last: null, painted: null }, params: {},
 };
 
 function say(text) { $('message').textContent = text; }
@@ -208,6 +208,7 @@ function degreeStrip(canvas) {
       ctx.putImageData(img, 0, 0);
       station.degrees.drawn++;
       const last = columns[columns.length - 1];
+      station.degrees.painted = last;  // the newest column on the canvas
       $('degrees_now').textContent = 'now: ' + last.map((v, i) => v > 0 ? `rule ${i + 1} ${v.toFixed(2)}` : '')
         .filter(Boolean).join(', ');
     },

@@ -197,10 +197,11 @@ const cases = {
     const got = await page.evaluate(() => {
       const d = window.station.degrees, strip = document.getElementById('degrees');
       const ctx = strip.getContext('2d');
-      const rowH = strip.height / d.last.length;
+      // Read in one task with the column last painted (a newer frame may have arrived since).
+      const rowH = strip.height / d.painted.length;
       const col = strip.width - 1;  // the newest column
-      const ink = d.last.map((_, r) => 255 - ctx.getImageData(col, Math.floor((r + 0.5) * rowH), 1, 1).data[0]);
-      return { frames: d.frames, telemetry: window.station.events, last: d.last, ink };
+      const ink = d.painted.map((_, r) => 255 - ctx.getImageData(col, Math.floor((r + 0.5) * rowH), 1, 1).data[0]);
+      return { frames: d.frames, last: d.painted, ink };
     });
     const sum = got.last.reduce((a, v) => a + v, 0);
     check(got.last.length === 15, `degrees of ${got.last.length} rules`);
