@@ -33,6 +33,7 @@ add_library(bicopter_sim STATIC
   src/scenario.cpp
   src/toml_file.cpp
   src/tsk_model_io.cpp
+  src/fuzzy_model.cpp
   src/randomise.cpp
   src/montecarlo.cpp
   src/output.cpp)
@@ -40,7 +41,7 @@ add_library(bicopter::sim ALIAS bicopter_sim)
 target_include_directories(bicopter_sim PUBLIC include)
 target_compile_features(bicopter_sim PUBLIC cxx_std_17)
 target_link_libraries(bicopter_sim
-  PUBLIC tsk::tsk bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC tsk::tsk bicopter::interop bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
     Eigen3::Eigen
   PRIVATE bicopter::input_file project_warnings)
 target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

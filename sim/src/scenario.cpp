@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "sim/diagnostics.hpp"
+#include "sim/fuzzy_model.hpp"
 #include "sim/toml_file.hpp"
 #include "sim/units.hpp"
 
@@ -294,7 +295,7 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
             ? set_by->second.file
             : s.file;
     s.model_file = resolve_model_path(s.config.controller.model_path, base);
-    s.model = load_tsk_model(s.model_file);
+    s.model = load_fuzzy_model(s.model_file);
   }
 }
 

@@ -3,52 +3,58 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bicopter/interop/evaluate.hpp"
+#include "sim/fuzzy_model.hpp"
 #include "sim/units.hpp"
 
 namespace sim {
 
+namespace interop = bicopter::interop;
+
 std::unique_ptr<TskController> TskController::create(const TskModel& m, Issues& issues) {
-  if (m.rules.empty() || m.rules.size() > kMaxTskRules) {
-    issues.push_back({"rule", "a model needs 1 to " + std::to_string(kMaxTskRules) + " rules"});
-    return nullptr;
-  }
+  return create(to_fuzzy_model(m), issues);
+}
+
+std::unique_ptr<TskController> TskController::create(const interop::Model& m, Issues& issues) {
   const std::size_t before = issues.size();
-  check_range(issues, "model.rate_filter_s", m.rate_filter_s, 0.0, 1.0, "s");
-  check_range(issues, "model.integral_limit_deg_s", m.integral_limit_deg_s, 0.0, 1e4, "deg·s");
-  check_range(issues, "model.integral_band_deg", m.integral_band_deg, 0.0, 1e9, "deg");
-  if (!(m.input_max_deg > m.input_min_deg)) {
+  check_range(issues, "model.rate_filter_s", m.signals.rate_filter_s, 0.0, 1.0, "s");
+  check_range(issues, "model.integral_limit_deg_s", m.signals.integral_limit_deg_s, 0.0, 1e4,
+              "deg·s");
+  check_range(issues, "model.integral_band_deg", m.signals.integral_band_deg, 0.0, 1e9, "deg");
+  if (m.inputs.empty() || m.inputs.size() > TskEngine::max_inputs) {
+    issues.push_back(
+        {"model", "needs 1 to 3 inputs (e [deg], then de [deg/s], ie [deg·s]); it has " +
+                      std::to_string(m.inputs.size())});
+  }
+  if (m.outputs.size() != 2) {
+    issues.push_back({"model", "needs 2 outputs (rotor 1, rotor 2 duty-%); it has " +
+                                   std::to_string(m.outputs.size())});
+  }
+  if (!m.inputs.empty() && !(m.inputs[0].max > m.inputs[0].min)) {
     issues.push_back({"model.input_range_deg", "must be [min, max] with min < max"});
   }
   if (issues.size() != before) return nullptr;
-
-  auto c = std::unique_ptr<TskController>(new TskController(m));
-  TskEngine& e = c->engine_;
-  const tsk::Index error = e.add_input({m.input_min_deg, m.input_max_deg, true});
-  e.add_input();  // ė, appears in consequents only
-  e.add_input();  // ∫e, appears in consequents only
-  for (int o = 0; o < 2; ++o) {
-    tsk::OutputOptions<double> out;
-    out.fallback = m.fallback_duty_pct[o];
-    e.add_output(out);
+  auto spec = interop::make_spec(m);
+  if (!spec) {
+    issues.push_back({"model", spec.error.message});
+    return nullptr;
   }
-  for (std::size_t i = 0; i < m.rules.size(); ++i) {
-    const TskRule& r = m.rules[i];
-    if (tsk::validate_term(r.term) != tsk::Status::Ok) {
-      issues.push_back(
-          {"rule." + std::to_string(i) + ".points_deg",
-           std::string("bad membership function: ") + tsk::to_string(tsk::validate_term(r.term))});
-      continue;
-    }
-    const tsk::Index t = e.add_term(error, r.term);
-    const tsk::Index rule = e.add_rule();
-    e.add_condition(rule, t);
-    for (tsk::Index o = 0; o < 2; ++o) {
-      const double* k = r.consequent[o];
-      e.set_linear(rule, o, {k[1], k[2], k[3]}, k[0]);
-    }
+  // Every rule of positive degree fires (the engine's default, as in the firmware), and a model
+  // with no default duty falls back to the TOML model's default, 50 %.
+  spec.value->firing_threshold = 0.0;
+  for (std::size_t o = 0; o < 2; ++o) {
+    const double d = m.outputs[o].default_value;
+    spec.value->outputs[o].fallback = std::isfinite(d) ? d : TskModel{}.fallback_duty_pct[o];
   }
-  if (issues.size() != before) return nullptr;
-  const tsk::Status s = e.validate();
+  if (spec.value->terms.size() > kMaxTskRules || spec.value->rules.size() > kMaxTskRules) {
+    issues.push_back({"rule", "a model needs 1 to " + std::to_string(kMaxTskRules) +
+                                  " terms and rules; it has " +
+                                  std::to_string(spec.value->terms.size()) + " and " +
+                                  std::to_string(spec.value->rules.size())});
+    return nullptr;
+  }
+  auto c = std::unique_ptr<TskController>(new TskController(m.signals));
+  const tsk::Status s = interop::build_engine(*spec.value, c->engine_);
   if (s != tsk::Status::Ok) {
     issues.push_back(
         {"rule", std::string("the rule base does not validate: ") + tsk::to_string(s)});
@@ -65,8 +71,8 @@ void TskController::reset() noexcept {
 RotorCommand TskController::update(double reference_rad, double measurement_rad,
                                    double dt_s) noexcept {
   const double e = rad_to_deg(reference_rad - measurement_rad);
-  const bool integrate = !status_.saturated && std::fabs(e) < model_.integral_band_deg;
-  signals_.update(e, dt_s, model_.rate_filter_s, model_.integral_limit_deg_s, integrate);
+  const bool integrate = !status_.saturated && std::fabs(e) < settings_.integral_band_deg;
+  signals_.update(e, dt_s, settings_.rate_filter_s, settings_.integral_limit_deg_s, integrate);
   const double inputs[3] = {signals_.error, signals_.rate, signals_.integral};
   double out[2] = {0.0, 0.0};
   const tsk::Status s = engine_.evaluate(inputs, out);

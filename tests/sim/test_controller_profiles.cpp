@@ -50,7 +50,7 @@ TEST_F(Profiles, RelativeModelIsRelativeToTheProfile) {
   const std::string profile = write("sub/tsk.toml", "[controller]\nmodel = \"m.toml\"\n");
   const sim::Scenario s = sim::load_scenario(path("scenario.toml"), {}, {profile});
   EXPECT_EQ(fs::path(s.model_file), dir_ / "sub" / "m.toml");
-  EXPECT_EQ(s.model.rules.size(), 15U);
+  EXPECT_EQ(s.model.inputs.at(0).terms.size(), 15U);
 }
 
 TEST_F(Profiles, NonControllerKeysAreRejectedWithTheirPlace) {

@@ -31,7 +31,8 @@ struct Scenario {
   SimConfig config;
   std::string file;        ///< the scenario file as given
   std::string model_file;  ///< resolved TSK model path ("" for other controllers)
-  TskModel model;          ///< loaded when the controller is TSK
+  /// Loaded when the controller is TSK: a TOML, FLL or FIS model (sim/fuzzy_model.hpp).
+  bicopter::interop::Model model;
 };
 
 /// Loads, applies controller profiles (TOML files setting only [controller...] tables, e.g.

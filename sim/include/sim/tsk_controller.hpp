@@ -5,6 +5,10 @@
 //   u_j = offset + a_e·e + a_d·ė + a_i·∫e        [duty-%]
 // where the paper's design uses a_d = a_i = 0; the extra inputs let an initial hand design add
 // damping and remove the gravity offset. Inference: tsk::Engine, weighted average.
+//
+// The controller runs the one desktop model type, bicopter::interop::Model (sim/fuzzy_model.hpp
+// maps a TskModel onto it): any FLL, FIS or TOML model of at most three inputs (e, ė, ∫e in
+// that order) and two outputs (rotor 1, rotor 2 duty-%) that the engine holds.
 #ifndef SIM_TSK_CONTROLLER_HPP
 #define SIM_TSK_CONTROLLER_HPP
 
@@ -12,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bicopter/interop/model.hpp"
 #include "sim/controller.hpp"
 #include "sim/error_signals.hpp"
 #include "sim/issue.hpp"
@@ -44,17 +49,19 @@ using TskEngine = tsk::Engine<double, 3, 2, kMaxTskRules, kMaxTskRules>;
 class TskController final : public Controller {
  public:
   /// Builds and validates the engine; nullptr and issues when the model is unusable.
+  static std::unique_ptr<TskController> create(const bicopter::interop::Model& model,
+                                               Issues& issues);
+  /// The TOML model through the same path (to_fuzzy_model).
   static std::unique_ptr<TskController> create(const TskModel& model, Issues& issues);
   const char* name() const noexcept override { return "tsk"; }
   void reset() noexcept override;
   RotorCommand update(double reference_rad, double measurement_rad, double dt_s) noexcept override;
   ControllerStatus status() const noexcept override { return status_; }
   std::unique_ptr<Controller> clone() const override;
-  const TskModel& model() const noexcept { return model_; }
 
  private:
-  explicit TskController(const TskModel& m) : model_(m) {}
-  TskModel model_;
+  explicit TskController(const bicopter::interop::SignalSettings& s) : settings_(s) {}
+  bicopter::interop::SignalSettings settings_;
   TskEngine engine_;
   ErrorSignals signals_;
   ControllerStatus status_;

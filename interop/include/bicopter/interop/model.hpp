@@ -119,8 +119,19 @@ struct RuleBlock {
   std::vector<Rule> rules;
 };
 
+/// How a controller forms its inputs from the error e = r − θ̂ [deg] (the simulator's and the
+/// firmware's TSK controllers): the engine's inputs are e, then ė and ∫e when the model has
+/// them. FLL and FIS have no place for these settings: files in those formats read with the
+/// defaults below; the TOML model format ([model] table) holds them.
+struct SignalSettings {
+  double rate_filter_s = 0.0;          ///< first-order filter on the backward difference of e
+  double integral_limit_deg_s = 20.0;  ///< |∫e| clamp
+  double integral_band_deg = 1e9;      ///< ∫e accumulates only while |e| < band
+};
+
 struct Model {
   std::string name, description;
+  SignalSettings signals;
   std::vector<InputVariable> inputs;
   std::vector<OutputVariable> outputs;
   std::vector<RuleBlock> blocks;

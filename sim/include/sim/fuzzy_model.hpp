@@ -1,0 +1,32 @@
+// sim/fuzzy_model.hpp — the simulator's TSK models as the one desktop model type.
+//
+// The simulator runs any bicopter::interop::Model its engine holds: inputs e [deg], then ė
+// [deg/s] and ∫e [deg·s] when the model has them (in that order, at most three), and two outputs,
+// the duty of rotor 1 and rotor 2 [%]. A TOML model (models/*.toml, sim::TskModel) maps onto it
+// losslessly:
+//   input  e:  Range = input_range_deg, LockRange (e is clamped), one term per [[rule]];
+//   inputs de, ie: no terms (they appear in consequents only), Range informative, not locked;
+//   outputs rotor1, rotor2: Default = fallback_duty_pct, one Linear term per rule named as the
+//          rule, coefficients [a_e, a_d, a_i, offset];
+//   rules: "if e is <rule> then rotor1 is <rule> and rotor2 is <rule>";
+//   rate_filter_s, integral_limit_deg_s, integral_band_deg: Model::signals.
+#ifndef SIM_FUZZY_MODEL_HPP
+#define SIM_FUZZY_MODEL_HPP
+
+#include <string>
+
+#include "bicopter/interop/model.hpp"
+#include "sim/tsk_controller.hpp"
+
+namespace sim {
+
+/// The TOML model as the one model type (lossless; see the mapping above).
+bicopter::interop::Model to_fuzzy_model(const TskModel& m);
+
+/// Reads a model by its extension: .fll, .fis (interop readers) or TOML (anything else).
+/// Throws InputError with file:line:col diagnostics.
+bicopter::interop::Model load_fuzzy_model(const std::string& path);
+
+}  // namespace sim
+
+#endif  // SIM_FUZZY_MODEL_HPP
