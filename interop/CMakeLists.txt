@@ -13,6 +13,7 @@ add_library(bicopter_interop STATIC
   src/fld.cpp
   src/evaluate.cpp
   src/codegen.cpp
+  src/codegen_firmware.cpp
   src/surface.cpp)
 add_library(bicopter::interop ALIAS bicopter_interop)
 target_include_directories(bicopter_interop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -25,5 +26,5 @@ add_library(bicopter_interop_cli STATIC cli/fis_command.cpp)
 add_library(bicopter::interop_cli ALIAS bicopter_interop_cli)
 target_include_directories(bicopter_interop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(bicopter_interop_cli PUBLIC bicopter_interop CLI11::CLI11
-  PRIVATE bicopter::output project_warnings)
+  PRIVATE bicopter::sim bicopter::output project_warnings)
 

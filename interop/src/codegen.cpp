@@ -200,7 +200,11 @@ const char* shape_name(tsk::Shape s) {
 
 }  // namespace
 
+// codegen_firmware.cpp
+Expected<std::string> generate_firmware_header(const Model& m, const CodegenOptions& options);
+
 Expected<std::string> generate_header(const Model& m, const CodegenOptions& options) {
+  if (options.form == HeaderForm::Firmware) return generate_firmware_header(m, options);
   auto spec_r = make_spec(m);
   if (!spec_r) return Expected<std::string>::fail(spec_r.error);
   const EngineSpec& s = *spec_r.value;

@@ -574,6 +574,27 @@ Expected<Model> read_fis(const std::string& text, const std::string& file) {
   }
 }
 
+namespace {
+
+// Octave's trapmf needs finite a < b <= c < d, so an open shoulder is written closed one range
+// width beyond the Range: the same membership everywhere inside the Range (where Octave
+// evaluates, and where a locked input stays).
+std::vector<double> closed_shoulders(std::vector<double> p, double min, double max) {
+  const double w = max - min;
+  if (p.size() != 4 || !std::isfinite(w) || !(w > 0)) return p;
+  if (std::isinf(p[0]) && std::isinf(p[1]) && std::isfinite(p[2])) {
+    p[1] = std::fmin(min, p[2]) - w;
+    p[0] = p[1] - w;
+  }
+  if (std::isinf(p[2]) && std::isinf(p[3]) && std::isfinite(p[1])) {
+    p[2] = std::fmax(max, p[1]) + w;
+    p[3] = p[2] + w;
+  }
+  return p;
+}
+
+}  // namespace
+
 Expected<std::string> write_fis(const Model& m) {
   auto bad = [](const std::string& why) {
     return Expected<std::string>::fail({"", 0, 0, "cannot write FIS: " + why});
@@ -646,7 +667,10 @@ Expected<std::string> write_fis(const Model& m) {
       std::vector<double> q = p;
       switch (t.kind) {
         case TermKind::Triangle: type = "trimf"; break;
-        case TermKind::Trapezoid: type = "trapmf"; break;
+        case TermKind::Trapezoid:
+          type = "trapmf";
+          q = closed_shoulders(p, v.min, v.max);
+          break;
         case TermKind::Rectangle: type = "rectmf"; break;
         case TermKind::Gaussian:
           type = "gaussmf";

@@ -72,15 +72,6 @@ DesignResult run_design(const Design& d);
 bool write_design_figures(const Design& d, const DesignResult& r, const std::string& dir,
                           std::string& message);
 
-/// The model as a firmware header (firmware/core/models/*.hpp): `inline constexpr fw::TskModel
-/// <symbol>`. False and a reason when the layout is not the firmware's 15-term partition or the
-/// input range is not symmetric. `provenance` becomes the first comment line. With
-/// `fixed_point`, the header holds `fw::BasicTskModel<tsk::q16_16>` with raw Q16.16 constants
-/// (`fw::q16(raw)`), for targets without an FPU; a value beyond ±32767.99998 is then a reason.
-bool firmware_header(const sim::TskModel& m, const std::string& symbol, const std::string& guard,
-                     const std::string& provenance, std::string& text, std::string& why,
-                     bool fixed_point = false);
-
 /// u_rotor(e) of a model's error-only part (rate and integral inputs at 0).
 double realised(const sim::TskModel& m, int rotor, double error_deg) noexcept;
 /// The design grid: input range in steps of grid_step_deg, both ends included.
