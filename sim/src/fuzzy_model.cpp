@@ -14,6 +14,7 @@ namespace {
 
 // FLL and FIS need finite ranges; ė and ∫e are not clamped, so theirs only inform readers.
 constexpr double kRateRangeDegS = 1000.0;
+const double kDefaultFallbackPct = TskModel{}.fallback_duty_pct[0];
 
 interop::Term term_of(const std::string& name, const tsk::Term<double>& t) {
   interop::Term r;
@@ -38,7 +39,7 @@ interop::Model to_fuzzy_model(const TskModel& m) {
   e.name = "e";
   e.min = m.input_min_deg;
   e.max = m.input_max_deg;
-  e.lock_range = true;
+  e.lock_range = false;  // the controller clamps e into the Range itself (Octave has no LockRange)
   interop::InputVariable de;
   de.name = "de";
   de.min = -kRateRangeDegS;
@@ -53,7 +54,9 @@ interop::Model to_fuzzy_model(const TskModel& m) {
     rotor[j].name = j == 0 ? "rotor1" : "rotor2";
     rotor[j].min = 0.0;
     rotor[j].max = 100.0;
-    rotor[j].default_value = m.fallback_duty_pct[j];
+    // Written only when it is not the controller's own fallback (Octave has no Default key).
+    if (m.fallback_duty_pct[j] != kDefaultFallbackPct)
+      rotor[j].default_value = m.fallback_duty_pct[j];
   }
   for (std::size_t i = 0; i < m.rules.size(); ++i) {
     const TskRule& r = m.rules[i];

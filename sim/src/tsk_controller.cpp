@@ -15,12 +15,8 @@ std::unique_ptr<TskController> TskController::create(const TskModel& m, Issues& 
   return create(to_fuzzy_model(m), issues);
 }
 
-std::unique_ptr<TskController> TskController::create(const interop::Model& m, Issues& issues) {
+bool build_tsk_engine(const interop::Model& m, TskEngine& engine, Issues& issues) {
   const std::size_t before = issues.size();
-  check_range(issues, "model.rate_filter_s", m.signals.rate_filter_s, 0.0, 1.0, "s");
-  check_range(issues, "model.integral_limit_deg_s", m.signals.integral_limit_deg_s, 0.0, 1e4,
-              "deg·s");
-  check_range(issues, "model.integral_band_deg", m.signals.integral_band_deg, 0.0, 1e9, "deg");
   if (m.inputs.empty() || m.inputs.size() > TskEngine::max_inputs) {
     issues.push_back(
         {"model", "needs 1 to 3 inputs (e [deg], then de [deg/s], ie [deg·s]); it has " +
@@ -33,15 +29,17 @@ std::unique_ptr<TskController> TskController::create(const interop::Model& m, Is
   if (!m.inputs.empty() && !(m.inputs[0].max > m.inputs[0].min)) {
     issues.push_back({"model.input_range_deg", "must be [min, max] with min < max"});
   }
-  if (issues.size() != before) return nullptr;
+  if (issues.size() != before) return false;
   auto spec = interop::make_spec(m);
   if (!spec) {
     issues.push_back({"model", spec.error.message});
-    return nullptr;
+    return false;
   }
-  // Every rule of positive degree fires (the engine's default, as in the firmware), and a model
-  // with no default duty falls back to the TOML model's default, 50 %.
+  // Every rule of positive degree fires (the engine's default, as in the firmware), e stays in
+  // its Range (the firmware clamps it), and a model with no default duty falls back to the
+  // TOML model's default, 50 %.
   spec.value->firing_threshold = 0.0;
+  spec.value->inputs[0].clamp = true;
   for (std::size_t o = 0; o < 2; ++o) {
     const double d = m.outputs[o].default_value;
     spec.value->outputs[o].fallback = std::isfinite(d) ? d : TskModel{}.fallback_duty_pct[o];
@@ -51,15 +49,27 @@ std::unique_ptr<TskController> TskController::create(const interop::Model& m, Is
                                   " terms and rules; it has " +
                                   std::to_string(spec.value->terms.size()) + " and " +
                                   std::to_string(spec.value->rules.size())});
-    return nullptr;
+    return false;
   }
-  auto c = std::unique_ptr<TskController>(new TskController(m.signals));
-  const tsk::Status s = interop::build_engine(*spec.value, c->engine_);
+  engine = TskEngine{};
+  const tsk::Status s = interop::build_engine(*spec.value, engine);
   if (s != tsk::Status::Ok) {
     issues.push_back(
         {"rule", std::string("the rule base does not validate: ") + tsk::to_string(s)});
-    return nullptr;
+    return false;
   }
+  return true;
+}
+
+std::unique_ptr<TskController> TskController::create(const interop::Model& m, Issues& issues) {
+  const std::size_t before = issues.size();
+  check_range(issues, "model.rate_filter_s", m.signals.rate_filter_s, 0.0, 1.0, "s");
+  check_range(issues, "model.integral_limit_deg_s", m.signals.integral_limit_deg_s, 0.0, 1e4,
+              "deg·s");
+  check_range(issues, "model.integral_band_deg", m.signals.integral_band_deg, 0.0, 1e9, "deg");
+  if (issues.size() != before) return nullptr;
+  auto c = std::unique_ptr<TskController>(new TskController(m.signals));
+  if (!build_tsk_engine(m, c->engine_, issues)) return nullptr;
   return c;
 }
 

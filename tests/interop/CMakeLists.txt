@@ -23,7 +23,8 @@ set(_interop_defs
   OCTAVE_FLT_DIR="${BICOPTER_OCTAVE_FLT_DIR}"
   FUZZYLITE_EXE="${BICOPTER_FUZZYLITE_EXE}"
   OCTAVE_EXE="${BICOPTER_OCTAVE_EXE}"
-  BICOPTER_FIS_EXE="$<TARGET_FILE:bicopter>")
+  BICOPTER_FIS_EXE="$<TARGET_FILE:bicopter>"
+  BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(interop_unit_tests
   test_fll.cpp test_fis.cpp test_fld_eval.cpp test_errors.cpp test_regressions.cpp
@@ -51,11 +52,11 @@ _interop_codegen(features_model.hpp features.fll features_model)
 
 add_executable(interop_integration_tests
   test_fuzzylite_conformance.cpp test_octave_conformance.cpp test_codegen.cpp test_cli.cpp
-  test_cli_inputs.cpp
+  test_cli_inputs.cpp test_paper_export.cpp
   ${_gen}/rig_fll.hpp ${_gen}/rig_fis.hpp ${_gen}/rig_float.hpp ${_gen}/rig_q16.hpp ${_gen}/features_model.hpp)
 target_include_directories(interop_integration_tests PRIVATE ${_gen})
-target_link_libraries(interop_integration_tests PRIVATE bicopter_interop project_warnings
-  GTest::gtest_main)
+target_link_libraries(interop_integration_tests PRIVATE bicopter_interop bicopter::sim
+  project_warnings GTest::gtest_main)
 target_compile_definitions(interop_integration_tests PRIVATE ${_interop_defs})
 add_dependencies(interop_integration_tests bicopter)
 gtest_discover_tests(interop_integration_tests PROPERTIES LABELS integration TIMEOUT 300)

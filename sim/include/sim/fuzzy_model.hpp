@@ -4,10 +4,12 @@
 // [deg/s] and ∫e [deg·s] when the model has them (in that order, at most three), and two outputs,
 // the duty of rotor 1 and rotor 2 [%]. A TOML model (models/*.toml, sim::TskModel) maps onto it
 // losslessly:
-//   input  e:  Range = input_range_deg, LockRange (e is clamped), one term per [[rule]];
+//   input  e:  Range = input_range_deg, one term per [[rule]] (the controller always clamps e
+//          into the first input's Range, as the firmware does; no LockRange needed);
 //   inputs de, ie: no terms (they appear in consequents only), Range informative, not locked;
-//   outputs rotor1, rotor2: Default = fallback_duty_pct, one Linear term per rule named as the
-//          rule, coefficients [a_e, a_d, a_i, offset];
+//   outputs rotor1, rotor2: Range [0, 100], Default = fallback_duty_pct unless it is 50 (the
+//          controller's fallback for outputs without one), one Linear term per rule named as
+//          the rule, coefficients [a_e, a_d, a_i, offset];
 //   rules: "if e is <rule> then rotor1 is <rule> and rotor2 is <rule>";
 //   rate_filter_s, integral_limit_deg_s, integral_band_deg: Model::signals.
 #ifndef SIM_FUZZY_MODEL_HPP

@@ -46,6 +46,10 @@ struct TskModel {
 constexpr std::size_t kMaxTskRules = 31;
 using TskEngine = tsk::Engine<double, 3, 2, kMaxTskRules, kMaxTskRules>;
 
+/// The engine the controller runs for `model`: inputs e [deg] (clamped into the first input's
+/// Range), ė, ∫e; outputs rotor 1, rotor 2 duty-%. False and issues when the model is unusable.
+bool build_tsk_engine(const bicopter::interop::Model& model, TskEngine& engine, Issues& issues);
+
 class TskController final : public Controller {
  public:
   /// Builds and validates the engine; nullptr and issues when the model is unusable.
