@@ -52,7 +52,7 @@ _interop_codegen(features_model.hpp features.fll features_model)
 
 add_executable(interop_integration_tests
   test_fuzzylite_conformance.cpp test_octave_conformance.cpp test_codegen.cpp test_cli.cpp
-  test_cli_inputs.cpp test_paper_export.cpp
+  test_cli_inputs.cpp test_paper_export.cpp test_octave_written_fis.cpp
   ${_gen}/rig_fll.hpp ${_gen}/rig_fis.hpp ${_gen}/rig_float.hpp ${_gen}/rig_q16.hpp ${_gen}/features_model.hpp)
 target_include_directories(interop_integration_tests PRIVATE ${_gen})
 target_link_libraries(interop_integration_tests PRIVATE bicopter_interop bicopter::sim
