@@ -66,6 +66,35 @@ if(TARGET bicopter::fw_sil)
   gtest_discover_tests(firmware_sil_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
 
+# A FIS written by Octave's fuzzy-logic-toolkit at build time (data/write_octave_tsk.m), turned
+# into the firmware's model form by the real `fis codegen --form firmware`, flown in SIL against
+# the simulator flying the same FIS file unconverted.
+if(TARGET bicopter::fw_sil AND TARGET bicopter)
+  find_program(BICOPTER_OCTAVE_EXE octave)
+  set(_fw_gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_custom_command(OUTPUT ${_fw_gen}/octave_tsk.fis
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_fw_gen}
+    COMMAND ${BICOPTER_OCTAVE_EXE} --no-gui --quiet --no-init-file
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/write_octave_tsk.m ${_fw_gen}/octave_tsk.fis
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/write_octave_tsk.m
+    COMMENT "Octave writefis -> octave_tsk.fis" VERBATIM)
+  add_custom_command(OUTPUT ${_fw_gen}/octave_tsk_model.hpp
+    COMMAND bicopter fis codegen ${_fw_gen}/octave_tsk.fis --form firmware
+            --out ${_fw_gen}/octave_tsk_model.hpp
+    DEPENDS bicopter ${_fw_gen}/octave_tsk.fis
+    COMMENT "fis codegen --form firmware octave_tsk.fis" VERBATIM)
+  add_executable(firmware_sil_fis_tests test_sil_fis.cpp ${_fw_gen}/octave_tsk_model.hpp)
+  # The generated header includes "../tsk_model.hpp", as the shipped models do.
+  target_include_directories(firmware_sil_fis_tests PRIVATE ${_fw_gen}
+                             "${BICOPTER_FIRMWARE_DIR}/core/models")
+  target_link_libraries(firmware_sil_fis_tests PRIVATE bicopter::fw_sil project_warnings
+                                                       GTest::gtest_main)
+  target_compile_definitions(firmware_sil_fis_tests PRIVATE
+    BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios"
+    BICOPTER_OCTAVE_FIS="${_fw_gen}/octave_tsk.fis")
+  gtest_discover_tests(firmware_sil_fis_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+endif()
+
 # The chain over a pseudo-terminal: bicopter-sil and `bicopter rig` as separate processes.
 if(TARGET bicopter-sil AND TARGET bicopter)
   add_executable(firmware_sil_pty_tests test_sil_pty.cpp)
