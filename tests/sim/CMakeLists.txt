@@ -10,6 +10,7 @@ set(SIM_UNIT_TESTS
   test_scenario_errors.cpp
   test_input_bounds.cpp
   test_controller_profiles.cpp
+  test_fuzzy_model_errors.cpp
   test_determinism.cpp
   test_loop_timing.cpp
   test_batch_summary.cpp
