@@ -561,21 +561,6 @@ std::string fis_method(const std::string& fl, bool tnorm, const char* fallback) 
   return "";
 }
 
-}  // namespace
-
-Expected<Model> read_fis(const std::string& text, const std::string& file) {
-  try {
-    FisReader r(text, file);
-    Expected<Model> out;
-    out.value = r.read();
-    return out;
-  } catch (const ParseError& e) {
-    return Expected<Model>::fail(e.d);
-  }
-}
-
-namespace {
-
 // Octave's trapmf needs finite a < b <= c < d, so an open shoulder is written closed one range
 // width beyond the Range: the same membership everywhere inside the Range (where Octave
 // evaluates, and where a locked input stays).
@@ -594,6 +579,17 @@ std::vector<double> closed_shoulders(std::vector<double> p, double min, double m
 }
 
 }  // namespace
+
+Expected<Model> read_fis(const std::string& text, const std::string& file) {
+  try {
+    FisReader r(text, file);
+    Expected<Model> out;
+    out.value = r.read();
+    return out;
+  } catch (const ParseError& e) {
+    return Expected<Model>::fail(e.d);
+  }
+}
 
 Expected<std::string> write_fis(const Model& m) {
   auto bad = [](const std::string& why) {
