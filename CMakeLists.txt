@@ -72,6 +72,7 @@ if(NOT _git_result EQUAL 0 OR BICOPTER_GIT_REVISION STREQUAL "")
 endif()
 
 add_subdirectory(common)
+add_subdirectory(control)
 add_subdirectory(output)
 add_subdirectory(sim)
 add_subdirectory(interop)

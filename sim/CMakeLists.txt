@@ -40,7 +40,7 @@ add_library(bicopter::sim ALIAS bicopter_sim)
 target_include_directories(bicopter_sim PUBLIC include)
 target_compile_features(bicopter_sim PUBLIC cxx_std_17)
 target_link_libraries(bicopter_sim
-  PUBLIC tsk::tsk bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC tsk::tsk bicopter::control bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
     Eigen3::Eigen
   PRIVATE bicopter::input_file project_warnings)
 target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

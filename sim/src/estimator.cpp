@@ -5,6 +5,10 @@
 namespace sim {
 
 double Estimator::update(const ImuSample& s) noexcept {
+  if (p_.kind == EstimatorKind::Complementary) {
+    angle_ = complementary_.update(s.gyro_rad_s, s.accel_angle_rad, period_s_);
+    return angle_;
+  }
   if (!started_) {
     started_ = true;
     angle_ = s.accel_angle_rad;
@@ -14,12 +18,8 @@ double Estimator::update(const ImuSample& s) noexcept {
     cov_ = {r * r, 0.0, 0.0, b0 * b0};
     return angle_;
   }
-  const double predicted = angle_ + s.gyro_rad_s * period_s_;
-  if (p_.kind == EstimatorKind::Complementary) {
-    angle_ = p_.alpha * predicted + (1.0 - p_.alpha) * s.accel_angle_rad;
-    return angle_;
-  }
   if (p_.kind == EstimatorKind::KalmanBias) return update_with_bias(s);
+  const double predicted = angle_ + s.gyro_rad_s * period_s_;
   const double q = deg_to_rad(p_.kalman_gyro_sigma_dps) * period_s_;
   const double r = deg_to_rad(p_.kalman_accel_sigma_deg);
   variance_ += q * q;

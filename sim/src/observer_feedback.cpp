@@ -1,10 +1,5 @@
 #include "sim/observer_feedback.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include "sim/units.hpp"
-
 namespace sim {
 
 void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix) {
@@ -35,68 +30,45 @@ Eigen::VectorXd observer_gain(const StateSpace& plant, const std::vector<std::co
   return column;
 }
 
-ObserverFeedback::ObserverFeedback(const LinearGains& g, const ObserverLawParams& p,
-                                   const CommandWindow& w)
-    : n_(static_cast<int>(g.plant.a.rows())),
-      integral_limit_(p.integral_limit_deg_s),
-      rate_feedforward_(p.reference_rate_feedforward),
-      range_(differential_range(p.base_duty_pct, p.limit_us, w)) {
-  for (int i = 0; i < n_; ++i) {
-    for (int j = 0; j < n_; ++j) phi_[i][j] = g.plant.a(i, j);
-    gamma_[i] = g.plant.b(i, 0);
-    l_[i] = g.l(i);
+control::StateFeedbackParams<double> state_feedback_law(const LinearGains& g,
+                                                        const ObserverLawParams& p) {
+  control::StateFeedbackParams<double> q;
+  const int n = static_cast<int>(g.plant.a.rows());
+  q.gains.states = n;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) q.gains.phi[i][j] = g.plant.a(i, j);
+    q.gains.gamma[i] = g.plant.b(i, 0);
+    q.gains.l[i] = g.l(i);
   }
-  for (int i = 0; i <= n_; ++i) k_[i] = g.k(i);
-  base_[0] = p.base_duty_pct[0];
-  base_[1] = p.base_duty_pct[1];
+  for (int i = 0; i <= n; ++i) q.gains.k[i] = g.k(i);
+  q.limit_us = p.limit_us;
+  q.integral_limit_deg_s = p.integral_limit_deg_s;
+  q.base_duty_pct[0] = p.base_duty_pct[0];
+  q.base_duty_pct[1] = p.base_duty_pct[1];
+  q.reference_rate_feedforward = p.reference_rate_feedforward;
+  return q;
 }
 
+ObserverFeedback::ObserverFeedback(const LinearGains& g, const ObserverLawParams& p,
+                                   const CommandWindow& w)
+    : law_(state_feedback_law(g, p),
+           differential_range(p.base_duty_pct, p.limit_us, w).pct_per_us) {}
+
 void ObserverFeedback::reset() noexcept {
-  for (double& x : x_) x = 0.0;
-  z_ = u_ = previous_r_ = 0.0;
-  started_ = false;
+  law_.reset();
   status_ = ControllerStatus{};
 }
 
 RotorCommand ObserverFeedback::update(double reference_rad, double measurement_rad,
                                       double dt_s) noexcept {
-  const double y = rad_to_deg(measurement_rad);
-  const double r = rad_to_deg(reference_rad);
-  if (!std::isfinite(y) || !std::isfinite(r) || !(dt_s > 0.0)) {
-    status_.fallback = true;  // hold the state and the last output
-    return differential_command(base_, u_, range_);
+  const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
+  set_status(status_, out);
+  if (!out.fallback) {
+    status_.error_deg = law_.error_deg();
+    status_.error_rate_deg_s = -law_.estimate(1);
+    status_.error_integral_deg_s = -law_.integral_deg_s();
   }
-  status_.fallback = false;
-  double reference_rate = 0.0;
-  if (!started_) {
-    x_[0] = y;
-    started_ = true;
-  } else {
-    if (rate_feedforward_) reference_rate = (r - previous_r_) / dt_s;
-    double predicted[kMax] = {};
-    for (int i = 0; i < n_; ++i) {
-      predicted[i] = gamma_[i] * u_;
-      for (int j = 0; j < n_; ++j) predicted[i] += phi_[i][j] * x_[j];
-    }
-    const double innovation = y - predicted[0];
-    for (int i = 0; i < n_; ++i) x_[i] = predicted[i] + l_[i] * innovation;
-  }
-
-  previous_r_ = r;
-  double v = -k_[0] * (x_[0] - r) - k_[1] * (x_[1] - reference_rate) - k_[n_] * z_;
-  for (int i = 2; i < n_; ++i) v -= k_[i] * x_[i];
-  u_ = std::clamp(v, range_.lo_us, range_.hi_us);
-  double dz = dt_s * (y - r);
-  if (v != u_ && -k_[n_] * dz * (v - u_) > 0.0) dz = 0.0;  // would deepen the saturation
-  z_ = std::clamp(z_ + dz, -integral_limit_, integral_limit_);
-
-  status_.error_deg = r - y;
-  status_.error_rate_deg_s = -x_[1];
-  status_.error_integral_deg_s = -z_;
-  status_.saturated = v != u_;
-  status_.raw_duty_pct[0] = base_[0] + v * range_.pct_per_us;
-  status_.raw_duty_pct[1] = base_[1] - v * range_.pct_per_us;
-  return differential_command(base_, u_, range_);
+  return rotor_command(out);
 }
 
 }  // namespace sim

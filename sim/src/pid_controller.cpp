@@ -1,34 +1,29 @@
 #include "sim/pid_controller.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include "sim/units.hpp"
-
 namespace sim {
 
-DifferentialRange differential_range(const double base_duty_pct[2], double limit_us,
+DifferentialRange differential_range(const double (&base_duty_pct)[2], double limit_us,
                                      const CommandWindow& w) noexcept {
-  DifferentialRange r;
-  r.pct_per_us = 100.0 / (w.high_us - w.low_us);
-  // Rotor 1 gets +u, rotor 2 gets −u: each bound is the tighter of the two rotors and the limit.
-  r.hi_us = std::min(
-      {limit_us, (100.0 - base_duty_pct[0]) / r.pct_per_us, base_duty_pct[1] / r.pct_per_us});
-  r.lo_us = std::max(
-      {-limit_us, -base_duty_pct[0] / r.pct_per_us, -(100.0 - base_duty_pct[1]) / r.pct_per_us});
-  return r;
+  return control::differential_range(base_duty_pct, limit_us, 100.0 / (w.high_us - w.low_us));
 }
 
-RotorCommand differential_command(const double base_duty_pct[2], double u_us,
-                                  const DifferentialRange& r) noexcept {
+RotorCommand rotor_command(const control::LawOutput<double>& out) noexcept {
   RotorCommand c;
-  c.duty_pct[0] = std::clamp(base_duty_pct[0] + u_us * r.pct_per_us, 0.0, 100.0);
-  c.duty_pct[1] = std::clamp(base_duty_pct[1] - u_us * r.pct_per_us, 0.0, 100.0);
+  c.duty_pct[0] = out.duty_pct[0];
+  c.duty_pct[1] = out.duty_pct[1];
   return c;
 }
 
+void set_status(ControllerStatus& status, const control::LawOutput<double>& out) noexcept {
+  status.fallback = out.fallback;
+  if (out.held) return;  // a held output keeps the last status
+  status.saturated = out.saturated;
+  status.raw_duty_pct[0] = out.raw_duty_pct[0];
+  status.raw_duty_pct[1] = out.raw_duty_pct[1];
+}
+
 PidController::PidController(const PidParams& p, const CommandWindow& w)
-    : p_(p), range_(differential_range(p.base_duty_pct, p.limit_us, w)) {}
+    : law_(p, differential_range(p.base_duty_pct, p.limit_us, w).pct_per_us) {}
 
 std::unique_ptr<PidController> PidController::create(const PidParams& p, const CommandWindow& w,
                                                      Issues& issues) {
@@ -40,52 +35,20 @@ std::unique_ptr<PidController> PidController::create(const PidParams& p, const C
 }
 
 void PidController::reset() noexcept {
-  integral_ = derivative_ = previous_s_ = v_ = u_ = 0.0;
-  has_previous_ = false;
+  law_.reset();
   status_ = ControllerStatus{};
 }
 
 RotorCommand PidController::update(double reference_rad, double measurement_rad,
                                    double dt_s) noexcept {
-  const double e = rad_to_deg(reference_rad - measurement_rad);
-  const double y = rad_to_deg(measurement_rad);
-  if (!std::isfinite(e) || !std::isfinite(y) || !(dt_s > 0.0)) {
-    status_.fallback = true;  // hold the state and the last output
-    return differential_command(p_.base_duty_pct, u_, range_);
+  const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
+  set_status(status_, out);
+  if (!out.fallback) {
+    status_.error_deg = law_.error_deg();
+    status_.error_rate_deg_s = law_.error_rate_deg_s();
+    status_.error_integral_deg_s = law_.integral_deg_s();
   }
-  status_.fallback = false;
-  const double s = p_.derivative_on == DerivativeOn::Error ? e : -y;
-  if (has_previous_) {
-    const double den = p_.rate_filter_s + dt_s;
-    derivative_ =
-        p_.rate_filter_s / den * derivative_ + p_.kd_us_s_per_deg / den * (s - previous_s_);
-  }
-  previous_s_ = s;
-  has_previous_ = true;
-
-  const double previous_integral = integral_;
-  const double p_term = p_.kp_us_per_deg * e;
-  auto output = [&] { return p_term + p_.ki_us_per_deg_s * integral_ + derivative_; };
-  integral_ += dt_s * e;
-  v_ = output();
-  u_ = std::clamp(v_, range_.lo_us, range_.hi_us);
-  if (p_.antiwindup == AntiWindup::Clamp && v_ != u_ && e * (v_ - u_) > 0.0) {
-    integral_ = previous_integral;  // integrating would push further into saturation
-    v_ = output();
-    u_ = std::clamp(v_, range_.lo_us, range_.hi_us);
-  } else if (p_.antiwindup == AntiWindup::BackCalculation && p_.ki_us_per_deg_s != 0.0) {
-    integral_ += dt_s / p_.tracking_time_s * (u_ - v_) / p_.ki_us_per_deg_s;
-  }
-  integral_ = std::clamp(integral_, -p_.integral_limit_deg_s, p_.integral_limit_deg_s);
-
-  const RotorCommand c = differential_command(p_.base_duty_pct, u_, range_);
-  status_.error_deg = e;
-  status_.error_rate_deg_s = p_.kd_us_s_per_deg != 0.0 ? derivative_ / p_.kd_us_s_per_deg : 0.0;
-  status_.error_integral_deg_s = integral_;
-  status_.saturated = v_ != u_;
-  status_.raw_duty_pct[0] = p_.base_duty_pct[0] + v_ * range_.pct_per_us;
-  status_.raw_duty_pct[1] = p_.base_duty_pct[1] - v_ * range_.pct_per_us;
-  return c;
+  return rotor_command(out);
 }
 
 std::unique_ptr<Controller> PidController::clone() const {

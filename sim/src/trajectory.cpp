@@ -7,21 +7,6 @@
 
 namespace sim {
 
-double shape_position(MoveShape s, double tau) noexcept {
-  if (tau <= 0.0) return s == MoveShape::Step && tau == 0.0 ? 1.0 : 0.0;
-  if (tau >= 1.0 || s == MoveShape::Step) return 1.0;
-  if (s == MoveShape::Cubic) return tau * tau * (3.0 - 2.0 * tau);
-  if (tau <= 0.5) return 2.0 * tau * tau;
-  const double r = 1.0 - tau;
-  return 1.0 - 2.0 * r * r;
-}
-
-double shape_velocity(MoveShape s, double tau) noexcept {
-  if (tau <= 0.0 || tau >= 1.0 || s == MoveShape::Step) return 0.0;
-  if (s == MoveShape::Cubic) return 6.0 * tau * (1.0 - tau);
-  return tau <= 0.5 ? 4.0 * tau : 4.0 * (1.0 - tau);
-}
-
 Trajectory::Trajectory(TrajectorySpec spec) : spec_(std::move(spec)) {
   double from = spec_.initial_rad;
   for (const Move& m : spec_.moves) {
@@ -35,8 +20,7 @@ double Trajectory::reference_rad(double t) const noexcept {
   for (std::size_t i = 0; i < spec_.moves.size(); ++i) {
     const Move& m = spec_.moves[i];
     if (t < m.start_s) break;
-    const double tau = m.shape == MoveShape::Step ? 1.0 : (t - m.start_s) / m.duration_s;
-    r = from_[i] + (m.target_rad - from_[i]) * shape_position(m.shape, tau);
+    r = control::move_position(m.shape, from_[i], m.target_rad, m.duration_s, t - m.start_s);
   }
   return r;
 }

@@ -1,10 +1,5 @@
 #include "sim/tsk_controller.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include "sim/units.hpp"
-
 namespace sim {
 
 std::unique_ptr<TskController> TskController::create(const TskModel& m, Issues& issues) {
@@ -22,7 +17,11 @@ std::unique_ptr<TskController> TskController::create(const TskModel& m, Issues& 
   if (issues.size() != before) return nullptr;
 
   auto c = std::unique_ptr<TskController>(new TskController(m));
-  TskEngine& e = c->engine_;
+  c->law_.configure({m.rate_filter_s,
+                     m.integral_limit_deg_s,
+                     m.integral_band_deg,
+                     {m.fallback_duty_pct[0], m.fallback_duty_pct[1]}});
+  TskEngine& e = c->law_.engine();
   const tsk::Index error = e.add_input({m.input_min_deg, m.input_max_deg, true});
   e.add_input();  // ė, appears in consequents only
   e.add_input();  // ∫e, appears in consequents only
@@ -58,28 +57,22 @@ std::unique_ptr<TskController> TskController::create(const TskModel& m, Issues& 
 }
 
 void TskController::reset() noexcept {
-  signals_.reset();
+  law_.reset();
   status_ = ControllerStatus{};
 }
 
 RotorCommand TskController::update(double reference_rad, double measurement_rad,
                                    double dt_s) noexcept {
-  const double e = rad_to_deg(reference_rad - measurement_rad);
-  const bool integrate = !status_.saturated && std::fabs(e) < model_.integral_band_deg;
-  signals_.update(e, dt_s, model_.rate_filter_s, model_.integral_limit_deg_s, integrate);
-  const double inputs[3] = {signals_.error, signals_.rate, signals_.integral};
-  double out[2] = {0.0, 0.0};
-  const tsk::Status s = engine_.evaluate(inputs, out);
-  status_.fallback = s != tsk::Status::Ok;
-  status_.error_deg = signals_.error;
-  status_.error_rate_deg_s = signals_.rate;
-  status_.error_integral_deg_s = signals_.integral;
-  status_.saturated = false;
+  const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
+  status_.fallback = out.fallback;
+  status_.saturated = out.saturated;
+  status_.error_deg = law_.signals().error;
+  status_.error_rate_deg_s = law_.signals().rate;
+  status_.error_integral_deg_s = law_.signals().integral;
   RotorCommand c;
   for (int i = 0; i < 2; ++i) {
-    status_.raw_duty_pct[i] = out[i];
-    if (out[i] < 0.0 || out[i] > 100.0) status_.saturated = true;
-    c.duty_pct[i] = std::clamp(out[i], 0.0, 100.0);
+    status_.raw_duty_pct[i] = out.raw_duty_pct[i];
+    c.duty_pct[i] = out.duty_pct[i];
   }
   return c;
 }

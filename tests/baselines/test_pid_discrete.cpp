@@ -138,7 +138,7 @@ TEST(PidDiscrete, AsymmetricBaseDutiesNarrowTheDifferentialRange) {
   const sim::DifferentialRange r = sim::differential_range(base, 300.0, sim::CommandWindow{});
   EXPECT_NEAR(r.hi_us, 16.0, 1e-12);   // rotor 1 reaches 100 % at +16 µs
   EXPECT_NEAR(r.lo_us, -20.0, 1e-12);  // rotor 2 reaches 100 % at −20 µs
-  const sim::RotorCommand c = sim::differential_command(base, 16.0, r);
+  const control::LawOutput<double> c = control::differential_command(base, 16.0, 16.0, r);
   EXPECT_NEAR(c.duty_pct[0], 100.0, 1e-12);
   EXPECT_NEAR(c.duty_pct[1], 10.0, 1e-12);
 }

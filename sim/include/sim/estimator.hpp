@@ -1,6 +1,7 @@
 // sim/estimator.hpp — the on-board angle estimate the controller sees (docs/plant.md §5.4).
 //
-//   complementary (default): θ̂_k = α·(θ̂_{k−1} + ω_gyro·Ts) + (1 − α)·θ_acc
+//   complementary (default): θ̂_k = α·(θ̂_{k−1} + ω_gyro·Ts) + (1 − α)·θ_acc, the firmware's
+//                            filter (control/complementary_filter.hpp)
 //   kalman (1 state):        predict θ̂ += ω_gyro·Ts, P += (σ_gyro·Ts)²;
 //                            gain K = P/(P + σ_acc²), θ̂ += K·(θ_acc − θ̂), P = (1 − K)·P
 //   kalman_bias (2 states):  θ and the gyro bias b; predict θ̂ += (ω_gyro − b̂)·Ts, b a random
@@ -10,12 +11,12 @@
 #ifndef SIM_ESTIMATOR_HPP
 #define SIM_ESTIMATOR_HPP
 
+#include <array>
 #include <string>
 
+#include "control/complementary_filter.hpp"
 #include "sim/imu.hpp"
 #include "sim/issue.hpp"
-
-#include <array>
 
 namespace sim {
 
@@ -32,7 +33,9 @@ struct EstimatorParams {
 
 class Estimator {
  public:
-  Estimator(const EstimatorParams& p, double period_s) : p_(p), period_s_(period_s) {}
+  Estimator(const EstimatorParams& p, double period_s) : p_(p), period_s_(period_s) {
+    complementary_.set_alpha(p.alpha);
+  }
   /// Fuses one sample; returns θ̂ [rad].
   double update(const ImuSample& s) noexcept;
   double angle_rad() const noexcept { return angle_; }
@@ -46,6 +49,7 @@ class Estimator {
   double variance_ = 0.0;
   double bias_ = 0.0;
   std::array<double, 4> cov_{};  ///< kalman_bias covariance, row-major
+  control::ComplementaryFilter<double> complementary_;
   bool started_ = false;
 };
 

@@ -1,22 +1,22 @@
 // sim/trajectory.hpp — reference angle as a function of time (docs/plant.md §9).
 //
 // A trajectory is an initial angle and a sequence of moves; between moves the reference holds.
-// With Δ = θf − θ0, τ = (t − t_start)/tf:
-//   parabolic (default, the paper's): θ0 + 2Δτ² for τ ≤ ½, θf − 2Δ(1 − τ)² for τ > ½
-//                                     (peak velocity 2Δ/tf at tf/2, |θ''| = 4Δ/tf²)
-//   cubic (smooth start and stop):    θ0 + Δ(3τ² − 2τ³)  (peak velocity 1.5Δ/tf at tf/2)
-//   step:                             θf from t_start on (duration ignored)
+// Each move is one of control/trajectory.hpp's shapes (parabolic by default, the paper's; cubic;
+// step), τ = (t − t_start)/tf.
 #ifndef SIM_TRAJECTORY_HPP
 #define SIM_TRAJECTORY_HPP
 
 #include <string>
 #include <vector>
 
+#include "control/trajectory.hpp"
 #include "sim/issue.hpp"
 
 namespace sim {
 
-enum class MoveShape { Parabolic, Cubic, Step };
+using control::MoveShape;
+using control::shape_position;
+using control::shape_velocity;
 
 struct Move {
   double start_s = 1.0;     ///< when the move begins [s]
@@ -45,10 +45,6 @@ class Trajectory {
   TrajectorySpec spec_;
   std::vector<double> from_;  // θ0 of each move
 };
-
-/// Position and velocity of one normalised move shape at τ ∈ [0, 1] for Δ = 1, tf = 1.
-double shape_position(MoveShape s, double tau) noexcept;
-double shape_velocity(MoveShape s, double tau) noexcept;
 
 void validate(const TrajectorySpec& t, Issues& issues, const std::string& prefix = "trajectory");
 const char* to_string(MoveShape s) noexcept;

@@ -4,7 +4,8 @@
 // rule, an ordered partition). Each rule's consequent for rotor j is first order,
 //   u_j = offset + a_e·e + a_d·ė + a_i·∫e        [duty-%]
 // where the paper's design uses a_d = a_i = 0; the extra inputs let an initial hand design add
-// damping and remove the gravity offset. Inference: tsk::Engine, weighted average.
+// damping and remove the gravity offset. Inference: tsk::Engine, weighted average; the law
+// (signals, anti-windup, clamping, fallback) is control/tsk_law.hpp's, the firmware's too.
 #ifndef SIM_TSK_CONTROLLER_HPP
 #define SIM_TSK_CONTROLLER_HPP
 
@@ -12,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "control/tsk_law.hpp"
 #include "sim/controller.hpp"
-#include "sim/error_signals.hpp"
 #include "sim/issue.hpp"
 #include "tsk.hpp"
 
@@ -51,12 +52,14 @@ class TskController final : public Controller {
   ControllerStatus status() const noexcept override { return status_; }
   std::unique_ptr<Controller> clone() const override;
   const TskModel& model() const noexcept { return model_; }
+  /// The built engine and the law's settings (what a firmware cycle flying this model needs).
+  const TskEngine& engine() const noexcept { return law_.engine(); }
+  const control::TskSettings<double>& settings() const noexcept { return law_.settings(); }
 
  private:
   explicit TskController(const TskModel& m) : model_(m) {}
   TskModel model_;
-  TskEngine engine_;
-  ErrorSignals signals_;
+  control::TskLaw<double, TskEngine> law_;
   ControllerStatus status_;
 };
 

@@ -1,14 +1,16 @@
-// sim/units.hpp — the only place degrees meet radians. SI inside, degrees at the edges.
+// sim/units.hpp — the simulator's names for control/units.hpp (degrees meet radians there).
 #ifndef SIM_UNITS_HPP
 #define SIM_UNITS_HPP
 
+#include "control/units.hpp"
+
 namespace sim {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity_m_s2 = 9.80665;
+constexpr double kPi = control::kPi<double>;
+constexpr double kGravity_m_s2 = control::kGravity_m_s2<double>;
 
-constexpr double deg_to_rad(double deg) noexcept { return deg * (kPi / 180.0); }
-constexpr double rad_to_deg(double rad) noexcept { return rad * (180.0 / kPi); }
+using control::deg_to_rad;
+using control::rad_to_deg;
 
 }  // namespace sim
 

@@ -1,0 +1,117 @@
+// control/state_feedback.hpp — the run-time half of the linear baselines (LQR, pole placement):
+// a Luenberger observer of the design model's states and u = −K·[θ̂ − r, θ̂', û_f, z]. The
+// gains are computed on the desktop (the simulator's linear design); this law only runs them.
+//
+// Per sample k (y = θ̂ from the estimator [deg], r the reference [deg]):
+//   predict   x̄_k = Φ·x̂_{k−1} + Γ·u_{k−1}                 (x̂_0 = [y_0, 0, 0])
+//   correct   x̂_k = x̄_k + L·(y_k − x̄_k,0)                 current-estimator form: the error
+//                                                           decays as (I − L·C)·Φ, C = [1 0 0]
+//   law       v_k = −K·[x̂_k,0 − r_k, x̂_k,1 − ṙ_k, x̂_k,2, z_k],  u_k = sat(v_k)
+//             ṙ_k = (r_k − r_{k−1})/T when reference_rate_feedforward (0 at the first sample),
+//             else 0: the rate is then damped absolutely, as with a PID's derivative on y
+//   integral  z_{k+1} = z_k + T·(y_k − r_k), skipped while v_k is saturated and the step would
+//             push further into it (conditional integration), |z| ≤ integral_limit.
+// The observer is fed the saturated u_k (what the rotors were asked for). The integral acts on
+// the measurement, so the design model's nominal errors and the rotor asymmetry leave no offset.
+#ifndef CONTROL_STATE_FEEDBACK_HPP
+#define CONTROL_STATE_FEEDBACK_HPP
+
+#include "control/rotor_command.hpp"
+#include "control/units.hpp"
+
+namespace control {
+
+/// A design's gains: the discrete model Φ, Γ (n = 2 or 3 states: θ, θ', and the rotor lag),
+/// K over [θ, θ', (u_f,) z] and the observer gain L.
+template <typename T>
+struct StateFeedbackGains {
+  static constexpr int kMaxStates = 3;
+  int states = 2;
+  T phi[kMaxStates][kMaxStates] = {};
+  T gamma[kMaxStates] = {};
+  T l[kMaxStates] = {};
+  T k[kMaxStates + 1] = {};
+};
+
+template <typename T>
+struct StateFeedbackParams {
+  StateFeedbackGains<T> gains{};
+  T limit_us = T(300);             ///< bound on the differential pulse
+  T integral_limit_deg_s = T(30);  ///< bound on |z|
+  T base_duty_pct[kRotors] = {T(50), T(50)};
+  bool reference_rate_feedforward = true;  ///< track ṙ as well as r
+};
+
+template <typename T>
+class StateFeedback {
+ public:
+  static constexpr int kMax = StateFeedbackGains<T>::kMaxStates;
+
+  StateFeedback() = default;
+  StateFeedback(const StateFeedbackParams<T>& p, T pct_per_us) noexcept
+      : p_(p), range_(differential_range(p.base_duty_pct, p.limit_us, pct_per_us)) {}
+
+  void reset() noexcept {
+    for (T& x : x_) x = T(0);
+    z_ = u_ = previous_r_ = T(0);
+    started_ = false;
+  }
+
+  LawOutput<T> update(T reference_rad, T measurement_rad, T dt_s) noexcept {
+    const T y = rad_to_deg(measurement_rad);
+    const T r = rad_to_deg(reference_rad);
+    if (!finite(y) || !finite(r) || !(dt_s > T(0))) {
+      LawOutput<T> out = differential_command(p_.base_duty_pct, u_, u_, range_);
+      out.fallback = true;  // hold the state and the last output
+      out.held = true;
+      out.status = 1;
+      return out;
+    }
+    const StateFeedbackGains<T>& g = p_.gains;
+    const int n = g.states;
+    T reference_rate = T(0);
+    if (!started_) {
+      x_[0] = y;
+      started_ = true;
+    } else {
+      if (p_.reference_rate_feedforward) reference_rate = (r - previous_r_) / dt_s;
+      T predicted[kMax] = {};
+      for (int i = 0; i < n; ++i) {
+        predicted[i] = g.gamma[i] * u_;
+        for (int j = 0; j < n; ++j) predicted[i] += g.phi[i][j] * x_[j];
+      }
+      const T innovation = y - predicted[0];
+      for (int i = 0; i < n; ++i) x_[i] = predicted[i] + g.l[i] * innovation;
+    }
+
+    previous_r_ = r;
+    T v = -g.k[0] * (x_[0] - r) - g.k[1] * (x_[1] - reference_rate) - g.k[n] * z_;
+    for (int i = 2; i < n; ++i) v -= g.k[i] * x_[i];
+    u_ = clamp(v, range_.lo_us, range_.hi_us);
+    T dz = dt_s * (y - r);
+    if (v != u_ && -g.k[n] * dz * (v - u_) > T(0)) dz = T(0);  // would deepen the saturation
+    z_ = clamp(z_ + dz, -p_.integral_limit_deg_s, p_.integral_limit_deg_s);
+    error_deg_ = r - y;
+    return differential_command(p_.base_duty_pct, v, u_, range_);
+  }
+
+  T error_deg() const noexcept { return error_deg_; }
+  T integral_deg_s() const noexcept { return z_; }
+  /// The observer's state estimate x̂ after the last update (deg, deg/s, µs).
+  T estimate(int i) const noexcept { return x_[i]; }
+  T output_us() const noexcept { return u_; }
+
+ private:
+  StateFeedbackParams<T> p_{};
+  DifferentialRange<T> range_{};
+  T x_[kMax] = {};
+  T z_ = T(0);
+  T u_ = T(0);
+  T previous_r_ = T(0);
+  T error_deg_ = T(0);
+  bool started_ = false;
+};
+
+}  // namespace control
+
+#endif  // CONTROL_STATE_FEEDBACK_HPP
