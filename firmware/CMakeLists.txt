@@ -1,7 +1,8 @@
 # Host builds of the firmware's portable parts (the ESP32 build is PlatformIO, esp32/; the
 # Cortex-M4F measurement is measure.sh, qemu/):
 #   bicopter::link       the link codec: telemetry frames, command lines (bicopter rig uses it)
-#   bicopter::fw_core    loop logic + drivers over abstract ports (also what runs in SIL)
+#   bicopter::fw_core    loop logic + drivers over abstract ports (also what runs in SIL), on
+#                        the control library (bicopter::control, control/)
 #   bicopter::fw_sim_hw  host stand-ins for the ports: simulated MPU6050 registers, PWM, ...
 set(BICOPTER_FIRMWARE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE INTERNAL "firmware sources")
 
@@ -25,7 +26,7 @@ add_library(bicopter_fw_core STATIC
   drivers/mpu6050.cpp)
 add_library(bicopter::fw_core ALIAS bicopter_fw_core)
 target_include_directories(bicopter_fw_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(bicopter_fw_core PUBLIC bicopter::link tsk::tsk PRIVATE project_warnings)
+target_link_libraries(bicopter_fw_core PUBLIC bicopter::link bicopter::control PRIVATE project_warnings)
 
 add_library(bicopter_fw_sim_hw STATIC sim_hw/mpu6050_model.cpp)
 add_library(bicopter::fw_sim_hw ALIAS bicopter_fw_sim_hw)

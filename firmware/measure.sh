@@ -38,7 +38,7 @@ cxxflags=("${arch[@]}" -O2 -std=c++17 -ffunction-sections -fdata-sections -fno-e
   -fno-rtti -fno-threadsafe-statics -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion
   -Wdouble-promotion -Wold-style-cast -Wcast-align -Wnon-virtual-dtor -Woverloaded-virtual
   -Wnull-dereference -Wimplicit-fallthrough
-  -I"$root/firmware" -I"$root/src" -I"$here/qemu")
+  -I"$root/firmware" -I"$root/control/include" -I"$root/src" -I"$here/qemu")
 
 cd "$build"
 rm -f ./*.o libfwcore.a

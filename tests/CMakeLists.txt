@@ -64,6 +64,12 @@ add_test(NAME docs.self_contained
           ${CMAKE_CURRENT_SOURCE_DIR}/check_self_contained.cmake)
 set_tests_properties(docs.self_contained PROPERTIES LABELS unit)
 
+# Production code never includes tests/; the firmware's drivers sit below its core.
+add_test(NAME layering.includes
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+          ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+set_tests_properties(layering.includes PROPERTIES LABELS unit)
+
 # find_package(tsk) from an install, as a CMake user does it (the consumer is tests/find_package).
 add_test(NAME find_package.tsk
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -2,7 +2,7 @@
 # repository and no issue-tracker numbers, in code, docs, data, models, scenarios or the report
 # text (which comes from apps/ and data/). CHANGELOG.md keeps its history and is not checked.
 # Run as: cmake -DSOURCE_DIR=<repo> -P check_self_contained.cmake
-set(dirs apps bench cmake controllers data design docs examples firmware fuzz interop models
+set(dirs apps bench cmake control controllers data design docs examples firmware fuzz interop models
          scenarios scripts sim src tests tune tuning)
 set(globs "${SOURCE_DIR}/README.md" "${SOURCE_DIR}/CMakeLists.txt")
 foreach(dir ${dirs})

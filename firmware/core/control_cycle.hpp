@@ -5,99 +5,170 @@
 // allocates nothing, so the same object runs on the ESP32, on the host against the simulator
 // and under QEMU for the instruction count. Whether the pulses reach the motors is the
 // supervisor's decision, not this class's.
+//
+// Every piece is the control library's (control/): the complementary filter, the parabolic
+// move, the TSK, PID and state-feedback laws and the pulse map, the same code the simulator's
+// controllers run. S is the TSK engine's scalar (float, or tsk::q16_16 without an FPU), T the
+// loop's (float on the target; double when a test flies the cycle against the simulator), and
+// Engine the TSK engine (the firmware's 15-term partition engine unless a test gives another).
 #ifndef FW_CORE_CONTROL_CYCLE_HPP
 #define FW_CORE_CONTROL_CYCLE_HPP
 
 #include <cmath>
 
-#include "complementary_filter.hpp"
-#include "imu_sample.hpp"
-#include "pid_law.hpp"
-#include "pulse_map.hpp"
-#include "rotor_command.hpp"
-#include "trajectory.hpp"
-#include "tsk_law.hpp"
+#include "control/complementary_filter.hpp"
+#include "control/pid.hpp"
+#include "control/rotor_command.hpp"
+#include "control/state_feedback.hpp"
+#include "control/trajectory.hpp"
+#include "control/tsk_law.hpp"
+#include "core/rotor_command.hpp"
+#include "core/tsk_model.hpp"
+#include "drivers/imu_sample.hpp"
 
 namespace fw {
 
-struct CycleOutput {
-  float ref_rad = 0.0f;
-  float theta_rad = 0.0f;
+template <typename T>
+struct BasicCycleOutput {
+  T ref_rad = T(0);
+  T theta_rad = T(0);
   bool estimate_valid = true;  // false: the estimator refused a non-finite update
-  float rate_rad_s = 0.0f;
-  RotorCommand command{};
-  float pulse_us[2] = {0.0f, 0.0f};
+  T rate_rad_s = T(0);
+  BasicRotorCommand<T> command{};
+  T pulse_us[2] = {T(0), T(0)};
 };
+using CycleOutput = BasicCycleOutput<float>;
 
-template <typename S>
+/// The signal settings of a firmware TSK model, in the loop's scalar.
+template <typename T, typename S>
+constexpr control::TskSettings<T> tsk_settings(const BasicTskModel<S>& m) noexcept {
+  control::TskSettings<T> s;
+  s.rate_filter_s = static_cast<T>(m.rate_filter_s);
+  s.integral_limit_deg_s = static_cast<T>(m.integral_limit_deg_s);
+  s.integral_band_deg = static_cast<T>(m.integral_band_deg);
+  for (std::size_t j = 0; j < kTskRotors; ++j)
+    s.fallback_pct[j] = static_cast<T>(m.fallback_pct[j]);
+  return s;
+}
+
+/// Configures a TSK law from a firmware model (builds its engine); anything but Ok leaves the
+/// law unusable (fallback outputs).
+template <typename T, typename S>
+constexpr tsk::Status configure(control::TskLaw<T, BasicTskEngine<S>>& law,
+                                const BasicTskModel<S>& model) noexcept {
+  law.configure(tsk_settings<T>(model));
+  return build_engine(model, law.engine());
+}
+
+template <typename S, typename T = float, typename Engine = BasicTskEngine<S>>
 class BasicControlCycle {
  public:
-  /// Configures the TSK law; the PID needs no model. Returns the TSK build status.
-  tsk::Status configure(const BasicTskModel<S>& model) noexcept { return tsk_.configure(model); }
+  /// Configures the TSK law from a firmware model. Returns the build status.
+  tsk::Status configure(const BasicTskModel<S>& model) noexcept {
+    return fw::configure(tsk_, model);
+  }
+  /// Configures the TSK law with an engine built elsewhere (any layout control::TskLaw takes).
+  void configure(const Engine& engine, const control::TskSettings<T>& settings) noexcept {
+    tsk_.configure(settings);
+    tsk_.engine() = engine;
+  }
+  const control::TskLaw<T, Engine>& tsk_law() const noexcept { return tsk_; }
 
   void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
-  void set_level_offset_rad(float offset) noexcept { level_offset_rad_ = offset; }
-  float level_offset_rad() const noexcept { return level_offset_rad_; }
-  void set_alpha(float alpha) noexcept { filter_.set_alpha(alpha); }
-  void set_pulse_map(const PulseMap& map) noexcept { map_ = map; }
-  void set_pid_gains(const PidGains& g) noexcept { pid_.set_gains(g); }
+  void set_level_offset_rad(T offset) noexcept { level_offset_rad_ = offset; }
+  T level_offset_rad() const noexcept { return level_offset_rad_; }
+  void set_alpha(T alpha) noexcept { filter_.set_alpha(alpha); }
+  /// The pulse map; the linear laws take their command window's slope from it.
+  void set_pulse_map(const control::PulseMap<T>& map) noexcept {
+    map_ = map;
+    pid_.set_params(pid_.params(), map_.pct_per_us());
+    state_feedback_.set_params(state_feedback_params_, map_.pct_per_us());
+  }
+  void set_pid(const control::PidParams<T>& p) noexcept { pid_.set_params(p, map_.pct_per_us()); }
+  /// Gains designed on the desktop (the simulator's LQR or pole placement).
+  void set_state_feedback(const control::StateFeedbackParams<T>& p) noexcept {
+    state_feedback_params_ = p;
+    state_feedback_.set_params(p, map_.pct_per_us());
+  }
   void select(ControllerKind kind) noexcept { kind_ = kind; }
   ControllerKind controller() const noexcept { return kind_; }
-  bool controller_valid() const noexcept { return kind_ == ControllerKind::Pid || tsk_.valid(); }
+  bool controller_valid() const noexcept {
+    switch (kind_) {
+      case ControllerKind::Pid: return true;
+      case ControllerKind::StateFeedback: return state_feedback_.valid();
+      case ControllerKind::Tsk: break;
+    }
+    return tsk_.valid();
+  }
 
-  /// Forgets the laws' memory (integrals, previous error); done at arming.
+  /// Forgets the laws' memory (integrals, previous error, observer); done at arming.
   void reset_law() noexcept {
     pid_.reset();
     tsk_.reset();
+    state_feedback_.reset();
   }
   /// Forgets the estimate; the next sample restarts it from the accelerometer.
   void reset_estimator() noexcept { filter_.reset(); }
 
   /// Holds a constant reference (stops any move).
-  void hold(float theta_rad) noexcept { trajectory_.hold(theta_rad); }
+  void hold(T theta_rad) noexcept { move_.hold(theta_rad); }
   /// Starts the parabolic move; its time counts from the next run().
-  void start_move(float theta0_rad, float thetaf_rad, float tf_s) noexcept {
-    trajectory_.start(theta0_rad, thetaf_rad, tf_s);
-    move_elapsed_s_ = 0.0f;
+  void start_move(T theta0_rad, T thetaf_rad, T tf_s) noexcept {
+    move_.start(theta0_rad, thetaf_rad, tf_s);
   }
-  bool move_running() const noexcept { return trajectory_.running(); }
-  float last_ref_rad() const noexcept { return last_ref_rad_; }
+  bool move_running() const noexcept { return move_.running(); }
+  T last_ref_rad() const noexcept { return last_ref_rad_; }
 
+  /// The bar's rate from the gyro, with the mounting's axis and sign.
+  T gyro_rate_rad_s(const ImuSample& s) const noexcept {
+    return static_cast<T>(mounting_.gyro_sign) * static_cast<T>(s.gyro_rad_s[mounting_.gyro_axis]);
+  }
   /// Tilt from gravity with the level offset removed (used by calibration and run()).
-  float accel_angle_rad(const ImuSample& s) const noexcept {
-    const float along = mounting_.along_sign * s.accel_m_s2[mounting_.along_axis];
-    return std::atan2(along, s.accel_m_s2[mounting_.up_axis]) - level_offset_rad_;
+  T accel_angle_rad(const ImuSample& s) const noexcept {
+    const T along =
+        static_cast<T>(mounting_.along_sign) * static_cast<T>(s.accel_m_s2[mounting_.along_axis]);
+    return std::atan2(along, static_cast<T>(s.accel_m_s2[mounting_.up_axis])) - level_offset_rad_;
   }
 
-  CycleOutput run(const ImuSample& s, float dt_s) noexcept {
-    CycleOutput out;
-    out.rate_rad_s = mounting_.gyro_sign * s.gyro_rad_s[mounting_.gyro_axis];
+  BasicCycleOutput<T> run(const ImuSample& s, T dt_s) noexcept {
+    BasicCycleOutput<T> out;
+    out.rate_rad_s = gyro_rate_rad_s(s);
     out.theta_rad = filter_.update(out.rate_rad_s, accel_angle_rad(s), dt_s);
     out.estimate_valid = filter_.valid();
 
-    out.ref_rad = trajectory_.at(move_elapsed_s_);
-    if (trajectory_.running()) move_elapsed_s_ += dt_s;
+    out.ref_rad = move_.next(dt_s);
     last_ref_rad_ = out.ref_rad;
 
-    out.command = kind_ == ControllerKind::Pid
-                      ? pid_.update(out.ref_rad, out.theta_rad, out.rate_rad_s, dt_s)
-                      : tsk_.update(out.ref_rad, out.theta_rad, dt_s);
+    const control::LawOutput<T> law = update_law(out.ref_rad, out.theta_rad, dt_s);
+    out.command.u1_pct = law.duty_pct[0];
+    out.command.u2_pct = law.duty_pct[1];
+    out.command.status = law.status;
     out.pulse_us[0] = map_.pulse_us(out.command.u1_pct);
     out.pulse_us[1] = map_.pulse_us(out.command.u2_pct);
     return out;
   }
 
  private:
-  ComplementaryFilter filter_{};
-  Trajectory trajectory_{};
-  BasicTskLaw<S> tsk_{};
-  PidLaw pid_{};
-  PulseMap map_{};
+  control::LawOutput<T> update_law(T ref_rad, T theta_rad, T dt_s) noexcept {
+    switch (kind_) {
+      case ControllerKind::Pid: return pid_.update(ref_rad, theta_rad, dt_s);
+      case ControllerKind::StateFeedback: return state_feedback_.update(ref_rad, theta_rad, dt_s);
+      case ControllerKind::Tsk: break;
+    }
+    return tsk_.update(ref_rad, theta_rad, dt_s);
+  }
+
+  control::ComplementaryFilter<T> filter_{};
+  control::Move<T> move_{};
+  control::TskLaw<T, Engine> tsk_{};
+  control::PulseMap<T> map_{};
+  control::Pid<T> pid_{control::PidParams<T>{}, control::PulseMap<T>{}.pct_per_us()};
+  control::StateFeedbackParams<T> state_feedback_params_{};
+  control::StateFeedback<T> state_feedback_{};
   ImuMounting mounting_{};
   ControllerKind kind_ = ControllerKind::Tsk;
-  float level_offset_rad_ = 0.0f;
-  float move_elapsed_s_ = 0.0f;
-  float last_ref_rad_ = 0.0f;
+  T level_offset_rad_ = T(0);
+  T last_ref_rad_ = T(0);
 };
 
 // Compiled once, in control_cycle.cpp, for the firmware's two engine scalars.

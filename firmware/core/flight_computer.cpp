@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "units.hpp"
+#include "control/units.hpp"
 
 namespace fw {
 
@@ -33,20 +33,14 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
 
 void FlightComputer::apply_params() noexcept {
   cycle_.set_alpha(params_.alpha);
-  cycle_.select(params_.controller == 1.0f ? ControllerKind::Pid : ControllerKind::Tsk);
-  PidGains g;
-  g.kp = params_.kp;
-  g.ki = params_.ki;
-  g.kd = params_.kd;
-  g.base_pct = params_.pid_base_pct;
-  g.limit_pct = params_.pid_limit_pct;
-  cycle_.set_pid_gains(g);
-  PulseMap map;
+  cycle_.select(static_cast<ControllerKind>(static_cast<int>(params_.controller)));
+  control::PulseMap<float> map;
   map.zero_us = params_.pulse_zero_us;
   map.us_per_pct = params_.us_per_pct;
   map.min_us = params_.pulse_min_us;
   map.max_us = params_.pulse_max_us;
   cycle_.set_pulse_map(map);
+  cycle_.set_pid(pid_params(params_));
   monitor_.configure(static_cast<std::uint32_t>(params_.stuck_cycles), params_.accel_min_g,
                      params_.accel_max_g);
   supervisor_.set_arm_level_deg(params_.arm_level_deg);
@@ -100,7 +94,7 @@ void FlightComputer::check_faults(const CycleOutput& out, bool late,
   } else if (!out.estimate_valid) {
     supervisor_.trip(Fault::Estimate);
   } else {
-    const float theta_deg = rad_to_deg(out.theta_rad);
+    const float theta_deg = control::rad_to_deg(out.theta_rad);
     if (!finite(theta_deg)) {
       supervisor_.trip(Fault::Estimate);
     } else if (theta_deg > params_.angle_limit_deg || theta_deg < -params_.angle_limit_deg) {
@@ -171,9 +165,9 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
   Telemetry& t = telemetry_;
   t.time_ms = now_ms();
   t.seq = seq_++;
-  t.ref_deg = rad_to_deg(out.ref_rad);
-  t.theta_deg = rad_to_deg(out.theta_rad);
-  t.rate_dps = rad_to_deg(out.rate_rad_s);
+  t.ref_deg = control::rad_to_deg(out.ref_rad);
+  t.theta_deg = control::rad_to_deg(out.theta_rad);
+  t.rate_dps = control::rad_to_deg(out.rate_rad_s);
   t.u1_pct = out.command.u1_pct;
   t.u2_pct = out.command.u2_pct;
   t.pulse1_us = ports_.esc1.last_us();
@@ -244,7 +238,7 @@ Result FlightComputer::execute(const Command& c) noexcept {
 
 Result FlightComputer::arm() noexcept {
   ArmCheck check;
-  check.theta_deg = rad_to_deg(last_out_.theta_rad);
+  check.theta_deg = control::rad_to_deg(last_out_.theta_rad);
   check.estimate_valid = health_ == ImuHealth::Ok;
   check.outputs_idle = ports_.esc1.at_idle() && ports_.esc2.at_idle() && !esc_calibration_.active();
   check.controller_valid = cycle_.controller_valid();
@@ -274,7 +268,7 @@ Result FlightComputer::start_move(const Command& c) noexcept {
     if (!(c.value[i] >= -limit && c.value[i] <= limit)) return Result::OutOfRange;
   }
   if (!(c.value[2] >= 0.0f && c.value[2] <= config_.max_move_time_s)) return Result::OutOfRange;
-  cycle_.start_move(deg_to_rad(c.value[0]), deg_to_rad(c.value[1]), c.value[2]);
+  cycle_.start_move(control::deg_to_rad(c.value[0]), control::deg_to_rad(c.value[1]), c.value[2]);
   return Result::Ok;
 }
 
@@ -315,10 +309,10 @@ void FlightComputer::calibration_step(const ImuSample& s) noexcept {
   float spread = 0.0f;
   if (kind == Calibrator::Kind::Gyro) {
     for (int i = 0; i < 3; ++i)
-      v[i] = rad_to_deg(s.gyro_rad_s[i] + calibration_.gyro_bias_rad_s[i]);
+      v[i] = control::rad_to_deg(s.gyro_rad_s[i] + calibration_.gyro_bias_rad_s[i]);
     spread = config_.gyro_cal_spread_dps;
   } else {
-    v[0] = rad_to_deg(cycle_.accel_angle_rad(s) + calibration_.level_offset_rad);
+    v[0] = control::rad_to_deg(cycle_.accel_angle_rad(s) + calibration_.level_offset_rad);
     spread = config_.level_cal_spread_deg;
   }
   const Calibrator::Outcome o = calibrator_.add(v, spread);
@@ -329,9 +323,9 @@ void FlightComputer::calibration_step(const ImuSample& s) noexcept {
   }
   Calibration next = calibration_;
   if (kind == Calibrator::Kind::Gyro) {
-    for (int i = 0; i < 3; ++i) next.gyro_bias_rad_s[i] = deg_to_rad(calibrator_.mean(i));
+    for (int i = 0; i < 3; ++i) next.gyro_bias_rad_s[i] = control::deg_to_rad(calibrator_.mean(i));
   } else {
-    next.level_offset_rad = deg_to_rad(calibrator_.mean(0));
+    next.level_offset_rad = control::deg_to_rad(calibrator_.mean(0));
   }
   calibration_ = next;  // in use even if the store fails; the ack says whether it persisted
   ports_.imu.set_gyro_bias(calibration_.gyro_bias_rad_s);

@@ -11,22 +11,24 @@
 
 #include <cstdint>
 
-#include "../drivers/calibration_store.hpp"
-#include "../drivers/esc.hpp"
-#include "../drivers/esc_calibration.hpp"
-#include "../drivers/mpu6050.hpp"
-#include "../link/command.hpp"
-#include "../link/telemetry.hpp"
-#include "calibrator.hpp"
-#include "control_cycle.hpp"
-#include "imu_monitor.hpp"
-#include "loop_timer.hpp"
-#include "params.hpp"
-#include "ports.hpp"
-#include "supervisor.hpp"
-#include "watchdog.hpp"
+#include "control/calibrator.hpp"
+#include "core/control_cycle.hpp"
+#include "core/imu_monitor.hpp"
+#include "core/loop_timer.hpp"
+#include "core/params.hpp"
+#include "core/ports.hpp"
+#include "core/supervisor.hpp"
+#include "core/watchdog.hpp"
+#include "drivers/calibration_store.hpp"
+#include "drivers/esc.hpp"
+#include "drivers/esc_calibration.hpp"
+#include "drivers/mpu6050.hpp"
+#include "link/command.hpp"
+#include "link/telemetry.hpp"
 
 namespace fw {
+
+using Calibrator = control::Calibrator<float>;
 
 struct FlightConfig {
   std::uint32_t period_us = 20000;  // Ts

@@ -1,13 +1,14 @@
 #include "imu_monitor.hpp"
 
-#include "units.hpp"
+#include "control/units.hpp"
 
 namespace fw {
 
 void ImuMonitor::configure(std::uint32_t stuck_cycles, float accel_min_g,
                            float accel_max_g) noexcept {
   const std::uint32_t stuck = stuck_cycles < 2 ? 2 : stuck_cycles;
-  const float lo = accel_min_g * kStandardGravity, hi = accel_max_g * kStandardGravity;
+  const float lo = accel_min_g * control::kGravity_m_s2<float>,
+              hi = accel_max_g * control::kGravity_m_s2<float>;
   // Re-applying the same settings (any `set` command does) must not restart the stuck count.
   if (stuck == stuck_cycles_ && lo * lo == min_sq_ && hi * hi == max_sq_) return;
   stuck_cycles_ = stuck;
@@ -32,7 +33,8 @@ ImuHealth ImuMonitor::check(bool read_ok, const ImuSample& s) noexcept {
 
   float a_sq = 0.0f;
   for (int i = 0; i < 3; ++i) {
-    if (!finite(s.accel_m_s2[i]) || !finite(s.gyro_rad_s[i])) return ImuHealth::NonFinite;
+    if (!control::finite(s.accel_m_s2[i]) || !control::finite(s.gyro_rad_s[i]))
+      return ImuHealth::NonFinite;
     a_sq += s.accel_m_s2[i] * s.accel_m_s2[i];
   }
   if (!(a_sq >= min_sq_ && a_sq <= max_sq_)) return ImuHealth::AccelOutOfBand;

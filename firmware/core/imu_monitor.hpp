@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#include "imu_sample.hpp"
+#include "drivers/imu_sample.hpp"
 
 namespace fw {
 

@@ -12,11 +12,17 @@ constexpr ParamInfo kParams[] = {
     {"link_timeout_s", &Params::link_timeout_s, 0.1f, 5.0f, false},
     {"link_loss_s", &Params::link_loss_s, 0.5f, 30.0f, false},
     {"ctrl", &Params::controller, 0.0f, 1.0f, true},
-    {"kp", &Params::kp, 0.0f, 100.0f, false},
-    {"ki", &Params::ki, 0.0f, 100.0f, false},
-    {"kd", &Params::kd, 0.0f, 50.0f, false},
-    {"pid_base_pct", &Params::pid_base_pct, 0.0f, 100.0f, false},
-    {"pid_limit_pct", &Params::pid_limit_pct, 0.0f, 100.0f, false},
+    {"kp", &Params::kp, -1e4f, 1e4f, false},
+    {"ki", &Params::ki, -1e4f, 1e4f, false},
+    {"kd", &Params::kd, -1e4f, 1e4f, false},
+    {"pid_limit_us", &Params::pid_limit_us, 0.0f, 1000.0f, false},
+    {"pid_integral_limit", &Params::pid_integral_limit, 0.0f, 1e4f, false},
+    {"pid_filter_s", &Params::pid_filter_s, 0.0f, 1.0f, false},
+    {"pid_antiwindup", &Params::pid_antiwindup, 0.0f, 2.0f, false},
+    {"pid_tracking_s", &Params::pid_tracking_s, 1e-3f, 100.0f, false},
+    {"pid_d_on", &Params::pid_d_on, 0.0f, 1.0f, false},
+    {"pid_base1_pct", &Params::pid_base1_pct, 0.0f, 100.0f, false},
+    {"pid_base2_pct", &Params::pid_base2_pct, 0.0f, 100.0f, false},
     {"pulse_zero_us", &Params::pulse_zero_us, 1000.0f, 1500.0f, true},
     {"us_per_pct", &Params::us_per_pct, 0.0f, 10.0f, true},
     {"pulse_min_us", &Params::pulse_min_us, 1000.0f, 1300.0f, true},
@@ -43,7 +49,10 @@ Result set_param(Params& p, const char* name, float value, bool armed) noexcept 
   if (info == nullptr) return Result::UnknownParam;
   if (!(value >= info->min && value <= info->max)) return Result::OutOfRange;  // NaN too
   if (armed && info->disarmed_only) return Result::WrongState;
-  if (info->field == &Params::controller && value != 0.0f && value != 1.0f) {
+  const bool enumeration = info->field == &Params::controller ||
+                           info->field == &Params::pid_antiwindup ||
+                           info->field == &Params::pid_d_on;
+  if (enumeration && value != static_cast<float>(static_cast<int>(value))) {
     return Result::OutOfRange;  // an enumeration, not a dial
   }
   Params next = p;
@@ -51,6 +60,22 @@ Result set_param(Params& p, const char* name, float value, bool armed) noexcept 
   if (!(next.pulse_min_us < next.pulse_max_us)) return Result::OutOfRange;
   p = next;
   return Result::Ok;
+}
+
+control::PidParams<float> pid_params(const Params& p) noexcept {
+  control::PidParams<float> q;
+  q.kp_us_per_deg = p.kp;
+  q.ki_us_per_deg_s = p.ki;
+  q.kd_us_s_per_deg = p.kd;
+  q.limit_us = p.pid_limit_us;
+  q.integral_limit_deg_s = p.pid_integral_limit;
+  q.rate_filter_s = p.pid_filter_s;
+  q.antiwindup = static_cast<control::AntiWindup>(static_cast<int>(p.pid_antiwindup));
+  q.tracking_time_s = p.pid_tracking_s;
+  q.derivative_on = static_cast<control::DerivativeOn>(static_cast<int>(p.pid_d_on));
+  q.base_duty_pct[0] = p.pid_base1_pct;
+  q.base_duty_pct[1] = p.pid_base2_pct;
+  return q;
 }
 
 }  // namespace fw

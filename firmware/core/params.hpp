@@ -8,7 +8,8 @@
 
 #include <cstddef>
 
-#include "result.hpp"
+#include "control/pid.hpp"
+#include "core/result.hpp"
 
 namespace fw {
 
@@ -19,9 +20,16 @@ struct Params {
   float link_timeout_s = 0.5f;    // failsafe while a trajectory runs without valid commands
   float link_loss_s = 2.0f;       // armed and holding without valid commands: land, disarm
   float controller = 0.0f;        // 0 = TSK, 1 = PID (ControllerKind)
-  float kp = 15.0f, ki = 7.5f, kd = 3.0f;  // PID, duty-% per degree (see pid_law.hpp)
-  float pid_base_pct = 50.0f, pid_limit_pct = 50.0f;
-  float pulse_zero_us = 1280.0f, us_per_pct = 0.4f;  // pulse map (see pulse_map.hpp)
+  // The PID, in the simulator's units and with its defaults (control/pid.hpp; a tuned
+  // controllers/pid.toml maps key for key, see pid_params()).
+  float kp = 6.0f, ki = 3.0f, kd = 1.2f;                    // µs/°, µs/(°·s), µs·s/°
+  float pid_limit_us = 300.0f, pid_integral_limit = 30.0f;  // |u| bound, |∫e| bound [deg·s]
+  float pid_filter_s = 0.0f;                                // derivative filter Tf
+  float pid_antiwindup = 0.0f;                              // 0 clamp, 1 backcalc, 2 none
+  float pid_tracking_s = 0.6f;                              // Tt of back-calculation
+  float pid_d_on = 0.0f;                                    // derivative on 0 error, 1 measurement
+  float pid_base1_pct = 50.0f, pid_base2_pct = 50.0f;       // base duties
+  float pulse_zero_us = 1280.0f, us_per_pct = 0.4f;         // pulse map (see pulse_map.hpp)
   float pulse_min_us = 1280.0f, pulse_max_us = 1320.0f;
   float stuck_cycles = 10.0f;  // identical raw IMU samples in a row that count as stuck
   float accel_min_g = 0.3f, accel_max_g = 2.5f;  // plausible |a| band
@@ -41,6 +49,9 @@ const ParamInfo* find_param(const char* name) noexcept;
 /// Sets a parameter if the name exists, the value is in range and the state allows it; also
 /// refuses combinations that break an invariant (pulse_min_us >= pulse_max_us).
 Result set_param(Params& p, const char* name, float value, bool armed) noexcept;
+
+/// The PID law's parameters from the run-time ones (the enumerations are whole numbers).
+control::PidParams<float> pid_params(const Params& p) noexcept;
 
 }  // namespace fw
 

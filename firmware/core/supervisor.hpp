@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#include "result.hpp"
+#include "core/result.hpp"
 
 namespace fw {
 

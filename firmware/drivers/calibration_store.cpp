@@ -1,7 +1,7 @@
 #include "calibration_store.hpp"
 
-#include "../link/crc.hpp"
-#include "../link/wire.hpp"
+#include "link/crc.hpp"
+#include "link/wire.hpp"
 
 namespace fw {
 namespace {

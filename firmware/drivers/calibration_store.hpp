@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "storage.hpp"
+#include "drivers/storage.hpp"
 
 namespace fw {
 

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "pwm_channel.hpp"
+#include "drivers/pwm_channel.hpp"
 
 namespace fw {
 

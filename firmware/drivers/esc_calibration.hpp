@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#include "esc.hpp"
+#include "drivers/esc.hpp"
 
 namespace fw {
 

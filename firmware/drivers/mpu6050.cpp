@@ -1,6 +1,6 @@
 #include "mpu6050.hpp"
 
-#include "../core/units.hpp"
+#include "control/units.hpp"
 
 namespace fw {
 
@@ -37,8 +37,8 @@ Mpu6050Error Mpu6050::begin(const Mpu6050Config& config) noexcept {
     if (got[i] != want[i]) return Mpu6050Error::Verify;
   }
 
-  gyro_scale_ = deg_to_rad(1.0f) / mpu6050::kGyroLsbPerDps[config.gyro_fs_sel];
-  accel_scale_ = kStandardGravity / mpu6050::kAccelLsbPerG[config.accel_afs_sel];
+  gyro_scale_ = control::deg_to_rad(1.0f) / mpu6050::kGyroLsbPerDps[config.gyro_fs_sel];
+  accel_scale_ = control::kGravity_m_s2<float> / mpu6050::kAccelLsbPerG[config.accel_afs_sel];
   ready_ = true;
   return Mpu6050Error::Ok;
 }

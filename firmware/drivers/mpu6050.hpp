@@ -10,9 +10,9 @@
 
 #include <cstdint>
 
-#include "../core/imu_sample.hpp"
-#include "i2c_bus.hpp"
-#include "mpu6050_registers.hpp"
+#include "drivers/i2c_bus.hpp"
+#include "drivers/imu_sample.hpp"
+#include "drivers/mpu6050_registers.hpp"
 
 namespace fw {
 

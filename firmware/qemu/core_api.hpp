@@ -7,7 +7,7 @@
 #ifndef FW_QEMU_CORE_API_HPP
 #define FW_QEMU_CORE_API_HPP
 
-#include "core/imu_sample.hpp"
+#include "drivers/imu_sample.hpp"
 
 extern "C" {
 int core_init();

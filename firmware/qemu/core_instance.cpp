@@ -13,7 +13,7 @@ extern "C" int core_init() {
 }
 
 extern "C" void core_start_move() {
-  g_cycle.start_move(fw::deg_to_rad(-10.0f), fw::deg_to_rad(10.0f), 1.7f);
+  g_cycle.start_move(control::deg_to_rad(-10.0f), control::deg_to_rad(10.0f), 1.7f);
 }
 
 extern "C" void core_step(const fw::ImuSample* sample, float* pulses_us) {

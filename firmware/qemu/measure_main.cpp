@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "core/units.hpp"
+#include "control/units.hpp"
 #include "core_api.hpp"
 
 extern "C" void initialise_monitor_handles();
@@ -40,11 +40,11 @@ void make_samples() {
   float s = 0.0f, c = 1.0f;  // rotate by 2π/256 per sample, float only
   const float ds = 0.0245412285f, dc = 0.999698819f;
   for (int k = 0; k < kSamples; ++k) {
-    const float th = fw::deg_to_rad(25.0f) * s;
-    const float rate = fw::deg_to_rad(25.0f) * c * 3.14159265f;  // d/dt at 0.5 Hz
+    const float th = control::deg_to_rad(25.0f) * s;
+    const float rate = control::deg_to_rad(25.0f) * c * 3.14159265f;  // d/dt at 0.5 Hz
     // Small-angle pair is enough for a realistic tilt vector (the core takes atan2).
-    g_samples[k].accel_m_s2[0] = th * fw::kStandardGravity;
-    g_samples[k].accel_m_s2[2] = (1.0f - 0.5f * th * th) * fw::kStandardGravity;
+    g_samples[k].accel_m_s2[0] = th * control::kGravity_m_s2<float>;
+    g_samples[k].accel_m_s2[2] = (1.0f - 0.5f * th * th) * control::kGravity_m_s2<float>;
     g_samples[k].gyro_rad_s[1] = -rate;  // default mounting: θ' = -g_y
     const float ns = s * dc + c * ds, nc = c * dc - s * ds;
     s = ns;

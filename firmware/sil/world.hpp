@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/imu_sample.hpp"
+#include "drivers/imu_sample.hpp"
 #include "drivers/pwm_channel.hpp"
 #include "sim/config.hpp"
 #include "sim/imu.hpp"

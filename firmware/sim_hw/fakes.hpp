@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "../core/ports.hpp"
-#include "../drivers/i2c_bus.hpp"
-#include "../drivers/pwm_channel.hpp"
-#include "../drivers/storage.hpp"
+#include "core/ports.hpp"
+#include "drivers/i2c_bus.hpp"
+#include "drivers/pwm_channel.hpp"
+#include "drivers/storage.hpp"
 
 namespace fw::sim {
 

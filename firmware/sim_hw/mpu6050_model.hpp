@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "../drivers/i2c_bus.hpp"
+#include "drivers/i2c_bus.hpp"
 
 namespace fw::sim {
 

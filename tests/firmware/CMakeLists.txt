@@ -40,18 +40,21 @@ add_executable(firmware_esp32_host_build
   "${BICOPTER_FIRMWARE_DIR}/esp32/src/portable.cpp"
   esp32_shim/host_main.cpp)
 target_include_directories(firmware_esp32_host_build PRIVATE esp32_shim "${BICOPTER_FIRMWARE_DIR}")
-target_link_libraries(firmware_esp32_host_build PRIVATE tsk::tsk project_warnings)
+target_link_libraries(firmware_esp32_host_build PRIVATE bicopter::control project_warnings)
 add_test(NAME firmware.esp32_host_boot COMMAND firmware_esp32_host_build)
 set_tests_properties(firmware.esp32_host_boot PROPERTIES LABELS unit)
 
-# The firmware's TSK against the simulator's, on the shipped model file (needs the simulator
-# library, so only where it is part of the build).
+# The firmware's TSK against the simulator's, on the shipped model file, and the shipped
+# profiles through both (needs the simulator library, so only where it is part of the build).
 if(TARGET bicopter::sim)
-  add_executable(firmware_sim_parity_tests test_sim_parity.cpp)
+  # test_profile_parity: every shipped profile the firmware can fly, through its cycle and
+  # through the simulator's controller on one sensor stream, bit for bit.
+  add_executable(firmware_sim_parity_tests test_sim_parity.cpp test_profile_parity.cpp)
   target_link_libraries(firmware_sim_parity_tests PRIVATE bicopter::fw_core bicopter::sim
                                                           project_warnings GTest::gtest_main)
   target_compile_definitions(firmware_sim_parity_tests PRIVATE
-    BICOPTER_MODELS_DIR="${BICOPTER_FIRMWARE_DIR}/../models")
+    BICOPTER_MODELS_DIR="${BICOPTER_FIRMWARE_DIR}/../models"
+    BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(firmware_sim_parity_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
 

@@ -48,7 +48,7 @@ struct Rig {
     const double th = theta_deg * 3.14159265358979 / 180.0;
     // ±1 LSB-ish alternation on z: a live sensor's noise, so the stuck detector stays quiet.
     const double dither = (ticks % 2 == 0) ? 0.0 : 0.0005;
-    // Default mounting (core/imu_sample.hpp): a_x = g sin θ, a_z = g cos θ, g_y = -θ'.
+    // Default mounting (drivers/imu_sample.hpp): a_x = g sin θ, a_z = g cos θ, g_y = -θ'.
     const double gyro[3] = {0.0, -rate_dps, 0.0};
     const double accel[3] = {std::sin(th), 0.0, std::cos(th) + dither};
     mpu.set_motion(gyro, accel);

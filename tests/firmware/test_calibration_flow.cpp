@@ -21,7 +21,7 @@ TEST(CalibrationFlow, GyroBiasIsMeasuredAppliedAndStored) {
   EXPECT_EQ(r.last_ack_result(), Result::Ok);
   EXPECT_EQ(r.acks.back().command, static_cast<std::uint8_t>(CommandCode::CalGyro));
   // Sensor axis y reads -θ' with the default mounting: the bias is -1.5 °/s on that axis.
-  EXPECT_NEAR(rad_to_deg(r.fc.calibration().gyro_bias_rad_s[1]), -1.5f, 0.02f);
+  EXPECT_NEAR(control::rad_to_deg(r.fc.calibration().gyro_bias_rad_s[1]), -1.5f, 0.02f);
   EXPECT_EQ(r.storage.saves(), 1);
   r.cycle();
   EXPECT_NEAR(r.telemetry.back().rate_dps, 0.0f, 0.05f);
@@ -55,7 +55,7 @@ TEST(CalibrationFlow, LevelOffsetBecomesTheZero) {
   r.send("cal level");
   r.cycles(50);
   EXPECT_EQ(r.last_ack_result(), Result::Ok);
-  EXPECT_NEAR(rad_to_deg(r.fc.calibration().level_offset_rad), 1.2f, 0.02f);
+  EXPECT_NEAR(control::rad_to_deg(r.fc.calibration().level_offset_rad), 1.2f, 0.02f);
   r.cycles(2);
   EXPECT_NEAR(r.telemetry.back().theta_deg, 0.0f, 0.05f);
 }
@@ -68,7 +68,7 @@ TEST(CalibrationFlow, StorageFailureIsReportedButTheValueIsUsed) {
   r.send("cal level");
   r.cycles(50);
   EXPECT_EQ(r.last_ack_result(), Result::StorageError);
-  EXPECT_NEAR(rad_to_deg(r.fc.calibration().level_offset_rad), 1.0f, 0.02f);
+  EXPECT_NEAR(control::rad_to_deg(r.fc.calibration().level_offset_rad), 1.0f, 0.02f);
 }
 
 TEST(CalibrationFlow, CalibrationRefusedWhileArmed) {

@@ -8,7 +8,6 @@
 #include "core/control_cycle.hpp"
 #include "core/models/paper_tsk_model.hpp"
 #include "core/models/paper_tsk_q16_model.hpp"
-#include "core/tsk_law.hpp"
 #include "fixed_error_bound.hpp"
 
 namespace fw {
@@ -18,11 +17,12 @@ namespace {
 ImuSample swing(int k) {
   const float w = 3.14159265f;  // rad/s
   const float t = 0.02f * static_cast<float>(k);
-  const float th = deg_to_rad(20.0f) * std::sin(w * t);
+  const float th = control::deg_to_rad(20.0f) * std::sin(w * t);
   ImuSample s;
-  s.accel_m_s2[0] = std::sin(th) * kStandardGravity;
-  s.accel_m_s2[2] = std::cos(th) * kStandardGravity;
-  s.gyro_rad_s[1] = -deg_to_rad(20.0f) * w * std::cos(w * t);  // default mounting: θ' = -g_y
+  s.accel_m_s2[0] = std::sin(th) * control::kGravity_m_s2<float>;
+  s.accel_m_s2[2] = std::cos(th) * control::kGravity_m_s2<float>;
+  s.gyro_rad_s[1] =
+      -control::deg_to_rad(20.0f) * w * std::cos(w * t);  // default mounting: θ' = -g_y
   return s;
 }
 
@@ -79,8 +79,8 @@ TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
   int compared = 0;
   for (int k = 0; k < 850; ++k) {  // 17 s: ten moves of 1.7 s
     if (k % 85 == 0) {
-      fixed.start_move(deg_to_rad(-10.0f), deg_to_rad(10.0f), 1.7f);
-      exact.start_move(deg_to_rad(-10.0f), deg_to_rad(10.0f), 1.7f);
+      fixed.start_move(control::deg_to_rad(-10.0f), control::deg_to_rad(10.0f), 1.7f);
+      exact.start_move(control::deg_to_rad(-10.0f), control::deg_to_rad(10.0f), 1.7f);
     }
     const ImuSample s = swing(k);
     const CycleOutput a = fixed.run(s, 0.02f);
@@ -103,19 +103,20 @@ TEST(FixedPointCycle, NonFiniteSampleStopsAtTheEstimatorAndTheLawFallsBack) {
   ASSERT_EQ(fixed.configure(kPaperTskQ16Model), tsk::Status::Ok);
   ImuSample s;
   s.accel_m_s2[0] = std::nanf("");
-  s.accel_m_s2[2] = kStandardGravity;
+  s.accel_m_s2[2] = control::kGravity_m_s2<float>;
   const CycleOutput out = fixed.run(s, 0.02f);
   EXPECT_FALSE(out.estimate_valid);
   EXPECT_TRUE(std::isfinite(out.theta_rad));
   EXPECT_TRUE(std::isfinite(out.command.u1_pct));
   EXPECT_TRUE(std::isfinite(out.command.u2_pct));
 
-  BasicTskLaw<tsk::q16_16> law;
-  ASSERT_EQ(law.configure(kPaperTskQ16Model), tsk::Status::Ok);
-  const RotorCommand c = law.update(0.0f, std::nanf(""), 0.02f);
+  control::TskLaw<float, BasicTskEngine<tsk::q16_16>> law;
+  ASSERT_EQ(configure(law, kPaperTskQ16Model), tsk::Status::Ok);
+  const control::LawOutput<float> c = law.update(0.0f, std::nanf(""), 0.02f);
   EXPECT_EQ(c.status, static_cast<std::uint8_t>(tsk::Status::NonFiniteInput));
-  EXPECT_EQ(c.u1_pct, 50.0f);
-  EXPECT_EQ(c.u2_pct, 50.0f);
+  EXPECT_TRUE(c.fallback);
+  EXPECT_EQ(c.duty_pct[0], 50.0f);
+  EXPECT_EQ(c.duty_pct[1], 50.0f);
 }
 
 }  // namespace

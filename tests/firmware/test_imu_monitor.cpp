@@ -3,15 +3,15 @@
 
 #include <cmath>
 
+#include "control/units.hpp"
 #include "core/imu_monitor.hpp"
-#include "core/units.hpp"
 
 namespace fw {
 namespace {
 
 ImuSample level(std::int16_t dither = 0) {
   ImuSample s;
-  s.accel_m_s2[2] = kStandardGravity;
+  s.accel_m_s2[2] = control::kGravity_m_s2<float>;
   s.raw[2] = static_cast<std::int16_t>(4096 + dither);
   return s;
 }
@@ -49,7 +49,7 @@ TEST(ImuMonitor, FlagsAnAccelerationFarFromOneG) {
   ImuSample zero;  // all registers 0
   EXPECT_EQ(m.check(true, zero), ImuHealth::AccelOutOfBand);
   ImuSample big = level();
-  big.accel_m_s2[2] = 3.0f * kStandardGravity;
+  big.accel_m_s2[2] = 3.0f * control::kGravity_m_s2<float>;
   EXPECT_EQ(m.check(true, big), ImuHealth::AccelOutOfBand);
 }
 

@@ -12,8 +12,8 @@
 #include <random>
 #include <string>
 
+#include "core/control_cycle.hpp"
 #include "core/default_model.hpp"
-#include "core/tsk_law.hpp"
 #include "sim/scenario.hpp"
 #include "sim/tsk_controller.hpp"
 
@@ -63,8 +63,8 @@ TEST(SimParity, SameDutiesOverLongRandomRuns) {
   sim::Issues issues;
   auto reference = sim::TskController::create(load(), issues);
   ASSERT_TRUE(reference) << (issues.empty() ? "" : issues.front().message);
-  TskLaw law;
-  ASSERT_EQ(law.configure(kDefaultModel), tsk::Status::Ok);
+  control::TskLaw<float, TskEngine> law;
+  ASSERT_EQ(configure(law, kDefaultModel), tsk::Status::Ok);
 
   std::mt19937 rng(2025);
   std::normal_distribution<double> noise(0.0, 0.3);
@@ -79,10 +79,11 @@ TEST(SimParity, SameDutiesOverLongRandomRuns) {
       const double meas =
           ref + (amplitude * 0.2 * std::cos(1.3 * t) + noise(rng)) * 3.14159265358979 / 180.0;
       const sim::RotorCommand a = reference->update(ref, meas, 0.02);
-      const RotorCommand b = law.update(static_cast<float>(ref), static_cast<float>(meas), 0.02f);
+      const control::LawOutput<float> b =
+          law.update(static_cast<float>(ref), static_cast<float>(meas), 0.02f);
       EXPECT_EQ(b.status, 0);
-      worst = std::fmax(worst, std::fabs(a.duty_pct[0] - static_cast<double>(b.u1_pct)));
-      worst = std::fmax(worst, std::fabs(a.duty_pct[1] - static_cast<double>(b.u2_pct)));
+      worst = std::fmax(worst, std::fabs(a.duty_pct[0] - static_cast<double>(b.duty_pct[0])));
+      worst = std::fmax(worst, std::fabs(a.duty_pct[1] - static_cast<double>(b.duty_pct[1])));
     }
   }
   // float against double over 10,000 updates with integral and saturation logic (measured:

@@ -44,8 +44,12 @@ class Pid {
  public:
   Pid() = default;
   /// pct_per_us: the command window's slope (100 % over its width in µs).
-  Pid(const PidParams<T>& p, T pct_per_us) noexcept
-      : p_(p), range_(differential_range(p.base_duty_pct, p.limit_us, pct_per_us)) {}
+  Pid(const PidParams<T>& p, T pct_per_us) noexcept { set_params(p, pct_per_us); }
+  /// New parameters; the state (integral, derivative, last output) carries on.
+  void set_params(const PidParams<T>& p, T pct_per_us) noexcept {
+    p_ = p;
+    range_ = differential_range(p.base_duty_pct, p.limit_us, pct_per_us);
+  }
 
   void reset() noexcept {
     integral_ = derivative_ = previous_s_ = v_ = u_ = T(0);

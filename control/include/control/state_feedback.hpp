@@ -26,7 +26,7 @@ namespace control {
 template <typename T>
 struct StateFeedbackGains {
   static constexpr int kMaxStates = 3;
-  int states = 2;
+  int states = 0;  ///< 0: no gains yet
   T phi[kMaxStates][kMaxStates] = {};
   T gamma[kMaxStates] = {};
   T l[kMaxStates] = {};
@@ -48,8 +48,16 @@ class StateFeedback {
   static constexpr int kMax = StateFeedbackGains<T>::kMaxStates;
 
   StateFeedback() = default;
-  StateFeedback(const StateFeedbackParams<T>& p, T pct_per_us) noexcept
-      : p_(p), range_(differential_range(p.base_duty_pct, p.limit_us, pct_per_us)) {}
+  StateFeedback(const StateFeedbackParams<T>& p, T pct_per_us) noexcept {
+    set_params(p, pct_per_us);
+  }
+  /// New gains and limits; the observer's state carries on.
+  void set_params(const StateFeedbackParams<T>& p, T pct_per_us) noexcept {
+    p_ = p;
+    range_ = differential_range(p.base_duty_pct, p.limit_us, pct_per_us);
+  }
+  /// True once gains for two or three states are set.
+  bool valid() const noexcept { return p_.gains.states == 2 || p_.gains.states == 3; }
 
   void reset() noexcept {
     for (T& x : x_) x = T(0);

@@ -56,16 +56,21 @@ class Move {
     cycles_ = 0;
     running_ = true;
   }
-  /// The reference this cycle, then one period on; the move ends (holding θf) once t ≥ tf.
+  /// The reference this cycle, then one period on. Once t ≥ tf the move ends and the reference
+  /// holds where the shape ends, θ0 + Δ·1 (the simulator's value, which may differ from θf in
+  /// the last bit).
   T next(T dt_s) noexcept {
     if (!running_) return to_;
     const T elapsed = static_cast<T>(cycles_) * dt_s;
+    const MoveShape shape = tf_ > T(0) ? MoveShape::Parabolic : MoveShape::Step;  // tf = 0: step
+    const T r = move_position(shape, from_, to_, tf_, elapsed);
     if (!(elapsed < tf_)) {
       running_ = false;
-      return to_;
+      to_ = r;
+      return r;
     }
     ++cycles_;
-    return move_position(MoveShape::Parabolic, from_, to_, tf_, elapsed);
+    return r;
   }
   bool running() const noexcept { return running_; }
   T target_rad() const noexcept { return to_; }

@@ -1,15 +1,15 @@
-// core/models/paper_shaped_model.hpp — the paper-shaped test system as a firmware model.
+// paper_shaped_model.hpp — the paper-shaped test system as a firmware model.
 //
-// tests/support/paper_shaped.hpp: the paper's structure with illustrative numbers (e-only
+// paper_shaped.hpp: the paper's structure with illustrative numbers (e-only
 // consequents, u1 slopes + to −, u2 the other way). Not designed for the plant — its
 // large-error rules push the wrong way — so it is not flown; it stays as a reference shape for
 // tests and timing comparisons.
-#ifndef FW_CORE_MODELS_PAPER_SHAPED_MODEL_HPP
-#define FW_CORE_MODELS_PAPER_SHAPED_MODEL_HPP
+#ifndef TSK_TESTS_PAPER_SHAPED_MODEL_HPP
+#define TSK_TESTS_PAPER_SHAPED_MODEL_HPP
 
 #include <cstddef>
 
-#include "../tsk_model.hpp"
+#include "core/tsk_model.hpp"
 #include "paper_shaped.hpp"
 
 namespace fw {
@@ -38,4 +38,4 @@ inline constexpr TskModel kPaperShapedModel = make_paper_shaped_model();
 
 }  // namespace fw
 
-#endif  // FW_CORE_MODELS_PAPER_SHAPED_MODEL_HPP
+#endif  // TSK_TESTS_PAPER_SHAPED_MODEL_HPP

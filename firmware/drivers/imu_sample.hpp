@@ -1,6 +1,6 @@
-// core/imu_sample.hpp — one IMU reading as the loop sees it, and how the IMU sits on the bar.
-#ifndef FW_CORE_IMU_SAMPLE_HPP
-#define FW_CORE_IMU_SAMPLE_HPP
+// drivers/imu_sample.hpp — one IMU reading as the loop sees it, and how the IMU sits on the bar.
+#ifndef FW_DRIVERS_IMU_SAMPLE_HPP
+#define FW_DRIVERS_IMU_SAMPLE_HPP
 
 #include <cstdint>
 
@@ -30,4 +30,4 @@ struct ImuMounting {
 
 }  // namespace fw
 
-#endif  // FW_CORE_IMU_SAMPLE_HPP
+#endif  // FW_DRIVERS_IMU_SAMPLE_HPP
