@@ -15,6 +15,7 @@
 #define FW_CORE_CONTROL_CYCLE_HPP
 
 #include <cmath>
+#include <cstdint>
 
 #include "control/complementary_filter.hpp"
 #include "control/pid.hpp"
@@ -22,11 +23,13 @@
 #include "control/state_feedback.hpp"
 #include "control/trajectory.hpp"
 #include "control/tsk_law.hpp"
-#include "core/rotor_command.hpp"
 #include "core/tsk_model.hpp"
 #include "drivers/imu_sample.hpp"
 
 namespace fw {
+
+/// The laws the cycle can fly (the `ctrl` parameter and the telemetry's controller field).
+enum class ControllerKind : std::uint8_t { Tsk = 0, Pid = 1, StateFeedback = 2 };
 
 template <typename T>
 struct BasicCycleOutput {
@@ -34,7 +37,9 @@ struct BasicCycleOutput {
   T theta_rad = T(0);
   bool estimate_valid = true;  // false: the estimator refused a non-finite update
   T rate_rad_s = T(0);
-  BasicRotorCommand<T> command{};
+  /// Duties in % of the command window, with the law's status: 0 = ok, otherwise tsk::Status
+  /// (TSK) or 1 (a linear law held its output on a non-finite input).
+  control::LawOutput<T> command{};
   T pulse_us[2] = {T(0), T(0)};
 };
 using CycleOutput = BasicCycleOutput<float>;
@@ -139,12 +144,9 @@ class BasicControlCycle {
     out.ref_rad = move_.next(dt_s);
     last_ref_rad_ = out.ref_rad;
 
-    const control::LawOutput<T> law = update_law(out.ref_rad, out.theta_rad, dt_s);
-    out.command.u1_pct = law.duty_pct[0];
-    out.command.u2_pct = law.duty_pct[1];
-    out.command.status = law.status;
-    out.pulse_us[0] = map_.pulse_us(out.command.u1_pct);
-    out.pulse_us[1] = map_.pulse_us(out.command.u2_pct);
+    out.command = update_law(out.ref_rad, out.theta_rad, dt_s);
+    out.pulse_us[0] = map_.pulse_us(out.command.duty_pct[0]);
+    out.pulse_us[1] = map_.pulse_us(out.command.duty_pct[1]);
     return out;
   }
 

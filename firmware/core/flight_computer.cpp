@@ -168,8 +168,8 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
   t.ref_deg = control::rad_to_deg(out.ref_rad);
   t.theta_deg = control::rad_to_deg(out.theta_rad);
   t.rate_dps = control::rad_to_deg(out.rate_rad_s);
-  t.u1_pct = out.command.u1_pct;
-  t.u2_pct = out.command.u2_pct;
+  t.u1_pct = out.command.duty_pct[0];
+  t.u2_pct = out.command.duty_pct[1];
   t.pulse1_us = ports_.esc1.last_us();
   t.pulse2_us = ports_.esc2.last_us();
   t.state = static_cast<std::uint8_t>(supervisor_.state());

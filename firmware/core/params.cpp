@@ -12,9 +12,11 @@ constexpr ParamInfo kParams[] = {
     {"link_timeout_s", &Params::link_timeout_s, 0.1f, 5.0f, false},
     {"link_loss_s", &Params::link_loss_s, 0.5f, 30.0f, false},
     {"ctrl", &Params::controller, 0.0f, 1.0f, true},
-    {"kp", &Params::kp, -1e4f, 1e4f, false},
-    {"ki", &Params::ki, -1e4f, 1e4f, false},
-    {"kd", &Params::kd, -1e4f, 1e4f, false},
+    // Positive, and at most 100 µs/° (2.5 windows per degree): the simulator accepts ±1e4, the
+    // rig refuses a sign slip or a typo that would slam the rotors.
+    {"kp", &Params::kp, 0.0f, 100.0f, false},
+    {"ki", &Params::ki, 0.0f, 100.0f, false},
+    {"kd", &Params::kd, 0.0f, 50.0f, false},
     {"pid_limit_us", &Params::pid_limit_us, 0.0f, 1000.0f, false},
     {"pid_integral_limit", &Params::pid_integral_limit, 0.0f, 1e4f, false},
     {"pid_filter_s", &Params::pid_filter_s, 0.0f, 1.0f, false},

@@ -62,13 +62,7 @@ void ObserverFeedback::reset() noexcept {
 RotorCommand ObserverFeedback::update(double reference_rad, double measurement_rad,
                                       double dt_s) noexcept {
   const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
-  set_status(status_, out);
-  if (!out.fallback) {
-    status_.error_deg = law_.error_deg();
-    status_.error_rate_deg_s = -law_.estimate(1);
-    status_.error_integral_deg_s = -law_.integral_deg_s();
-  }
-  return rotor_command(out);
+  return report(out, {law_.error_deg(), -law_.estimate(1), -law_.integral_deg_s()}, status_);
 }
 
 }  // namespace sim

@@ -7,21 +7,6 @@ DifferentialRange differential_range(const double (&base_duty_pct)[2], double li
   return control::differential_range(base_duty_pct, limit_us, 100.0 / (w.high_us - w.low_us));
 }
 
-RotorCommand rotor_command(const control::LawOutput<double>& out) noexcept {
-  RotorCommand c;
-  c.duty_pct[0] = out.duty_pct[0];
-  c.duty_pct[1] = out.duty_pct[1];
-  return c;
-}
-
-void set_status(ControllerStatus& status, const control::LawOutput<double>& out) noexcept {
-  status.fallback = out.fallback;
-  if (out.held) return;  // a held output keeps the last status
-  status.saturated = out.saturated;
-  status.raw_duty_pct[0] = out.raw_duty_pct[0];
-  status.raw_duty_pct[1] = out.raw_duty_pct[1];
-}
-
 PidController::PidController(const PidParams& p, const CommandWindow& w)
     : law_(p, differential_range(p.base_duty_pct, p.limit_us, w).pct_per_us) {}
 
@@ -42,13 +27,7 @@ void PidController::reset() noexcept {
 RotorCommand PidController::update(double reference_rad, double measurement_rad,
                                    double dt_s) noexcept {
   const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
-  set_status(status_, out);
-  if (!out.fallback) {
-    status_.error_deg = law_.error_deg();
-    status_.error_rate_deg_s = law_.error_rate_deg_s();
-    status_.error_integral_deg_s = law_.integral_deg_s();
-  }
-  return rotor_command(out);
+  return report(out, {law_.error_deg(), law_.error_rate_deg_s(), law_.integral_deg_s()}, status_);
 }
 
 std::unique_ptr<Controller> PidController::clone() const {

@@ -64,17 +64,8 @@ void TskController::reset() noexcept {
 RotorCommand TskController::update(double reference_rad, double measurement_rad,
                                    double dt_s) noexcept {
   const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
-  status_.fallback = out.fallback;
-  status_.saturated = out.saturated;
-  status_.error_deg = law_.signals().error;
-  status_.error_rate_deg_s = law_.signals().rate;
-  status_.error_integral_deg_s = law_.signals().integral;
-  RotorCommand c;
-  for (int i = 0; i < 2; ++i) {
-    status_.raw_duty_pct[i] = out.raw_duty_pct[i];
-    c.duty_pct[i] = out.duty_pct[i];
-  }
-  return c;
+  const control::ErrorSignals<double>& s = law_.signals();
+  return report(out, {s.error, s.rate, s.integral}, status_);
 }
 
 std::unique_ptr<Controller> TskController::clone() const {

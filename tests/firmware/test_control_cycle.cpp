@@ -17,10 +17,7 @@ using ComplementaryFilter = control::ComplementaryFilter<float>;
 using PulseMap = control::PulseMap<float>;
 using TskLaw = control::TskLaw<float, TskEngine>;
 constexpr float kStandardGravity = control::kGravity_m_s2<float>;
-
-RotorCommand command(const control::LawOutput<float>& o) {
-  return RotorCommand{o.duty_pct[0], o.duty_pct[1], o.status};
-}
+using LawOutput = control::LawOutput<float>;
 
 TEST(ComplementaryFilter, StartsAtTheAccelerometerAndHasItsTimeConstant) {
   ComplementaryFilter f;
@@ -80,21 +77,21 @@ TEST(TskLaw, EvaluatesAnErrorOnlyModelLikeTheLibrary) {
   paper_shaped::Fast<float> reference;  // the same system built by the library's own helper
   ASSERT_EQ(paper_shaped::build(reference), tsk::Status::Ok);
   for (float e_deg = -29.5f; e_deg <= 29.5f; e_deg += 0.25f) {
-    const RotorCommand c = command(law.update(deg_to_rad(e_deg), 0.0f, 0.02f));
+    const LawOutput c = law.update(deg_to_rad(e_deg), 0.0f, 0.02f);
     float u[2];
     ASSERT_EQ(reference.evaluate(e_deg, u), tsk::Status::Ok);
     EXPECT_EQ(c.status, 0);
     // The law clamps to the command window [0, 100] %.
-    EXPECT_NEAR(c.u1_pct, control::clamp(u[0], 0.0f, 100.0f), 1e-3f) << e_deg;
-    EXPECT_NEAR(c.u2_pct, control::clamp(u[1], 0.0f, 100.0f), 1e-3f) << e_deg;
+    EXPECT_NEAR(c.duty_pct[0], control::clamp(u[0], 0.0f, 100.0f), 1e-3f) << e_deg;
+    EXPECT_NEAR(c.duty_pct[1], control::clamp(u[1], 0.0f, 100.0f), 1e-3f) << e_deg;
   }
   // Beyond the input range the error is clamped, not extrapolated.
   EXPECT_NEAR(law.update(deg_to_rad(80.0f), 0.0f, 0.02f).duty_pct[0],
               law.update(deg_to_rad(30.0f), 0.0f, 0.02f).duty_pct[0], 1e-4f);
   // NaN estimate: the engine's fallback, flagged.
-  const RotorCommand bad = command(law.update(0.0f, std::nanf(""), 0.02f));
+  const LawOutput bad = law.update(0.0f, std::nanf(""), 0.02f);
   EXPECT_NE(bad.status, 0);
-  EXPECT_TRUE(std::isfinite(bad.u1_pct));
+  EXPECT_TRUE(std::isfinite(bad.duty_pct[0]));
 }
 
 TEST(TskLaw, DefaultModelHoversAndAddsRateAndIntegralTerms) {
@@ -105,28 +102,28 @@ TEST(TskLaw, DefaultModelHoversAndAddsRateAndIntegralTerms) {
   const auto& msp = kDefaultModel.rule[10];  // MSP, peak at 1°
   ASSERT_FLOAT_EQ(kDefaultModel.peak_deg[9], 0.5f);
   ASSERT_FLOAT_EQ(kDefaultModel.peak_deg[10], 1.0f);
-  const RotorCommand level = command(law.update(0.0f, 0.0f, 0.02f));
-  EXPECT_NEAR(level.u1_pct, z[0].offset_pct, 1e-4f);
-  EXPECT_NEAR(level.u2_pct, z[1].offset_pct, 1e-4f);
+  const LawOutput level = law.update(0.0f, 0.0f, 0.02f);
+  EXPECT_NEAR(level.duty_pct[0], z[0].offset_pct, 1e-4f);
+  EXPECT_NEAR(level.duty_pct[1], z[1].offset_pct, 1e-4f);
   // A constant 0.5° error: SP's line on each rotor, plus the integral term of one sample.
   law.reset();
-  RotorCommand c = command(law.update(deg_to_rad(0.5f), 0.0f, 0.02f));
+  LawOutput c = law.update(deg_to_rad(0.5f), 0.0f, 0.02f);
   EXPECT_NEAR(
-      c.u1_pct,
+      c.duty_pct[0],
       sp[0].offset_pct + sp[0].error_pct_per_deg * 0.5f + sp[0].integral_pct_per_deg_s * 0.01f,
       1e-3f);
   EXPECT_NEAR(
-      c.u2_pct,
+      c.duty_pct[1],
       sp[1].offset_pct + sp[1].error_pct_per_deg * 0.5f + sp[1].integral_pct_per_deg_s * 0.01f,
       1e-3f);
-  c = command(law.update(deg_to_rad(0.5f), 0.0f, 0.02f));
+  c = law.update(deg_to_rad(0.5f), 0.0f, 0.02f);
   EXPECT_NEAR(law.signals().integral, 0.02f, 1e-6f);
   // e = 0.6° lies between SP and MSP (degrees 0.8 and 0.2), growing 0.1° per sample: ė = 5 °/s.
-  c = command(law.update(deg_to_rad(0.6f), 0.0f, 0.02f));
+  c = law.update(deg_to_rad(0.6f), 0.0f, 0.02f);
   EXPECT_NEAR(law.signals().rate, 5.0f, 1e-3f);
   const float curve = 0.8f * (sp[0].offset_pct + sp[0].error_pct_per_deg * 0.6f) +
                       0.2f * (msp[0].offset_pct + msp[0].error_pct_per_deg * 0.6f);
-  EXPECT_NEAR(c.u1_pct,
+  EXPECT_NEAR(c.duty_pct[0],
               curve + sp[0].rate_pct_per_deg_s * 5.0f +
                   sp[0].integral_pct_per_deg_s * law.signals().integral,
               2e-3f);
@@ -135,10 +132,10 @@ TEST(TskLaw, DefaultModelHoversAndAddsRateAndIntegralTerms) {
 TEST(TskLaw, ClampsToTheWindowAndFreezesTheIntegralWhileSaturated) {
   TskLaw law;
   ASSERT_EQ(configure(law, kDefaultModel), tsk::Status::Ok);
-  RotorCommand c{};
-  for (int k = 0; k < 10; ++k) c = command(law.update(deg_to_rad(20.0f), 0.0f, 0.02f));
-  EXPECT_FLOAT_EQ(c.u1_pct, 100.0f);
-  EXPECT_FLOAT_EQ(c.u2_pct, 0.0f);
+  LawOutput c{};
+  for (int k = 0; k < 10; ++k) c = law.update(deg_to_rad(20.0f), 0.0f, 0.02f);
+  EXPECT_FLOAT_EQ(c.duty_pct[0], 100.0f);
+  EXPECT_FLOAT_EQ(c.duty_pct[1], 0.0f);
   // Only the first sample integrated (the outputs were not yet known to saturate).
   EXPECT_NEAR(law.signals().integral, 20.0f * 0.02f, 1e-5f);
 }
@@ -162,16 +159,16 @@ TEST(ControlCycle, FliesTheSimulatorsPidFromTheRunTimeParameters) {
   cycle.hold(deg_to_rad(2.0f));
   // First sample: P = 6·2 = 12 µs, I = 3·(2·0.02) = 0.12 µs, no D yet; 2.5 %/µs in the window.
   CycleOutput out = cycle.run(s, 0.02f);
-  EXPECT_NEAR(out.command.u1_pct, 50.0f + 12.12f * 2.5f, 1e-3f);
-  EXPECT_NEAR(out.command.u2_pct, 50.0f - 12.12f * 2.5f, 1e-3f);
+  EXPECT_NEAR(out.command.duty_pct[0], 50.0f + 12.12f * 2.5f, 1e-3f);
+  EXPECT_NEAR(out.command.duty_pct[1], 50.0f - 12.12f * 2.5f, 1e-3f);
   // The same error again: D stays 0 (derivative on a constant e), I grows by 0.12 µs.
   out = cycle.run(s, 0.02f);
-  EXPECT_NEAR(out.command.u1_pct, 50.0f + 12.24f * 2.5f, 1e-3f);
+  EXPECT_NEAR(out.command.duty_pct[0], 50.0f + 12.24f * 2.5f, 1e-3f);
   // A large error saturates at the window's edge, not at ±limit_us (±20 µs fits the window).
   cycle.hold(deg_to_rad(20.0f));
   out = cycle.run(s, 0.02f);
-  EXPECT_FLOAT_EQ(out.command.u1_pct, 100.0f);
-  EXPECT_FLOAT_EQ(out.command.u2_pct, 0.0f);
+  EXPECT_FLOAT_EQ(out.command.duty_pct[0], 100.0f);
+  EXPECT_FLOAT_EQ(out.command.duty_pct[1], 0.0f);
   EXPECT_FLOAT_EQ(out.pulse_us[0], 1320.0f);
   EXPECT_EQ(out.command.status, 0);
 }
@@ -213,8 +210,8 @@ TEST(ControlCycle, RunsEstimatorReferenceLawAndPulses) {
   EXPECT_NEAR(rad_to_deg(out.ref_rad), 10.0f, 1e-4f);
   EXPECT_FALSE(cycle.move_running());
   PulseMap map;
-  EXPECT_FLOAT_EQ(out.pulse_us[0], map.pulse_us(out.command.u1_pct));
-  EXPECT_FLOAT_EQ(out.pulse_us[1], map.pulse_us(out.command.u2_pct));
+  EXPECT_FLOAT_EQ(out.pulse_us[0], map.pulse_us(out.command.duty_pct[0]));
+  EXPECT_FLOAT_EQ(out.pulse_us[1], map.pulse_us(out.command.duty_pct[1]));
 }
 
 TEST(ControlCycle, AccelAngleFollowsTheMounting) {

@@ -49,8 +49,8 @@ TEST(FaultInjection, FiniteSamplesThatWouldMakeTheEstimateNonFiniteAreRefused) {
   EXPECT_FALSE(o.estimate_valid);
   EXPECT_TRUE(std::isfinite(o.theta_rad));
   EXPECT_FLOAT_EQ(o.theta_rad, sign * FLT_MAX / 2);  // the last finite estimate
-  EXPECT_TRUE(std::isfinite(o.command.u1_pct));
-  EXPECT_TRUE(std::isfinite(o.command.u2_pct));
+  EXPECT_TRUE(std::isfinite(o.command.duty_pct[0]));
+  EXPECT_TRUE(std::isfinite(o.command.duty_pct[1]));
   c.set_level_offset_rad(0.0f);
   s.gyro_rad_s[0] = s.gyro_rad_s[1] = s.gyro_rad_s[2] = 0.0f;
   o = c.run(s, 0.02f);  // restarted at the accelerometer angle

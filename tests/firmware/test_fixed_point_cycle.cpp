@@ -87,8 +87,10 @@ TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
     const CycleOutput b = exact.run(s, 0.02f);
     ASSERT_EQ(a.command.status, b.command.status) << "cycle " << k;
     ASSERT_EQ(a.theta_rad, b.theta_rad);  // the estimator is float in both
-    worst = std::fmax(worst, std::fabs(static_cast<double>(a.command.u1_pct - b.command.u1_pct)));
-    worst = std::fmax(worst, std::fabs(static_cast<double>(a.command.u2_pct - b.command.u2_pct)));
+    worst = std::fmax(
+        worst, std::fabs(static_cast<double>(a.command.duty_pct[0] - b.command.duty_pct[0])));
+    worst = std::fmax(
+        worst, std::fabs(static_cast<double>(a.command.duty_pct[1] - b.command.duty_pct[1])));
     ++compared;
   }
   EXPECT_EQ(compared, 850);
@@ -107,8 +109,8 @@ TEST(FixedPointCycle, NonFiniteSampleStopsAtTheEstimatorAndTheLawFallsBack) {
   const CycleOutput out = fixed.run(s, 0.02f);
   EXPECT_FALSE(out.estimate_valid);
   EXPECT_TRUE(std::isfinite(out.theta_rad));
-  EXPECT_TRUE(std::isfinite(out.command.u1_pct));
-  EXPECT_TRUE(std::isfinite(out.command.u2_pct));
+  EXPECT_TRUE(std::isfinite(out.command.duty_pct[0]));
+  EXPECT_TRUE(std::isfinite(out.command.duty_pct[1]));
 
   control::TskLaw<float, BasicTskEngine<tsk::q16_16>> law;
   ASSERT_EQ(configure(law, kPaperTskQ16Model), tsk::Status::Ok);

@@ -23,7 +23,7 @@ TEST(Params, RefusesOutOfRangeNaNAndUnknown) {
   EXPECT_EQ(set_param(p, "alpha", 1.0f, false), Result::OutOfRange);  // gyro only: drifts
   EXPECT_EQ(set_param(p, "angle_limit_deg", 90.0f, false), Result::OutOfRange);
   EXPECT_EQ(set_param(p, "kp", std::nanf(""), false), Result::OutOfRange);
-  EXPECT_EQ(set_param(p, "kp", -2e4f, false), Result::OutOfRange);  // the simulator's ±1e4
+  EXPECT_EQ(set_param(p, "kp", -1.0f, false), Result::OutOfRange);
   EXPECT_EQ(set_param(p, "pid_d_on", 0.5f, false), Result::OutOfRange);  // an enumeration
   EXPECT_EQ(set_param(p, "ctrl", 0.5f, false), Result::OutOfRange);
   EXPECT_EQ(set_param(p, "gain", 1.0f, false), Result::UnknownParam);

@@ -163,11 +163,11 @@ TEST_P(ProfileParity, FirmwareCycleAndSimulatorGiveTheSameCommandsBitForBit) {
     const sim::RotorCommand sim_out = controller->update(reference, estimate, ts);
     ASSERT_EQ(fw_out.theta_rad, estimate) << "sample " << k;
     ASSERT_EQ(fw_out.ref_rad, reference) << "sample " << k;
-    ASSERT_EQ(fw_out.command.u1_pct, sim_out.duty_pct[0]) << "sample " << k;
-    ASSERT_EQ(fw_out.command.u2_pct, sim_out.duty_pct[1]) << "sample " << k;
+    ASSERT_EQ(fw_out.command.duty_pct[0], sim_out.duty_pct[0]) << "sample " << k;
+    ASSERT_EQ(fw_out.command.duty_pct[1], sim_out.duty_pct[1]) << "sample " << k;
     ASSERT_EQ(fw_out.command.status != 0, controller->status().fallback) << "sample " << k;
-    lo = std::fmin(lo, fw_out.command.u1_pct);
-    hi = std::fmax(hi, fw_out.command.u1_pct);
+    lo = std::fmin(lo, fw_out.command.duty_pct[0]);
+    hi = std::fmax(hi, fw_out.command.duty_pct[0]);
   }
   // The stream exercises the law: rotor 1's command swings over a wide part of the window.
   EXPECT_GT(hi - lo, 20.0) << "rotor 1 stayed in [" << lo << ", " << hi << "] %";

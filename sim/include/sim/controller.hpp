@@ -9,6 +9,8 @@
 
 #include <memory>
 
+#include "control/rotor_command.hpp"
+
 namespace sim {
 
 struct RotorCommand {
@@ -24,6 +26,30 @@ struct ControllerStatus {
   bool saturated = false;
   bool fallback = false;  ///< the inference fell back (no rule fired, non-finite input)
 };
+
+/// The error signals a law reports with its output (deg, deg/s, deg·s).
+struct LawSignals {
+  double error_deg, error_rate_deg_s, error_integral_deg_s;
+};
+
+/// Records a control law's output (control/) in `status` and gives its duties; an output the
+/// law held (non-finite input) only sets the fallback flag, the rest of the status stays.
+inline RotorCommand report(const control::LawOutput<double>& out, const LawSignals& signals,
+                           ControllerStatus& status) noexcept {
+  status.fallback = out.fallback;
+  if (!out.held) {
+    status.saturated = out.saturated;
+    status.raw_duty_pct[0] = out.raw_duty_pct[0];
+    status.raw_duty_pct[1] = out.raw_duty_pct[1];
+    status.error_deg = signals.error_deg;
+    status.error_rate_deg_s = signals.error_rate_deg_s;
+    status.error_integral_deg_s = signals.error_integral_deg_s;
+  }
+  RotorCommand c;
+  c.duty_pct[0] = out.duty_pct[0];
+  c.duty_pct[1] = out.duty_pct[1];
+  return c;
+}
 
 class Controller {
  public:

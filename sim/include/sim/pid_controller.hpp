@@ -24,10 +24,6 @@ using DifferentialRange = control::DifferentialRange<double>;
 /// of the command window and inside ±limit_us (shared by the linear baselines).
 DifferentialRange differential_range(const double (&base_duty_pct)[2], double limit_us,
                                      const CommandWindow& w) noexcept;
-/// The duties and status a control law's output gives.
-RotorCommand rotor_command(const control::LawOutput<double>& out) noexcept;
-void set_status(ControllerStatus& status, const control::LawOutput<double>& out) noexcept;
-
 class PidController final : public Controller {
  public:
   /// Returns nullptr and fills issues when a parameter is out of range.
