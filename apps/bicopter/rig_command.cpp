@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -112,8 +113,11 @@ struct Session {
       std::size_t count = 0;
       const fw::ParamInfo* table = fw::param_table(count);
       clear_status();
-      std::fprintf(stderr, "param %s = %.9g\n", p.index < count ? table[p.index].name : "?",
-                   static_cast<double>(p.value));
+      // The shortest decimal that reads back as the same float: 1.2, not 1.20000005.
+      char value[32];
+      const auto end = std::to_chars(value, value + sizeof value, p.value).ptr;
+      std::fprintf(stderr, "param %s = %.*s\n", p.index < count ? table[p.index].name : "?",
+                   static_cast<int>(end - value), value);
     }
   }
   void show_status() {

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "units.hpp"
+#include "control/units.hpp"
 
 namespace fw {
 namespace {
@@ -13,11 +13,11 @@ static_assert(kTskTerms <= kMaxRules, "the rule-degrees frame holds every rule o
 // membership at the (clamped) input times the rule's weight, 0 below the firing threshold.
 void rule_degrees(const TskEngine& engine, float e_deg, RuleDegrees& r) noexcept {
   const tsk::InputOptions<float>& in = engine.input();
-  const float x = in.clamp ? clampf(e_deg, in.min, in.max) : e_deg;
+  const float x = in.clamp ? control::clamp(e_deg, in.min, in.max) : e_deg;
   r.count = static_cast<std::uint8_t>(engine.num_terms());
   for (std::size_t i = 0; i < engine.num_terms(); ++i) {
     const auto t = static_cast<tsk::Index>(i);
-    const float w = finite(x) ? tsk::membership(engine.term(t), x) * engine.weight(t) : 0.0f;
+    const float w = control::finite(x) ? tsk::membership(engine.term(t), x) * engine.weight(t) : 0.0f;
     r.degree[i] = tsk::detail::fires(w, engine.firing_threshold()) ? w : 0.0f;
   }
 }
@@ -51,19 +51,13 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
 
 void FlightComputer::apply_params() noexcept {
   cycle_.set_alpha(params_.alpha);
-  cycle_.select(params_.controller == 1.0f ? ControllerKind::Pid : ControllerKind::Tsk);
-  PidGains g;
-  g.kp = params_.kp;
-  g.ki = params_.ki;
-  g.kd = params_.kd;
-  g.base_pct = params_.pid_base_pct;
-  g.limit_pct = params_.pid_limit_pct;
-  cycle_.set_pid_gains(g);
-  pulse_map_.zero_us = params_.pulse_zero_us;
+  cycle_.select(static_cast<ControllerKind>(static_cast<int>(params_.controller)));
+    pulse_map_.zero_us = params_.pulse_zero_us;
   pulse_map_.us_per_pct = params_.us_per_pct;
   pulse_map_.min_us = params_.pulse_min_us;
   pulse_map_.max_us = params_.pulse_max_us;
   cycle_.set_pulse_map(pulse_map_);
+  cycle_.set_pid(pid_params(params_));
   monitor_.configure(static_cast<std::uint32_t>(params_.stuck_cycles), params_.accel_min_g,
                      params_.accel_max_g);
   supervisor_.set_arm_level_deg(params_.arm_level_deg);
@@ -121,7 +115,7 @@ void FlightComputer::check_faults(const CycleOutput& out, bool late,
   } else if (!out.estimate_valid) {
     supervisor_.trip(Fault::Estimate);
   } else {
-    const float theta_deg = rad_to_deg(out.theta_rad);
+    const float theta_deg = control::rad_to_deg(out.theta_rad);
     if (!finite(theta_deg)) {
       supervisor_.trip(Fault::Estimate);
     } else if (theta_deg > params_.angle_limit_deg || theta_deg < -params_.angle_limit_deg) {
@@ -203,11 +197,11 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
   Telemetry& t = telemetry_;
   t.time_ms = now_ms();
   t.seq = seq_++;
-  t.ref_deg = rad_to_deg(out.ref_rad);
-  t.theta_deg = rad_to_deg(out.theta_rad);
-  t.rate_dps = rad_to_deg(out.rate_rad_s);
-  t.u1_pct = out.command.u1_pct;
-  t.u2_pct = out.command.u2_pct;
+  t.ref_deg = control::rad_to_deg(out.ref_rad);
+  t.theta_deg = control::rad_to_deg(out.theta_rad);
+  t.rate_dps = control::rad_to_deg(out.rate_rad_s);
+  t.u1_pct = out.command.duty_pct[0];
+  t.u2_pct = out.command.duty_pct[1];
   t.pulse1_us = ports_.esc1.last_us();
   t.pulse2_us = ports_.esc2.last_us();
   t.state = static_cast<std::uint8_t>(supervisor_.state());
@@ -236,7 +230,7 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
 void FlightComputer::send_rule_degrees(const CycleOutput& out) noexcept {
   RuleDegrees r;
   r.seq = telemetry_.seq;
-  rule_degrees(cycle_.tsk_law().engine(), rad_to_deg(out.ref_rad - out.theta_rad), r);
+  rule_degrees(cycle_.tsk_law().engine(), control::rad_to_deg(out.ref_rad - out.theta_rad), r);
   std::uint8_t frame[kRuleDegreesFrameSize];
   ports_.link.write(frame, encode_rule_degrees(r, frame));
 }
@@ -292,7 +286,7 @@ Result FlightComputer::execute(const Command& c) noexcept {
 
 Result FlightComputer::arm() noexcept {
   ArmCheck check;
-  check.theta_deg = rad_to_deg(last_out_.theta_rad);
+  check.theta_deg = control::rad_to_deg(last_out_.theta_rad);
   check.estimate_valid = health_ == ImuHealth::Ok;
   check.outputs_idle = ports_.esc1.at_idle() && ports_.esc2.at_idle() && !esc_calibration_.active();
   check.controller_valid = cycle_.controller_valid();
@@ -323,7 +317,7 @@ Result FlightComputer::start_move(const Command& c) noexcept {
     if (!(c.value[i] >= -limit && c.value[i] <= limit)) return Result::OutOfRange;
   }
   if (!(c.value[2] >= 0.0f && c.value[2] <= config_.max_move_time_s)) return Result::OutOfRange;
-  cycle_.start_move(deg_to_rad(c.value[0]), deg_to_rad(c.value[1]), c.value[2]);
+  cycle_.start_move(control::deg_to_rad(c.value[0]), control::deg_to_rad(c.value[1]), c.value[2]);
   return Result::Ok;
 }
 
@@ -388,10 +382,10 @@ void FlightComputer::calibration_step(const ImuSample& s) noexcept {
   float spread = 0.0f;
   if (kind == Calibrator::Kind::Gyro) {
     for (int i = 0; i < 3; ++i)
-      v[i] = rad_to_deg(s.gyro_rad_s[i] + calibration_.gyro_bias_rad_s[i]);
+      v[i] = control::rad_to_deg(s.gyro_rad_s[i] + calibration_.gyro_bias_rad_s[i]);
     spread = config_.gyro_cal_spread_dps;
   } else {
-    v[0] = rad_to_deg(cycle_.accel_angle_rad(s) + calibration_.level_offset_rad);
+    v[0] = control::rad_to_deg(cycle_.accel_angle_rad(s) + calibration_.level_offset_rad);
     spread = config_.level_cal_spread_deg;
   }
   const Calibrator::Outcome o = calibrator_.add(v, spread);
@@ -402,9 +396,9 @@ void FlightComputer::calibration_step(const ImuSample& s) noexcept {
   }
   Calibration next = calibration_;
   if (kind == Calibrator::Kind::Gyro) {
-    for (int i = 0; i < 3; ++i) next.gyro_bias_rad_s[i] = deg_to_rad(calibrator_.mean(i));
+    for (int i = 0; i < 3; ++i) next.gyro_bias_rad_s[i] = control::deg_to_rad(calibrator_.mean(i));
   } else {
-    next.level_offset_rad = deg_to_rad(calibrator_.mean(0));
+    next.level_offset_rad = control::deg_to_rad(calibrator_.mean(0));
   }
   calibration_ = next;  // in use even if the store fails; the ack says whether it persisted
   ports_.imu.set_gyro_bias(calibration_.gyro_bias_rad_s);

@@ -1,11 +1,9 @@
 #include "sim/tsk_controller.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "bicopter/interop/evaluate.hpp"
 #include "sim/fuzzy_model.hpp"
-#include "sim/units.hpp"
 
 namespace sim {
 
@@ -68,36 +66,26 @@ std::unique_ptr<TskController> TskController::create(const interop::Model& m, Is
               "deg·s");
   check_range(issues, "model.integral_band_deg", m.signals.integral_band_deg, 0.0, 1e9, "deg");
   if (issues.size() != before) return nullptr;
-  auto c = std::unique_ptr<TskController>(new TskController(m.signals));
-  if (!build_tsk_engine(m, c->engine_, issues)) return nullptr;
+  auto c = std::unique_ptr<TskController>(new TskController());
+  if (!build_tsk_engine(m, c->law_.engine(), issues)) return nullptr;
+  control::TskSettings<double> settings{
+      m.signals.rate_filter_s, m.signals.integral_limit_deg_s, m.signals.integral_band_deg, {}};
+  for (std::size_t o = 0; o < 2; ++o)
+    settings.fallback_pct[o] = c->law_.engine().output(static_cast<tsk::Index>(o)).fallback;
+  c->law_.configure(settings);
   return c;
 }
 
 void TskController::reset() noexcept {
-  signals_.reset();
+  law_.reset();
   status_ = ControllerStatus{};
 }
 
 RotorCommand TskController::update(double reference_rad, double measurement_rad,
                                    double dt_s) noexcept {
-  const double e = rad_to_deg(reference_rad - measurement_rad);
-  const bool integrate = !status_.saturated && std::fabs(e) < settings_.integral_band_deg;
-  signals_.update(e, dt_s, settings_.rate_filter_s, settings_.integral_limit_deg_s, integrate);
-  const double inputs[3] = {signals_.error, signals_.rate, signals_.integral};
-  double out[2] = {0.0, 0.0};
-  const tsk::Status s = engine_.evaluate(inputs, out);
-  status_.fallback = s != tsk::Status::Ok;
-  status_.error_deg = signals_.error;
-  status_.error_rate_deg_s = signals_.rate;
-  status_.error_integral_deg_s = signals_.integral;
-  status_.saturated = false;
-  RotorCommand c;
-  for (int i = 0; i < 2; ++i) {
-    status_.raw_duty_pct[i] = out[i];
-    if (out[i] < 0.0 || out[i] > 100.0) status_.saturated = true;
-    c.duty_pct[i] = std::clamp(out[i], 0.0, 100.0);
-  }
-  return c;
+  const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
+  const control::ErrorSignals<double>& s = law_.signals();
+  return report(out, {s.error, s.rate, s.integral}, status_);
 }
 
 std::unique_ptr<Controller> TskController::clone() const {

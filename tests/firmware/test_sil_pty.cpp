@@ -165,7 +165,7 @@ TEST(SilPty, GetPrintsTheValueTheFirmwareHolds) {
   const std::string out = read_until(rig.out, "rig: frames_ok", 20000);
   ASSERT_EQ(wait_exit(rig.pid, 10000), 0) << out;
   ::close(rig.out);
-  const std::size_t before = out.find("param kd = 3\n");
+  const std::size_t before = out.find("param kd = 1.2\n");
   const std::size_t set = out.find("ack set: ok");
   const std::size_t after = out.find("param kd = 4.5\n");
   ASSERT_NE(before, std::string::npos) << out;

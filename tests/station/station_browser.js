@@ -166,7 +166,7 @@ const cases = {
     check(true, `the page read all ${table} parameters on connect, without the token`);
     const kp = page.locator('#params tr', { hasText: 'kp' }).first();
     const onRig = () => kp.locator('.rig').textContent();
-    check(await onRig() === '15', `kp on the rig: ${await onRig()} (the firmware's default)`);
+    check(await onRig() === '6', `kp on the rig: ${await onRig()} (the firmware's default)`);
     await page.fill('#token', s.token);
     const setAcks = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 8).map((a) => a.result));
     const gets = () => page.evaluate(() => window.station.acks.filter((a) => a.command === 10).length);
@@ -175,8 +175,8 @@ const cases = {
     let before = await gets();
     await kp.locator('button').click();
     await until('the refusal and the read after it', async () => (await setAcks()).length === 1 && await gets() >= before + table);
-    check((await setAcks())[0] === 5 && await onRig() === '15', `set kp 200 is refused (out of range) and the rig still holds ${await onRig()}`);
-    check(await kp.locator('input').inputValue() === '15', 'the edit field shows the rig\'s value again');
+    check((await setAcks())[0] === 5 && await onRig() === '6', `set kp 200 is refused (out of range) and the rig still holds ${await onRig()}`);
+    check(await kp.locator('input').inputValue() === '6', 'the edit field shows the rig\'s value again');
     await kp.locator('input').fill('12.5');
     before = await gets();
     await kp.locator('button').click();

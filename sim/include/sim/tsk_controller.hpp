@@ -4,7 +4,8 @@
 // rule, an ordered partition). Each rule's consequent for rotor j is first order,
 //   u_j = offset + a_e·e + a_d·ė + a_i·∫e        [duty-%]
 // where the paper's design uses a_d = a_i = 0; the extra inputs let an initial hand design add
-// damping and remove the gravity offset. Inference: tsk::Engine, weighted average.
+// damping and remove the gravity offset. Inference: tsk::Engine, weighted average; the law
+// (signals, anti-windup, clamping, fallback) is control/tsk_law.hpp's, the firmware's too.
 //
 // The controller runs the one desktop model type, bicopter::interop::Model (sim/fuzzy_model.hpp
 // maps a TskModel onto it): any FLL, FIS or TOML model of at most three inputs (e, ė, ∫e in
@@ -17,8 +18,8 @@
 #include <vector>
 
 #include "bicopter/interop/model.hpp"
+#include "control/tsk_law.hpp"
 #include "sim/controller.hpp"
-#include "sim/error_signals.hpp"
 #include "sim/issue.hpp"
 #include "tsk.hpp"
 
@@ -62,12 +63,13 @@ class TskController final : public Controller {
   RotorCommand update(double reference_rad, double measurement_rad, double dt_s) noexcept override;
   ControllerStatus status() const noexcept override { return status_; }
   std::unique_ptr<Controller> clone() const override;
+  /// The built engine and the law's settings (what a firmware cycle flying this model needs).
+  const TskEngine& engine() const noexcept { return law_.engine(); }
+  const control::TskSettings<double>& settings() const noexcept { return law_.settings(); }
 
  private:
-  explicit TskController(const bicopter::interop::SignalSettings& s) : settings_(s) {}
-  bicopter::interop::SignalSettings settings_;
-  TskEngine engine_;
-  ErrorSignals signals_;
+  TskController() = default;
+  control::TskLaw<double, TskEngine> law_;
   ControllerStatus status_;
 };
 

@@ -1,15 +1,16 @@
-// core/calibrator.hpp — gyro-bias and level calibration, collected one loop cycle at a time.
+// control/calibrator.hpp — gyro-bias and level calibration, collected one loop cycle at a time.
 //
 // Calibrations run inside the 50 Hz loop instead of blocking it, so telemetry keeps flowing and
 // the outputs stay at idle. Gyro bias: the mean rate over `samples` cycles, refused if the bar
 // moved (spread above a limit). Level: the mean accelerometer tilt, which becomes the zero.
-#ifndef FW_CORE_CALIBRATOR_HPP
-#define FW_CORE_CALIBRATOR_HPP
+#ifndef CONTROL_CALIBRATOR_HPP
+#define CONTROL_CALIBRATOR_HPP
 
 #include <cstdint>
 
-namespace fw {
+namespace control {
 
+template <typename T>
 class Calibrator {
  public:
   enum class Kind : std::uint8_t { None, Gyro, Level };
@@ -20,9 +21,9 @@ class Calibrator {
     target_ = samples == 0 ? 1 : samples;
     count_ = 0;
     for (int i = 0; i < 3; ++i) {
-      sum_[i] = 0.0f;
-      lo_[i] = 1e30f;
-      hi_[i] = -1e30f;
+      sum_[i] = T(0);
+      lo_[i] = T(1e30);
+      hi_[i] = T(-1e30);
     }
   }
   void cancel() noexcept { kind_ = Kind::None; }
@@ -30,7 +31,7 @@ class Calibrator {
   bool active() const noexcept { return kind_ != Kind::None; }
 
   /// Adds one sample (three gyro rates, or the tilt in v[0]); spread_limit bounds max - min.
-  Outcome add(const float (&v)[3], float spread_limit) noexcept {
+  Outcome add(const T (&v)[3], T spread_limit) noexcept {
     for (int i = 0; i < 3; ++i) {
       sum_[i] += v[i];
       lo_[i] = v[i] < lo_[i] ? v[i] : lo_[i];
@@ -45,14 +46,14 @@ class Calibrator {
     return Outcome::Done;
   }
 
-  float mean(int i) const noexcept { return sum_[i] / static_cast<float>(count_); }
+  T mean(int i) const noexcept { return sum_[i] / static_cast<T>(count_); }
 
  private:
   Kind kind_ = Kind::None;
   std::uint32_t target_ = 1, count_ = 0;
-  float sum_[3] = {}, lo_[3] = {}, hi_[3] = {};
+  T sum_[3] = {}, lo_[3] = {}, hi_[3] = {};
 };
 
-}  // namespace fw
+}  // namespace control
 
-#endif  // FW_CORE_CALIBRATOR_HPP
+#endif  // CONTROL_CALIBRATOR_HPP
