@@ -8,7 +8,8 @@ set(TSK_UNIT_TESTS
   tsk/test_mamdani.cpp
   tsk/test_partition.cpp
   tsk/test_precision.cpp
-  tsk/test_fixed.cpp)
+  tsk/test_fixed.cpp
+  tsk/test_fixed_wide.cpp)
 
 add_executable(tsk_unit_tests ${TSK_UNIT_TESTS})
 target_link_libraries(tsk_unit_tests PRIVATE tsk::tsk project_warnings GTest::gtest_main)

@@ -31,6 +31,7 @@
 #include <type_traits>
 
 #include "tsk/scalar.hpp"
+#include "tsk/wide.hpp"
 
 namespace tsk {
 
@@ -85,10 +86,41 @@ class Fixed {
 
   // ---- arithmetic ------------------------------------------------------------------------
 
-  friend constexpr Fixed operator-(Fixed a) noexcept { return from_raw(-a.raw_); }
+  // raw_ is never INT32_MIN (from_raw and the operations keep it out), so negation is exact.
+  friend constexpr Fixed operator-(Fixed a) noexcept { return make(-a.raw_); }
   friend constexpr Fixed operator+(Fixed a) noexcept { return a; }
 
   friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+    // The common case first, with one test: a in [-2^30 + 1, 2^30], b in [-2^30, 2^30) are
+    // finite and their sum is within [-(2^31 - 1), 2^31 - 1] (the top being +infinity, as an
+    // overflow to it should be). On 32-bit cores without a usable overflow flag in C++ this is
+    // a third of the general path's instructions.
+    const std::uint32_t ua = static_cast<std::uint32_t>(a.raw_);
+    const std::uint32_t ub = static_cast<std::uint32_t>(b.raw_);
+    if (((ua + 0x3FFFFFFFu) | (ub + 0x40000000u)) < 0x80000000u) {
+      return make(static_cast<raw_type>(ua + ub));
+    }
+    return sum_of_any(a, b);
+  }
+  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept { return a + (-b); }
+
+  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
+    const std::uint32_t ma = magnitude(a.raw_), mb = magnitude(b.raw_);
+    // Both below 2^30: finite, and zero needs no test (0 · x = 0).
+    if ((ma | mb) >= 0x40000000u) {
+      if (ma == 0 || mb == 0) return Fixed{};
+      if (a.infinite() || b.infinite()) return signed_infinity(negative);
+    }
+    // Rounded half up in magnitude, so the signed product rounds half away from zero.
+    const std::uint32_t m = detail::scaled_product<F>(ma, mb, static_cast<std::uint32_t>(kInfRaw));
+    const raw_type r = static_cast<raw_type>(m);  // m <= kInfRaw
+    return make(negative ? -r : r);
+  }
+
+ private:
+  // The general sum: infinities absorb, overflow saturates. Out of line, as it is rare.
+  TSK_COLD static constexpr Fixed sum_of_any(Fixed a, Fixed b) noexcept {
     if (a.infinite()) return a;
     if (b.infinite()) return b;
     raw_type s = 0;
@@ -101,18 +133,13 @@ class Fixed {
     return make(s);
 #endif
   }
-  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept { return a + (-b); }
 
-  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
-    if (a.raw_ == 0 || b.raw_ == 0) return Fixed{};
-    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
-    if (a.infinite() || b.infinite()) return signed_infinity(negative);
-    const std::uint32_t m = scaled_product(magnitude(a.raw_), magnitude(b.raw_));
-    const raw_type r = static_cast<raw_type>(m);  // m <= kInfRaw
-    return make(negative ? -r : r);
-  }
+ public:
+  friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept { return quotient_of(a, b); }
 
-  friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
+ private:
+  // Long division is large and slow either way: one copy, called.
+  TSK_NOINLINE static constexpr Fixed quotient_of(Fixed a, Fixed b) noexcept {
     if (a.raw_ == 0) return Fixed{};
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
     if (b.raw_ == 0 || a.infinite()) return signed_infinity(negative);
@@ -146,6 +173,22 @@ class Fixed {
     return make(negative ? -m : m);
   }
 
+ public:
+  /// For dividing several numbers by one d (the outputs of a weighted average by the firing
+  /// total): quotient(n, d, reciprocal(d)) equals n / d and, for |d| <= 2^(32-F) LSB (1.0 in
+  /// Q16.16), costs multiplies instead of divisions (tsk/wide.hpp).
+  static constexpr std::uint32_t reciprocal(Fixed d) noexcept {
+    return d.infinite() ? 0u : detail::reciprocal<F>(magnitude(d.raw_));
+  }
+  static constexpr Fixed quotient(Fixed n, Fixed d, std::uint32_t recip) noexcept {
+    if (d.raw_ == kOneRaw) return n;
+    if (recip == 0 || n.raw_ == 0 || n.infinite()) return n / d;
+    const bool negative = (n.raw_ < 0) != (d.raw_ < 0);
+    const auto m = static_cast<raw_type>(detail::quotient_with<F>(
+        magnitude(n.raw_), magnitude(d.raw_), recip, static_cast<std::uint32_t>(kInfRaw)));
+    return make(negative ? -m : m);
+  }
+
   Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
   Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
   Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
@@ -161,32 +204,6 @@ class Fixed {
  private:
   static constexpr raw_type saturate(std::int64_t v) noexcept {
     return v >= kInfRaw ? kInfRaw : (v <= -kInfRaw ? -kInfRaw : static_cast<raw_type>(v));
-  }
-  // a · b / 2^F rounded half up (so the signed product rounds half away from zero), at most
-  // kInfRaw; a, b < 2^31.
-  static constexpr std::uint32_t scaled_product(std::uint32_t a, std::uint32_t b) noexcept {
-#if defined(__ARM_ARCH_6M__)
-    // ARMv6-M multiplies 32 x 32 -> 32 bits only, and libgcc's 64-bit multiply is a call of
-    // twice the work: form the 64-bit product from 16-bit halves (each partial < 2^31).
-    const std::uint32_t ah = a >> 16, al = a & 0xFFFFu, bh = b >> 16, bl = b & 0xFFFFu;
-    const std::uint32_t mid = ah * bl + al * bh;  // < 2^32
-    std::uint32_t lo = al * bl;
-    std::uint32_t hi = ah * bh + (mid >> 16);
-    const std::uint32_t mid_low = mid << 16;
-    lo += mid_low;
-    hi += lo < mid_low ? 1u : 0u;
-    const std::uint32_t half = std::uint32_t(1) << (F - 1);
-    lo += half;
-    hi += lo < half ? 1u : 0u;
-    if (hi >= (std::uint32_t(1) << (F - 1))) return static_cast<std::uint32_t>(kInfRaw);
-    const std::uint32_t r = (hi << (32 - F)) | (lo >> F);
-    return r >= static_cast<std::uint32_t>(kInfRaw) ? static_cast<std::uint32_t>(kInfRaw) : r;
-#else
-    const std::uint64_t p = static_cast<std::uint64_t>(a) * b + (std::uint64_t(1) << (F - 1));
-    const std::uint64_t r = p >> F;
-    return r >= static_cast<std::uint64_t>(kInfRaw) ? static_cast<std::uint32_t>(kInfRaw)
-                                                    : static_cast<std::uint32_t>(r);
-#endif
   }
   static constexpr std::uint32_t magnitude(raw_type v) noexcept {
     return v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
@@ -315,7 +332,10 @@ struct ScalarTraits<Fixed<F>> {
     if (x.raw() <= 0) return p.raw() > 0 ? X{} : X::from_raw(X::kInfRaw);
     return detail::exp2(p * detail::log2(x));
   }
-  static constexpr X quotient(X n, X d, X /*inv*/) noexcept { return n / d; }
+  static constexpr std::uint32_t reciprocal(X d) noexcept { return X::reciprocal(d); }
+  static constexpr X quotient(X n, X d, std::uint32_t recip) noexcept {
+    return X::quotient(n, d, recip);
+  }
 };
 
 }  // namespace tsk

@@ -125,7 +125,8 @@ class PartitionEngine {
     if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
 
     T total = 0;
-    T acc[MaxOutputs] = {};
+    T acc[MaxOutputs];
+    for (T& a : acc) a = T(0);  // not "= {}": for 8 bytes GCC calls memset
     for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
       const Row& p = rows_[i];
       // Inside the support a trapezoid is min(plateau, rising line, falling line): no branches.
@@ -139,7 +140,7 @@ class PartitionEngine {
     if (!(total > T(0)))
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NoRuleFired);
 
-    const T inv = T(1) / total;
+    const auto inv = ScalarTraits<T>::reciprocal(total);
     Status status = Status::Ok;
     for (std::size_t o = 0; o < num_outputs_; ++o) {
       const OutputOptions<T>& out = outputs_[o];

@@ -5,9 +5,9 @@
 // (tsk::Fixed, tsk/fixed.hpp) supplies its own by specialising the traits:
 //   finite(x), nan(x)        the input and output guards
 //   abs, exp, pow            the Bell, Gaussian and Sigmoid memberships
-//   quotient(n, d, inv)      n / d where inv = 1 / d is at hand: floating point multiplies by
-//                            the reciprocal (one division for all outputs), fixed point divides
-//                            (a rounded reciprocal would cost it precision)
+//   reciprocal(d),           n / d for several n, with r = reciprocal(d) computed once:
+//   quotient(n, d, r)        floating point multiplies by r = 1 / d; fixed point keeps an
+//                            integer reciprocal that leaves each quotient exactly rounded
 #ifndef TSK_SCALAR_HPP
 #define TSK_SCALAR_HPP
 
@@ -22,6 +22,7 @@ struct ScalarTraits {
   static constexpr T abs(T x) noexcept { return std::fabs(x); }
   static constexpr T exp(T x) noexcept { return std::exp(x); }
   static constexpr T pow(T x, T p) noexcept { return std::pow(x, p); }
+  static constexpr T reciprocal(T d) noexcept { return T(1) / d; }
   static constexpr T quotient(T n, T /*d*/, T inv) noexcept { return n * inv; }
 };
 
