@@ -90,12 +90,6 @@ constexpr Status fall_back(T* outputs, const OutputOptions<T>* options, std::siz
   return why;
 }
 
-template <typename T>
-constexpr T min3(T a, T b, T c) noexcept {
-  const T m = b < a ? b : a;
-  return c < m ? c : m;
-}
-
 /// Rule degree w fires when w > 0 and w >= threshold (fuzzylite uses threshold 1e-6).
 template <typename T>
 constexpr bool fires(T w, T threshold) noexcept {

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <utility>
 
 #include "tsk/membership.hpp"
 #include "tsk/options.hpp"
@@ -125,17 +126,20 @@ class PartitionEngine {
     if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
 
     T total = 0;
-    T acc[MaxOutputs];
-    for (T& a : acc) a = T(0);  // not "= {}": for 8 bytes GCC calls memset
+    Sums acc = zero_sums(std::make_index_sequence<MaxOutputs>{});
     for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
       const Row& p = rows_[i];
-      // Inside the support a trapezoid is min(plateau, rising line, falling line): no branches.
-      const T rising = p.scale + (x - p.b) * p.rise;
-      const T falling = p.scale + (p.c - x) * p.fall;
-      const T mu = detail::min3(p.scale, rising, falling);
+      // Inside the support a trapezoid is its rising line left of b, its falling line right of
+      // c, and its plateau between (the lines' minimum with the plateau, one line computed).
+      T mu = p.scale;
+      if (x < p.b) {
+        mu = p.scale + (x - p.b) * p.rise;
+      } else if (p.c < x) {
+        mu = p.scale + (p.c - x) * p.fall;
+      }
       if (!(mu >= fire_at_)) continue;
       total += mu;
-      for (std::size_t o = 0; o < MaxOutputs; ++o) acc[o] += mu * (p.slope[o] * x + p.offset[o]);
+      for (std::size_t o = 0; o < MaxOutputs; ++o) acc.v[o] += mu * (p.slope[o] * x + p.offset[o]);
     }
     if (!(total > T(0)))
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NoRuleFired);
@@ -145,8 +149,8 @@ class PartitionEngine {
     for (std::size_t o = 0; o < num_outputs_; ++o) {
       const OutputOptions<T>& out = outputs_[o];
       const T y = out.defuzzifier == Defuzzifier::WeightedAverage
-                      ? ScalarTraits<T>::quotient(acc[o], total, inv)
-                      : acc[o];
+                      ? ScalarTraits<T>::quotient(acc.v[o], total, inv)
+                      : acc.v[o];
       if (!detail::finite(y)) {
         outputs[o] = out.fallback;
         status = Status::NonFiniteOutput;
@@ -173,13 +177,24 @@ class PartitionEngine {
 
  private:
   // Everything evaluation reads about term i, in one record: the support's left edge; the term
-  // as trapezoid scaled by s = height * weight, i.e. min(s, s + (x - b) rise, s + (c - x) fall)
-  // inside its support; and rule i's consequents.
+  // as trapezoid scaled by s = height * weight, i.e. s + (x - b) rise left of b, s + (c - x) fall
+  // right of c and s between, inside its support (b = -inf, c = +inf for a flat side); and rule
+  // i's consequents.
   struct Row {
     T lo, b, c, rise, fall, scale;
     T slope[MaxOutputs];
     T offset[MaxOutputs];
   };
+
+  // The outputs' sums. Started from one zero per element, not "= {}": clearing the array as a
+  // whole, GCC calls memset for these few bytes on small cores.
+  struct Sums {
+    T v[MaxOutputs];
+  };
+  template <std::size_t... I>
+  static constexpr Sums zero_sums(std::index_sequence<I...>) noexcept {
+    return {{(static_cast<void>(I), T(0))...}};
+  }
 
   static constexpr bool piecewise_linear(Shape s) noexcept {
     return s == Shape::Triangle || s == Shape::Trapezoid || s == Shape::Rectangle;
@@ -197,11 +212,11 @@ class PartitionEngine {
     }
     row.scale = t.height * weight;
     // Open sides (a = -inf or d = +inf) and vertical edges (a = b or c = d) impose nothing
-    // inside the support: a flat edge (slope 0 anchored at 0) keeps the min at the plateau.
+    // inside the support: the plateau then extends to infinity on that side.
     const bool rises = a != -inf && a < b;
     const bool falls = d != inf && c < d;
-    row.b = rises ? b : T(0);
-    row.c = falls ? c : T(0);
+    row.b = rises ? b : -inf;
+    row.c = falls ? c : inf;
     row.rise = rises ? row.scale / (b - a) : T(0);
     row.fall = falls ? row.scale / (d - c) : T(0);
   }
