@@ -175,7 +175,7 @@ class Fixed {
 
  public:
   /// For dividing several numbers by one d (the outputs of a weighted average by the firing
-  /// total): quotient(n, d, reciprocal(d)) equals n / d and, for |d| <= 2^(32-F) LSB (1.0 in
+  /// total): quotient(n, d, reciprocal(d)) equals n / d and, for |d| <= 2^(33-F) LSB (2.0 in
   /// Q16.16), costs multiplies instead of divisions (tsk/wide.hpp).
   static constexpr std::uint32_t reciprocal(Fixed d) noexcept {
     return d.infinite() ? 0u : detail::reciprocal<F>(magnitude(d.raw_));

@@ -96,17 +96,19 @@ constexpr std::uint32_t high_word(std::uint32_t a, std::uint32_t b) noexcept {
 }
 
 /// What quotient_with() needs to divide by d (d > 0): floor((2^32 - 1) / d) for
-/// 2 <= d <= 2^(32-F), else 0 (no reciprocal: divide). d = 2^F (1.0, the firing total of a
-/// partition wherever one term is at full height) needs no division.
+/// 2 <= d <= 2^(33-F) (up to 2.0: a partition's firing total is 1 give or take rounding), else
+/// 0 (no reciprocal: divide). d = 2^F (1.0 exactly, wherever one term is at full height) needs
+/// no division.
 template <int F>
 constexpr std::uint32_t reciprocal(std::uint32_t d) noexcept {
-  if (d < 2 || d > (std::uint32_t(1) << (32 - F))) return 0;
+  static_assert(F >= 2, "2^(33-F) must fit 32 bits");
+  if (d < 2 || d > (std::uint32_t(1) << (33 - F))) return 0;
   return d == (std::uint32_t(1) << F) ? 0xFFFFFFFFu >> F : 0xFFFFFFFFu / d;
 }
 
 /// n · 2^F / d rounded half up, at most `limit`, for n < 2^31 and recip = reciprocal<F>(d) != 0:
-/// the integer and the fraction part are each estimated with the reciprocal, at most one short
-/// (below), and corrected once.
+/// the integer and the fraction part are each estimated with the reciprocal, a little short
+/// (below), and corrected.
 template <int F>
 constexpr std::uint32_t quotient_with(std::uint32_t n, std::uint32_t d, std::uint32_t recip,
                                       std::uint32_t limit) noexcept {
@@ -118,11 +120,12 @@ constexpr std::uint32_t quotient_with(std::uint32_t n, std::uint32_t d, std::uin
     r -= d;
   }
   if (q >= (std::uint32_t(1) << (31 - F))) return limit;
-  // r < d <= 2^(32-F): r · 2^F and r · recip fit 32 bits, and r · recip / 2^(32-F) falls short
-  // of r · 2^F / d by at most r / 2^(32-F) < 1.
+  // r < d: r · recip < 2^32, and r · recip / 2^(32-F) falls short of r · 2^F / d by at most
+  // r / 2^(32-F) < d / 2^(32-F) <= 2. The remainder r · 2^F - f · d is below 3d < 2^32, so
+  // computing it modulo 2^32 (r · 2^F itself may not fit) is exact.
   std::uint32_t f = (r * recip) >> (32 - F);
-  r = (r << F) - f * d;  // < 2d
-  if (r >= d) {
+  r = (r << F) - f * d;
+  while (r >= d) {
     ++f;
     r -= d;
   }

@@ -72,6 +72,9 @@ TEST(FixedWide, QuotientThroughTheReciprocalIsExact) {
   const Case edges[] = {
       {"divisor 1.0 (no division for the reciprocal)", 12345678, 65536},
       {"divisor just below 1.0", 0x7FFFFFFEu, 65535},
+      {"divisor just above 1.0 (the fraction two short)", 0x7FFFFFFEu, 65537},
+      {"largest divisor with a reciprocal, 2.0", 0x7FFFFFFEu, 131072},
+      {"tie at divisor 2.0 rounds up", 1, 131072},
       {"smallest divisor with a reciprocal", 32767, 2},
       {"quotient at the top of the range", 0x7FFF7FFFu, 65535},
       {"quotient beyond the range saturates", 0x40000000u, 3},
@@ -85,11 +88,11 @@ TEST(FixedWide, QuotientThroughTheReciprocalIsExact) {
         << c.what;
   }
   EXPECT_EQ(tsk::detail::reciprocal<16>(1), 0u) << "divisor 1 LSB: divide";
-  EXPECT_EQ(tsk::detail::reciprocal<16>(65537), 0u) << "divisor above 1.0: divide";
+  EXPECT_EQ(tsk::detail::reciprocal<16>(131073), 0u) << "divisor above 2.0: divide";
   Magnitudes m;
   for (int i = 0; i < 200000; ++i) {
     const std::uint32_t n = m.next();
-    const std::uint32_t d = 2 + m.next() % 65535;  // 2 .. 2^16
+    const std::uint32_t d = 2 + m.next() % 131071;  // 2 .. 2^17
     const std::uint32_t recip = tsk::detail::reciprocal<16>(d);
     ASSERT_NE(recip, 0u);
     ASSERT_EQ(tsk::detail::quotient_with<16>(n, d, recip, kLimit), quotient_reference(n, d))
