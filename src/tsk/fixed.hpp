@@ -105,6 +105,18 @@ class Fixed {
   friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept { return a + (-b); }
 
   friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+#if defined(__ARM_ARCH_6M__)
+    if constexpr (F == 16) {
+      // Without a 32 x 32 -> 64-bit multiply, the products with a degree (or a factor up to
+      // 1.0) in two multiplies on the signed value; both within ±2^30 are finite.
+      const std::uint32_t ua = static_cast<std::uint32_t>(a.raw_);
+      const std::uint32_t ub = static_cast<std::uint32_t>(b.raw_);
+      if (((ua + 0x40000000u) | (ub + 0x40000000u)) < 0x80000000u) {
+        if (ub <= 0x10000u) return make(detail::q16_product_by_small(a.raw_, ub));
+        if (ua <= 0x10000u) return make(detail::q16_product_by_small(b.raw_, ua));
+      }
+    }
+#endif
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
     const std::uint32_t ma = magnitude(a.raw_), mb = magnitude(b.raw_);
     // Both below 2^30: finite, and zero needs no test (0 · x = 0).

@@ -74,6 +74,16 @@ constexpr std::uint32_t scaled_product_by_halves(std::uint32_t a, std::uint32_t 
   }
 }
 
+/// a · s / 2^16 rounded half away from zero, for a in [-2^30, 2^30) and 0 <= s <= 2^16 (a
+/// degree, a slope or width up to 1.0): two multiplies on the signed value, no magnitudes. With
+/// a = ah · 2^16 + al (ah = a >> 16, 0 <= al < 2^16), a · s = ah · s · 2^16 + al · s, and the
+/// rounding of the signed product is floor((a · s + 2^15 - [a < 0]) / 2^16). |result| <= 2^30.
+constexpr std::int32_t q16_product_by_small(std::int32_t a, std::uint32_t s) noexcept {
+  const std::uint32_t al = static_cast<std::uint32_t>(a) & 0xFFFFu;
+  const std::uint32_t low = (al * s + (a < 0 ? 0x7FFFu : 0x8000u)) >> 16;  // al · s < 2^32 - 2^16
+  return (a >> 16) * static_cast<std::int32_t>(s) + static_cast<std::int32_t>(low);
+}
+
 /// a · b / 2^F rounded half up, at most `limit`; a, b < 2^31.
 template <int F>
 constexpr std::uint32_t scaled_product(std::uint32_t a, std::uint32_t b,
@@ -103,7 +113,22 @@ template <int F>
 constexpr std::uint32_t reciprocal(std::uint32_t d) noexcept {
   static_assert(F >= 2, "2^(33-F) must fit 32 bits");
   if (d < 2 || d > (std::uint32_t(1) << (33 - F))) return 0;
-  return d == (std::uint32_t(1) << F) ? 0xFFFFFFFFu >> F : 0xFFFFFFFFu / d;
+  if (d == (std::uint32_t(1) << F)) return 0xFFFFFFFFu >> F;
+  if constexpr (F == 16) {
+    // A partition's total is 1.0 up to the rounding of its degrees. Within 1.0 ± 2^-8,
+    // 2^17 - d (the tangent of 2^32/d at 2^16, never above it) falls short by
+    // (2^16 - d)^2 / d < 2: a correction or two instead of a ~300-instruction library division.
+    if (d - 0xFF00u <= 0x200u) {
+      std::uint32_t r = 0x20000u - d;
+      std::uint32_t rest = 0xFFFFFFFFu - r * d;  // r · d < 2^32 (d != 2^16), so rest >= 0
+      while (rest >= d) {
+        ++r;
+        rest -= d;
+      }
+      return r;
+    }
+  }
+  return 0xFFFFFFFFu / d;
 }
 
 /// n · 2^F / d rounded half up, at most `limit`, for n < 2^31 and recip = reciprocal<F>(d) != 0:

@@ -64,6 +64,42 @@ TEST(FixedWide, ProductByHalvesEqualsTheWideProduct) {
   }
 }
 
+// The signed two-multiply product equals the magnitudes' product with the sign applied (what
+// operator* computes), ties away from zero included.
+TEST(FixedWide, SignedProductBySmallFactorRoundsHalfAwayFromZero) {
+  const auto reference = [](std::int32_t a, std::uint32_t s) {
+    const std::uint32_t m = product_reference(
+        a < 0 ? 0u - static_cast<std::uint32_t>(a) : static_cast<std::uint32_t>(a), s);
+    return a < 0 ? -static_cast<std::int32_t>(m) : static_cast<std::int32_t>(m);
+  };
+  struct Case {
+    const char* what;
+    std::int32_t a;
+    std::uint32_t s;
+  };
+  const Case edges[] = {
+      {"-1 LSB * 0.5 rounds to -1", -1, 32768},
+      {"1 LSB * 0.5 rounds to 1", 1, 32768},
+      {"-1 LSB * 0.25 rounds to 0", -1, 16384},
+      {"-3 LSB * 0.5 rounds to -2", -3, 32768},
+      {"times 0", -123456, 0},
+      {"times 1.0", -123456, 65536},
+      {"lowest a, times 1.0", -0x40000000, 65536},
+      {"highest a, times 1.0", 0x3FFFFFFF, 65536},
+      {"lowest a, just below 1.0", -0x40000000, 65535},
+      {"-0.5 LSB tie below -2^16", -65537, 32768},
+  };
+  for (const Case& c : edges) {
+    EXPECT_EQ(tsk::detail::q16_product_by_small(c.a, c.s), reference(c.a, c.s)) << c.what;
+  }
+  Magnitudes m;
+  for (int i = 0; i < 200000; ++i) {
+    const auto a = static_cast<std::int32_t>(m.next() >> 1) * ((i & 1) ? -1 : 1);  // ±2^30
+    const std::uint32_t s = m.next() % 65537;
+    ASSERT_EQ(tsk::detail::q16_product_by_small(a, s), reference(a, s)) << a << " * " << s;
+  }
+}
+
 TEST(FixedWide, QuotientThroughTheReciprocalIsExact) {
   struct Case {
     const char* what;
@@ -86,6 +122,11 @@ TEST(FixedWide, QuotientThroughTheReciprocalIsExact) {
     ASSERT_NE(recip, 0u) << c.what;
     EXPECT_EQ(tsk::detail::quotient_with<16>(c.n, c.d, recip, kLimit), quotient_reference(c.n, c.d))
         << c.what;
+  }
+  // The reciprocal itself, near 1.0 from the tangent (every divisor there) and elsewhere by
+  // division.
+  for (std::uint32_t d = 2; d <= 131072; d += (d > 0xFE00u && d < 0x10200u) ? 1 : 97) {
+    ASSERT_EQ(tsk::detail::reciprocal<16>(d), 0xFFFFFFFFu / d) << d;
   }
   EXPECT_EQ(tsk::detail::reciprocal<16>(1), 0u) << "divisor 1 LSB: divide";
   EXPECT_EQ(tsk::detail::reciprocal<16>(131073), 0u) << "divisor above 2.0: divide";
