@@ -18,10 +18,8 @@
 #      __mulsf3, __divsf3, __aeabi_f*, __aeabi_d*, ...), heap or exception symbols;
 #   2. with CHECKER (check_outputs, built on the host), fails if an output is off double by more
 #      than its bound (the derived bound for Q16.16, docs/tsk.md; 1e-3 duty-% for float);
-#   3. fails if the Q16.16 controller takes more than 1/4 of float's instructions on rv32imc
-#      (1/2 on cm0: ARMv6-M has no 32 x 32 -> 64-bit multiply and no divide instruction, see
-#      docs/tsk.md for why 1/4 is out of reach there), more than 4096 code bytes or more than
-#      1024 RAM bytes.
+#   3. fails if the Q16.16 controller takes more than 1/4 of float's instructions, more than
+#      4096 code bytes or more than 1024 RAM bytes.
 # The last line is
 #   <target> float: instructions=<n> code=<n> ram=<n> | q16_16: instructions=<n> code=<n> ram=<n>
 # A missing toolchain or QEMU is a failure, not a skip: scripts/install-deps.sh installs them.
@@ -63,7 +61,6 @@ case "$target" in
     size_ld=(--crt0=minimal --oslib=dummyhost)
     startup=()
     qemu=(qemu-system-riscv32 -M virt -bios none)
-    speedup=4
     ;;
   cm0)
     prefix=arm-none-eabi-
@@ -75,7 +72,6 @@ case "$target" in
     size_ld=(--specs=nosys.specs)
     startup=(startup.o)
     qemu=(qemu-system-arm -M microbit)
-    speedup=2
     ;;
   *) fail "unknown target '$target' (rv32imc or cm0)" ;;
 esac
@@ -175,8 +171,8 @@ done
 
 # ---- 3. budgets ------------------------------------------------------------------------------------
 status=0
-(( speedup * instructions[q16_16] <= instructions[float] )) ||
-  { echo "over budget: q16_16 ${instructions[q16_16]} > 1/$speedup of float ${instructions[float]}" >&2; status=1; }
+(( 4 * instructions[q16_16] <= instructions[float] )) ||
+  { echo "over budget: q16_16 ${instructions[q16_16]} > 1/4 of float ${instructions[float]}" >&2; status=1; }
 (( code[q16_16] <= 4096 )) || { echo "over budget: ${code[q16_16]} > 4096 code bytes" >&2; status=1; }
 (( ram[q16_16] <= 1024 )) || { echo "over budget: ${ram[q16_16]} > 1024 RAM bytes" >&2; status=1; }
 echo "$target float: instructions=${instructions[float]} code=${code[float]} ram=${ram[float]} |" \
