@@ -31,12 +31,14 @@ struct Magnitudes {
   }
 };
 
+// An edge case: two unsigned operands (factors, or numerator and divisor).
+struct Operands {
+  const char* what;
+  std::uint32_t a, b;
+};
+
 TEST(FixedWide, ProductByHalvesEqualsTheWideProduct) {
-  struct Case {
-    const char* what;
-    std::uint32_t a, b;
-  };
-  const Case edges[] = {
+  const Operands edges[] = {
       {"zero", 0, 123456789},
       {"one times one", 65536, 65536},
       {"small factor exactly 2^16", 65536, 0x7FFFFFFEu},
@@ -48,7 +50,7 @@ TEST(FixedWide, ProductByHalvesEqualsTheWideProduct) {
       {"high words alone overflow", 0x00800000u, 0x01000000u},
       {"largest middle words", 0x7FFFFFFFu - 1, 0x0001FFFFu},
   };
-  for (const Case& c : edges) {
+  for (const Operands& c : edges) {
     EXPECT_EQ(tsk::detail::scaled_product_by_halves<16>(c.a, c.b, kLimit),
               product_reference(c.a, c.b))
         << c.what;
@@ -101,11 +103,7 @@ TEST(FixedWide, SignedProductBySmallFactorRoundsHalfAwayFromZero) {
 }
 
 TEST(FixedWide, QuotientThroughTheReciprocalIsExact) {
-  struct Case {
-    const char* what;
-    std::uint32_t n, d;
-  };
-  const Case edges[] = {
+  const Operands edges[] = {
       {"divisor 1.0 (no division for the reciprocal)", 12345678, 65536},
       {"divisor just below 1.0", 0x7FFFFFFEu, 65535},
       {"divisor just above 1.0 (the fraction two short)", 0x7FFFFFFEu, 65537},
@@ -117,10 +115,10 @@ TEST(FixedWide, QuotientThroughTheReciprocalIsExact) {
       {"ties round up", 1, 2},
       {"one third", 65536, 196608 / 3},
   };
-  for (const Case& c : edges) {
-    const std::uint32_t recip = tsk::detail::reciprocal<16>(c.d);
+  for (const Operands& c : edges) {
+    const std::uint32_t recip = tsk::detail::reciprocal<16>(c.b);
     ASSERT_NE(recip, 0u) << c.what;
-    EXPECT_EQ(tsk::detail::quotient_with<16>(c.n, c.d, recip, kLimit), quotient_reference(c.n, c.d))
+    EXPECT_EQ(tsk::detail::quotient_with<16>(c.a, c.b, recip, kLimit), quotient_reference(c.a, c.b))
         << c.what;
   }
   // The reciprocal itself, near 1.0 from the tangent (every divisor there) and elsewhere by
