@@ -2,10 +2,11 @@
 //
 // 32-bit targets have no 64-bit divide instruction, and ARMv6-M (Cortex-M0/M0+) has neither a
 // divider nor a 32 x 32 -> 64-bit multiply: libgcc's __aeabi_uidivmod is a loop of ~80
-// instructions there and __aeabi_lmul twice the work of the 16-bit halves below. So a product
-// is formed from 16-bit halves, and several quotients by one divisor share one reciprocal, after
-// which each is multiplies and two corrections. All results equal the exact rounded ones; tests/tsk
-// checks each path against 64-bit arithmetic.
+// instructions there and __aeabi_lmul twice the work of the 16-bit halves below. So on ARMv6-M a
+// product is formed from 16-bit halves (two multiplies when a factor is in [0, 1]), and several
+// quotients by one divisor share one reciprocal, after which each is multiplies and a correction
+// or two. All results equal the exact rounded ones; tests/tsk/test_fixed_wide.cpp checks each
+// path against 64-bit arithmetic.
 #ifndef TSK_WIDE_HPP
 #define TSK_WIDE_HPP
 
