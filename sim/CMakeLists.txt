@@ -26,6 +26,7 @@ add_library(bicopter_sim STATIC
   src/tsk_controller.cpp
   src/config.cpp
   src/trace.cpp
+  src/bench_stepper.cpp
   src/loop.cpp
   src/diagnostics.cpp
   src/fields.cpp

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
 
   fw::sil::WorldStart start;
-  start.imu_seed = fw::sil::trial_draws(config).imu_seed;
+  start.imu_seed = sim::trial_draws(config).imu_seed;
   fw::sil::Bench bench(config, start, link);
   if (!bench.begin(fw::kDefaultModel)) {
     std::fprintf(stderr, "bicopter-sil: firmware begin() reported a failed part\n");

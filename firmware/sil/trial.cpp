@@ -111,7 +111,7 @@ SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model) {
   const long k_position = k_arm + 1;
   const auto samples = static_cast<long>(std::floor(c.loop.duration_s / ts + 1e-9)) + 1;
 
-  const TrialDraws draws = trial_draws(c);
+  const ::sim::TrialDraws draws = ::sim::trial_draws(c);
   WorldStart start;
   start.time_s = static_cast<double>(k_first) * ts;
   start.imu_seed = ::sim::mix_seed(draws.imu_seed);  // another stream until the settle phase

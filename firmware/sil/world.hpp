@@ -1,24 +1,20 @@
 // sil/world.hpp — the simulated bench behind the firmware's ports, for software in the loop.
 //
-// The bar, rotors and ESCs are the simulator's own models (sim::RigModel integrated by RK4 at
-// the plant step, sim::steady_speed_rad_s behind each ESC's frame latch); the firmware reaches
-// them only through its hardware interfaces: an MPU6050 register file on the I²C bus
-// (fw::sim::Mpu6050Model, filled each period from the true motion delayed by the DLPF plus the
-// simulator's sensor model: noise, bias walk, offset, vibration, quantisation) and two PWM
-// channels whose pulses the ESCs latch at their own frame instants. Time is a manual clock the
-// world advances one plant step at a time. Host only.
+// The bar, rotors, ESC frame latches and sensor model are the simulator's own control period
+// (sim::BenchStepper, the same step sim::run_trial takes); the firmware reaches them only
+// through its hardware interfaces: an MPU6050 register file on the I²C bus (fw::sim::Mpu6050Model,
+// filled each period from the stepper's IMU reading) and two PWM channels whose pulses the ESCs
+// latch at their own frame instants, at the frame rate the firmware configured. Time is a manual
+// clock the world advances by one control period. Host only.
 #ifndef FW_SIL_WORLD_HPP
 #define FW_SIL_WORLD_HPP
 
 #include <cstdint>
-#include <memory>
-#include <vector>
 
 #include "core/imu_sample.hpp"
 #include "drivers/pwm_channel.hpp"
+#include "sim/bench_stepper.hpp"
 #include "sim/config.hpp"
-#include "sim/imu.hpp"
-#include "sim/rig.hpp"
 #include "sim_hw/fakes.hpp"
 #include "sim_hw/mpu6050_model.hpp"
 
@@ -53,12 +49,6 @@ struct WorldStart {
   std::uint64_t imu_seed = 1;   ///< the sensor model's noise stream
 };
 
-/// Recent true motion at every plant step so the IMU can read it one DLPF delay late (the same
-/// linear interpolation as sim::run_trial).
-struct TruthSample {
-  double theta, rate, accel, mean_speed;
-};
-
 class World {
  public:
   /// `config` must have passed sim::validate(); its plant, rotors, ESC frame phase, IMU and
@@ -78,58 +68,25 @@ class World {
   /// Integrates one control period (ESC frames latch the pulses the firmware wrote).
   void advance_period();
   /// Restarts the sensor model's noise stream (and its bias) from `seed`.
-  void restart_imu_noise(std::uint64_t seed);
+  void restart_imu_noise(std::uint64_t seed) { bench_.restart_imu_noise(seed); }
 
   // ---- truth (for traces and metrics; the firmware never sees these) ------------------------
-  double time_s() const noexcept { return static_cast<double>(step_) * h_; }
-  const ::sim::RigState& state() const noexcept { return x_; }
-  double latched_pulse_us(int i) const noexcept { return esc_[i].latched_us; }
+  double time_s() const noexcept { return bench_.time_s(); }
+  const ::sim::RigState& state() const noexcept { return bench_.state(); }
+  double latched_pulse_us(int i) const noexcept { return bench_.latched_pulse_us(i); }
   const ::sim::ImuSample& last_imu() const noexcept { return last_imu_; }
 
  private:
-  struct EscLatch {
-    double next_frame_s;
-    double latched_us;
-    double requested_us;
-    double phase;                // fraction of a frame (the trial's draw)
-    std::uint32_t frame_hz = 0;  // the rate the schedule was made for
-  };
-  TruthSample truth_of(const ::sim::RigState& s) const noexcept;
-  TruthSample delayed_truth() const noexcept;
-  void latch(int i, double t_s) noexcept;
-
-  ::sim::SimConfig c_;
-  ::sim::PlantParams plant_;
-  ::sim::RigModel model_;
-  ::sim::RigState x_;
-  ::sim::RigHold hold_;
-  EscLatch esc_[2];
-  std::unique_ptr<::sim::Imu> imu_;
+  ::sim::SimConfig c_;  // the stepper's config: declared first, it outlives the stepper
+  ::sim::BenchStepper bench_;
   ::sim::ImuSample last_imu_{};
-  double imu_delay_s_;
-  double h_;
-  double frame_anchor_s_ = 0.0;  // ESC frames at anchor + (phase + n)·period, as the simulator
-  int substeps_;
-  int delay_steps_;
-  std::int64_t step_;
-  std::vector<TruthSample> history_;
-  std::size_t head_ = 0;
-  const ::sim::PayloadStep* payload_ = nullptr;
+  std::uint32_t period_us_;
 
   fw::sim::Mpu6050Model mpu_;
   SimPwmChannel pwm_[2];
   fw::sim::ManualClock clock_;
   ImuMounting mounting_{};
 };
-
-/// The draws sim::run_trial makes from the trial seed, in its order: each ESC's frame phase
-/// (when random) and the IMU's noise seed. Sharing them lets SIL and the pure simulation see
-/// the same ESC phases and the same sensor noise.
-struct TrialDraws {
-  double esc_phase[2] = {0.0, 0.0};
-  std::uint64_t imu_seed = 0;
-};
-TrialDraws trial_draws(const ::sim::SimConfig& config);
 
 }  // namespace fw::sil
 

@@ -12,6 +12,7 @@ set(SIM_UNIT_TESTS
   test_controller_profiles.cpp
   test_determinism.cpp
   test_loop_timing.cpp
+  test_bench_stepper.cpp
   test_batch_summary.cpp
   test_metric_fields.cpp
   test_parallel.cpp

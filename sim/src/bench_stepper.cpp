@@ -1,0 +1,115 @@
+#include "sim/bench_stepper.hpp"
+
+#include <cmath>
+
+#include "sim/disturbance.hpp"
+#include "sim/rng.hpp"
+
+namespace sim {
+
+TrialDraws trial_draws(const SimConfig& c) {
+  TrialDraws d;
+  Rng rng(c.seed);
+  for (double& phase : d.esc_phase) phase = c.esc.random_frame_phase ? rng.uniform() : 0.0;
+  d.imu_seed = static_cast<std::uint64_t>(rng.uniform() * 0x1.0p53);
+  return d;
+}
+
+BenchStepper::BenchStepper(const SimConfig& c, const BenchStart& start)
+    : c_(c),
+      plant_(c.plant),
+      model_{&plant_, {&c.rotor[0], &c.rotor[1]}, {}},
+      aero_{{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}},
+      imu_(c.imu, c.loop.control_period_s, start.imu_seed),
+      control_period_s_(c.loop.control_period_s),
+      plant_step_s_(c.loop.plant_step_s),
+      imu_delay_s_(dlpf_setting(c.imu.dlpf_cfg).delay_s),
+      frame_anchor_s_(start.frame_anchor_s),
+      substeps_(static_cast<int>(std::lround(control_period_s_ / plant_step_s_))),
+      delay_steps_(static_cast<int>(std::lround(c.loop.compute_delay_s / plant_step_s_))),
+      need_accel_(c.imu.lever_arm_m != 0.0),  // θ'' only matters with a lever arm
+      period_(start.period) {
+  model_.bar = bar_constants(plant_, aero_);
+  x_.theta_rad = start.theta_rad;
+  for (int i = 0; i < 2; ++i) {
+    esc_[i].phase = start.esc_phase[i];
+    esc_[i].latched_us = esc_[i].requested_us = start.pulse_us[i];
+    hold_.steady_speed_rad_s[i] = steady_speed_rad_s(start.pulse_us[i], c.rotor[i]);
+    x_.speed_rad_s[i] = start.rotors_at_speed ? hold_.steady_speed_rad_s[i] : 0.0;
+  }
+  history_.assign(static_cast<std::size_t>(std::ceil(imu_delay_s_ / plant_step_s_)) + 3, truth());
+  use_payload_of(time_s());
+}
+
+void BenchStepper::set_frame_rate_hz(int i, double rate_hz) noexcept {
+  Esc& e = esc_[i];
+  const double period = rate_hz > 0.0 ? 1.0 / rate_hz : 0.0;
+  if (period == e.frame_period_s) return;
+  e.frame_period_s = period;
+  if (period == 0.0) return;
+  const double t = time_s();
+  e.next_frame_s = frame_anchor_s_ +
+                   (e.phase + std::ceil((t - frame_anchor_s_ - 1e-12) / period - e.phase)) * period;
+}
+
+void BenchStepper::restart_imu_noise(std::uint64_t seed) {
+  imu_ = Imu(c_.imu, control_period_s_, seed);
+}
+
+ImuSample BenchStepper::sample_imu() noexcept { return imu_.sample(delayed_truth()); }
+
+void BenchStepper::use_payload_of(double t_s) noexcept {
+  const PayloadStep* payload = active_payload(c_.disturbance, t_s);
+  if (payload == payload_) return;
+  payload_ = payload;
+  plant_.payload_mass_kg = payload != nullptr ? payload->mass_kg : c_.plant.payload_mass_kg;
+  plant_.payload_position_m =
+      payload != nullptr ? payload->position_m : c_.plant.payload_position_m;
+  model_.bar = bar_constants(plant_, aero_);
+}
+
+void BenchStepper::latch(Esc& e, int i, double t_s) noexcept {
+  if (e.frame_period_s == 0.0 || t_s + 1e-12 < e.next_frame_s) return;
+  e.latched_us = e.requested_us;
+  hold_.steady_speed_rad_s[i] = steady_speed_rad_s(e.requested_us, c_.rotor[i]);
+  while (e.next_frame_s <= t_s + 1e-12) e.next_frame_s += e.frame_period_s;
+}
+
+ImuTruth BenchStepper::truth() const noexcept {
+  const double accel = need_accel_ ? model_.derivatives(x_, hold_).rate_rad_s : 0.0;
+  return {x_.theta_rad, x_.rate_rad_s, accel, 0.5 * (x_.speed_rad_s[0] + x_.speed_rad_s[1])};
+}
+
+// Linear interpolation between the two plant steps around now − delay.
+ImuTruth BenchStepper::delayed_truth() const noexcept {
+  const double back = imu_delay_s_ / plant_step_s_;
+  const auto whole = static_cast<std::size_t>(back);
+  const double frac = back - static_cast<double>(whole);
+  const std::size_t n = history_.size();
+  const ImuTruth& a = history_[(head_ + n - (whole % n)) % n];
+  const ImuTruth& b = history_[(head_ + n - ((whole + 1) % n)) % n];
+  auto lerp = [frac](double p, double q) { return p + frac * (q - p); };
+  return {lerp(a.theta_rad, b.theta_rad), lerp(a.rate_rad_s, b.rate_rad_s),
+          lerp(a.accel_rad_s2, b.accel_rad_s2),
+          lerp(a.mean_rotor_speed_rad_s, b.mean_rotor_speed_rad_s)};
+}
+
+void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
+  const double t = time_s();
+  const double h = plant_step_s_;
+  for (int j = 0; j < substeps_; ++j) {
+    const double tj = t + static_cast<double>(j) * h;
+    for (int i = 0; i < 2; ++i) {
+      if (j == delay_steps_) esc_[i].requested_us = requested_pulse_us[i];
+      latch(esc_[i], i, tj);
+    }
+    hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
+    x_ = model_.step(x_, h, hold_);
+    if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
+    history_[head_] = truth();
+  }
+  ++period_;
+  use_payload_of(time_s());
+}
+
+}  // namespace sim
