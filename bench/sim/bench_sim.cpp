@@ -6,7 +6,7 @@
 //                        MPU6050 + estimator models), with_settle: the 5 s pre-trial settling
 //                        simulated too; trace: 1 = every column recorded, 0 = metrics only (as
 //                        tuning and Monte Carlo batches run), into a reused result.
-//   BM_PlantSteps        the plant alone (the trial's 9000 RK4 steps, inputs switched every
+//   BM_PlantSteps        the plant alone (the trial's 9000 plant steps, inputs switched every
 //                        control period): what a trial cannot go below.
 //   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads (the ratio of the two
 //                        medians is the thread scaling, given two otherwise idle cores).
@@ -72,6 +72,7 @@ void BM_PlantSteps(benchmark::State& state) {
   model.bar =
       sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}});
   const double h = c.loop.plant_step_s;
+  const sim::RigStep step = sim::rig_step(model.rotor, h);
   const auto substeps = static_cast<int>(std::lround(c.loop.control_period_s / h));
   const auto periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
   double speed[2][2];  // [phase][rotor]
@@ -87,7 +88,8 @@ void BM_PlantSteps(benchmark::State& state) {
     for (int k = 0; k < periods; ++k) {
       hold.steady_speed_rad_s[0] = speed[k % 2][0];
       hold.steady_speed_rad_s[1] = speed[k % 2][1];
-      for (int j = 0; j < substeps; ++j) x = model.step(x, h, hold);
+      sim::SineCosine sc = sim::bar_sine_cosine(x.theta_rad);
+      for (int j = 0; j < substeps; ++j) x = model.step(x, hold, step, sc);
     }
     benchmark::DoNotOptimize(x.theta_rad);
   }

@@ -20,6 +20,8 @@ BenchStepper::BenchStepper(const SimConfig& c, const BenchStart& start)
       plant_(c.plant),
       model_{&plant_, {&c.rotor[0], &c.rotor[1]}, {}},
       aero_{{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}},
+      step_(rig_step(model_.rotor, c.loop.plant_step_s)),
+      integrator_(start.integrator),
       imu_(c.imu, c.loop.control_period_s, start.imu_seed),
       control_period_s_(c.loop.control_period_s),
       plant_step_s_(c.loop.plant_step_s),
@@ -28,6 +30,7 @@ BenchStepper::BenchStepper(const SimConfig& c, const BenchStart& start)
       substeps_(static_cast<int>(std::lround(control_period_s_ / plant_step_s_))),
       delay_steps_(static_cast<int>(std::lround(c.loop.compute_delay_s / plant_step_s_))),
       need_accel_(c.imu.lever_arm_m != 0.0),  // θ'' only matters with a lever arm
+      has_torque_(!c.disturbance.torque_impulses.empty()),
       period_(start.period) {
   model_.bar = bar_constants(plant_, aero_);
   x_.theta_rad = start.theta_rad;
@@ -94,17 +97,30 @@ ImuTruth BenchStepper::delayed_truth() const noexcept {
           lerp(a.mean_rotor_speed_rad_s, b.mean_rotor_speed_rad_s)};
 }
 
+void BenchStepper::step_reference() noexcept {
+  const double h = plant_step_s_ / static_cast<double>(integrator_.substeps);
+  for (int n = 0; n < integrator_.substeps; ++n)
+    x_ = rk4_step(x_, h, [&](const RigState& s) { return model_.derivatives(s, hold_); });
+}
+
 void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
   const double t = time_s();
   const double h = plant_step_s_;
+  // sin θ and cos θ, carried through the period's steps by angle addition, start from the
+  // series each period: what they accumulate in rounding stays within 20 steps.
+  SineCosine sc = bar_sine_cosine(x_.theta_rad);
   for (int j = 0; j < substeps_; ++j) {
     const double tj = t + static_cast<double>(j) * h;
     for (int i = 0; i < 2; ++i) {
       if (j == delay_steps_) esc_[i].requested_us = requested_pulse_us[i];
       latch(esc_[i], i, tj);
     }
-    hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
-    x_ = model_.step(x_, h, hold_);
+    if (has_torque_) hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
+    if (integrator_.reference_rk4) {
+      step_reference();
+    } else {
+      x_ = model_.step(x_, hold_, step_, sc);
+    }
     if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
     history_[head_] = truth();
   }

@@ -51,6 +51,11 @@ TrialResult run_trial(const SimConfig& c, Controller& controller) {
 
 void run_trial(const SimConfig& c, Controller& controller, Recording recording,
                TrialResult& result) {
+  run_trial(c, controller, recording, result, PlantIntegrator{});
+}
+
+void run_trial(const SimConfig& c, Controller& controller, Recording recording, TrialResult& result,
+               const PlantIntegrator& integrator) {
   const LoopParams& lp = c.loop;
   const double ts = lp.control_period_s;
   const auto samples = static_cast<std::size_t>(std::floor(lp.duration_s / ts + 1e-9)) + 1;
@@ -72,6 +77,7 @@ void run_trial(const SimConfig& c, Controller& controller, Recording recording,
   }
   start.rotors_at_speed = lp.start_rotors_at_base;
   start.imu_seed = draws.imu_seed;
+  start.integrator = integrator;
   BenchStepper bench(c, start);
   for (int i = 0; i < 2; ++i) bench.set_frame_rate_hz(i, c.esc.frame_rate_hz);
 

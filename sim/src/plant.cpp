@@ -19,6 +19,7 @@ BarConstants bar_constants(const PlantParams& p, const RotorAero& aero) {
         std::sqrt(2.0 * p.air_density_kg_m3 * disc_area * aero.thrust_coeff_n_s2[i]);
   }
   c.payload_torque = p.payload_mass_kg * kGravity_m_s2 * p.payload_position_m;
+  c.inv_coulomb_smoothing = 1.0 / p.coulomb_smoothing_rad_s;
   return c;
 }
 

@@ -28,6 +28,14 @@ struct TrialDraws {
 };
 TrialDraws trial_draws(const SimConfig& config);
 
+/// How the plant is integrated: RigModel::step (what every trial uses) or, as the reference it
+/// is checked against, classical RK4 of the whole state (derivatives(), the rotor lags
+/// included) with `substeps` RK4 steps per plant step.
+struct PlantIntegrator {
+  bool reference_rk4 = false;
+  int substeps = 1;
+};
+
 struct BenchStart {
   std::int64_t period = 0;           ///< index k of the first period (t = k·Ts)
   double frame_anchor_s = 0.0;       ///< the ESC frame grids' origin
@@ -36,6 +44,7 @@ struct BenchStart {
   double pulse_us[2] = {0.0, 0.0};   ///< the pulse each ESC holds at the start
   bool rotors_at_speed = true;       ///< rotors at their pulse's steady speed (false: stopped)
   std::uint64_t imu_seed = 1;        ///< the sensor model's noise stream
+  PlantIntegrator integrator{};
 };
 
 class BenchStepper {
@@ -72,6 +81,7 @@ class BenchStepper {
   };
   void use_payload_of(double t_s) noexcept;
   void latch(Esc& esc, int i, double t_s) noexcept;
+  void step_reference() noexcept;
   ImuTruth truth() const noexcept;
   ImuTruth delayed_truth() const noexcept;
 
@@ -79,13 +89,15 @@ class BenchStepper {
   PlantParams plant_;
   RigModel model_;
   RotorAero aero_;
+  RigStep step_;
+  PlantIntegrator integrator_;
   RigState x_;
   RigHold hold_;
   Esc esc_[2];
   Imu imu_;
   double control_period_s_, plant_step_s_, imu_delay_s_, frame_anchor_s_;
   int substeps_, delay_steps_;
-  bool need_accel_;
+  bool need_accel_, has_torque_;
   std::int64_t period_;
   const PayloadStep* payload_ = nullptr;
   std::vector<ImuTruth> history_;  // ring, one entry per plant step

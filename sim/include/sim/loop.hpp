@@ -4,10 +4,12 @@
 // θ̂, call the controller with r(t_k) and θ̂, let a forced-rotor disturbance override it, turn the
 // duties into quantised pulses and hand them to the ESCs after the computation delay. Each ESC
 // latches the requested pulse at its own frame instants; between latches the pulse is held.
-// The state (θ, θ', ω1, ω2) is integrated by RK4 with inputs held over each plant step.
+// The state (θ, θ', ω1, ω2) is integrated with inputs held over each plant step: the rotor lags
+// exactly, the bar by RK4 (sim/rig.hpp); the control period is sim::BenchStepper.
 #ifndef SIM_LOOP_HPP
 #define SIM_LOOP_HPP
 
+#include "sim/bench_stepper.hpp"
 #include "sim/config.hpp"
 #include "sim/controller.hpp"
 #include "sim/metrics.hpp"
@@ -35,6 +37,11 @@ TrialResult run_trial(const SimConfig& config, Controller& controller);
 /// worker, the tuner), trials allocate nothing for their trace once it has grown to full length.
 void run_trial(const SimConfig& config, Controller& controller, Recording recording,
                TrialResult& out);
+
+/// The same trial with the plant integrated by `integrator`: the RK4 references the plant step
+/// is checked against (trials use the default).
+void run_trial(const SimConfig& config, Controller& controller, Recording recording,
+               TrialResult& out, const PlantIntegrator& integrator);
 
 /// The metrics window of a config (t0, θ0, θf from the last move of its trajectory).
 MetricsWindow metrics_window(const SimConfig& config);

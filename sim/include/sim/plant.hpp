@@ -68,9 +68,10 @@ struct BarInput {
 
 /// Precomputed constants of the bar (derived once from the parameters, not per step).
 struct BarConstants {
-  double inv_inertia = 0.0;       ///< 1 / (J + m_p x_p²)
-  double aero_per_speed[2] = {};  ///< b_aero contribution per rad/s of rotor speed
-  double payload_torque = 0.0;    ///< m_p g x_p
+  double inv_inertia = 0.0;            ///< 1 / (J + m_p x_p²)
+  double aero_per_speed[2] = {};       ///< b_aero contribution per rad/s of rotor speed
+  double payload_torque = 0.0;         ///< m_p g x_p
+  double inv_coulomb_smoothing = 0.0;  ///< 1 / ε
 };
 
 BarConstants bar_constants(const PlantParams& p, const RotorAero& aero);
@@ -79,13 +80,13 @@ void validate(const PlantParams& p, Issues& issues, const std::string& prefix = 
 
 const char* to_string(PlantModel m) noexcept;
 
-// The inner loop (RK4 evaluates derivatives() four times per plant step) is defined here, inline,
-// so that the loop can keep the whole step in registers.
+// The inner loop (the plant step evaluates bar_torque() four times) is defined here,
+// inline, so that the loop can keep the whole step in registers.
 
 namespace plant_detail {
 
 // C¹ saturation: s·(1.5 − 0.5 s²) inside |s| < 1, sign(s) outside. Cheaper than tanh and exact
-// Coulomb friction once |θ'| > ε.
+// Coulomb friction once |θ'| > ε (where the branch skips the cubic).
 inline double smooth_sign(double s) noexcept {
   if (s >= 1.0) return 1.0;
   if (s <= -1.0) return -1.0;
@@ -111,6 +112,41 @@ inline double bar_sine(double x) noexcept {
   return x * p;
 }
 
+/// The cosine to match: the Taylor series to x¹⁶ is within 1e-12 of std::cos for |x| ≤ 1.6 rad.
+inline double bar_cosine(double x) noexcept {
+  if (!(std::fabs(x) <= 1.6)) return std::cos(x);
+  const double x2 = x * x;
+  double p = 1.0 / 20922789888000.0;  // 1/16!
+  p = p * x2 - 1.0 / 87178291200.0;   // −1/14!
+  p = p * x2 + 1.0 / 479001600.0;     // 1/12!
+  p = p * x2 - 1.0 / 3628800.0;       // −1/10!
+  p = p * x2 + 1.0 / 40320.0;         // 1/8!
+  p = p * x2 - 1.0 / 720.0;           // −1/6!
+  p = p * x2 + 1.0 / 24.0;            // 1/4!
+  p = p * x2 - 0.5;                   // −1/2!
+  return p * x2 + 1.0;
+}
+
+struct SineCosine {
+  double sin = 0.0;
+  double cos = 1.0;
+};
+
+inline SineCosine bar_sine_cosine(double x) noexcept { return {bar_sine(x), bar_cosine(x)}; }
+
+/// sin and cos of θ + δ from those of θ by angle addition, for the small δ of one plant step:
+/// with |δ| ≤ 0.02 rad the series of sin δ (to δ⁷) and cos δ (to δ⁸) are exact to rounding,
+/// and the result needs four multiplications instead of two series in θ + δ. A larger δ (a bar
+/// turning faster than 20 rad/s at a 1 ms step) takes the series in θ + δ itself.
+inline SineCosine rotated(const SineCosine& a, double theta, double delta) noexcept {
+  if (!(std::fabs(delta) <= 0.02)) return bar_sine_cosine(theta + delta);
+  const double d2 = delta * delta;
+  const double sin_d = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+  const double one_minus_cos_d = d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+  return {a.sin + (a.cos * sin_d - a.sin * one_minus_cos_d),
+          a.cos - (a.sin * sin_d + a.cos * one_minus_cos_d)};
+}
+
 /// Heave damping b_aero for the given rotor speeds [N·m·s/rad] (0 when switched off or linear).
 inline double aero_damping(const BarInput& u, const PlantParams& p,
                            const BarConstants& c) noexcept {
@@ -119,29 +155,45 @@ inline double aero_damping(const BarInput& u, const PlantParams& p,
          c.aero_per_speed[1] * std::fabs(u.speed_rad_s[1]);
 }
 
+/// The net torque on the bar [N·m] (θ'' = torque / J): `drive_torque` is the thrust torque
+/// plus the disturbance, `damping` the bearing plus heave damping at these rotor speeds, and
+/// sin θ, cos θ are given (the plant step gets them by angle addition). The terms in θ' come
+/// last: θ' is what the plant step's next stage waits for.
+inline double bar_torque(double theta, const SineCosine& sc, double rate, double drive_torque,
+                         double damping, const PlantParams& p, const BarConstants& c) noexcept {
+  if (p.model == PlantModel::Linear) {
+    return (drive_torque - p.restoring_n_m_per_rad * theta) - damping * rate;
+  }
+  double torque = drive_torque - p.restoring_n_m_per_rad * sc.sin;
+  if (c.payload_torque != 0.0) torque -= c.payload_torque * sc.cos;
+  const double beyond = std::fabs(theta) - p.stop_angle_rad;
+  double rate_damping = damping;
+  if (beyond > 0.0) {
+    torque -= (theta > 0.0 ? 1.0 : -1.0) * p.stop_stiffness_n_m_per_rad * beyond;
+    rate_damping += p.stop_damping_n_m_s_per_rad;
+  }
+  const double friction =
+      p.coulomb_torque_n_m * plant_detail::smooth_sign(rate * c.inv_coulomb_smoothing);
+  return torque - (rate_damping * rate + friction);
+}
+
+/// The drive torque L·(F1 − F2) + τ_dist and the damping b_bear + b_aero of an input.
+inline double drive_torque(const BarInput& u, const PlantParams& p) noexcept {
+  return p.arm_m * (u.thrust_n[0] - u.thrust_n[1]) + u.disturbance_torque_n_m;
+}
+inline double rate_damping(const BarInput& u, const PlantParams& p,
+                           const BarConstants& c) noexcept {
+  return p.bearing_damping_n_m_s_per_rad + aero_damping(u, p, c);
+}
+
 /// dx/dt of the bar: (θ', θ'').
 inline BarState derivatives(const BarState& x, const BarInput& u, const PlantParams& p,
                             const BarConstants& c) noexcept {
-  const double thrust_torque = p.arm_m * (u.thrust_n[0] - u.thrust_n[1]);
-  double torque = thrust_torque + u.disturbance_torque_n_m;
-  if (p.model == PlantModel::Linear) {
-    torque -=
-        p.bearing_damping_n_m_s_per_rad * x.rate_rad_s + p.restoring_n_m_per_rad * x.theta_rad;
-    return {x.rate_rad_s, torque * c.inv_inertia};
-  }
-  const double damping = p.bearing_damping_n_m_s_per_rad + aero_damping(u, p, c);
-  torque -= damping * x.rate_rad_s;
-  torque -= p.restoring_n_m_per_rad * bar_sine(x.theta_rad);
-  if (c.payload_torque != 0.0) torque -= c.payload_torque * std::cos(x.theta_rad);
-  torque -=
-      p.coulomb_torque_n_m * plant_detail::smooth_sign(x.rate_rad_s / p.coulomb_smoothing_rad_s);
-  const double beyond = std::fabs(x.theta_rad) - p.stop_angle_rad;
-  if (beyond > 0.0) {
-    const double side = x.theta_rad > 0.0 ? 1.0 : -1.0;
-    torque -=
-        side * p.stop_stiffness_n_m_per_rad * beyond + p.stop_damping_n_m_s_per_rad * x.rate_rad_s;
-  }
-  return {x.rate_rad_s, torque * c.inv_inertia};
+  const SineCosine sc{p.model == PlantModel::Linear ? 0.0 : bar_sine(x.theta_rad),
+                      c.payload_torque != 0.0 ? bar_cosine(x.theta_rad) : 1.0};
+  return {x.rate_rad_s, bar_torque(x.theta_rad, sc, x.rate_rad_s, drive_torque(u, p),
+                                   rate_damping(u, p, c), p, c) *
+                            c.inv_inertia};
 }
 
 }  // namespace sim
