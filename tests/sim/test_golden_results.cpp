@@ -21,6 +21,7 @@
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/scenario.hpp"
+#include "test_disturbances.hpp"
 
 namespace {
 
@@ -87,11 +88,7 @@ struct Outcome {
 sim::Scenario load(const Case& c) {
   sim::Scenario s =
       sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/" + c.scenario, c.overrides);
-  if (c.disturbances) {
-    s.config.disturbance.torque_impulses.push_back({2.0, 0.1, 0.05});
-    s.config.disturbance.payload_steps.push_back({3.0, 0.02, 0.15});
-    s.config.disturbance.sensor_dropouts.push_back({4.0, 0.2, sim::DropoutMode::Hold});
-  }
+  if (c.disturbances) add_test_disturbances(s.config.disturbance);
   return s;
 }
 

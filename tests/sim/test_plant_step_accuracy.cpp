@@ -14,6 +14,7 @@
 
 #include "sim/loop.hpp"
 #include "sim/scenario.hpp"
+#include "test_disturbances.hpp"
 
 namespace {
 
@@ -57,11 +58,7 @@ const std::vector<AccuracyCase>& cases() {
 sim::TrialResult run(const AccuracyCase& c, const sim::PlantIntegrator& integrator) {
   sim::Scenario s =
       sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/" + c.scenario, c.overrides);
-  if (c.disturbances) {
-    s.config.disturbance.torque_impulses.push_back({2.0, 0.1, 0.05});
-    s.config.disturbance.payload_steps.push_back({3.0, 0.02, 0.15});
-    s.config.disturbance.sensor_dropouts.push_back({4.0, 0.2, sim::DropoutMode::Hold});
-  }
+  if (c.disturbances) add_test_disturbances(s.config.disturbance);
   const std::unique_ptr<sim::Controller> controller = sim::make_controller(s);
   sim::TrialResult r;
   sim::run_trial(s.config, *controller, sim::Recording::Trace, r, integrator);
