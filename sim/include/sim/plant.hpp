@@ -86,11 +86,11 @@ const char* to_string(PlantModel m) noexcept;
 namespace plant_detail {
 
 // C¹ saturation: s·(1.5 − 0.5 s²) inside |s| < 1, sign(s) outside. Cheaper than tanh and exact
-// Coulomb friction once |θ'| > ε (where the branch skips the cubic).
+// Coulomb friction once |θ'| > ε. Clamping first gives exactly the same values (the cubic is
+// ±1 at ±1) without a branch: near rest θ' dithers around ±ε, where a branch mispredicts.
 inline double smooth_sign(double s) noexcept {
-  if (s >= 1.0) return 1.0;
-  if (s <= -1.0) return -1.0;
-  return s * (1.5 - 0.5 * s * s);
+  const double q = s > 1.0 ? 1.0 : (s < -1.0 ? -1.0 : s);
+  return q * (1.5 - 0.5 * q * q);
 }
 
 }  // namespace plant_detail
