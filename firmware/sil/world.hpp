@@ -54,6 +54,8 @@ class World {
   /// `config` must have passed sim::validate(); its plant, rotors, ESC frame phase, IMU and
   /// loop step are used (its controller, estimator and trajectory are the firmware's business).
   World(const ::sim::SimConfig& config, const WorldStart& start);
+  World(const World&) = delete;  // the stepper refers to this world's own config
+  World& operator=(const World&) = delete;
 
   // ---- the ports the firmware is wired to ----------------------------------------------------
   fw::sim::Mpu6050Model& mpu() noexcept { return mpu_; }
