@@ -13,6 +13,8 @@ set(SIM_UNIT_TESTS
   test_fuzzy_model_errors.cpp
   test_determinism.cpp
   test_loop_timing.cpp
+  test_bench_stepper.cpp
+  test_plant_step_accuracy.cpp
   test_batch_summary.cpp
   test_metric_fields.cpp
   test_parallel.cpp

@@ -1,6 +1,7 @@
 // Golden results: every metric and every trace column of several scenarios and controllers,
-// compared bit for bit with values recorded from the simulator before its speed-up (so any
-// later change to the arithmetic, however small, fails here and has to be explained).
+// compared bit for bit with recorded values (so any change to the arithmetic, however small,
+// fails here and has to be explained). Recorded again when the plant step changed to exact
+// rotor lags (its differences from RK4 are bounded in test_plant_step_accuracy.cpp).
 // Each row pins the RMSE on the true angle and on the estimate as hex floats, and 64-bit
 // FNV-1a fingerprints of all 26 metrics and of the whole trace (trial 0 for a batch).
 // A metrics-only trial (no full trace recorded) must give exactly the same metrics.
@@ -20,6 +21,7 @@
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/scenario.hpp"
+#include "test_disturbances.hpp"
 
 namespace {
 
@@ -86,11 +88,7 @@ struct Outcome {
 sim::Scenario load(const Case& c) {
   sim::Scenario s =
       sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/" + c.scenario, c.overrides);
-  if (c.disturbances) {
-    s.config.disturbance.torque_impulses.push_back({2.0, 0.1, 0.05});
-    s.config.disturbance.payload_steps.push_back({3.0, 0.02, 0.15});
-    s.config.disturbance.sensor_dropouts.push_back({4.0, 0.2, sim::DropoutMode::Hold});
-  }
+  if (c.disturbances) add_test_disturbances(s.config.disturbance);
   return s;
 }
 
@@ -138,68 +136,68 @@ const std::vector<Case>& cases() {
        {},
        false,
        0,
-       {0x1.c0a6406883dbbp+0, 0x1.9b29fab5b57aap+0, 0x5FFF4C930D3696C7ull, 0x4F70BF842ACA3651ull}},
+       {0x1.c0a640686313ep+0, 0x1.9b29fab5b57aap+0, 0xCFCD2F335208B0E8ull, 0x354A9FA814E81260ull}},
       {"track_tsk",
        "scenarios/track_10.toml",
        {},
        false,
        0,
-       {0x1.b00afd0ee1a55p-1, 0x1.84a769eaf2176p-2, 0xC46C7F769948E99Eull, 0x1805B1B25ADE75CCull}},
+       {0x1.b00afd0d6cd5dp-1, 0x1.84a769eaf2176p-2, 0x06A56545969BC1F5ull, 0x5372BBB9666A69F1ull}},
       {"track_pid",
        "scenarios/track_20.toml",
        {"controller.kind=\"pid\""},
        false,
        0,
-       {0x1.2223a25cef876p+0, 0x1.68325e980d0ebp-1, 0xAFF765E4CC914F6Cull, 0x4A452B193C0B0EAAull}},
+       {0x1.2223a25ce2e99p+0, 0x1.68325e980d0ebp-1, 0x12362B3611AE44C7ull, 0x1FA95CC93E7A0AADull}},
       {"track_lqr",
        "scenarios/track_10.toml",
        {"controller.kind=\"lqr\""},
        false,
        0,
-       {0x1.573b5686a90f1p-1, 0x1.ed42e47ea3e34p-3, 0xEC5A95BA9925332Cull, 0x5AAD9F02ABD1BA81ull}},
+       {0x1.573b56859a715p-1, 0x1.ed42e47ea3e34p-3, 0x916A2700C328254Cull, 0x2F88BFE63EA314B9ull}},
       {"track_state_feedback",
        "scenarios/track_15.toml",
        {"controller.kind=\"state_feedback\""},
        false,
        0,
-       {0x1.5adc7aef061d4p-1, 0x1.492f2fb3c82f3p-2, 0xF157AF359A513F59ull, 0x06060835291C45AEull}},
+       {0x1.5adc7aef2e019p-1, 0x1.492f2fb3c82f3p-2, 0x623D1F31CAE8D46Aull, 0x338A1E30B136BCFBull}},
       {"track_mamdani",
        "scenarios/track_10.toml",
        {"controller.kind=\"mamdani\""},
        false,
        0,
-       {0x1.76fe00fb24eb8p-1, 0x1.3fec4075f8c29p-2, 0xF0AC1DC7EBD8FA71ull, 0x5D7A44BFC12F453Full}},
+       {0x1.76fe00fafe36ap-1, 0x1.3fec4075f8c29p-2, 0x1E0F4D632A61076Full, 0x98ED8E3B74F8F49Dull}},
       {"robust_tsk",
        "scenarios/robust_rotor2_high.toml",
        {},
        false,
        0,
-       {0x1.738d8f6e3e9fap+0, 0x1.4e39b88e39409p+0, 0x145960D121B464ADull, 0xB12CC498DA675BB1ull}},
+       {0x1.738d8f6ecb281p+0, 0x1.4e39b88e39409p+0, 0xA8934C7AE5F4E1D9ull, 0xB41033E0025A0367ull}},
       {"sensors_delay_kalman",
        "scenarios/track_10.toml",
        {"estimator.kind=\"kalman_bias\"", "imu.lever_arm_m=0.03", "loop.compute_delay_s=0.004",
         "imu.dlpf_cfg=5", "esc.frame_rate_hz=333.0", "loop.plant_step_s=0.0005"},
        false,
        0,
-       {0x1.b201af130a0ecp-1, 0x1.c29ec80460b21p-2, 0xA4DB88C15D49016Dull, 0xA2B58A269A37AEC2ull}},
+       {0x1.b201af12fbf2bp-1, 0x1.c29ec80460b21p-2, 0xB7A13FAE93C5112Aull, 0x07139416EFDB6806ull}},
       {"disturbances_pid",
        "scenarios/track_10.toml",
        {"controller.kind=\"pid\""},
        true,
        0,
-       {0x1.af1b07be46da3p+0, 0x1.18f4dbbc7735cp+0, 0x6B1378764F889B62ull, 0xD0E0A3DE8938C9BBull}},
+       {0x1.af1b07bdef12cp+0, 0x1.18f4dbbc7735cp+0, 0x2E57745FE1E5AD58ull, 0x025C7F4906C4C013ull}},
       {"linear_lqr",
        "scenarios/step_10.toml",
        {"controller.kind=\"lqr\"", "plant.model=\"linear\""},
        false,
        0,
-       {0x1.f6059a20facbfp+0, 0x1.df6895bee3ab5p+0, 0xED0964B9E6724BE3ull, 0xD51E986B61DDDB18ull}},
+       {0x1.f6059a20f85e8p+0, 0x1.df6895bee3ab5p+0, 0xAED24DA6D850CB88ull, 0x8C2E34793A2AAC3Eull}},
       {"monte_carlo_tsk",
        "scenarios/mc_track_10.toml",
        {"montecarlo.trials=6"},
        false,
        6,
-       {0x1.ce1edf268d211p-1, 0x1.8051fd2fb8694p-1, 0xD39DC54B3D36FA09ull, 0x57E5DD0CDF1FD15Full}},
+       {0x1.ce1edf26162cfp-1, 0x1.8051fd2fb8694p-1, 0x0B81CC3334D77440ull, 0xD324319F1540D550ull}},
   };
   return k;
 }
