@@ -21,7 +21,7 @@ get_target_property(_interop_dir bicopter_interop SOURCE_DIR)
 list(TRANSFORM _interop_sources PREPEND "${_interop_dir}/")
 add_library(bicopter_interop_fuzzing STATIC ${_interop_sources})
 target_include_directories(bicopter_interop_fuzzing PUBLIC ${_interop_dir}/include)
-target_link_libraries(bicopter_interop_fuzzing PUBLIC tsk::tsk
+target_link_libraries(bicopter_interop_fuzzing PUBLIC tsk::tsk bicopter::diagnostic
                       PRIVATE bicopter::input_file bicopter::output project_warnings)
 target_compile_options(bicopter_interop_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
 
@@ -36,8 +36,8 @@ list(TRANSFORM _sim_sources PREPEND "${_sim_dir}/")
 add_library(bicopter_sim_fuzzing STATIC ${_sim_sources})
 target_include_directories(bicopter_sim_fuzzing PUBLIC ${_sim_dir}/include)
 target_link_libraries(bicopter_sim_fuzzing
-  PUBLIC tsk::tsk bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-         Threads::Threads Eigen3::Eigen
+  PUBLIC tsk::tsk bicopter::diagnostic bicopter::output tomlplusplus::tomlplusplus
+         nlohmann_json::nlohmann_json Threads::Threads Eigen3::Eigen
   PRIVATE bicopter::input_file project_warnings)
 target_compile_definitions(bicopter_sim_fuzzing PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bicopter_sim_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})

@@ -21,8 +21,9 @@ namespace fuzz {
 
 // A diagnostic always has a message and, for reader errors, a position.
 inline void check_diagnostic(const bicopter::interop::Diagnostic& d) {
-  if (d.message.empty()) fail("empty diagnostic", d.str());
-  if (d.line <= 0 && d.message.find("cannot") == std::string::npos) fail("no line", d.str());
+  if (d.message.empty()) fail("empty diagnostic", d.format());
+  if (d.place.line <= 0 && d.message.find("cannot") == std::string::npos)
+    fail("no line", d.format());
 }
 
 // Writers and readers agree, and the model evaluates without crashing.
@@ -30,18 +31,18 @@ inline void check_diagnostic(const bicopter::interop::Diagnostic& d) {
 inline void check_model(const bicopter::interop::Model& m, bicopter::interop::Format source) {
   using namespace bicopter::interop;
   auto fll = write_fll(m);
-  if (!fll && source == Format::Fll) fail("FLL read but cannot be written", fll.error.str());
+  if (!fll && source == Format::Fll) fail("FLL read but cannot be written", fll.error.format());
   if (fll) {
     auto again = read_fll(*fll.value, "w.fll");
-    if (!again) fail("written FLL does not read back", again.error.str() + "\n" + *fll.value);
+    if (!again) fail("written FLL does not read back", again.error.format() + "\n" + *fll.value);
     auto fll2 = write_fll(*again.value);
     if (!fll2 || *fll2.value != *fll.value) fail("FLL round trip is not a fixed point", *fll.value);
   }
   auto fis = write_fis(m);
-  if (!fis && source == Format::Fis) fail("FIS read but cannot be written", fis.error.str());
+  if (!fis && source == Format::Fis) fail("FIS read but cannot be written", fis.error.format());
   if (fis) {
     auto again = read_fis(*fis.value, "w.fis");
-    if (!again) fail("written FIS does not read back", again.error.str() + "\n" + *fis.value);
+    if (!again) fail("written FIS does not read back", again.error.format() + "\n" + *fis.value);
     auto fis2 = write_fis(*again.value);
     if (!fis2 || *fis2.value != *fis.value) fail("FIS round trip is not a fixed point", *fis.value);
   }

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -24,9 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const sim::Scenario s = sim::load_scenario_text(text, "fuzz.toml");
     if (sim::resolved_config(s.config).dump().empty()) fail("empty resolved config", text);
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     if (e.diagnostics().empty()) fail("InputError without diagnostics", e.what());
-    for (const sim::Diagnostic& d : e.diagnostics()) {
+    for (const bicopter::Diagnostic& d : e.diagnostics()) {
       if (d.message.empty() || d.place.line < 1 || d.place.column < 1)
         fail("bad diagnostic", d.format());
     }

@@ -16,7 +16,7 @@ add_library(bicopter_interop STATIC
   src/surface.cpp)
 add_library(bicopter::interop ALIAS bicopter_interop)
 target_include_directories(bicopter_interop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bicopter_interop PUBLIC tsk::tsk
+target_link_libraries(bicopter_interop PUBLIC tsk::tsk bicopter::diagnostic
                       PRIVATE bicopter::input_file bicopter::output project_warnings)
 target_compile_features(bicopter_interop PUBLIC cxx_std_17)
 

@@ -27,7 +27,6 @@ add_library(bicopter_sim STATIC
   src/config.cpp
   src/trace.cpp
   src/loop.cpp
-  src/diagnostics.cpp
   src/fields.cpp
   src/config_fields.cpp
   src/scenario.cpp
@@ -40,7 +39,7 @@ add_library(bicopter::sim ALIAS bicopter_sim)
 target_include_directories(bicopter_sim PUBLIC include)
 target_compile_features(bicopter_sim PUBLIC cxx_std_17)
 target_link_libraries(bicopter_sim
-  PUBLIC tsk::tsk bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC tsk::tsk bicopter::diagnostic bicopter::output tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
     Eigen3::Eigen
   PRIVATE bicopter::input_file project_warnings)
 target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

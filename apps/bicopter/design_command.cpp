@@ -9,13 +9,13 @@
 #include <optional>
 #include <sstream>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/text.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "design/design.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -75,7 +75,7 @@ std::string firmware_text(const DesignOptions& o, const design::DesignResult& r)
   std::string why;
   if (!design::firmware_header(r.model, symbol, guard, provenance, text, why,
                                o.scalar == "q16_16")) {
-    throw sim::InputError({{{o.design_file, 1, 1}, "--firmware-header: " + why}});
+    throw bicopter::InputError({{{o.design_file, 1, 1}, "--firmware-header: " + why}});
   }
   return text;
 }
@@ -95,13 +95,13 @@ int run(const DesignOptions& o) {
     if (!o.firmware_header.empty()) header = firmware_text(o, r);
     sim::Issues issues;
     if (sim::TskController::create(r.model, issues) == nullptr) {
-      std::vector<sim::Diagnostic> diags;
+      std::vector<bicopter::Diagnostic> diags;
       for (const sim::Issue& i : issues)
         diags.push_back({{o.design_file, 1, 1}, i.key + " " + i.message});
-      throw sim::InputError(diags);
+      throw bicopter::InputError(diags);
     }
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& diag : e.diagnostics())
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& diag : e.diagnostics())
       std::fprintf(stderr, "%s\n", diag.format().c_str());
     return 2;
   }

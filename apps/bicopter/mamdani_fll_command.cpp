@@ -4,7 +4,7 @@
 #include <exception>
 #include <memory>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 
 bicopter::interop::MamdaniNames mamdani_fll_names() {
@@ -49,7 +49,7 @@ int mamdani_fll_command(const MamdaniFllOptions& options) {
     }
     const auto text = bicopter::interop::write_mamdani_fll(engine, mamdani_fll_names());
     if (!text) {
-      std::fprintf(stderr, "%s\n", text.error.str().c_str());
+      std::fprintf(stderr, "%s\n", text.error.format().c_str());
       return 1;
     }
     if (options.out.empty()) {
@@ -57,12 +57,12 @@ int mamdani_fll_command(const MamdaniFllOptions& options) {
       return 0;
     }
     if (const auto failed = bicopter::interop::write_text_file(options.out, *text.value)) {
-      std::fprintf(stderr, "%s\n", failed->str().c_str());
+      std::fprintf(stderr, "%s\n", failed->format().c_str());
       return 2;
     }
     return 0;
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& d : e.diagnostics())
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics())
       std::fprintf(stderr, "%s\n", d.format().c_str());
     return 2;
   } catch (const std::exception& e) {

@@ -8,12 +8,12 @@
 #include <memory>
 #include <thread>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "bicopter/report/experiment.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/scenario.hpp"
@@ -81,8 +81,8 @@ int run_command(const RunOptions& o) {
     s = sim::load_scenario(o.scenario, o.overrides, o.profiles);
     if (o.threads >= 0) s.config.montecarlo.threads = o.threads;
     controller = sim::make_controller(s);
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& d : e.diagnostics())
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics())
       std::fprintf(stderr, "%s\n", d.format().c_str());
     return 2;
   }

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/report/exit_code.hpp"
-#include "sim/diagnostics.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/optimise.hpp"
 #include "tune/profile.hpp"
@@ -102,8 +102,9 @@ std::vector<std::string> header(const tune::Spec& spec, const TuneOptions& o,
   return h;
 }
 
-[[noreturn]] void fail(const sim::InputError& e) {
-  for (const sim::Diagnostic& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
+[[noreturn]] void fail(const bicopter::InputError& e) {
+  for (const bicopter::Diagnostic& d : e.diagnostics())
+    std::fprintf(stderr, "%s\n", d.format().c_str());
   throw CLI::RuntimeError(2);
 }
 
@@ -112,7 +113,7 @@ void tune_command(const TuneOptions& o) {
   tune::Spec spec;
   try {
     spec = tune::load_spec(o.spec, o.start);
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     fail(e);
   }
   if (o.max_evals >= 0) spec.max_evals = o.max_evals;
@@ -125,7 +126,7 @@ void tune_command(const TuneOptions& o) {
   }
   const std::string out = !o.out.empty() ? o.out : spec.output;
   if (out.empty()) {
-    fail(sim::InputError(
+    fail(bicopter::InputError(
         {{{spec.file, 1, 1}, "no output profile: give --out or [tune] output = \"...\""}}));
   }
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <functional>
 
+#include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/fields.hpp"
 #include "sim/scenario.hpp"
 #include "sim/toml_file.hpp"
@@ -21,7 +21,7 @@ namespace {
 
 class DesignReader {
  public:
-  explicit DesignReader(std::string file) : file_(std::move(file)) { d_.file = file_; }
+  explicit DesignReader(std::string file) : r_(std::move(file)) { d_.file = r_.file(); }
 
   Design read(const toml::table& root) {
     bool seen[2] = {false, false};
@@ -43,7 +43,7 @@ class DesignReader {
     for (int j = 0; j < 2; ++j) {
       if (!seen[j]) fail(root, std::string("missing [rotor") + char('1' + j) + "] with its curve");
     }
-    if (!diagnostics_.empty()) throw sim::InputError(diagnostics_);
+    r_.throw_if_any();
     return d_;
   }
 
@@ -52,13 +52,15 @@ class DesignReader {
     sim::TskModel& m = d_.header;
     std::string fit = "least_squares";
     const toml::node* fit_node = nullptr;
-    sim::Fields f = {sim::string_field("name", m.name),
-                     sim::string_field("description", m.description),
-                     sim::string_field("fit", fit),
-                     sim::real_field("grid_step_deg", d_.grid_step_deg),
-                     sim::real_field("rate_filter_s", m.rate_filter_s),
-                     sim::real_field("integral_limit_deg_s", m.integral_limit_deg_s),
-                     sim::real_field("integral_band_deg", m.integral_band_deg)};
+    const sim::Fields f = {sim::string_field("name", m.name),
+                           sim::string_field("description", m.description),
+                           sim::string_field("fit", fit),
+                           sim::real_field("grid_step_deg", d_.grid_step_deg),
+                           sim::real_field("rate_filter_s", m.rate_filter_s),
+                           sim::real_field("integral_limit_deg_s", m.integral_limit_deg_s),
+                           sim::real_field("integral_band_deg", m.integral_band_deg),
+                           {"input_range_deg", "", nullptr, nullptr},
+                           {"fallback_duty_pct", "", nullptr, nullptr}};
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
       if (key == "input_range_deg") {
@@ -88,7 +90,9 @@ class DesignReader {
     std::string shape;
     std::vector<double> points;
     const toml::node* where = &t;
-    sim::Fields f = {sim::string_field("name", r.name), sim::string_field("shape", shape)};
+    const sim::Fields f = {sim::string_field("name", r.name),
+                           sim::string_field("shape", shape),
+                           {"points_deg", "", nullptr, nullptr}};
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
       if (key == "points_deg") {
@@ -106,8 +110,9 @@ class DesignReader {
   }
 
   void read_rotor(const toml::table& t, const std::string& name, RotorDesign& rd) {
-    sim::Fields f = {sim::real_field("rate_pct_per_deg_s", rd.rate_pct_per_deg_s),
-                     sim::real_field("integral_pct_per_deg_s", rd.integral_pct_per_deg_s)};
+    const sim::Fields f = {sim::real_field("rate_pct_per_deg_s", rd.rate_pct_per_deg_s),
+                           sim::real_field("integral_pct_per_deg_s", rd.integral_pct_per_deg_s),
+                           {"curve", "", nullptr, nullptr}};
     bool has_curve = false;
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
@@ -164,27 +169,15 @@ class DesignReader {
     return true;
   }
 
-  void set(sim::Fields& fields, const std::string& key, const toml::node& v,
+  void set(const sim::Fields& fields, const std::string& key, const toml::node& v,
            const std::string& where) {
-    for (sim::Field& f : fields) {
-      if (f.key == key) {
-        const std::string why = f.set(v);
-        if (!why.empty()) fail(v, key + ": " + why);
-        return;
-      }
-    }
-    fail(v, "unknown key '" + key + "' in " + where);
+    r_.set(fields, key, v, where);
   }
 
-  void fail(const toml::node& n, std::string message) {
-    diagnostics_.push_back({{file_, static_cast<long>(n.source().begin.line),
-                             static_cast<long>(n.source().begin.column)},
-                            std::move(message)});
-  }
+  void fail(const toml::node& n, std::string message) { r_.error(n, std::move(message)); }
 
-  std::string file_;
+  sim::TomlReader r_;
   Design d_;
-  std::vector<sim::Diagnostic> diagnostics_;
 };
 
 Design read_design(const std::string& name, const std::function<toml::table()>& parse) {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
-#include "sim/diagnostics.hpp"
 
 namespace design {
 
@@ -59,9 +59,9 @@ Eigen::MatrixXd weights(const sim::TskModel& m, const std::vector<double>& grid,
       sum += mu;
     }
     if (!(sum > 0.0)) {
-      throw sim::InputError({{{file, 1, 1},
-                              "no term covers e = " + std::to_string(grid[k]) +
-                                  " deg: the layout must cover the whole input_range_deg"}});
+      throw bicopter::InputError({{{file, 1, 1},
+                                   "no term covers e = " + std::to_string(grid[k]) +
+                                       " deg: the layout must cover the whole input_range_deg"}});
     }
     w.row(static_cast<Eigen::Index>(k)) /= sum;
   }

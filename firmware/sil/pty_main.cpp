@@ -14,11 +14,11 @@
 #include <cstdio>
 #include <thread>
 
+#include "bicopter/diagnostic.hpp"
 #include "core/default_model.hpp"
 #include "sil/bench.hpp"
 #include "sil/pty_link.hpp"
 #include "sil/trial.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
   try {
     config = scenario.empty() ? sim::load_scenario_text("name = \"sil\"\n", "sil").config
                               : sim::load_scenario(scenario).config;
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& d : e.diagnostics())
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics())
       std::fprintf(stderr, "%s\n", d.format().c_str());
     return 2;
   }

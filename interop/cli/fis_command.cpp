@@ -31,7 +31,7 @@ struct Options {
 constexpr int kMaxGridValues = 1000000;
 
 [[noreturn]] void fail(const Diagnostic& d) {
-  std::fprintf(stderr, "%s\n", d.str().c_str());
+  std::fprintf(stderr, "%s\n", d.format().c_str());
   throw CLI::RuntimeError(2);
 }
 
@@ -45,7 +45,7 @@ Evaluator evaluator(const Model& m, const std::string& path) {
   auto ev = Evaluator::create(m);
   if (!ev) {
     Diagnostic d = ev.error;
-    d.file = path;
+    d.place.file = path;
     fail(d);
   }
   return std::move(*ev.value);
@@ -135,7 +135,7 @@ void codegen_command(const Options& o) {
   auto text = generate_header(m, c);
   if (!text) {
     Diagnostic d = text.error;
-    if (d.file.empty()) d.file = o.model;
+    if (d.place.file.empty()) d.place.file = o.model;
     fail(d);
   }
   if (auto e = write_text_file(o.out, *text.value)) fail(*e);
@@ -159,7 +159,7 @@ void surface_command(const Options& o) {
   }
   if (e) {
     Diagnostic d = *e;
-    if (d.file.empty()) d.file = o.model;
+    if (d.place.file.empty()) d.place.file = o.model;
     fail(d);
   }
 }

@@ -17,15 +17,6 @@
 
 namespace bicopter::interop {
 
-std::string Diagnostic::str() const {
-  std::string s = file.empty() ? std::string("<input>") : file;
-  if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
-  }
-  return s + ": error: " + message;
-}
-
 // Shapes share tsk's names (fuzzylite's class names) and parameter counts.
 const char* to_string(TermKind k) {
   if (k == TermKind::Constant) return "Constant";
@@ -112,7 +103,7 @@ std::optional<Diagnostic> write_model_file(const Model& m, const std::string& pa
   auto text = *fmt == Format::Fll ? write_fll(m) : write_fis(m);
   if (!text) {
     Diagnostic d = text.error;
-    if (d.file.empty()) d.file = path;
+    if (d.place.file.empty()) d.place.file = path;
     return d;
   }
   return write_text_file(path, *text.value);

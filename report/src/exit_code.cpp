@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/output/tool.hpp"
-#include "sim/diagnostics.hpp"
 
 namespace bicopter {
 
@@ -12,8 +12,8 @@ int exit_code_of(const std::function<void()>& work) {
   try {
     work();
     return 0;
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& d : e.diagnostics())
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics())
       std::fprintf(stderr, "%s\n", d.format().c_str());
     return 2;
   } catch (const output::LocationError& e) {

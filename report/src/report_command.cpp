@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
@@ -14,7 +15,6 @@
 #include "bicopter/report/estimator_section.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "bicopter/report/report.hpp"
-#include "sim/diagnostics.hpp"
 
 namespace bicopter {
 
@@ -41,7 +41,7 @@ std::vector<std::string> all_profiles(const std::string& root) {
     if (e.is_regular_file() && e.path().extension() == ".toml") out.push_back(e.path().string());
   }
   if (ec || out.empty())
-    throw sim::InputError({{{dir.string(), 1, 1}, "no controller profiles (*.toml) found"}});
+    throw bicopter::InputError({{{dir.string(), 1, 1}, "no controller profiles (*.toml) found"}});
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -84,7 +84,7 @@ Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles
   try {
     experiments = select_experiments(o.experiments);
   } catch (const std::invalid_argument& e) {
-    throw sim::InputError({{{"--experiments", 1, 1}, e.what()}});
+    throw bicopter::InputError({{{"--experiments", 1, 1}, e.what()}});
   }
   for (const std::string& p : profiles)
     l.controllers.push_back(load_controller(p, o.root, experiments));
@@ -163,8 +163,9 @@ std::string fixed(double v, const char* f) {
   return buf;
 }
 
-void print_diagnostics(const sim::InputError& e) {
-  for (const sim::Diagnostic& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
+void print_diagnostics(const bicopter::InputError& e) {
+  for (const bicopter::Diagnostic& d : e.diagnostics())
+    std::fprintf(stderr, "%s\n", d.format().c_str());
 }
 
 std::string provenance(const std::string& root) {
@@ -191,7 +192,7 @@ int reproduce_command(const ReportOptions& o) {
     std::vector<std::string> profiles = {primary};
     for (const std::string& p : all_profiles(o.root)) profiles.push_back(p);
     l = load_all(o, unique_files(profiles));
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     print_diagnostics(e);
     return 2;
   }
@@ -264,7 +265,7 @@ int compare_command(const ReportOptions& o) {
   Loaded l;
   try {
     l = load_all(o, unique_files(o.controllers.empty() ? all_profiles(o.root) : o.controllers));
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     print_diagnostics(e);
     return 2;
   }

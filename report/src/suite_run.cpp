@@ -7,7 +7,7 @@
 #include <functional>
 #include <limits>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 
 namespace bicopter {
 
@@ -61,7 +61,7 @@ LoadedController load_controller(const std::string& profile, const std::string& 
                                  const std::vector<ExperimentSpec>& experiments,
                                  const std::vector<std::string>& overrides) {
   if (!std::filesystem::is_regular_file(profile))
-    throw sim::InputError({{{profile, 1, 1}, "cannot open controller profile"}});
+    throw bicopter::InputError({{{profile, 1, 1}, "cannot open controller profile"}});
   LoadedController c;
   c.profile = profile;
   c.label = std::filesystem::path(profile).stem().string();

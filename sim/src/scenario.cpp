@@ -7,7 +7,7 @@
 #include <sstream>
 #include <utility>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/toml_file.hpp"
 #include "sim/units.hpp"
 
@@ -80,16 +80,14 @@ std::vector<ArrayKey> array_keys(SimConfig& c) {
 
 // ---- the loader ---------------------------------------------------------------------------------
 
-SourcePlace place_of(const toml::node& n, const std::string& file) {
-  const toml::source_region& r = n.source();
-  return {file, static_cast<long>(r.begin.line), static_cast<long>(r.begin.column)};
-}
-
 class Loader {
  public:
   Loader(SimConfig& c, std::string file)
-      : config_(c), file_(std::move(file)), fields_(config_fields(c)) {
-    for (Field& f : fields_) by_key_[f.key] = &f;
+      : config_(c), reader_(std::move(file)), fields_(config_fields(c)) {
+    for (Field& f : fields_) {
+      by_key_[f.key] = &f;
+      keys_.push_back(f.key);
+    }
   }
 
   void load_table(const toml::table& t, const std::string& prefix) {
@@ -97,15 +95,13 @@ class Loader {
       const std::string key =
           prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
       if (auto it = by_key_.find(key); it != by_key_.end()) {
-        apply(*it->second, node, key, place_of(node, file_));
+        apply(*it->second, node, key, reader_.place(node));
       } else if (const ArrayKey* a = find_array(key)) {
         load_array(*a, node, key);
       } else if (const auto* sub = node.as_table()) {
         load_table(*sub, key);
-      } else if (diagnostics_.has_room()) {  // a suggestion costs a search of every key
-        error(place_of(node, file_), "unknown key '" + key + "'" + suggestion(key));
       } else {
-        error(place_of(node, file_), {});
+        reader_.unknown_key(node, key, "", keys_);
       }
     }
   }
@@ -113,7 +109,8 @@ class Loader {
   /// A controller profile: a TOML file that may set only controller.* keys, applied after the
   /// scenario (so one scenario runs under any controller) and before --set overrides.
   void load_profile(const toml::table& t, const std::string& file) {
-    const std::string scenario_file = std::exchange(file_, file);
+    const std::string scenario_file = reader_.file();
+    reader_.set_file(file);
     for (auto&& [k, node] : t) {
       if (k.str() == "controller") {
         if (const auto* sub = node.as_table()) {
@@ -121,14 +118,14 @@ class Loader {
           continue;
         }
       }
-      error(place_of(node, file_), "a controller profile sets only [controller...] tables, not '" +
-                                       std::string(k.str()) + "'");
+      error(reader_.place(node), "a controller profile sets only [controller...] tables, not '" +
+                                     std::string(k.str()) + "'");
     }
-    file_ = scenario_file;
+    reader_.set_file(scenario_file);
   }
 
   void apply_override(const std::string& text, std::size_t index) {
-    const SourcePlace where{"--set " + std::to_string(index + 1), 1, 1};
+    const bicopter::SourcePlace where{"--set " + std::to_string(index + 1), 1, 1};
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0) {
       error(where, "expected key=value, got '" + text + "'");
@@ -149,7 +146,7 @@ class Loader {
       parsed = toml::table{{"v", value}};  // a bare word is taken as a string
     }
     const toml::node& node = *parsed.get("v");
-    const SourcePlace at{where.file, 1, static_cast<long>(eq + 2)};
+    const bicopter::SourcePlace at{where.file, 1, static_cast<long>(eq + 2)};
     if (auto it = by_key_.find(key); it != by_key_.end()) {
       apply(*it->second, node, key, at);
       return;
@@ -174,36 +171,31 @@ class Loader {
                                     std::to_string(a.size()) + " element(s), numbered from 0)");
       return;
     }
-    error({where.file, 1, 1}, "unknown key '" + key + "'" + suggestion(key));
+    error({where.file, 1, 1}, "unknown key '" + key + "'" + did_you_mean(key, keys_));
   }
 
   void report_issues(const Issues& issues) {
-    for (const Issue& i : issues) {
-      if (rejected_.count(i.key) != 0) continue;  // its value was refused: already reported
-      auto it = origin_.find(i.key);
-      if (it != origin_.end()) {
-        error(it->second, i.key + " " + i.message);
-      } else {
-        error({file_, 1, 1},
-              i.key + " " + i.message + " (value not set in the file: check related keys)");
-      }
-    }
+    Issues remaining;  // of a key whose value was refused, the refusal is already reported
+    for (const Issue& i : issues)
+      if (rejected_.count(i.key) == 0) remaining.push_back(i);
+    sim::report_issues(reader_.diagnostics(), remaining, reader_.places(), reader_.file());
   }
 
-  void error(SourcePlace p, std::string message) {
-    diagnostics_.add(std::move(p), std::move(message));
+  void error(bicopter::SourcePlace p, std::string message) {
+    reader_.error(std::move(p), std::move(message));
   }
-  void throw_if_errors() const { diagnostics_.throw_if_any(); }
-  const std::map<std::string, SourcePlace>& origin() const { return origin_; }
+  void throw_if_errors() const { reader_.throw_if_any(); }
+  const KeyPlaces& origin() const { return reader_.places(); }
 
  private:
-  void apply(const Field& f, const toml::node& n, const std::string& key, const SourcePlace& at) {
+  void apply(const Field& f, const toml::node& n, const std::string& key,
+             const bicopter::SourcePlace& at) {
     const std::string why = f.set(n);
     if (!why.empty()) {
       error(at, key + ": " + why);
       rejected_.insert(key);
     }
-    origin_[key] = at;
+    reader_.record(key, at);
   }
 
   const ArrayKey* find_array(const std::string& key) const {
@@ -216,7 +208,7 @@ class Loader {
   void load_array(const ArrayKey& a, const toml::node& node, const std::string& key) {
     const auto* arr = node.as_array();
     if (arr == nullptr || !arr->is_array_of_tables()) {
-      error(place_of(node, file_), key + ": expected an array of tables ([[" + key + "]])");
+      error(reader_.place(node), key + ": expected an array of tables ([[" + key + "]])");
       return;
     }
     for (const toml::node& element : *arr) {
@@ -224,29 +216,11 @@ class Loader {
       Fields fs = a.element(i);
       const std::string prefix = key + "." + std::to_string(i) + ".";
       for (auto&& [k, v] : *element.as_table()) {
-        const std::string name(k.str());
-        bool known = false;
-        for (Field& f : fs) {
-          if (f.key == name) {
-            apply(f, v, prefix + name, place_of(v, file_));
-            known = true;
-          }
-        }
-        if (!known) error(place_of(v, file_), "unknown key '" + name + "' in [[" + key + "]]");
+        if (!reader_.set(fs, std::string(k.str()), v, "[[" + key + "]]", prefix))
+          rejected_.insert(prefix + std::string(k.str()));
       }
-      origin_[prefix.substr(0, prefix.size() - 1)] = place_of(element, file_);
+      reader_.record(prefix.substr(0, prefix.size() - 1), reader_.place(element));
     }
-  }
-
-  std::string suggestion(const std::string& key) const {
-    const auto dot = key.rfind('.');
-    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
-    for (const Field& f : fields_) {
-      const auto d = f.key.rfind('.');
-      if ((d == std::string::npos ? f.key : f.key.substr(d + 1)) == leaf)
-        return " (did you mean '" + f.key + "'?)";
-    }
-    return "";
   }
 
   static std::string trim(const std::string& s) {
@@ -256,12 +230,11 @@ class Loader {
   }
 
   SimConfig& config_;
-  std::string file_;
+  TomlReader reader_;
   Fields fields_;
+  std::vector<std::string> keys_;
   std::vector<ArrayKey> arrays_ = array_keys(config_);
   std::map<std::string, Field*> by_key_;
-  std::map<std::string, SourcePlace> origin_;
-  DiagnosticList diagnostics_;
   std::set<std::string> rejected_;  // keys whose value had the wrong type
 };
 
@@ -286,6 +259,7 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
   // Range checks run even after type errors, so one pass reports every error in the file.
   loader.report_issues(validate(s.config));
   loader.throw_if_errors();
+  s.places = loader.origin();
   if (s.config.controller.kind == ControllerKind::Tsk) {
     // A relative model path is relative to the file that named it (scenario or profile).
     const auto set_by = loader.origin().find("controller.model");
@@ -294,7 +268,7 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
             ? set_by->second.file
             : s.file;
     s.model_file = resolve_model_path(s.config.controller.model_path, base);
-    s.model = load_tsk_model(s.model_file);
+    s.model = load_tsk_model(s.model_file, &s.model_places);
   }
 }
 
@@ -348,11 +322,10 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c = TskController::create(s.model, issues);
   }
   if (c == nullptr) {
-    std::vector<Diagnostic> d;
-    const std::string file =
-        s.config.controller.kind == ControllerKind::Tsk ? s.model_file : s.file;
-    for (const Issue& i : issues) d.push_back({{file, 1, 1}, i.key + " " + i.message});
-    throw InputError(d);
+    const bool tsk = spec.kind == ControllerKind::Tsk;
+    bicopter::DiagnosticList d;
+    report_issues(d, issues, tsk ? s.model_places : s.places, tsk ? s.model_file : s.file);
+    d.throw_if_any();
   }
   return c;
 }

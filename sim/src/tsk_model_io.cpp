@@ -9,7 +9,6 @@
 #include <iomanip>
 #include <ostream>
 
-#include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
 #include "sim/toml_file.hpp"
 
@@ -17,14 +16,9 @@ namespace sim {
 
 namespace {
 
-SourcePlace at(const toml::node& n, const std::string& file) {
-  return {file, static_cast<long>(n.source().begin.line),
-          static_cast<long>(n.source().begin.column)};
-}
-
 class ModelReader {
  public:
-  explicit ModelReader(std::string file) : file_(std::move(file)) {}
+  explicit ModelReader(std::string file) : r_(std::move(file)) {}
 
   TskModel read(const toml::table& root) {
     TskModel m;
@@ -33,112 +27,110 @@ class ModelReader {
       if (key == "model" && v.is_table()) {
         read_header(*v.as_table(), m);
       } else if (key == "rule" && v.is_array_of_tables()) {
-        for (const toml::node& r : *v.as_array()) m.rules.push_back(read_rule(*r.as_table()));
+        r_.record("rule", r_.place(v));
+        for (const toml::node& rule : *v.as_array())
+          m.rules.push_back(read_rule(*rule.as_table(), m.rules.size()));
       } else {
-        fail(v, "unknown key '" + key + "' (expected [model] and [[rule]])");
+        r_.error(v, "unknown key '" + key + "' (expected [model] and [[rule]])");
       }
     }
-    if (m.rules.empty() && diagnostics_.empty())
-      diagnostics_.push_back({{file_, 1, 1}, "no [[rule]] found"});
-    if (!diagnostics_.empty()) throw InputError(diagnostics_);
+    if (m.rules.empty() && r_.ok()) r_.error({r_.file(), 1, 1}, "no [[rule]] found");
+    r_.throw_if_any();
     return m;
   }
+  const KeyPlaces& places() const { return r_.places(); }
 
  private:
   void read_header(const toml::table& t, TskModel& m) {
-    Fields f = {string_field("name", m.name), string_field("description", m.description),
-                real_field("rate_filter_s", m.rate_filter_s),
-                real_field("integral_limit_deg_s", m.integral_limit_deg_s),
-                real_field("integral_band_deg", m.integral_band_deg)};
+    const Fields f = {string_field("name", m.name), string_field("description", m.description),
+                      real_field("rate_filter_s", m.rate_filter_s),
+                      real_field("integral_limit_deg_s", m.integral_limit_deg_s),
+                      real_field("integral_band_deg", m.integral_band_deg)};
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
       if (key == "input_range_deg") {
+        r_.record("model." + key, r_.place(v));
         read_pair(v, key, m.input_min_deg, m.input_max_deg);
       } else if (key == "fallback_duty_pct") {
+        r_.record("model." + key, r_.place(v));
         read_pair(v, key, m.fallback_duty_pct[0], m.fallback_duty_pct[1]);
       } else {
-        set(f, key, v, "[model]");
+        r_.set(with_pairs(f, {"input_range_deg", "fallback_duty_pct"}), key, v, "[model]",
+               "model.");
       }
     }
   }
 
-  TskRule read_rule(const toml::table& t) {
-    TskRule r;
+  TskRule read_rule(const toml::table& t, std::size_t index) {
+    TskRule rule;
     std::string shape = "triangle";
     std::vector<double> points;
     const toml::node* points_node = nullptr;
-    Fields f = {string_field("name", r.name), string_field("shape", shape)};
+    const std::string path = "rule." + std::to_string(index) + ".";
+    const Fields f = {string_field("name", rule.name), string_field("shape", shape)};
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
       if (key == "points_deg") {
         points_node = &v;
+        r_.record(path + key, r_.place(v));
         const auto* arr = v.as_array();
         if (arr == nullptr) {
-          fail(v, "points_deg: expected an array of numbers");
+          r_.error(v, "points_deg: expected an array of numbers");
           continue;
         }
         for (const toml::node& p : *arr) {
           if (auto d = p.value<double>()) {
             points.push_back(*d);
           } else {
-            fail(p, "points_deg: expected a number");
+            r_.error(p, "points_deg: expected a number");
           }
         }
       } else if (key == "rotor1" || key == "rotor2") {
-        read_consequent(v, key, r.consequent[key == "rotor1" ? 0 : 1]);
+        read_consequent(v, key, rule.consequent[key == "rotor1" ? 0 : 1]);
       } else {
-        set(f, key, v, "[[rule]]");
+        r_.set(with_pairs(f, {"points_deg", "rotor1", "rotor2"}), key, v, "[[rule]]", path);
       }
     }
     const toml::node& where =
         points_node != nullptr ? *points_node : static_cast<const toml::node&>(t);
     std::string why;
-    if (!make_model_term(shape, points, r.term, why)) {
-      fail(why.rfind("unknown shape", 0) == 0 ? static_cast<const toml::node&>(t) : where,
-           "rule '" + r.name + "': " + why);
+    if (!make_model_term(shape, points, rule.term, why)) {
+      r_.error(why.rfind("unknown shape", 0) == 0 ? static_cast<const toml::node&>(t) : where,
+               "rule '" + rule.name + "': " + why);
     }
-    return r;
+    return rule;
   }
 
   void read_consequent(const toml::node& v, const std::string& key, double (&c)[4]) {
     const auto* t = v.as_table();
     if (t == nullptr) {
-      fail(v, key + ": expected a table { offset_pct = ..., error_pct_per_deg = ... }");
+      r_.error(v, key + ": expected a table { offset_pct = ..., error_pct_per_deg = ... }");
       return;
     }
-    Fields f = {real_field("offset_pct", c[0]), real_field("error_pct_per_deg", c[1]),
-                real_field("rate_pct_per_deg_s", c[2]), real_field("integral_pct_per_deg_s", c[3])};
-    for (auto&& [k, x] : *t) set(f, std::string(k.str()), x, key);
+    const Fields f = {real_field("offset_pct", c[0]), real_field("error_pct_per_deg", c[1]),
+                      real_field("rate_pct_per_deg_s", c[2]),
+                      real_field("integral_pct_per_deg_s", c[3])};
+    for (auto&& [k, x] : *t) r_.set(f, std::string(k.str()), x, key);
   }
 
   void read_pair(const toml::node& v, const std::string& key, double& a, double& b) {
     const auto* arr = v.as_array();
     if (arr == nullptr || arr->size() != 2 || !arr->get(0)->value<double>() ||
         !arr->get(1)->value<double>()) {
-      fail(v, key + ": expected two numbers [a, b]");
+      r_.error(v, key + ": expected two numbers [a, b]");
       return;
     }
     a = *arr->get(0)->value<double>();
     b = *arr->get(1)->value<double>();
   }
 
-  void set(Fields& fields, const std::string& key, const toml::node& v, const std::string& where) {
-    for (Field& f : fields) {
-      if (f.key == key) {
-        const std::string why = f.set(v);
-        if (!why.empty()) fail(v, key + ": " + why);
-        return;
-      }
-    }
-    fail(v, "unknown key '" + key + "' in " + where);
+  // The keys read outside `fields`, named so that an unknown key's suggestion can be one of them.
+  static Fields with_pairs(Fields fields, const std::vector<std::string>& others) {
+    for (const std::string& k : others) fields.push_back({k, "", nullptr, nullptr});
+    return fields;
   }
 
-  void fail(const toml::node& n, std::string message) {
-    diagnostics_.push_back({at(n, file_), std::move(message)});
-  }
-
-  std::string file_;
-  std::vector<Diagnostic> diagnostics_;
+  TomlReader r_;
 };
 
 void write_consequent(std::ostream& out, const char* rotor, const double (&c)[4]) {
@@ -148,18 +140,24 @@ void write_consequent(std::ostream& out, const char* rotor, const double (&c)[4]
   out << " }\n";
 }
 
-TskModel read_model(const std::string& name, const std::function<toml::table()>& parse) {
-  return ModelReader(name).read(parse());
+TskModel read_model(const std::string& name, const std::function<toml::table()>& parse,
+                    KeyPlaces* places) {
+  ModelReader reader(name);
+  TskModel m = reader.read(parse());
+  if (places != nullptr) *places = reader.places();
+  return m;
 }
 
 }  // namespace
 
-TskModel load_tsk_model(const std::string& path) {
-  return read_model(path, [&] { return parse_toml_file(path, "TSK model file"); });
+TskModel load_tsk_model(const std::string& path, KeyPlaces* places) {
+  return read_model(
+      path, [&] { return parse_toml_file(path, "TSK model file"); }, places);
 }
 
-TskModel load_tsk_model_text(const std::string& text, const std::string& name) {
-  return read_model(name, [&] { return parse_toml_text(text, name); });
+TskModel load_tsk_model_text(const std::string& text, const std::string& name, KeyPlaces* places) {
+  return read_model(
+      name, [&] { return parse_toml_text(text, name); }, places);
 }
 
 }  // namespace sim

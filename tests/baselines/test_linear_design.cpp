@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bicopter/diagnostic.hpp"
 #include "sim/config.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/lqr_controller.hpp"
 #include "sim/scenario.hpp"
 #include "sim/state_feedback_controller.hpp"
@@ -145,7 +145,7 @@ TEST(LinearDesign, ScenarioLoadingReportsAFailedDesign) {
   try {
     sim::load_scenario_text(text, "bad.toml");
     FAIL() << "expected an InputError";
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("controller.lqr design failed"), std::string::npos)
         << e.what();
   }

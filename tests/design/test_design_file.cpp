@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -14,7 +14,7 @@ namespace {
 std::string first_error(const std::string& text) {
   try {
     design::load_design_text(text, "d.toml");
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     return e.diagnostics().front().format();
   }
   return "";
@@ -80,7 +80,9 @@ TEST(DesignFile, MissingRotorAndUnknownKeys) {
             "d.toml:2:7: error: fit: unknown value \"magic\", expected \"least_squares\" or "
             "\"local\"");
   EXPECT_EQ(first_error("[design]\nslope = 3\n"),
-            "d.toml:2:9: error: unknown key 'slope' in [design]");
+            "d.toml:2:9: error: unknown key 'slope' in [design] (expected one of: name, "
+            "description, fit, grid_step_deg, rate_filter_s, integral_limit_deg_s, "
+            "integral_band_deg, input_range_deg, fallback_duty_pct)");
   EXPECT_EQ(
       first_error("[[term]]\nname = \"A\"\nshape = \"triangle\"\npoints_deg = [1.0, 0.0, 2.0]\n"),
       "d.toml:4:14: error: term 'A': unsorted parameters");

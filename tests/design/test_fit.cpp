@@ -4,8 +4,8 @@
 
 #include <random>
 
+#include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
-#include "sim/diagnostics.hpp"
 
 namespace {
 
@@ -95,7 +95,7 @@ TEST(DesignFit, UncoveredLayoutIsAnInputError) {
   try {
     design::run_design(d);
     FAIL() << "expected InputError";
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_NE(e.diagnostics().front().message.find("no term covers e = -0.5"), std::string::npos)
         << e.diagnostics().front().message;
   }

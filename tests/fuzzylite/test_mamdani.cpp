@@ -86,7 +86,7 @@ TEST(MamdaniFuzzylite, FllExportLoadsAsTheSameController) {
       (v < 2 ? names.input_terms : names.output_terms).push_back(t);
   }
   const auto text = bicopter::interop::write_mamdani_fll(ours, names);
-  ASSERT_TRUE(text) << text.error.str();
+  ASSERT_TRUE(text) << text.error.format();
   std::unique_ptr<fl::Engine> theirs(fl::FllImporter().fromString(*text.value));
   std::string why;
   ASSERT_TRUE(theirs->isReady(&why)) << why;

@@ -39,7 +39,7 @@ TEST_P(FllErrors, Diagnoses) {
   const Case& c = GetParam();
   auto m = read_fll(c.text, "t.fll");
   ASSERT_FALSE(m) << "accepted: " << c.name;
-  const std::string s = m.error.str();
+  const std::string s = m.error.format();
   EXPECT_EQ(s.rfind(std::string("t.fll:") + c.where + ": error: ", 0), 0u) << s;
   EXPECT_NE(s.find(c.message), std::string::npos) << s;
 }
@@ -160,7 +160,7 @@ TEST_P(FisErrors, Diagnoses) {
   const FisCase& c = GetParam();
   auto m = read_fis(c.text, "t.fis");
   ASSERT_FALSE(m) << "accepted: " << c.name;
-  const std::string s = m.error.str();
+  const std::string s = m.error.format();
   EXPECT_EQ(s.rfind(std::string("t.fis:") + c.where + ": error: ", 0), 0u) << s;
   EXPECT_NE(s.find(c.message), std::string::npos) << s;
 }
@@ -209,19 +209,19 @@ INSTANTIATE_TEST_SUITE_P(
 // The OR case with a single condition is accepted (OR of one term is that term).
 TEST(FisErrors, SingleConditionOrIsAccepted) {
   auto m = read_fis(kFis + "1, 1 (1) : 2\n", "t.fis");
-  EXPECT_TRUE(m) << m.error.str();
+  EXPECT_TRUE(m) << m.error.format();
 }
 
 TEST(FldErrors, Diagnoses) {
   auto a = read_fld("x y\n0.5 1\n0.5 zz\n", "t.fld", 2);
   ASSERT_FALSE(a);
-  EXPECT_EQ(a.error.str(), "t.fld:3:5: error: invalid number 'zz'");
+  EXPECT_EQ(a.error.format(), "t.fld:3:5: error: invalid number 'zz'");
   auto b = read_fld("x y\n0.5\n", "t.fld", 2);
   ASSERT_FALSE(b);
-  EXPECT_NE(b.error.str().find("t.fld:2:4: error: row has 1 values"), std::string::npos);
+  EXPECT_NE(b.error.format().find("t.fld:2:4: error: row has 1 values"), std::string::npos);
   auto c = read_fld(std::string("x\n\0\n", 4), "t.fld", 1);
   ASSERT_FALSE(c);
-  EXPECT_NE(c.error.str().find("t.fld:2:1: error: binary data"), std::string::npos);
+  EXPECT_NE(c.error.format().find("t.fld:2:1: error: binary data"), std::string::npos);
 }
 
 }  // namespace

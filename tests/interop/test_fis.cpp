@@ -14,7 +14,7 @@ using namespace bicopter::interop;
 namespace {
 Model read_fis_file(const std::string& path) {
   auto m = read_fis(interop_test::slurp(path), path);
-  EXPECT_TRUE(m) << m.error.str();
+  EXPECT_TRUE(m) << m.error.format();
   return m ? *m.value : Model{};
 }
 const std::string kData = BICOPTER_INTEROP_DATA;
@@ -23,7 +23,7 @@ const std::string kData = BICOPTER_INTEROP_DATA;
 TEST(Fis, ReadsTheRigModelAsTheFllReaderDoes) {
   const Model a = read_fis_file(kData + "/rig.fis");
   auto b = read_fll(interop_test::slurp(kData + "/rig.fll"), "rig.fll");
-  ASSERT_TRUE(b) << b.error.str();
+  ASSERT_TRUE(b) << b.error.format();
   ASSERT_EQ(a.inputs.size(), 2u);
   ASSERT_EQ(a.outputs.size(), 2u);
   // gaussmf [sigma c] -> Gaussian mean sd; gbellmf [a b c] -> Bell c a b; sigmf [a c] -> c a.
@@ -67,9 +67,9 @@ TEST(Fis, RoundTripIsAFixedPointAndLossless) {
         std::string(OCTAVE_FLT_DIR) + "/linear_tip_calculator.fis"}) {
     const Model a = read_fis_file(path);
     auto t1 = write_fis(a);
-    ASSERT_TRUE(t1) << t1.error.str();
+    ASSERT_TRUE(t1) << t1.error.format();
     auto b = read_fis(*t1.value, "w.fis");
-    ASSERT_TRUE(b) << b.error.str() << "\n" << *t1.value;
+    ASSERT_TRUE(b) << b.error.format() << "\n" << *t1.value;
     auto t2 = write_fis(*b.value);
     ASSERT_TRUE(t2);
     EXPECT_EQ(*t1.value, *t2.value) << path;
@@ -81,13 +81,13 @@ TEST(Fis, FllToFisToFllEvaluatesIdentically) {
   auto a = read_fll(interop_test::slurp(kData + "/rig.fll"), "rig.fll");
   ASSERT_TRUE(a);
   auto fis = write_fis(*a.value);
-  ASSERT_TRUE(fis) << fis.error.str();
+  ASSERT_TRUE(fis) << fis.error.format();
   auto b = read_fis(*fis.value, "rig2.fis");
-  ASSERT_TRUE(b) << b.error.str();
+  ASSERT_TRUE(b) << b.error.format();
   auto fll = write_fll(*b.value);
   ASSERT_TRUE(fll);
   auto c = read_fll(*fll.value, "rig3.fll");
-  ASSERT_TRUE(c) << c.error.str();
+  ASSERT_TRUE(c) << c.error.format();
   auto ea = Evaluator::create(*a.value);
   auto ec = Evaluator::create(*c.value);
   ASSERT_TRUE(ea && ec);
@@ -126,9 +126,9 @@ TEST(Fis, FuzzyliteExtensionKeys) {
   n.outputs[0].lock_previous = true;
   n.outputs[0].default_value = 0.25;
   auto text = write_fis(n);
-  ASSERT_TRUE(text) << text.error.str();
+  ASSERT_TRUE(text) << text.error.format();
   auto back = read_fis(*text.value, "x.fis");
-  ASSERT_TRUE(back) << back.error.str();
+  ASSERT_TRUE(back) << back.error.format();
   EXPECT_TRUE(back.value->inputs[0].lock_range);
   EXPECT_TRUE(back.value->outputs[0].lock_range);
   EXPECT_TRUE(back.value->outputs[0].lock_previous);

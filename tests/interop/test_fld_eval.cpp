@@ -17,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(Fld, HeaderCommentsAndBlankLines) {
   auto d = read_fld("# comment\nx y z\n1 2 3\n\n4 5 nan\n-inf 1e3 0\n", "t.fld", 2);
-  ASSERT_TRUE(d) << d.error.str();
+  ASSERT_TRUE(d) << d.error.format();
   EXPECT_EQ(d.value->header, (std::vector<std::string>{"x", "y", "z"}));
   ASSERT_EQ(d.value->rows.size(), 4u);
   EXPECT_TRUE(d.value->rows[1].values.empty());  // the blank line is kept
@@ -58,9 +58,9 @@ RuleBlock: b
 
 TEST(Evaluator, DefaultsLockPreviousAndLockRange) {
   auto m = read_fll(kModel, "t.fll");
-  ASSERT_TRUE(m) << m.error.str();
+  ASSERT_TRUE(m) << m.error.format();
   auto ev = Evaluator::create(*m.value);
-  ASSERT_TRUE(ev) << ev.error.str();
+  ASSERT_TRUE(ev) << ev.error.format();
   Evaluator& e = *ev.value;
   auto y = e.evaluate({0.6});  // no rule fired yet: nan; default 0.9 clamped to 0.5
   EXPECT_TRUE(std::isnan(y[0]));

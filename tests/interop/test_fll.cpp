@@ -57,7 +57,7 @@ RuleBlock: rules
 
 Model read_ok(const std::string& text) {
   auto m = read_fll(text, "t.fll");
-  EXPECT_TRUE(m) << m.error.str();
+  EXPECT_TRUE(m) << m.error.format();
   return m ? *m.value : Model{};
 }
 
@@ -91,7 +91,7 @@ TEST(Fll, ReadsTheReferenceExampleStructure) {
 TEST(Fll, EvaluatesTheReferenceWorkedValues) {
   const Model m = read_ok(kDemo);
   auto ev = Evaluator::create(m);
-  ASSERT_TRUE(ev) << ev.error.str();
+  ASSERT_TRUE(ev) << ev.error.format();
   // error = 4: ZERO 0.6, POS 0.4 x 0.5; u1 = (0.6*0.58 + 0.2*0.72)/0.8, u2 = 0.6*0.5 + 0.2*0.3.
   const auto y = ev.value->evaluate({4.0});
   EXPECT_NEAR(y[0], 0.615, 1e-15);
@@ -106,7 +106,7 @@ TEST(Fll, RoundTripIsLosslessAtFullPrecision) {
   const std::string path = std::string(BICOPTER_INTEROP_DATA) + "/features.fll";
   const Model a = read_ok(interop_test::slurp(path));
   auto text = write_fll(a);
-  ASSERT_TRUE(text) << text.error.str();
+  ASSERT_TRUE(text) << text.error.format();
   const Model b = read_ok(*text.value);
   auto text2 = write_fll(b);
   ASSERT_TRUE(text2);

@@ -57,10 +57,10 @@ TEST(FuzzyliteConformance, EveryTakagiSugenoExampleWithin1e6) {
     auto model = bicopter::interop::read_fll(slurp(fll), fll);
     const auto ex = kExcluded.find(name);
     if (!model) {
-      ASSERT_NE(ex, kExcluded.end()) << name << " rejected unexpectedly: " << model.error.str();
+      ASSERT_NE(ex, kExcluded.end()) << name << " rejected unexpectedly: " << model.error.format();
       EXPECT_NE(model.error.message.find("unsupported feature"), std::string::npos);
-      EXPECT_NE(model.error.message.find(ex->second), std::string::npos) << model.error.str();
-      std::cout << "  EXCLUDED " << name << ": " << model.error.str() << "\n";
+      EXPECT_NE(model.error.message.find(ex->second), std::string::npos) << model.error.format();
+      std::cout << "  EXCLUDED " << name << ": " << model.error.format() << "\n";
       ++excluded;
       continue;
     }

@@ -39,11 +39,11 @@ TEST_P(RefusedInput, IsADiagnosticNotARead) {
   const std::string path = GetParam().make(dir);
   const auto text = read_text_file(path);
   ASSERT_FALSE(text) << GetParam().name;
-  EXPECT_EQ(text.error.str(), path + ": error: cannot open file: " + GetParam().message);
+  EXPECT_EQ(text.error.format(), path + ": error: cannot open file: " + GetParam().message);
   if (fs::path(path).has_extension()) {  // a model: the same refusal
     const auto model = read_model_file(path);
     ASSERT_FALSE(model);
-    EXPECT_EQ(model.error.str(), text.error.str());
+    EXPECT_EQ(model.error.format(), text.error.format());
   }
 }
 
@@ -121,8 +121,8 @@ TEST_P(ByteOrderMarkInModels, IsSkipped) {
   const std::string text = interop_test::slurp(kData + "/" + f.file);
   const auto plain = f.read(text, f.file);
   const auto marked = f.read(kBom + text, f.file);
-  ASSERT_TRUE(plain) << plain.error.str();
-  ASSERT_TRUE(marked) << marked.error.str();
+  ASSERT_TRUE(plain) << plain.error.format();
+  ASSERT_TRUE(marked) << marked.error.format();
   EXPECT_EQ(*f.write(*marked.value).value, *f.write(*plain.value).value);
 }
 
@@ -135,7 +135,7 @@ INSTANTIATE_TEST_SUITE_P(FllAndFis, ByteOrderMarkInModels,
 
 TEST(ByteOrderMark, IsSkippedByTheFldReaderAndIsNoHeader) {
   const auto d = read_fld(kBom + "1 2\n3 4\n", "in.fld", 2);
-  ASSERT_TRUE(d) << d.error.str();
+  ASSERT_TRUE(d) << d.error.format();
   EXPECT_TRUE(d.value->header.empty());  // "\xEF\xBB\xBF1" is not a header word
   ASSERT_EQ(d.value->rows.size(), 2u);
   EXPECT_EQ(d.value->rows[0].values, (std::vector<double>{1, 2}));
@@ -144,10 +144,10 @@ TEST(ByteOrderMark, IsSkippedByTheFldReaderAndIsNoHeader) {
 TEST(ByteOrderMark, ColumnsCountFromAfterIt) {
   const auto m = read_fll(kBom + "Engine: e\nInputVariable: x\n  rnage: 0 1\n", "t.fll");
   ASSERT_FALSE(m);
-  EXPECT_EQ(m.error.str(), "t.fll:3:3: error: unknown key 'rnage' in InputVariable");
+  EXPECT_EQ(m.error.format(), "t.fll:3:3: error: unknown key 'rnage' in InputVariable");
   const auto first = read_fll(kBom + "Engin: e\n", "t.fll");
   ASSERT_FALSE(first);
-  EXPECT_EQ(first.error.str().rfind("t.fll:1:1: error: ", 0), 0u) << first.error.str();
+  EXPECT_EQ(first.error.format().rfind("t.fll:1:1: error: ", 0), 0u) << first.error.format();
 }
 
 }  // namespace

@@ -92,9 +92,9 @@ TEST(OctaveConformance, SugenoExamplesAgreeWithEvalfis) {
     auto m = read_fis(slurp(f.string()), f.string());
     const auto ex = kExcluded.find(name);
     if (!m) {
-      ASSERT_NE(ex, kExcluded.end()) << name << ": " << m.error.str();
-      EXPECT_NE(m.error.message.find(ex->second), std::string::npos) << m.error.str();
-      std::cout << "  EXCLUDED " << name << ": " << m.error.str() << "\n";
+      ASSERT_NE(ex, kExcluded.end()) << name << ": " << m.error.format();
+      EXPECT_NE(m.error.message.find(ex->second), std::string::npos) << m.error.format();
+      std::cout << "  EXCLUDED " << name << ": " << m.error.format() << "\n";
       ++excluded;
       continue;
     }
@@ -143,7 +143,7 @@ TEST(OctaveConformance, SugenoExamplesAgreeWithEvalfis) {
   }
   for (const auto& c : cases) {
     auto ev = Evaluator::create(c.model, 0.0);  // Octave has no firing threshold
-    ASSERT_TRUE(ev) << ev.error.str();
+    ASSERT_TRUE(ev) << ev.error.format();
     std::vector<double> ours;
     for (const auto& p : c.points) {
       for (double y : ev.value->evaluate(p)) ours.push_back(y);

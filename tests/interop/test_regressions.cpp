@@ -24,20 +24,20 @@ TEST(FuzzRegressions, EveryInputIsRejectedCleanlyOrRoundTrips) {
     if (ext == ".fld") {
       auto d = read_fld(text, path, 2);
       if (!d) {
-        EXPECT_GT(d.error.line, 0) << d.error.str();
+        EXPECT_GT(d.error.place.line, 0) << d.error.format();
       }
       continue;
     }
     const bool fll = ext == ".fll";
     auto m = fll ? read_fll(text, path) : read_fis(text, path);
     if (!m) {
-      EXPECT_GT(m.error.line, 0) << m.error.str();
+      EXPECT_GT(m.error.place.line, 0) << m.error.format();
       continue;
     }
     auto w = fll ? write_fll(*m.value) : write_fis(*m.value);
-    ASSERT_TRUE(w) << path << ": read but not written: " << w.error.str();
+    ASSERT_TRUE(w) << path << ": read but not written: " << w.error.format();
     auto again = fll ? read_fll(*w.value, "w") : read_fis(*w.value, "w");
-    ASSERT_TRUE(again) << path << ": " << again.error.str();
+    ASSERT_TRUE(again) << path << ": " << again.error.format();
     auto w2 = fll ? write_fll(*again.value) : write_fis(*again.value);
     ASSERT_TRUE(w2);
     EXPECT_EQ(*w.value, *w2.value) << path;
@@ -50,12 +50,12 @@ TEST(FuzzRegressions, EveryInputIsRejectedCleanlyOrRoundTrips) {
 TEST(FuzzRegressions, LoneCarriageReturn) {
   auto m = read_fll("Engine: a\rb\n", "t.fll");
   ASSERT_FALSE(m);
-  EXPECT_EQ(m.error.str(),
+  EXPECT_EQ(m.error.format(),
             "t.fll:1:10: error: stray carriage return (line breaks are LF or CR LF)");
   auto ok = read_fll("Engine: a\r\nInputVariable: x\r\n", "t.fll");
-  EXPECT_TRUE(ok) << ok.error.str();
+  EXPECT_TRUE(ok) << ok.error.format();
   auto end = read_fll("Engine: a\r", "t.fll");
-  EXPECT_TRUE(end) << end.error.str();
+  EXPECT_TRUE(end) << end.error.format();
 }
 
 // The second: a FIS variable named ")v" was written to FLL, whose rules split parentheses off
@@ -64,14 +64,14 @@ TEST(FuzzRegressions, ParenthesisInName) {
   const std::string path =
       std::string(BICOPTER_INTEROP_DATA) + "/regressions/fis-paren-in-name.fis";
   auto m = read_fis(interop_test::slurp(path), path);
-  ASSERT_TRUE(m) << m.error.str();  // a legal FIS name
+  ASSERT_TRUE(m) << m.error.format();  // a legal FIS name
   auto fll = write_fll(*m.value);
   ASSERT_FALSE(fll);
   EXPECT_EQ(fll.error.message, "cannot write FLL: variable name ')v' is not an FLL name");
   auto r = read_fll("Engine: e\nOutputVariable: (v\n", "t.fll");
   ASSERT_FALSE(r);
   EXPECT_EQ(
-      r.error.str(),
+      r.error.format(),
       "t.fll:2:17: error: variable name '(v' contains a parenthesis (rules could not name it)");
 }
 
@@ -81,12 +81,12 @@ TEST(FuzzRegressions, TrailingSpacesInFreeText) {
   const std::string path =
       std::string(BICOPTER_INTEROP_DATA) + "/regressions/fis-trailing-space-in-name.fis";
   auto m = read_fis(interop_test::slurp(path), path);
-  ASSERT_TRUE(m) << m.error.str();
+  ASSERT_TRUE(m) << m.error.format();
   m.value->description = "   ";
   auto a = write_fll(*m.value);
-  ASSERT_TRUE(a) << a.error.str();
+  ASSERT_TRUE(a) << a.error.format();
   auto back = read_fll(*a.value, "a.fll");
-  ASSERT_TRUE(back) << back.error.str();
+  ASSERT_TRUE(back) << back.error.format();
   auto b = write_fll(*back.value);
   ASSERT_TRUE(b);
   EXPECT_EQ(*a.value, *b.value);

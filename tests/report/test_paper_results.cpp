@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/report/paper_results.hpp"
 #include "bicopter/report/suite.hpp"
-#include "sim/diagnostics.hpp"
 
 namespace {
 
@@ -42,7 +42,7 @@ std::string first_error(const std::string& text) {
   std::ofstream(path) << text;
   try {
     bicopter::load_paper_results(path);
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     return e.diagnostics().front().format().substr(path.size());
   }
   return "no error";

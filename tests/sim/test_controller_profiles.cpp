@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -59,7 +59,7 @@ TEST_F(Profiles, NonControllerKeysAreRejectedWithTheirPlace) {
   try {
     sim::load_scenario(path("scenario.toml"), {}, {bad});
     FAIL() << "expected InputError";
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               bad +
                   ":4:1: error: a controller profile sets only [controller...] tables, not "
@@ -72,14 +72,14 @@ TEST_F(Profiles, UnknownControllerKeyAndMissingFile) {
   try {
     sim::load_scenario(path("scenario.toml"), {}, {bad});
     FAIL() << "expected InputError";
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               bad + ":2:6: error: unknown key 'controller.pid.kp'");
   }
   try {
     sim::load_scenario(path("scenario.toml"), {}, {path("missing.toml")});
     FAIL() << "expected InputError";
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               path("missing.toml") +
                   ":1:1: error: cannot open controller profile: No such file or directory");

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -23,8 +23,8 @@ std::vector<std::string> errors(const std::string& text,
   std::vector<std::string> out;
   try {
     sim::load_scenario_text(text, "s.toml", overrides);
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& d : e.diagnostics()) out.push_back(d.format());
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics()) out.push_back(d.format());
   }
   return out;
 }
@@ -51,7 +51,7 @@ TEST(ScenarioErrorsAtOnce, AreCappedWithACountOfTheRest) {
   const int n = 20000;
   for (int i = 0; i < n; ++i) text += "unknown_" + std::to_string(i) + " = 1\n";
   const auto e = errors(text);
-  ASSERT_EQ(e.size(), sim::kMaxDiagnostics + 1);
+  ASSERT_EQ(e.size(), bicopter::kMaxDiagnostics + 1);
   EXPECT_EQ(e[0], "s.toml:4:13: error: unknown key 'plant.unknown_0'");
   // The summary points at the first error it leaves out (keys are read in sorted order).
   const std::string summary =
@@ -61,14 +61,14 @@ TEST(ScenarioErrorsAtOnce, AreCappedWithACountOfTheRest) {
 }
 
 TEST(InputErrorCap, AppliesToEveryReader) {
-  std::vector<sim::Diagnostic> d;
+  std::vector<bicopter::Diagnostic> d;
   for (long i = 1; i <= 250; ++i) d.push_back({{"f.toml", i, 1}, "bad"});
-  const sim::InputError e(d);
+  const bicopter::InputError e(d);
   ASSERT_EQ(e.diagnostics().size(), 101u);
   EXPECT_EQ(e.diagnostics().back().format(),
             "f.toml:101:1: error: 150 more errors not shown (the first 100 are)");
   d.resize(101);  // one more than the cap: shown, not summarised
-  EXPECT_EQ(sim::InputError(d).diagnostics().back().format(), "f.toml:101:1: error: bad");
+  EXPECT_EQ(bicopter::InputError(d).diagnostics().back().format(), "f.toml:101:1: error: bad");
 }
 
 TEST(SetOverride, RejectsTextAfterALineBreak) {
@@ -84,7 +84,7 @@ TEST(SetOverride, RejectsTextAfterALineBreak) {
 std::string load_error(const std::string& path) {
   try {
     sim::load_scenario(path);
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     return e.diagnostics().front().format();
   }
   return "";

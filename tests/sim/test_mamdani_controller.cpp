@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/mamdani_controller.hpp"
 #include "sim/scenario.hpp"
 #include "sim/units.hpp"
@@ -117,7 +117,7 @@ TEST(MamdaniController, ScenarioKeysReachTheController) {
         "output_range_us = -5\n",
         "s.toml");
     ADD_FAILURE() << "no error";
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               "s.toml:4:19: error: controller.mamdani.output_range_us must be in [0.01, 1000] "
               "µs, got -5");

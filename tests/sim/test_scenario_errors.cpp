@@ -2,7 +2,7 @@
 // malformed TOML), and --set overrides.
 #include <gtest/gtest.h>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 #include "sim/units.hpp"
 
@@ -11,7 +11,7 @@ namespace {
 std::string first_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
     sim::load_scenario_text(text, "s.toml", overrides);
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     return e.diagnostics().front().format();
   }
   return "";
@@ -53,7 +53,8 @@ TEST(ScenarioErrors, MalformedToml) {
 
 TEST(ScenarioErrors, BadArrayElementKey) {
   EXPECT_EQ(first_error(std::string(kPid) + "[[trajectory.move]]\ntarget = 10\n"),
-            "s.toml:4:10: error: unknown key 'target' in [[trajectory.move]]");
+            "s.toml:4:10: error: unknown key 'target' in [[trajectory.move]] (expected one of: "
+            "start_s, target_deg, duration_s, shape)");
 }
 
 TEST(ScenarioErrors, OverrideErrorsNameTheSetArgument) {
@@ -92,7 +93,7 @@ TEST(TskModelErrors, BadShapeAndUnknownKey) {
     sim::load_tsk_model_text(
         "[model]\nname = \"x\"\n[[rule]]\nshape = \"triangle\"\npoints_deg = [1, 0]\n", "m.toml");
     FAIL();
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     EXPECT_EQ(e.diagnostics().front().format(),
               "m.toml:5:14: error: rule '': shape triangle needs 3 points_deg");
   }
@@ -101,8 +102,10 @@ TEST(TskModelErrors, BadShapeAndUnknownKey) {
         "[[rule]]\nshape = \"triangle\"\npoints_deg = [-1, 0, 1]\nrotor1 = { gain = 2 }\n",
         "m.toml");
     FAIL();
-  } catch (const sim::InputError& e) {
-    EXPECT_EQ(e.diagnostics().front().format(), "m.toml:4:19: error: unknown key 'gain' in rotor1");
+  } catch (const bicopter::InputError& e) {
+    EXPECT_EQ(e.diagnostics().front().format(),
+              "m.toml:4:19: error: unknown key 'gain' in rotor1 (expected one of: offset_pct, "
+              "error_pct_per_deg, rate_pct_per_deg_s, integral_pct_per_deg_s)");
   }
 }
 

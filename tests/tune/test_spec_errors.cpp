@@ -53,9 +53,9 @@ class SpecErrors : public ::testing::Test {
     std::ofstream(path) << text;
     try {
       (void)tune::load_spec(path);
-    } catch (const sim::InputError& e) {
+    } catch (const bicopter::InputError& e) {
       std::string s;
-      for (const sim::Diagnostic& d : e.diagnostics()) s += d.format() + "\n";
+      for (const bicopter::Diagnostic& d : e.diagnostics()) s += d.format() + "\n";
       return s;
     }
     return "";

@@ -111,7 +111,7 @@ Evaluation Evaluator::run(const std::string& profile,
         j.controller = prototype->clone();
         jobs.push_back(std::move(j));
       }
-    } catch (const sim::InputError& err) {
+    } catch (const bicopter::InputError& err) {
       out.failure = err.diagnostics().front().format();
     }
   }

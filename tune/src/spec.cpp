@@ -46,8 +46,7 @@ const std::vector<std::string>& metric_names() {
 
 namespace {
 
-using sim::Diagnostic;
-using sim::SourcePlace;
+using bicopter::SourcePlace;
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -55,47 +54,24 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-// Typed reads from one TOML table, remembering which keys were read so the rest are reported.
-class Reader {
+// Typed reads from the spec's tables by key, on the simulator's TOML layer.
+class Reader : public sim::TomlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  using TomlReader::TomlReader;
 
-  SourcePlace place(const toml::node& n) const {
-    const toml::source_region& r = n.source();
-    return {file_, static_cast<long>(r.begin.line), static_cast<long>(r.begin.column)};
-  }
-  void error(const SourcePlace& p, std::string message) {
-    diagnostics_.push_back({p, std::move(message)});
-  }
-  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
-  const std::string& file() const { return file_; }
-
-  // Calls `read` for each key of `t` that is in `known`; reports the others.
-  void keys(const toml::table& t, const std::string& where, const std::set<std::string>& known) {
+  // Reports each key of `t` that is not in `known`.
+  void keys(const toml::table& t, const std::string& where, const std::vector<std::string>& known) {
     for (auto&& [k, node] : t) {
-      if (known.count(std::string(k.str())) == 0) {
-        error(place(node), "unknown key '" + std::string(k.str()) + "' in " + where +
-                               " (expected one of: " + join({known.begin(), known.end()}) + ")");
-      }
+      if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end())
+        unknown_key(node, std::string(k.str()), where, known);
     }
   }
 
   bool real(const toml::table& t, const char* key, double& out, const std::string& where) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return false;
-    if (const auto* f = n->as_floating_point()) {
-      out = f->get();
-    } else if (const auto* i = n->as_integer()) {
-      out = static_cast<double>(i->get());
-    } else {
-      error(place(*n), where + "." + key + ": expected a number");
-      return false;
-    }
-    if (!std::isfinite(out)) {
-      error(place(*n), where + "." + key + ": must be finite");
-      return false;
-    }
-    return true;
+    if (!get(t, sim::real_field(key, out), where + ".")) return false;
+    if (std::isfinite(out)) return true;
+    error(*t.get(key), where + "." + key + ": must be finite");
+    return false;
   }
   bool integer(const toml::table& t, const char* key, long long& out, const std::string& where) {
     const toml::node* n = t.get(key);
@@ -104,28 +80,14 @@ class Reader {
       out = i->get();
       return true;
     }
-    error(place(*n), where + "." + key + ": expected an integer");
+    error(*n, where + "." + key + ": expected an integer");
     return false;
   }
   bool string(const toml::table& t, const char* key, std::string& out, const std::string& where) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return false;
-    if (const auto* s = n->as_string()) {
-      out = s->get();
-      return true;
-    }
-    error(place(*n), where + "." + key + ": expected a string");
-    return false;
+    return get(t, sim::string_field(key, out), where + ".");
   }
   bool boolean(const toml::table& t, const char* key, bool& out, const std::string& where) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return false;
-    if (const auto* b = n->as_boolean()) {
-      out = b->get();
-      return true;
-    }
-    error(place(*n), where + "." + key + ": expected true or false");
-    return false;
+    return get(t, sim::boolean_field(key, out), where + ".");
   }
   SourcePlace place_of(const toml::table& t, const char* key) const {
     const toml::node* n = t.get(key);
@@ -146,10 +108,6 @@ class Reader {
     for (const toml::node& e : *arr)
       fn(*e.as_table(), std::string(key) + "." + std::to_string(i++));
   }
-
- private:
-  std::string file_;
-  std::vector<Diagnostic> diagnostics_;
 };
 
 std::string relative_to(const std::string& spec_file, const std::string& path) {
@@ -296,8 +254,7 @@ void read_parameters(Reader& r, const toml::table& root, Spec& s) {
     }
     if (ok) s.parameters.push_back(p);
   });
-  if (s.parameters.empty() && r.diagnostics().empty())
-    r.error({r.file(), 1, 1}, "no [[parameter]] to tune");
+  if (s.parameters.empty() && r.ok()) r.error({r.file(), 1, 1}, "no [[parameter]] to tune");
 }
 
 void read_scenarios(Reader& r, const toml::table& root, Spec& s) {
@@ -408,7 +365,7 @@ void check_against_scenarios(Reader& r, Spec& s) {
       try {
         (void)sim::load_scenario(s.scenarios.front().path, {override_for(p.key, bound)},
                                  {s.start_profile});
-      } catch (const sim::InputError& e) {
+      } catch (const bicopter::InputError& e) {
         r.error(p.place, p.key + ": the simulator rejects the bound " + std::to_string(bound) +
                              ": " + e.diagnostics().front().message);
       }
@@ -428,12 +385,12 @@ Spec load_spec(const std::string& path, const std::string& start_override) {
   read_parameters(r, root, s);
   read_scenarios(r, root, s);
   read_cost(r, root, s);
-  if (!r.diagnostics().empty()) throw sim::InputError(r.diagnostics());
+  r.throw_if_any();
   // Scenario names are needed to check the constraints' references.
   Reader late(path);
   check_against_scenarios(late, s);
   read_constraints(late, root, s);
-  if (!late.diagnostics().empty()) throw sim::InputError(late.diagnostics());
+  late.throw_if_any();
   return s;
 }
 

@@ -16,7 +16,7 @@
 #include "baud_option.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "core/params.hpp"
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "station/event_stream.hpp"
 #include "station/request_guard.hpp"
 #include "station/rig_link.hpp"
@@ -59,7 +59,7 @@ struct Run {
 // A run is a directory holding trace.csv, or a CSV file (a recording, a trace).
 std::vector<Run> find_runs(const std::vector<std::string>& args) {
   std::vector<Run> runs;
-  std::vector<sim::Diagnostic> problems;
+  std::vector<bicopter::Diagnostic> problems;
   for (const std::string& a : args) {
     std::error_code ec;
     const fs::path p = fs::is_directory(a, ec) ? fs::path(a) / "trace.csv" : fs::path(a);
@@ -71,7 +71,7 @@ std::vector<Run> find_runs(const std::vector<std::string>& args) {
     }
     runs.push_back({a, p});
   }
-  if (!problems.empty()) throw sim::InputError(problems);
+  if (!problems.empty()) throw bicopter::InputError(problems);
   return runs;
 }
 
@@ -337,7 +337,7 @@ int station_command(const StationOptions& o) {
   int status = said([&] {
     std::error_code ec;
     if (!fs::is_directory(o.record_dir, ec))
-      throw sim::InputError({{{o.record_dir, 1, 1}, "the recording directory is not a directory"}});
+      throw bicopter::InputError({{{o.record_dir, 1, 1}, "the recording directory is not a directory"}});
     station = std::make_unique<Station>(o, find_runs(o.runs));
     station->open_rig();
   });

@@ -57,11 +57,11 @@ struct DesignResult {
   CurveGap least_squares_gap[2];
 };
 
-/// Reads a design file (format in docs/design.md). Throws sim::InputError (file:line:col).
+/// Reads a design file (format in docs/design.md). Throws bicopter::InputError (file:line:col).
 Design load_design(const std::string& path);
 Design load_design_text(const std::string& text, const std::string& name);
 
-/// Computes both fits and returns the chosen one. Throws sim::InputError when the layout
+/// Computes both fits and returns the chosen one. Throws bicopter::InputError when the layout
 /// leaves part of the input range uncovered (no rule would fire there).
 DesignResult run_design(const Design& d);
 

@@ -20,6 +20,7 @@
 #include "sim/config.hpp"
 #include "sim/controller.hpp"
 #include "sim/fields.hpp"
+#include "sim/toml_file.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace sim {
@@ -32,6 +33,8 @@ struct Scenario {
   std::string file;        ///< the scenario file as given
   std::string model_file;  ///< resolved TSK model path ("" for other controllers)
   TskModel model;          ///< loaded when the controller is TSK
+  KeyPlaces places;        ///< where each scenario key was set (file, profile or --set)
+  KeyPlaces model_places;  ///< where each model key was set ("model.rate_filter_s")
 };
 
 /// Loads, applies controller profiles (TOML files setting only [controller...] tables, e.g.
@@ -44,15 +47,18 @@ Scenario load_scenario_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& overrides = {},
                             const std::vector<std::string>& profiles = {});
 
-/// The controller a scenario asks for, configured and validated (throws InputError).
+/// The controller a scenario asks for, configured and validated. Throws InputError, each issue
+/// at the place its key was set.
 std::unique_ptr<Controller> make_controller(const Scenario& s);
 
 /// The resolved configuration as JSON (every key, edge units), for manifest.json.
 nlohmann::json resolved_config(const SimConfig& c);
 
-/// Loads a TSK model file (see models/initial_tsk.toml). Throws InputError.
-TskModel load_tsk_model(const std::string& path);
-TskModel load_tsk_model_text(const std::string& text, const std::string& name);
+/// Loads a TSK model file (see models/initial_tsk.toml); `places` gets where each key was set
+/// ("model.rate_filter_s", "rule.0.points_deg"). Throws InputError.
+TskModel load_tsk_model(const std::string& path, KeyPlaces* places = nullptr);
+TskModel load_tsk_model_text(const std::string& text, const std::string& name,
+                             KeyPlaces* places = nullptr);
 /// Writes a model in the same format (12 significant digits), loadable by load_tsk_model.
 void write_tsk_model(const TskModel& m, std::ostream& out);
 /// A model file's term from its shape name ("left_shoulder", "triangle", "trapezoid",

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 
 namespace tune {
 
@@ -24,14 +24,14 @@ struct Parameter {
   double upper = 0.0;
   bool log = false;    ///< searched on a log scale (lower > 0)
   double start = 0.0;  ///< from the start profile (resolved over the first scenario)
-  sim::SourcePlace place;
+  bicopter::SourcePlace place;
 };
 
 struct ScenarioRef {
   std::string path;     ///< as resolved against the spec file
   std::string name;     ///< the scenario's `name`
   double weight = 1.0;  ///< 0: used by constraints only
-  sim::SourcePlace place;
+  bicopter::SourcePlace place;
 };
 
 enum class Signal { Truth, Estimate };
@@ -42,7 +42,7 @@ struct CostTerm {
   double weight = 1.0;
   double above = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no threshold
   double if_nan = 1000.0;
-  sim::SourcePlace place;
+  bicopter::SourcePlace place;
 };
 
 /// metric ≤ max (or ≥ min) in the named scenarios (all when empty); a violation v adds
@@ -54,7 +54,7 @@ struct Constraint {
   double min = std::numeric_limits<double>::quiet_NaN();
   double penalty = 100.0;
   double if_nan = 1000.0;
-  sim::SourcePlace place;
+  bicopter::SourcePlace place;
 };
 
 struct Spec {
@@ -77,7 +77,7 @@ struct Spec {
 };
 
 /// Loads and checks a spec; `start_override` (non-empty) replaces its start profile.
-/// Throws sim::InputError.
+/// Throws bicopter::InputError.
 Spec load_spec(const std::string& path, const std::string& start_override = "");
 
 /// The local and global algorithms accepted in a spec (all derivative-free, bound-constrained).

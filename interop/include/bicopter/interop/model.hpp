@@ -14,16 +14,9 @@
 #include <string>
 #include <vector>
 
-namespace bicopter::interop {
+#include "bicopter/diagnostic.hpp"  // bicopter::Diagnostic, the readers' error type
 
-/// "file:line:col: error: message". line/column are 1-based; 0 means "not known".
-struct Diagnostic {
-  std::string file;
-  int line = 0;
-  int column = 0;
-  std::string message;
-  std::string str() const;
-};
+namespace bicopter::interop {
 
 /// A value or the first error that prevented it.
 template <typename T>

@@ -39,7 +39,7 @@ struct PaperResults {
   const PaperValue* find(const std::string& experiment, const std::string& metric) const;
 };
 
-/// Throws sim::InputError (file:line:col) on a missing file, bad TOML, an unknown key or a
+/// Throws bicopter::InputError (file:line:col) on a missing file, bad TOML, an unknown key or a
 /// missing target.
 PaperResults load_paper_results(const std::string& path);
 

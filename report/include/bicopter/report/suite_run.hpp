@@ -43,7 +43,7 @@ struct LoadedController {
 };
 
 /// Loads `root`/scenarios/<id>.toml for each experiment with `profile` and then `overrides`
-/// applied. Throws sim::InputError.
+/// applied. Throws bicopter::InputError.
 LoadedController load_controller(const std::string& profile, const std::string& root,
                                  const std::vector<ExperimentSpec>& experiments,
                                  const std::vector<std::string>& overrides = {});

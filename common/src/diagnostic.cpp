@@ -1,12 +1,16 @@
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 
 #include <utility>
 
-namespace sim {
+namespace bicopter {
 
 std::string Diagnostic::format() const {
-  return place.file + ":" + std::to_string(place.line) + ":" + std::to_string(place.column) +
-         ": error: " + message;
+  std::string s = place.file.empty() ? std::string("<input>") : place.file;
+  if (place.line > 0) {
+    s += ":" + std::to_string(place.line);
+    if (place.column > 0) s += ":" + std::to_string(place.column);
+  }
+  return s + ": error: " + message;
 }
 
 namespace {
@@ -52,4 +56,4 @@ std::vector<Diagnostic> DiagnosticList::all() const {
   return d;
 }
 
-}  // namespace sim
+}  // namespace bicopter

@@ -1,17 +1,21 @@
-// sim/diagnostics.hpp — bad input reported as `file:line:col: error: ...` (exit code 2).
-#ifndef SIM_DIAGNOSTICS_HPP
-#define SIM_DIAGNOSTICS_HPP
+// bicopter/diagnostic.hpp — bad input reported as `file:line:col: error: message`, the one
+// diagnostic type of every reader (scenarios, profiles, models, designs, tuning specs, paper
+// results, FLL, FIS, FLD). Commands print each one on stderr and exit with code 2.
+#ifndef BICOPTER_DIAGNOSTIC_HPP
+#define BICOPTER_DIAGNOSTIC_HPP
 
 #include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace sim {
+namespace bicopter {
 
 /// At most this many diagnostics are reported for one input; the rest are counted.
 inline constexpr std::size_t kMaxDiagnostics = 100;
 
+/// Where an input error is: a file (or "--set N" for a command-line override), 1-based line and
+/// column. A line or column of 0 means "not known" and is left out of the message.
 struct SourcePlace {
   std::string file;
   long line = 1;
@@ -21,10 +25,11 @@ struct SourcePlace {
 struct Diagnostic {
   SourcePlace place;
   std::string message;
-  std::string format() const;  ///< "file:line:col: error: message"
+  /// "file:line:col: error: message" ("<input>" for an unnamed input).
+  std::string format() const;
 };
 
-/// Thrown by the loaders when the user's input is wrong (never for internal faults). Of more
+/// Thrown by the readers when the user's input is wrong (never for internal faults). Of more
 /// than kMaxDiagnostics diagnostics the first kMaxDiagnostics are kept, followed by one at the
 /// first left-out place: "N more errors not shown".
 class InputError : public std::runtime_error {
@@ -57,6 +62,6 @@ class DiagnosticList {
   SourcePlace first_omitted_;
 };
 
-}  // namespace sim
+}  // namespace bicopter
 
-#endif  // SIM_DIAGNOSTICS_HPP
+#endif  // BICOPTER_DIAGNOSTIC_HPP
