@@ -95,10 +95,9 @@ int run(const DesignOptions& o) {
     if (!o.firmware_header.empty()) header = firmware_text(o, r);
     sim::Issues issues;
     if (sim::TskController::create(r.model, issues) == nullptr) {
-      std::vector<bicopter::Diagnostic> diags;
-      for (const sim::Issue& i : issues)
-        diags.push_back({{o.design_file, 1, 1}, i.key + " " + i.message});
-      throw bicopter::InputError(diags);
+      bicopter::DiagnosticList diags;
+      sim::report_issues(diags, issues, d.places, o.design_file);
+      diags.throw_if_any();
     }
   } catch (const bicopter::InputError& e) {
     for (const bicopter::Diagnostic& diag : e.diagnostics())

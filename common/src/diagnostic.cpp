@@ -1,5 +1,6 @@
 #include "bicopter/diagnostic.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace bicopter {
@@ -20,7 +21,26 @@ Diagnostic more_errors(std::size_t n, SourcePlace at) {
                              " not shown (the first " + std::to_string(kMaxDiagnostics) + " are)"};
 }
 
+// A reader meets keys in its own order (toml++ tables iterate by name): report them the way
+// the user reads the file, by line and column, files in the order they first appear.
+void in_file_order(std::vector<Diagnostic>& d) {
+  std::vector<std::string> files;
+  auto rank = [&files](const std::string& f) {
+    return static_cast<std::size_t>(std::find(files.begin(), files.end(), f) - files.begin());
+  };
+  for (const Diagnostic& x : d)
+    if (rank(x.place.file) == files.size()) files.push_back(x.place.file);
+  std::stable_sort(d.begin(), d.end(), [&rank](const Diagnostic& a, const Diagnostic& b) {
+    const std::size_t fa = rank(a.place.file);
+    const std::size_t fb = rank(b.place.file);
+    if (fa != fb) return fa < fb;
+    if (a.place.line != b.place.line) return a.place.line < b.place.line;
+    return a.place.column < b.place.column;
+  });
+}
+
 std::vector<Diagnostic> capped(std::vector<Diagnostic> d) {
+  in_file_order(d);
   if (d.size() <= kMaxDiagnostics + 1) return d;  // a summary line would replace just one
   const std::size_t more = d.size() - kMaxDiagnostics;
   const SourcePlace at = d[kMaxDiagnostics].place;
@@ -52,8 +72,13 @@ void DiagnosticList::add(SourcePlace place, std::string message) {
 
 std::vector<Diagnostic> DiagnosticList::all() const {
   std::vector<Diagnostic> d = kept_;
+  in_file_order(d);
   if (omitted_ > 0) d.push_back(more_errors(omitted_, first_omitted_));
   return d;
+}
+
+void DiagnosticList::throw_if_any() const {
+  if (!empty()) throw InputError(all(), 0);
 }
 
 }  // namespace bicopter

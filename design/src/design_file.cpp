@@ -30,6 +30,7 @@ class DesignReader {
       if (key == "design" && v.is_table()) {
         read_header(*v.as_table());
       } else if (key == "term" && v.is_array_of_tables()) {
+        r_.record("rule", r_.place(v));
         for (const toml::node& t : *v.as_array()) read_term(*t.as_table());
       } else if ((key == "rotor1" || key == "rotor2") && v.is_table()) {
         const int j = key == "rotor1" ? 0 : 1;
@@ -44,6 +45,7 @@ class DesignReader {
       if (!seen[j]) fail(root, std::string("missing [rotor") + char('1' + j) + "] with its curve");
     }
     r_.throw_if_any();
+    d_.places = r_.places();
     return d_;
   }
 
@@ -73,6 +75,7 @@ class DesignReader {
         if (key == "fit") fit_node = &v;
         set(f, key, v, "[design]");
       }
+      r_.record("model." + key, r_.place(v));  // the key of the model it designs
     }
     if (fit == "local") {
       d_.fit = FitMethod::Local;
@@ -97,6 +100,7 @@ class DesignReader {
       const std::string key(k.str());
       if (key == "points_deg") {
         where = &v;
+        r_.record("rule." + std::to_string(d_.header.rules.size()) + ".points_deg", r_.place(v));
         points = numbers(v, key);
       } else {
         set(f, key, v, "[[term]]");

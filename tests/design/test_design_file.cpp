@@ -4,6 +4,8 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
@@ -11,13 +13,15 @@
 
 namespace {
 
-std::string first_error(const std::string& text) {
+// Every diagnostic, one per line, in file order.
+std::string errors(const std::string& text) {
+  std::string s;
   try {
     design::load_design_text(text, "d.toml");
   } catch (const bicopter::InputError& e) {
-    return e.diagnostics().front().format();
+    for (const bicopter::Diagnostic& d : e.diagnostics()) s += d.format() + "\n";
   }
-  return "";
+  return s;
 }
 
 const char* kTerms =
@@ -68,26 +72,90 @@ TEST(DesignFile, ModelRoundTripsThroughTheWriter) {
 }
 
 TEST(DesignFile, CurveMustIncrease) {
-  EXPECT_EQ(first_error(std::string(kTerms) + "[rotor1]\ncurve = [[0.0, 1.0], [0.0, 2.0]]\n" +
-                        "[rotor2]\ncurve = [[0.0, 1.0], [1.0, 2.0]]\n"),
-            "d.toml:10:22: error: curve: error_deg must increase strictly from point to point");
+  EXPECT_EQ(errors(std::string(kTerms) + "[rotor1]\ncurve = [[0.0, 1.0], [0.0, 2.0]]\n" +
+                   "[rotor2]\ncurve = [[0.0, 1.0], [1.0, 2.0]]\n"),
+            "d.toml:10:22: error: curve: error_deg must increase strictly from point to point\n");
 }
 
 TEST(DesignFile, MissingRotorAndUnknownKeys) {
-  EXPECT_EQ(first_error(std::string(kTerms) + "[rotor1]\ncurve = [[0.0, 1.0], [1.0, 2.0]]\n"),
-            "d.toml:1:1: error: missing [rotor2] with its curve");
-  EXPECT_EQ(first_error("[design]\nfit = \"magic\"\n" + std::string(kTerms)),
-            "d.toml:2:7: error: fit: unknown value \"magic\", expected \"least_squares\" or "
-            "\"local\"");
-  EXPECT_EQ(first_error("[design]\nslope = 3\n"),
-            "d.toml:2:9: error: unknown key 'slope' in [design] (expected one of: name, "
-            "description, fit, grid_step_deg, rate_filter_s, integral_limit_deg_s, "
-            "integral_band_deg, input_range_deg, fallback_duty_pct)");
-  EXPECT_EQ(
-      first_error("[[term]]\nname = \"A\"\nshape = \"triangle\"\npoints_deg = [1.0, 0.0, 2.0]\n"),
-      "d.toml:4:14: error: term 'A': unsorted parameters");
+  const std::string no_rotors =
+      "d.toml:1:1: error: missing [rotor1] with its curve\n"
+      "d.toml:1:1: error: missing [rotor2] with its curve\n";
+  EXPECT_EQ(errors(std::string(kTerms) + "[rotor1]\ncurve = [[0.0, 1.0], [1.0, 2.0]]\n"),
+            "d.toml:1:1: error: missing [rotor2] with its curve\n");
+  EXPECT_EQ(errors("[design]\nfit = \"magic\"\n" + std::string(kTerms)),
+            no_rotors +
+                "d.toml:2:7: error: fit: unknown value \"magic\", expected \"least_squares\" or "
+                "\"local\"\n");
+  EXPECT_EQ(errors("[design]\nslope = 3\n"),
+            "d.toml:1:1: error: a design needs at least two [[term]]\n" + no_rotors +
+                "d.toml:2:9: error: unknown key 'slope' in [design] (expected one of: name, "
+                "description, fit, grid_step_deg, rate_filter_s, integral_limit_deg_s, "
+                "integral_band_deg, input_range_deg, fallback_duty_pct)\n");
+  EXPECT_EQ(errors("[[term]]\nname = \"A\"\nshape = \"triangle\"\npoints_deg = [1.0, 0.0, 2.0]\n"),
+            "d.toml:1:1: error: a design needs at least two [[term]]\n" + no_rotors +
+                "d.toml:4:14: error: term 'A': unsorted parameters\n");
 }
 
-TEST(DesignFile, MalformedToml) { EXPECT_EQ(first_error("[design\n").rfind("d.toml:1:", 0), 0U); }
+// Every error of a design file at once, with suggestions; and the controller's refusal of the
+// designed model at the design file's key.
+struct Case {
+  const char* name;
+  std::string text;
+  std::vector<std::string> errors;  // "file:line:col: error: message"
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class DesignErrors : public ::testing::TestWithParam<Case> {};
+
+TEST_P(DesignErrors, ReportsEveryErrorAtItsPlace) {
+  std::vector<std::string> got;
+  try {
+    design::load_design_text(GetParam().text, "d.toml");
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics()) got.push_back(d.format());
+  }
+  EXPECT_EQ(got, GetParam().errors);
+}
+
+const std::string kRotors =
+    "[rotor1]\ncurve = [[0.0, 1.0], [1.0, 2.0]]\n[rotor2]\ncurve = [[0.0, 1.0], [1.0, 2.0]]\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    All, DesignErrors,
+    ::testing::Values(
+        Case{"header_typo",
+             "[design]\ngrid_stp_deg = 0.1\n" + std::string(kTerms) + kRotors,
+             {"d.toml:2:16: error: unknown key 'grid_stp_deg' in [design] (did you mean "
+              "'grid_step_deg'?)"}},
+        Case{"rotor_typo",
+             std::string(kTerms) + kRotors + "rate_pct_per_deg = 0.1\n",
+             {"d.toml:13:20: error: unknown key 'rate_pct_per_deg' in [rotor2] (did you mean "
+              "'rate_pct_per_deg_s'?)"}},
+        Case{
+            "several_at_once",
+            "[design]\nname = 1\n" + std::string(kTerms) +
+                "[rotor1]\ncurve = [[0.0, 1.0], [0.0, 2.0]]\n",
+            {"d.toml:1:1: error: missing [rotor2] with its curve",
+             "d.toml:2:8: error: name: expected a string",
+             "d.toml:12:22: error: curve: error_deg must increase strictly from point to point"}}));
+
+TEST(DesignFile, ControllerRefusalPointsAtTheDesignKey) {
+  const design::Design d = design::load_design_text(
+      "[design]\ninput_range_deg = [-1.0, 1.0]\nrate_filter_s = 3\n"
+      "[[term]]\nname = \"N\"\nshape = \"left_shoulder\"\npoints_deg = [-0.5, 0.5]\n"
+      "[[term]]\nname = \"P\"\nshape = \"right_shoulder\"\npoints_deg = [-0.5, 0.5]\n" +
+          kRotors,
+      "d.toml");
+  const design::DesignResult r = design::run_design(d);
+  sim::Issues issues;
+  EXPECT_EQ(sim::TskController::create(r.model, issues), nullptr);
+  bicopter::DiagnosticList diags;
+  sim::report_issues(diags, issues, d.places, d.file);
+  const std::vector<bicopter::Diagnostic> all = diags.all();
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].format(), "d.toml:3:17: error: model.rate_filter_s must be in [0, 1] s, got 3");
+}
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "bicopter/diagnostic.hpp"
 #include "bicopter/report/paper_results.hpp"
@@ -48,6 +50,20 @@ std::string first_error(const std::string& text) {
   return "no error";
 }
 
+// Every error of a paper-results file at once, each at its place.
+std::vector<std::string> all_errors(const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / "paper_bad.toml").string();
+  std::ofstream(path) << text;
+  std::vector<std::string> v;
+  try {
+    bicopter::load_paper_results(path);
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& d : e.diagnostics())
+      v.push_back(d.format().substr(path.size()));
+  }
+  return v;
+}
+
 TEST(PaperResults, BadFilesNameTheLineAndColumn) {
   const std::string targets =
       "[targets]\ntracking_rmse_deg = 0.2\ntracking_overshoot_pct = 2\n"
@@ -60,12 +76,40 @@ TEST(PaperResults, BadFilesNameTheLineAndColumn) {
   EXPECT_EQ(first_error("[experiment.a]\nrmse = { value = 1, source = \"x\" }\n" + targets),
             ":2:8: error: unknown metric 'experiment.a.rmse'");
   EXPECT_EQ(first_error("[experiment.a]\nrmse_deg = { value = \"1\", source = \"x\" }\n" + targets),
-            ":2:22: error: experiment.a.rmse_deg.value: expected a number");
+            ":2:12: error: experiment.a.rmse_deg: needs a value or a text");
+  EXPECT_EQ(
+      all_errors("[experiment.a]\nrmse_deg = { value = \"1\", source = \"x\" }\n" + targets),
+      (std::vector<std::string>{":2:12: error: experiment.a.rmse_deg: needs a value or a text",
+                                ":2:22: error: experiment.a.rmse_deg.value: expected a number"}));
   EXPECT_EQ(first_error("[paper]\ncitation = \"x\"\n"),
             ":1:1: error: the [targets] table is missing");
   EXPECT_EQ(first_error("[targets]\ntracking_rmse_deg = 0.2\n"),
             ":1:1: error: targets.tracking_overshoot_pct is missing");
   EXPECT_EQ(first_error("x = = 1").rfind(":1:5: error: malformed TOML: ", 0), 0u);
+}
+
+TEST(PaperResults, EveryErrorAtOnceWithSuggestions) {
+  EXPECT_EQ(all_errors("[experiment.a]\nrmse_dg = { value = 1, source = \"x\" }\n"
+                       "iae_deg_s = { value = \"1\", sourc = \"y\" }\n"
+                       "[[literature]]\nref = \"r\"\nmethd = \"m\"\n"
+                       "[targets]\ntracking_rmse_deg = \"low\"\n"),
+            (std::vector<std::string>{
+                ":2:11: error: unknown metric 'experiment.a.rmse_dg' (did you mean 'rmse_deg'?)",
+                ":3:13: error: experiment.a.iae_deg_s: every reported number needs a source",
+                ":3:13: error: experiment.a.iae_deg_s: needs a value or a text",
+                ":3:23: error: experiment.a.iae_deg_s.value: expected a number",
+                ":3:36: error: unknown key 'experiment.a.iae_deg_s.sourc' (did you mean "
+                "'experiment.a.iae_deg_s.source'?)",
+                ":4:1: error: literature: ref and source are required",
+                ":6:9: error: unknown key 'literature.methd' (did you mean 'literature.method'?)",
+                ":7:1: error: targets.tracking_overshoot_pct is missing",
+                ":7:1: error: targets.tracking_steady_state_error_deg is missing",
+                ":7:1: error: targets.tracking_max_abs_error_deg is missing",
+                ":7:1: error: targets.robust_max_deviation_deg is missing",
+                ":7:1: error: targets.mc_final_error_deg is missing",
+                ":7:1: error: targets.return_band_deg is missing",
+                ":7:1: error: targets.return_hold_s is missing",
+                ":8:21: error: targets.tracking_rmse_deg: expected a number"}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "tune/spec.hpp"
 
@@ -153,5 +154,49 @@ TEST_F(SpecErrors, MalformedToml) {
   const std::string e = errors("[tune\n");
   EXPECT_NE(e.find(at(1, 6) + "malformed TOML"), std::string::npos) << e;
 }
+
+// Exact diagnostics, all of them: a template line replaced, each expected error as
+// {line, column, message} in the spec file.
+struct Expected {
+  int line;
+  int column;
+  std::string message;
+};
+struct Case {
+  const char* name;
+  int line;
+  std::string replace;
+  std::vector<Expected> errors;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class SpecCases : public SpecErrors, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(SpecCases, ReportsEveryErrorAtItsPlace) {
+  const Case& c = GetParam();
+  std::string want;
+  for (const Expected& e : c.errors) want += at(e.line, e.column) + e.message + "\n";
+  EXPECT_EQ(errors(spec_text(c.line, c.replace)), want);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, SpecCases,
+    ::testing::Values(Case{"tune_key_typo",
+                           3,
+                           "algoritm = \"LN_SBPLX\"",
+                           {{3, 12,
+                             "unknown key 'algoritm' in [tune] (did you mean 'algorithm'?)"}}},
+                      Case{"parameter_key_typo",
+                           6,
+                           "lowr = 0.5",
+                           {{6, 8, "unknown key 'lowr' in [[parameter]] (did you mean 'lower'?)"},
+                            {4, 1, "[[parameter]] needs lower and upper bounds"}}},
+                      Case{"wrong_types_at_once",
+                           3,
+                           "algorithm = 3\nmax_evals = \"many\"\nxtol_rel = true",
+                           {{3, 13, "tune.algorithm: expected a string"},
+                            {4, 13, "tune.max_evals: expected an integer"},
+                            {5, 12, "tune.xtol_rel: expected a number"}}}));
 
 }  // namespace

@@ -29,15 +29,17 @@ struct Diagnostic {
   std::string format() const;
 };
 
-/// Thrown by the readers when the user's input is wrong (never for internal faults). Of more
-/// than kMaxDiagnostics diagnostics the first kMaxDiagnostics are kept, followed by one at the
-/// first left-out place: "N more errors not shown".
+/// Thrown by the readers when the user's input is wrong (never for internal faults). The
+/// diagnostics are put in file order (by line and column; files in the order they first appear).
+/// Of more than kMaxDiagnostics diagnostics the first kMaxDiagnostics are kept, followed by one
+/// at the first left-out place: "N more errors not shown".
 class InputError : public std::runtime_error {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics);
   const std::vector<Diagnostic>& diagnostics() const noexcept { return diagnostics_; }
 
  private:
+  friend class DiagnosticList;
   InputError(std::vector<Diagnostic> capped, int);
   std::vector<Diagnostic> diagnostics_;
 };
@@ -50,11 +52,9 @@ class DiagnosticList {
   bool has_room() const noexcept { return kept_.size() < kMaxDiagnostics; }
   void add(SourcePlace place, std::string message);
   bool empty() const noexcept { return kept_.empty(); }
-  /// The kept diagnostics, and one "N more errors not shown" for the rest.
+  /// The kept diagnostics in file order, and one "N more errors not shown" for the rest.
   std::vector<Diagnostic> all() const;
-  void throw_if_any() const {
-    if (!empty()) throw InputError(all());
-  }
+  void throw_if_any() const;
 
  private:
   std::vector<Diagnostic> kept_;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "design/control_curve.hpp"
+#include "sim/toml_file.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace design {
@@ -39,6 +40,9 @@ struct Design {
   RotorDesign rotor[2];
   FitMethod fit = FitMethod::LeastSquares;
   double grid_step_deg = 0.01;
+  /// Where the designed model's keys were set ("model.rate_filter_s", "rule.0.points_deg"), so a
+  /// controller's refusal of the model points at the design file's line.
+  sim::KeyPlaces places;
 };
 
 /// The gap between a realised and a designed curve on the design grid [duty-%].
