@@ -14,6 +14,7 @@
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/text.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "design/design.hpp"
 #include "sim/scenario.hpp"
@@ -100,8 +101,7 @@ int run(const DesignOptions& o) {
       diags.throw_if_any();
     }
   } catch (const bicopter::InputError& e) {
-    for (const bicopter::Diagnostic& diag : e.diagnostics())
-      std::fprintf(stderr, "%s\n", diag.format().c_str());
+    bicopter::print_diagnostics(e);
     return 2;
   }
   const int code = bicopter::exit_code_of([&] {

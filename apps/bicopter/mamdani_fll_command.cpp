@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "bicopter/diagnostic.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "sim/scenario.hpp"
 
 bicopter::interop::MamdaniNames mamdani_fll_names() {
@@ -62,8 +63,7 @@ int mamdani_fll_command(const MamdaniFllOptions& options) {
     }
     return 0;
   } catch (const bicopter::InputError& e) {
-    for (const bicopter::Diagnostic& d : e.diagnostics())
-      std::fprintf(stderr, "%s\n", d.format().c_str());
+    bicopter::print_diagnostics(e);
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bicopter: internal error: %s\n", e.what());

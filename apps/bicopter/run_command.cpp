@@ -12,6 +12,7 @@
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "bicopter/report/experiment.hpp"
 #include "sim/loop.hpp"
@@ -82,8 +83,7 @@ int run_command(const RunOptions& o) {
     if (o.threads >= 0) s.config.montecarlo.threads = o.threads;
     controller = sim::make_controller(s);
   } catch (const bicopter::InputError& e) {
-    for (const bicopter::Diagnostic& d : e.diagnostics())
-      std::fprintf(stderr, "%s\n", d.format().c_str());
+    bicopter::print_diagnostics(e);
     return 2;
   }
 

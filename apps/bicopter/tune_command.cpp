@@ -11,6 +11,7 @@
 #include "bicopter/diagnostic.hpp"
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/optimise.hpp"
@@ -103,8 +104,7 @@ std::vector<std::string> header(const tune::Spec& spec, const TuneOptions& o,
 }
 
 [[noreturn]] void fail(const bicopter::InputError& e) {
-  for (const bicopter::Diagnostic& d : e.diagnostics())
-    std::fprintf(stderr, "%s\n", d.format().c_str());
+  bicopter::print_diagnostics(e);
   throw CLI::RuntimeError(2);
 }
 

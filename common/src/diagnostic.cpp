@@ -1,6 +1,8 @@
 #include "bicopter/diagnostic.hpp"
+#include "bicopter/print_diagnostics.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 namespace bicopter {
@@ -79,6 +81,10 @@ std::vector<Diagnostic> DiagnosticList::all() const {
 
 void DiagnosticList::throw_if_any() const {
   if (!empty()) throw InputError(all(), 0);
+}
+
+void print_diagnostics(const InputError& e) {
+  for (const Diagnostic& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.format().c_str());
 }
 
 }  // namespace bicopter

@@ -5,6 +5,7 @@
 #include "bicopter/diagnostic.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/output/tool.hpp"
+#include "bicopter/print_diagnostics.hpp"
 
 namespace bicopter {
 
@@ -13,8 +14,7 @@ int exit_code_of(const std::function<void()>& work) {
     work();
     return 0;
   } catch (const bicopter::InputError& e) {
-    for (const bicopter::Diagnostic& d : e.diagnostics())
-      std::fprintf(stderr, "%s\n", d.format().c_str());
+    bicopter::print_diagnostics(e);
     return 2;
   } catch (const output::LocationError& e) {
     std::fprintf(stderr, "%s\n", e.what());

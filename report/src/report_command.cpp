@@ -11,6 +11,7 @@
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "bicopter/report/design_section.hpp"
 #include "bicopter/report/estimator_section.hpp"
 #include "bicopter/report/exit_code.hpp"
@@ -161,11 +162,6 @@ std::string fixed(double v, const char* f) {
   char buf[32];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
-}
-
-void print_diagnostics(const bicopter::InputError& e) {
-  for (const bicopter::Diagnostic& d : e.diagnostics())
-    std::fprintf(stderr, "%s\n", d.format().c_str());
 }
 
 std::string provenance(const std::string& root) {
