@@ -14,9 +14,9 @@
 #include <thread>
 
 #include "baud_option.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "core/params.hpp"
-#include "bicopter/diagnostic.hpp"
 #include "station/event_stream.hpp"
 #include "station/request_guard.hpp"
 #include "station/rig_link.hpp"
@@ -337,7 +337,8 @@ int station_command(const StationOptions& o) {
   int status = said([&] {
     std::error_code ec;
     if (!fs::is_directory(o.record_dir, ec))
-      throw bicopter::InputError({{{o.record_dir, 1, 1}, "the recording directory is not a directory"}});
+      throw bicopter::InputError(
+          {{{o.record_dir, 1, 1}, "the recording directory is not a directory"}});
     station = std::make_unique<Station>(o, find_runs(o.runs));
     station->open_rig();
   });
