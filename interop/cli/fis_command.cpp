@@ -81,7 +81,7 @@ std::vector<std::vector<double>> grid(const Model& m, int values) {
 void eval_command(const Options& o) {
   const Model m = load(o.model);
   Evaluator ev = evaluator(m, o.model);
-  if (o.decimals < 0 || o.decimals > 17) fail({"", 0, 0, "--decimals must be in [0, 17]"});
+  if (o.decimals < 0 || o.decimals > 17) fail({{"", 0, 0}, "--decimals must be in [0, 17]"});
   std::string out;
   for (std::size_t i = 0; i < m.inputs.size(); ++i) out += (i ? " " : "") + m.inputs[i].name;
   for (std::size_t i = 0; i < m.outputs.size(); ++i) {

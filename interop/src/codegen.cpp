@@ -205,11 +205,11 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
   if (!spec_r) return Expected<std::string>::fail(spec_r.error);
   const EngineSpec& s = *spec_r.value;
   if (options.type != "double" && options.type != "float" && options.type != "q16_16") {
-    return Expected<std::string>::fail({"", 0, 0, "type must be double, float or q16_16"});
+    return Expected<std::string>::fail({{"", 0, 0}, "type must be double, float or q16_16"});
   }
   if (!options.name_space.empty() && !is_identifier(options.name_space)) {
     return Expected<std::string>::fail(
-        {"", 0, 0,
+        {{"", 0, 0},
          "--namespace must be a C++ identifier (letters, digits, '_', not starting with a digit) "
          "that is not a keyword, got \"" +
              output::one_line(options.name_space) + "\""});
@@ -222,7 +222,7 @@ Expected<std::string> generate_header(const Model& m, const CodegenOptions& opti
     const std::string beyond = beyond_q16_16(s);
     if (!beyond.empty()) {
       return Expected<std::string>::fail(
-          {"", 0, 0, "--type q16_16 holds values up to ±32767.99998; " + beyond});
+          {{"", 0, 0}, "--type q16_16 holds values up to ±32767.99998; " + beyond});
     }
   }
   const char* T = type_name(f);

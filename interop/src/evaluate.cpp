@@ -8,7 +8,7 @@
 namespace bicopter::interop {
 
 Expected<EngineSpec> make_spec(const Model& m) {
-  auto fail = [](const std::string& msg) { return Expected<EngineSpec>::fail({"", 0, 0, msg}); };
+  auto fail = [](const std::string& msg) { return Expected<EngineSpec>::fail({{"", 0, 0}, msg}); };
   EngineSpec s;
   if (m.inputs.size() > kMaxInputs) {
     return fail("the model has " + std::to_string(m.inputs.size()) +
@@ -159,7 +159,8 @@ Expected<Evaluator> Evaluator::create(const Model& m, double firing_threshold) {
       const tsk::Status st = build_engine(*spec.value, *out.engine, static_cast<int>(o));
       if (st != tsk::Status::Ok) {
         return Expected<Evaluator>::fail(
-            {"", 0, 0, "the tsk engine rejected output '" + ov.name + "': " + tsk::to_string(st)});
+            {{"", 0, 0},
+             "the tsk engine rejected output '" + ov.name + "': " + tsk::to_string(st)});
       }
     }
     ev.outputs_.push_back(std::move(out));

@@ -73,7 +73,7 @@ class FisReader {
 
  private:
   [[noreturn]] void fail(int line, int column, const std::string& msg) const {
-    throw ParseError{Diagnostic{file_, line, column, msg}};
+    throw ParseError{Diagnostic{{file_, line, column}, msg}};
   }
   [[noreturn]] void fail(const Value& v, const std::string& msg) const {
     fail(v.line, v.column, msg);
@@ -576,7 +576,7 @@ Expected<Model> read_fis(const std::string& text, const std::string& file) {
 
 Expected<std::string> write_fis(const Model& m) {
   auto bad = [](const std::string& why) {
-    return Expected<std::string>::fail({"", 0, 0, "cannot write FIS: " + why});
+    return Expected<std::string>::fail({{"", 0, 0}, "cannot write FIS: " + why});
   };
   auto name_ok = [](const std::string& s) { return s.find_first_of("'\r\n") == std::string::npos; };
   if (!name_ok(m.name)) return bad("the engine name contains a quote or a line break");

@@ -37,7 +37,7 @@ Expected<FldData> read_fld(const std::string& text, const std::string& file,
     if (first && !numeric) {
       for (const auto& tk : toks) data.header.push_back(tk.text);
       if (data.header.size() < min_columns) {
-        return Expected<FldData>::fail({file, l.number, 1,
+        return Expected<FldData>::fail({{file, l.number, 1},
                                         "header names " + std::to_string(data.header.size()) +
                                             " variables, the model has " +
                                             std::to_string(min_columns) + " inputs"});
@@ -47,11 +47,11 @@ Expected<FldData> read_fld(const std::string& text, const std::string& file,
     }
     first = false;
     if (!numeric) {
-      return Expected<FldData>::fail({file, l.number, toks[bad_index].column,
+      return Expected<FldData>::fail({{file, l.number, toks[bad_index].column},
                                       "invalid number '" + toks[bad_index].text + "'"});
     }
     if (row.values.size() < min_columns) {
-      return Expected<FldData>::fail({file, l.number, static_cast<int>(l.text.size()) + 1,
+      return Expected<FldData>::fail({{file, l.number, static_cast<int>(l.text.size()) + 1},
                                       "row has " + std::to_string(row.values.size()) +
                                           " values, expected at least " +
                                           std::to_string(min_columns) + " (one per input)"});

@@ -75,7 +75,7 @@ class FllReader {
   enum class Section { None, Engine, Input, Output, Block };
 
   [[noreturn]] void fail(int line, int column, const std::string& message) const {
-    throw ParseError{Diagnostic{file_, line, column, message}};
+    throw ParseError{Diagnostic{{file_, line, column}, message}};
   }
 
   void line(const detail::Line& l) {
@@ -679,7 +679,7 @@ bool fll_text_ok(const std::string& s) { return s.find_first_of("\r\n#") == std:
 
 Expected<std::string> write_fll(const Model& m) {
   auto bad = [](const std::string& what) {
-    return Expected<std::string>::fail({"", 0, 0, "cannot write FLL: " + what});
+    return Expected<std::string>::fail({{"", 0, 0}, "cannot write FLL: " + what});
   };
   if (!fll_text_ok(m.name) || !fll_text_ok(m.description)) {
     return bad("engine name or description contains '#' or a line break");

@@ -83,14 +83,14 @@ Expected<std::string> read_text_file(const std::string& path) {
   Expected<std::string> r;
   r.value.emplace();
   const std::string why = read_input_file(path, *r.value);
-  if (!why.empty()) return Expected<std::string>::fail({path, 0, 0, "cannot open file: " + why});
+  if (!why.empty()) return Expected<std::string>::fail({{path, 0, 0}, "cannot open file: " + why});
   return r;
 }
 
 Expected<Model> read_model_file(const std::string& path) {
   const auto fmt = format_of(path);
   if (!fmt) {
-    return Expected<Model>::fail({path, 0, 0, "unknown model format (expected .fll or .fis)"});
+    return Expected<Model>::fail({{path, 0, 0}, "unknown model format (expected .fll or .fis)"});
   }
   auto text = read_text_file(path);
   if (!text) return Expected<Model>::fail(text.error);
@@ -99,7 +99,7 @@ Expected<Model> read_model_file(const std::string& path) {
 
 std::optional<Diagnostic> write_model_file(const Model& m, const std::string& path) {
   const auto fmt = format_of(path);
-  if (!fmt) return Diagnostic{path, 0, 0, "unknown model format (expected .fll or .fis)"};
+  if (!fmt) return Diagnostic{{path, 0, 0}, "unknown model format (expected .fll or .fis)"};
   auto text = *fmt == Format::Fll ? write_fll(m) : write_fis(m);
   if (!text) {
     Diagnostic d = text.error;
@@ -113,9 +113,9 @@ std::optional<Diagnostic> write_text_file(const std::string& path, const std::st
   try {
     output::replace_file(path, text);
   } catch (const output::LocationError& e) {
-    return Diagnostic{e.path(), 0, 0, e.reason()};
+    return Diagnostic{{e.path(), 0, 0}, e.reason()};
   } catch (const std::exception& e) {
-    return Diagnostic{path, 0, 0, e.what()};
+    return Diagnostic{{path, 0, 0}, e.what()};
   }
   return std::nullopt;
 }

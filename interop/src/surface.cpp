@@ -21,10 +21,10 @@ double axis_value(const InputVariable& in, int k, int n) {
 }  // namespace
 
 std::optional<Diagnostic> plot_surfaces(const Model& m, const SurfaceOptions& opt) {
-  if (m.inputs.empty() || m.outputs.empty()) return Diagnostic{"", 0, 0, "nothing to plot"};
+  if (m.inputs.empty() || m.outputs.empty()) return Diagnostic{{"", 0, 0}, "nothing to plot"};
   for (const auto& in : m.inputs) {
     if (!std::isfinite(in.min) || !std::isfinite(in.max)) {
-      return Diagnostic{"", 0, 0, "input '" + in.name + "' needs a finite range to be plotted"};
+      return Diagnostic{{"", 0, 0}, "input '" + in.name + "' needs a finite range to be plotted"};
     }
   }
   auto ev_r = Evaluator::create(m);
@@ -34,7 +34,7 @@ std::optional<Diagnostic> plot_surfaces(const Model& m, const SurfaceOptions& op
   try {
     dir.emplace(opt.out_dir);
   } catch (const output::LocationError& e) {
-    return Diagnostic{e.path(), 0, 0, e.reason()};
+    return Diagnostic{{e.path(), 0, 0}, e.reason()};
   }
   const int n = opt.resolution;
   const bool two = m.inputs.size() >= 2;
@@ -88,12 +88,12 @@ std::optional<Diagnostic> plot_surfaces(const Model& m, const SurfaceOptions& op
     output::write_file(dir->file(base + ".gp"), gp.str());
     std::string missing;
     if (!output::render_plots(dir->path(), base + ".gp", missing, opt.gnuplot))
-      return Diagnostic{"", 0, 0, missing + "; nothing written"};
+      return Diagnostic{{"", 0, 0}, missing + "; nothing written"};
   }
   try {
     dir->commit();
   } catch (const output::LocationError& e) {
-    return Diagnostic{e.path(), 0, 0, e.reason()};
+    return Diagnostic{{e.path(), 0, 0}, e.reason()};
   }
   return std::nullopt;
 }

@@ -37,10 +37,11 @@ std::optional<Diagnostic> check_text(const std::string& text, const std::string&
       continue;
     }
     if (c == '\r' && i + 1 < text.size() && text[i + 1] != '\n') {
-      return Diagnostic{file, line, column, "stray carriage return (line breaks are LF or CR LF)"};
+      return Diagnostic{{file, line, column},
+                        "stray carriage return (line breaks are LF or CR LF)"};
     }
     if (c < 0x20 && c != '\t' && c != '\r') {
-      return Diagnostic{file, line, column,
+      return Diagnostic{{file, line, column},
                         "binary data: control character 0x" +
                             std::string(1, "0123456789abcdef"[c >> 4]) +
                             std::string(1, "0123456789abcdef"[c & 15]) + " (not a text file?)"};
@@ -60,9 +61,9 @@ std::optional<Diagnostic> check_text(const std::string& text, const std::string&
         ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
       }
       if (!ok)
-        return Diagnostic{file, line, column, "binary data: invalid UTF-8 (not a text file?)"};
+        return Diagnostic{{file, line, column}, "binary data: invalid UTF-8 (not a text file?)"};
     }
-    if (c == 0x7F) return Diagnostic{file, line, column, "binary data: control character 0x7f"};
+    if (c == 0x7F) return Diagnostic{{file, line, column}, "binary data: control character 0x7f"};
     i += len;
     ++column;
   }

@@ -65,7 +65,7 @@ inline const char* mamdani_fll_aggregation(tsk::Aggregation a) {
 template <typename Engine>
 Expected<std::string> write_mamdani_fll(const Engine& e, const MamdaniNames& n) {
   const auto bad = [](const std::string& what) {
-    return Expected<std::string>::fail({"", 0, 0, "cannot write FLL: " + what});
+    return Expected<std::string>::fail({{"", 0, 0}, "cannot write FLL: " + what});
   };
   if (!e.valid()) return bad("the engine has not been validated");
   if (n.inputs.size() != e.num_inputs() || n.outputs.size() != e.num_outputs() ||
