@@ -20,7 +20,7 @@ namespace fuzz {
 }
 
 // A diagnostic always has a message and, for reader errors, a position.
-inline void check_diagnostic(const bicopter::interop::Diagnostic& d) {
+inline void check_diagnostic(const bicopter::Diagnostic& d) {
   if (d.message.empty()) fail("empty diagnostic", d.format());
   if (d.place.line <= 0 && d.message.find("cannot") == std::string::npos)
     fail("no line", d.format());
