@@ -9,14 +9,15 @@
 #include <optional>
 #include <sstream>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/interop/codegen.hpp"
 #include "bicopter/output/directory_output.hpp"
 #include "bicopter/output/file_output.hpp"
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/text.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "bicopter/report/exit_code.hpp"
 #include "design/design.hpp"
-#include "sim/diagnostics.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/scenario.hpp"
 
@@ -68,7 +69,8 @@ std::string firmware_text(const DesignOptions& o, const design::DesignResult& r)
   bicopter::interop::name_firmware_header(o.firmware_header, c);
   auto text = bicopter::interop::generate_header(sim::to_fuzzy_model(r.model), c);
   if (!text) {
-    throw sim::InputError({{{o.design_file, 1, 1}, "--firmware-header: " + text.error.message}});
+    throw bicopter::InputError(
+        {{{o.design_file, 1, 1}, "--firmware-header: " + text.error.message}});
   }
   return *text.value;
 }
@@ -88,14 +90,12 @@ int run(const DesignOptions& o) {
     if (!o.firmware_header.empty()) header = firmware_text(o, r);
     sim::Issues issues;
     if (sim::TskController::create(r.model, issues) == nullptr) {
-      std::vector<sim::Diagnostic> diags;
-      for (const sim::Issue& i : issues)
-        diags.push_back({{o.design_file, 1, 1}, i.key + " " + i.message});
-      throw sim::InputError(diags);
+      bicopter::DiagnosticList diags;
+      sim::report_issues(diags, issues, d.places, o.design_file);
+      diags.throw_if_any();
     }
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& diag : e.diagnostics())
-      std::fprintf(stderr, "%s\n", diag.format().c_str());
+  } catch (const bicopter::InputError& e) {
+    bicopter::print_diagnostics(e);
     return 2;
   }
   const int code = bicopter::exit_code_of([&] {

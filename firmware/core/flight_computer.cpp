@@ -17,7 +17,8 @@ void rule_degrees(const TskEngine& engine, float e_deg, RuleDegrees& r) noexcept
   r.count = static_cast<std::uint8_t>(engine.num_terms());
   for (std::size_t i = 0; i < engine.num_terms(); ++i) {
     const auto t = static_cast<tsk::Index>(i);
-    const float w = control::finite(x) ? tsk::membership(engine.term(t), x) * engine.weight(t) : 0.0f;
+    const float w =
+        control::finite(x) ? tsk::membership(engine.term(t), x) * engine.weight(t) : 0.0f;
     r.degree[i] = tsk::detail::fires(w, engine.firing_threshold()) ? w : 0.0f;
   }
 }
@@ -52,7 +53,7 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
 void FlightComputer::apply_params() noexcept {
   cycle_.set_alpha(params_.alpha);
   cycle_.select(static_cast<ControllerKind>(static_cast<int>(params_.controller)));
-    pulse_map_.zero_us = params_.pulse_zero_us;
+  pulse_map_.zero_us = params_.pulse_zero_us;
   pulse_map_.us_per_pct = params_.us_per_pct;
   pulse_map_.min_us = params_.pulse_min_us;
   pulse_map_.max_us = params_.pulse_max_us;

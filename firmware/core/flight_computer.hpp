@@ -118,7 +118,8 @@ class FlightComputer {
   Calibrator calibrator_{};
   EscCalibration esc_calibration_;
   MotorTest motor_test_{};
-  control::PulseMap<float> pulse_map_{};  // the flight map; the motor test's pulses go through it too
+  // The flight map; the motor test's pulses go through it too.
+  control::PulseMap<float> pulse_map_{};
   CommandReader reader_{};
   Calibration calibration_{};
   Telemetry telemetry_{};

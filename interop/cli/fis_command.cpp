@@ -15,7 +15,7 @@
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/text.hpp"
 #include "bicopter/output/tool.hpp"
-#include "sim/diagnostics.hpp"
+#include "bicopter/print_diagnostics.hpp"
 #include "sim/fuzzy_model.hpp"
 
 namespace bicopter::interop {
@@ -34,7 +34,7 @@ struct Options {
 constexpr int kMaxGridValues = 1000000;
 
 [[noreturn]] void fail(const Diagnostic& d) {
-  std::fprintf(stderr, "%s\n", d.str().c_str());
+  std::fprintf(stderr, "%s\n", d.format().c_str());
   throw CLI::RuntimeError(2);
 }
 
@@ -43,10 +43,8 @@ Model load(const std::string& path) {
   if (!format_of(path)) {
     try {
       return sim::load_fuzzy_model(path);
-    } catch (const sim::InputError& e) {
-      for (const sim::Diagnostic& d : e.diagnostics()) {
-        std::fprintf(stderr, "%s\n", d.format().c_str());
-      }
+    } catch (const bicopter::InputError& e) {
+      bicopter::print_diagnostics(e);
       throw CLI::RuntimeError(2);
     }
   }
@@ -59,7 +57,7 @@ Evaluator evaluator(const Model& m, const std::string& path) {
   auto ev = Evaluator::create(m);
   if (!ev) {
     Diagnostic d = ev.error;
-    d.file = path;
+    d.place.file = path;
     fail(d);
   }
   return std::move(*ev.value);
@@ -95,7 +93,7 @@ std::vector<std::vector<double>> grid(const Model& m, int values) {
 void eval_command(const Options& o) {
   const Model m = load(o.model);
   Evaluator ev = evaluator(m, o.model);
-  if (o.decimals < 0 || o.decimals > 17) fail({"", 0, 0, "--decimals must be in [0, 17]"});
+  if (o.decimals < 0 || o.decimals > 17) fail({{"", 0, 0}, "--decimals must be in [0, 17]"});
   std::string out;
   for (std::size_t i = 0; i < m.inputs.size(); ++i) out += (i ? " " : "") + m.inputs[i].name;
   for (std::size_t i = 0; i < m.outputs.size(); ++i) {
@@ -156,7 +154,7 @@ void codegen_command(const Options& o) {
   auto text = generate_header(m, c);
   if (!text) {
     Diagnostic d = text.error;
-    if (d.file.empty()) d.file = o.model;
+    if (d.place.file.empty()) d.place.file = o.model;
     fail(d);
   }
   if (auto e = write_text_file(o.out, *text.value)) fail(*e);
@@ -180,7 +178,7 @@ void surface_command(const Options& o) {
   }
   if (e) {
     Diagnostic d = *e;
-    if (d.file.empty()) d.file = o.model;
+    if (d.place.file.empty()) d.place.file = o.model;
     fail(d);
   }
 }

@@ -17,15 +17,6 @@
 
 namespace bicopter::interop {
 
-std::string Diagnostic::str() const {
-  std::string s = file.empty() ? std::string("<input>") : file;
-  if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
-  }
-  return s + ": error: " + message;
-}
-
 // Shapes share tsk's names (fuzzylite's class names) and parameter counts.
 const char* to_string(TermKind k) {
   if (k == TermKind::Constant) return "Constant";
@@ -92,14 +83,14 @@ Expected<std::string> read_text_file(const std::string& path) {
   Expected<std::string> r;
   r.value.emplace();
   const std::string why = read_input_file(path, *r.value);
-  if (!why.empty()) return Expected<std::string>::fail({path, 0, 0, "cannot open file: " + why});
+  if (!why.empty()) return Expected<std::string>::fail({{path, 0, 0}, "cannot open file: " + why});
   return r;
 }
 
 Expected<Model> read_model_file(const std::string& path) {
   const auto fmt = format_of(path);
   if (!fmt) {
-    return Expected<Model>::fail({path, 0, 0, "unknown model format (expected .fll or .fis)"});
+    return Expected<Model>::fail({{path, 0, 0}, "unknown model format (expected .fll or .fis)"});
   }
   auto text = read_text_file(path);
   if (!text) return Expected<Model>::fail(text.error);
@@ -108,11 +99,11 @@ Expected<Model> read_model_file(const std::string& path) {
 
 std::optional<Diagnostic> write_model_file(const Model& m, const std::string& path) {
   const auto fmt = format_of(path);
-  if (!fmt) return Diagnostic{path, 0, 0, "unknown model format (expected .fll or .fis)"};
+  if (!fmt) return Diagnostic{{path, 0, 0}, "unknown model format (expected .fll or .fis)"};
   auto text = *fmt == Format::Fll ? write_fll(m) : write_fis(m);
   if (!text) {
     Diagnostic d = text.error;
-    if (d.file.empty()) d.file = path;
+    if (d.place.file.empty()) d.place.file = path;
     return d;
   }
   return write_text_file(path, *text.value);
@@ -122,9 +113,9 @@ std::optional<Diagnostic> write_text_file(const std::string& path, const std::st
   try {
     output::replace_file(path, text);
   } catch (const output::LocationError& e) {
-    return Diagnostic{e.path(), 0, 0, e.reason()};
+    return Diagnostic{{e.path(), 0, 0}, e.reason()};
   } catch (const std::exception& e) {
-    return Diagnostic{path, 0, 0, e.what()};
+    return Diagnostic{{path, 0, 0}, e.what()};
   }
   return std::nullopt;
 }

@@ -2,9 +2,10 @@
 
 #include <cstdio>
 
+#include "bicopter/diagnostic.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/output/tool.hpp"
-#include "sim/diagnostics.hpp"
+#include "bicopter/print_diagnostics.hpp"
 
 namespace bicopter {
 
@@ -12,9 +13,8 @@ int exit_code_of(const std::function<void()>& work) {
   try {
     work();
     return 0;
-  } catch (const sim::InputError& e) {
-    for (const sim::Diagnostic& d : e.diagnostics())
-      std::fprintf(stderr, "%s\n", d.format().c_str());
+  } catch (const bicopter::InputError& e) {
+    bicopter::print_diagnostics(e);
     return 2;
   } catch (const output::LocationError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 
 namespace sim {
@@ -76,14 +76,13 @@ interop::Model to_fuzzy_model(const TskModel& m) {
   return f;
 }
 
-interop::Model load_fuzzy_model(const std::string& path) {
-  if (!interop::format_of(path)) return to_fuzzy_model(load_tsk_model(path));
+interop::Model load_fuzzy_model(const std::string& path, KeyPlaces* places) {
+  if (!interop::format_of(path)) return to_fuzzy_model(load_tsk_model(path, places));
   auto m = interop::read_model_file(path);
   if (!m) {
-    const interop::Diagnostic& d = m.error;
-    throw InputError(
-        {{{d.file.empty() ? path : d.file, d.line > 0 ? d.line : 1L, d.column > 0 ? d.column : 1L},
-          d.message}});
+    bicopter::Diagnostic d = m.error;
+    if (d.place.file.empty()) d.place.file = path;
+    throw bicopter::InputError({d});
   }
   return std::move(*m.value);
 }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/diagnostics.hpp"
+#include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -41,7 +41,7 @@ std::string first_error(const fs::path& model) {
     const sim::Scenario s = sim::load_scenario_text(
         "[controller]\nkind = \"tsk\"\nmodel = \"" + model.string() + "\"\n", "s.toml");
     sim::make_controller(s);
-  } catch (const sim::InputError& e) {
+  } catch (const bicopter::InputError& e) {
     return e.diagnostics().front().format();
   }
   return "no error";

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "design/control_curve.hpp"
+#include "sim/toml_file.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace design {
@@ -39,6 +40,9 @@ struct Design {
   RotorDesign rotor[2];
   FitMethod fit = FitMethod::LeastSquares;
   double grid_step_deg = 0.01;
+  /// Where the designed model's keys were set ("model.rate_filter_s", "rule.0.points_deg"), so a
+  /// controller's refusal of the model points at the design file's line.
+  sim::KeyPlaces places;
 };
 
 /// The gap between a realised and a designed curve on the design grid [duty-%].
@@ -57,11 +61,11 @@ struct DesignResult {
   CurveGap least_squares_gap[2];
 };
 
-/// Reads a design file (format in docs/design.md). Throws sim::InputError (file:line:col).
+/// Reads a design file (format in docs/design.md). Throws bicopter::InputError (file:line:col).
 Design load_design(const std::string& path);
 Design load_design_text(const std::string& text, const std::string& name);
 
-/// Computes both fits and returns the chosen one. Throws sim::InputError when the layout
+/// Computes both fits and returns the chosen one. Throws bicopter::InputError when the layout
 /// leaves part of the input range uncovered (no rule would fire there).
 DesignResult run_design(const Design& d);
 

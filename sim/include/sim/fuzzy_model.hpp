@@ -18,6 +18,7 @@
 #include <string>
 
 #include "bicopter/interop/model.hpp"
+#include "sim/toml_file.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace sim {
@@ -26,8 +27,9 @@ namespace sim {
 bicopter::interop::Model to_fuzzy_model(const TskModel& m);
 
 /// Reads a model by its extension: .fll, .fis (interop readers) or TOML (anything else).
-/// Throws InputError with file:line:col diagnostics.
-bicopter::interop::Model load_fuzzy_model(const std::string& path);
+/// Throws InputError with file:line:col diagnostics. `places`, if given, receives where each key
+/// of a TOML model was set (FLL and FIS models record none).
+bicopter::interop::Model load_fuzzy_model(const std::string& path, KeyPlaces* places = nullptr);
 
 }  // namespace sim
 
