@@ -15,14 +15,20 @@ endif()
 set(BICOPTER_FUZZ_SECONDS 15 CACHE STRING "Length of each CTest fuzz run, in seconds")
 set(_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
+# An instrumented copy links what its original links, so a new dependency cannot be forgotten.
+function(bicopter_copy_links original copy)
+  get_target_property(_public ${original} INTERFACE_LINK_LIBRARIES)
+  get_target_property(_all ${original} LINK_LIBRARIES)
+  target_link_libraries(${copy} PUBLIC ${_public} PRIVATE ${_all})
+endfunction()
+
 # The interop library again, instrumented for coverage and sanitizers.
 get_target_property(_interop_sources bicopter_interop SOURCES)
 get_target_property(_interop_dir bicopter_interop SOURCE_DIR)
 list(TRANSFORM _interop_sources PREPEND "${_interop_dir}/")
 add_library(bicopter_interop_fuzzing STATIC ${_interop_sources})
 target_include_directories(bicopter_interop_fuzzing PUBLIC ${_interop_dir}/include)
-target_link_libraries(bicopter_interop_fuzzing PUBLIC tsk::tsk bicopter::diagnostic
-                      PRIVATE bicopter::input_file bicopter::output project_warnings)
+bicopter_copy_links(bicopter_interop bicopter_interop_fuzzing)
 target_compile_options(bicopter_interop_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
 
 # The simulator library again, instrumented the same way, for the scenario loader.
@@ -35,10 +41,7 @@ get_target_property(_sim_dir bicopter_sim SOURCE_DIR)
 list(TRANSFORM _sim_sources PREPEND "${_sim_dir}/")
 add_library(bicopter_sim_fuzzing STATIC ${_sim_sources})
 target_include_directories(bicopter_sim_fuzzing PUBLIC ${_sim_dir}/include)
-target_link_libraries(bicopter_sim_fuzzing
-  PUBLIC tsk::tsk bicopter::diagnostic bicopter::output tomlplusplus::tomlplusplus
-         nlohmann_json::nlohmann_json Threads::Threads Eigen3::Eigen
-  PRIVATE bicopter::input_file project_warnings)
+bicopter_copy_links(bicopter_sim bicopter_sim_fuzzing)
 target_compile_definitions(bicopter_sim_fuzzing PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bicopter_sim_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
 

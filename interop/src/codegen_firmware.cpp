@@ -163,7 +163,7 @@ void name_firmware_header(const std::string& header_path, CodegenOptions& option
 }
 
 Expected<std::string> generate_firmware_header(const Model& m, const CodegenOptions& options) {
-  auto fail = [](const std::string& why) { return Expected<std::string>::fail({"", 0, 0, why}); };
+  auto fail = [](const std::string& why) { return Expected<std::string>::fail({{"", 0, 0}, why}); };
   if (options.type != "float" && options.type != "q16_16") {
     return fail("the firmware's model scalar is float or q16_16");
   }
