@@ -39,8 +39,14 @@ TEST(PaperResults, ShippedFileHasTheTextsNumbersWithSources) {
   EXPECT_DOUBLE_EQ(p.targets.mc_final_error_deg, 1.0);
 }
 
+// A file of this test's own: ctest runs the tests of this file in parallel processes.
+std::string scratch_path() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return (std::filesystem::temp_directory_path() / ("paper_bad_" + test + ".toml")).string();
+}
+
 std::string first_error(const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / "paper_bad.toml").string();
+  const std::string path = scratch_path();
   std::ofstream(path) << text;
   try {
     bicopter::load_paper_results(path);
@@ -52,7 +58,7 @@ std::string first_error(const std::string& text) {
 
 // Every error of a paper-results file at once, each at its place.
 std::vector<std::string> all_errors(const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / "paper_bad.toml").string();
+  const std::string path = scratch_path();
   std::ofstream(path) << text;
   std::vector<std::string> v;
   try {
