@@ -15,35 +15,31 @@ endif()
 set(BICOPTER_FUZZ_SECONDS 15 CACHE STRING "Length of each CTest fuzz run, in seconds")
 set(_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-# An instrumented copy links what its original links, so a new dependency cannot be forgotten.
-function(bicopter_copy_links original copy)
+# A library again, instrumented for coverage and sanitizers: the same sources, include root,
+# definitions and links as the original, so a new source or dependency cannot be forgotten.
+function(bicopter_instrumented_copy original copy)
+  get_target_property(_sources ${original} SOURCES)
+  get_target_property(_dir ${original} SOURCE_DIR)
+  list(TRANSFORM _sources PREPEND "${_dir}/")
+  add_library(${copy} STATIC ${_sources})
+  target_include_directories(${copy} PUBLIC ${_dir}/include)
   get_target_property(_public ${original} INTERFACE_LINK_LIBRARIES)
   get_target_property(_all ${original} LINK_LIBRARIES)
   target_link_libraries(${copy} PUBLIC ${_public} PRIVATE ${_all})
+  get_target_property(_definitions ${original} COMPILE_DEFINITIONS)
+  if(_definitions)
+    target_compile_definitions(${copy} PRIVATE ${_definitions})
+  endif()
+  target_compile_options(${copy} PRIVATE -fsanitize=fuzzer-no-link ${_san})
 endfunction()
 
-# The interop library again, instrumented for coverage and sanitizers.
-get_target_property(_interop_sources bicopter_interop SOURCES)
-get_target_property(_interop_dir bicopter_interop SOURCE_DIR)
-list(TRANSFORM _interop_sources PREPEND "${_interop_dir}/")
-add_library(bicopter_interop_fuzzing STATIC ${_interop_sources})
-target_include_directories(bicopter_interop_fuzzing PUBLIC ${_interop_dir}/include)
-bicopter_copy_links(bicopter_interop bicopter_interop_fuzzing)
-target_compile_options(bicopter_interop_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
-
-# The simulator library again, instrumented the same way, for the scenario loader.
+# The originals' imported dependencies are visible only in their own folders: find them here too.
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-get_target_property(_sim_sources bicopter_sim SOURCES)
-get_target_property(_sim_dir bicopter_sim SOURCE_DIR)
-list(TRANSFORM _sim_sources PREPEND "${_sim_dir}/")
-add_library(bicopter_sim_fuzzing STATIC ${_sim_sources})
-target_include_directories(bicopter_sim_fuzzing PUBLIC ${_sim_dir}/include)
-bicopter_copy_links(bicopter_sim bicopter_sim_fuzzing)
-target_compile_definitions(bicopter_sim_fuzzing PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_options(bicopter_sim_fuzzing PRIVATE -fsanitize=fuzzer-no-link ${_san})
+bicopter_instrumented_copy(bicopter_interop bicopter_interop_fuzzing)
+bicopter_instrumented_copy(bicopter_sim bicopter_sim_fuzzing)  # for the scenario loader
 
 set(_fuzz_lib_fll bicopter_interop_fuzzing)
 set(_fuzz_lib_fis bicopter_interop_fuzzing)
