@@ -81,6 +81,7 @@ add_subdirectory(fit)
 add_subdirectory(identify)
 add_subdirectory(tune)
 add_subdirectory(report)
+add_subdirectory(infer)
 add_subdirectory(apps/bicopter)
 add_subdirectory(firmware)
 

@@ -11,6 +11,7 @@
 //   bicopter station [--port D | --sil] [RUN...] the ground station in the browser (station/)
 //   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
 //   bicopter tune SPEC [--bench BENCH] [--out PROFILE] ...   tune a profile (docs/tuning.md)
+//   bicopter infer --out BENCH [--bench START] [--budget N]   a bench from the paper's figures
 #include <CLI/CLI.hpp>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "design_command.hpp"
 #include "fis_command.hpp"
 #include "identify_command.hpp"
+#include "infer_command.hpp"
 #include "keys_command.hpp"
 #include "mamdani_fll_command.hpp"
 #include "report_cli.hpp"
@@ -51,6 +53,7 @@ constexpr RegisterCommand kCommands[] = {
     register_mamdani_fll,
     register_tune,
     register_identify,
+    register_infer,
 };
 // clang-format on
 
