@@ -66,8 +66,9 @@ void infer_command(InferOptions o) {
     text.header = {
         fs::path(o.out).filename().string() +
             " — a bench inferred by `bicopter infer` from the paper's reported figures "
-            "(docs/infer.md). Simulation, not measurement: a bench on which the paper's e-only "
-            "controller gives the paper's figures, within physical priors.",
+            "(docs/infer.md). Simulation, not measurement: the bench, within physical priors, on "
+            "which the paper's e-only controller comes closest to the paper's calibration "
+            "figures; the report says which figures it meets and which it misses.",
         "command:  " + line, "revision: bicopter " BICOPTER_VERSION " (" BICOPTER_GIT_REVISION ")",
         "report:   " + report,
         "Keys marked \"inferred\" carry their value, prior range and source; every other key is "
@@ -125,7 +126,7 @@ Command register_infer(CLI::App& parent) {
       ->check(CLI::IsMember({"additive", "override"}));
   cmd->add_option("--budget", o->run.budget,
                   "evaluations of the calibration cost: two thirds global (GN_CRS2_LM), the rest "
-                  "local (LN_BOBYQA) (default: 300)")
+                  "local (LN_BOBYQA) (default: 3000, as benches/paper_rig.toml was made)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", o->run.seed, "seed of the global stage (default: 1)");
   cmd->add_option("--threads", o->run.threads, "worker threads (default: all cores)")

@@ -3,21 +3,20 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bicopter/report/document.hpp"
+
 namespace infer {
 
 namespace {
 
-std::string format(const char* fmt, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, a);
-  return buf;
-}
+using bicopter::format_number;
 
-std::string percent(double relative) { return format("%+.1f %%", 100.0 * relative); }
+std::string percent(double relative) { return format_number("%+.1f %%", 100.0 * relative); }
 
 std::string figure_value(double v, double spread) {
   if (!std::isfinite(v)) return "none";
-  return spread > 0.0 ? format("%.4g", v) + " ± " + format("%.3g", spread) : format("%.4g", v);
+  return spread > 0.0 ? format_number("%.4g", v) + " ± " + format_number("%.3g", spread)
+                      : format_number("%.4g", v);
 }
 
 struct Count {
@@ -46,8 +45,8 @@ void figure_table(std::string& s, const std::vector<Figure>& start,
          to_string(f.role) + " | " + figure_value(f.target, f.target_spread) + " | " +
          figure_value(start[i].got, start[i].got_spread) + " (" + percent(start[i].residual()) +
          ") | " + figure_value(f.got, f.got_spread) + " | " + percent(f.residual()) + " | " +
-         format("±%.0f %%", 100.0 * f.tolerance()) + " | " + (f.within() ? "yes" : "**no**") +
-         " |\n";
+         format_number("±%.0f %%", 100.0 * f.tolerance()) + " | " +
+         (f.within() ? "yes" : "**no**") + " |\n";
   }
 }
 
@@ -83,9 +82,9 @@ std::string report_markdown(const Problem& p, const Options& o, const Inference&
   for (std::size_t i = 0; i < r.fit.minimum.stop_reasons.size(); ++i)
     s += (i ? "; " : "") + r.fit.minimum.stop_reasons[i];
   s += ", " + std::to_string(r.fit.minimum.evals) + " evaluations, seed " + std::to_string(o.seed) +
-       "). Calibration cost Σ r² " + format("%.5g", r.fit.minimum.start_cost) +
-       " at the start bench, " + format("%.5g", r.best_cost) + " inferred. Run time " +
-       format("%.0f", r.seconds) + " s.\n\n";
+       "). Calibration cost Σ r² " + format_number("%.5g", r.fit.minimum.start_cost) +
+       " at the start bench, " + format_number("%.5g", r.best_cost) + " inferred. Run time " +
+       format_number("%.0f", r.seconds) + " s.\n\n";
   s += "**Result: " + summary_line(r) + ".**\n\n";
 
   s += "## Parameters\n\n| parameter | start | inferred | σ | σ/\\|x\\| | prior | source |\n"
@@ -93,11 +92,12 @@ std::string report_markdown(const Problem& p, const Options& o, const Inference&
   for (std::size_t j = 0; j < p.unknowns.size(); ++j) {
     const Unknown& u = p.unknowns[j];
     const fit::Estimate& e = estimate_of(r, j);
-    s += "| `" + u.prior.name + "` | " + format("%.4g", u.prior.start) + " | " +
-         format("%.4g", e.value) + " | " + format("%.3g", e.sigma) + " | " +
-         format("%.1f %%", 100.0 * e.relative_sigma) + (e.at_bound ? " (at bound)" : "") +
-         (e.identified ? "" : " (not identified)") + " | [" + format("%.4g", u.prior.lower) + ", " +
-         format("%.4g", u.prior.upper) + "] " + u.unit + " | " + u.prior.source + " |\n";
+    s += "| `" + u.prior.name + "` | " + format_number("%.4g", u.prior.start) + " | " +
+         format_number("%.4g", e.value) + " | " + format_number("%.3g", e.sigma) + " | " +
+         format_number("%.1f %%", 100.0 * e.relative_sigma) + (e.at_bound ? " (at bound)" : "") +
+         (e.identified ? "" : " (not identified)") + " | [" + format_number("%.4g", u.prior.lower) +
+         ", " + format_number("%.4g", u.prior.upper) + "] " + u.unit + " | " + u.prior.source +
+         " |\n";
   }
 
   s += "\n## Figures\n\nResidual = (simulated − paper)/paper on the estimate; for a bound "
@@ -113,15 +113,16 @@ std::string report_markdown(const Problem& p, const Options& o, const Inference&
        fit::table(r.fit.uncertainty) + "```\n\n";
   s += "### One at a time\n\nEach parameter moved by 10 % of its search range (logarithmic) "
        "from the inferred value, the others kept: the calibration cost there (inferred: " +
-       format("%.5g", r.best_cost) +
+       format_number("%.5g", r.best_cost) +
        "). A parameter whose moves leave the cost nearly unchanged is free.\n\n"
        "| parameter | −10 % value | cost | +10 % value | cost | largest rise |\n"
        "|---|---|---|---|---|---|\n";
   for (const ProfilePoint& pp : r.profile) {
     const double rise = std::fmax(pp.lower_cost, pp.upper_cost) - r.best_cost;
-    s += "| `" + pp.name + "` | " + format("%.4g", pp.lower_value) + " | " +
-         format("%.4g", pp.lower_cost) + " | " + format("%.4g", pp.upper_value) + " | " +
-         format("%.4g", pp.upper_cost) + " | " + format("%+.3g", rise) + " |\n";
+    s += "| `" + pp.name + "` | " + format_number("%.4g", pp.lower_value) + " | " +
+         format_number("%.4g", pp.lower_cost) + " | " + format_number("%.4g", pp.upper_value) +
+         " | " + format_number("%.4g", pp.upper_cost) + " | " + format_number("%+.3g", rise) +
+         " |\n";
   }
   return s;
 }
@@ -131,10 +132,11 @@ std::map<std::string, std::string> bench_sources(const Problem& p, const Inferen
   for (std::size_t j = 0; j < p.unknowns.size(); ++j) {
     const Unknown& u = p.unknowns[j];
     const fit::Estimate& e = r.fit.uncertainty.estimates[j];
-    const std::string text = "inferred: " + u.prior.name + " = " + format("%.4g", e.value) +
-                             (e.identified ? " ± " + format("%.2g", e.sigma) : " (not pinned)") +
-                             "; prior [" + format("%.4g", u.prior.lower) + ", " +
-                             format("%.4g", u.prior.upper) + "] " + u.unit + ": " + u.prior.source;
+    const std::string text =
+        "inferred: " + u.prior.name + " = " + format_number("%.4g", e.value) +
+        (e.identified ? " ± " + format_number("%.2g", e.sigma) : " (not pinned)") + "; prior [" +
+        format_number("%.4g", u.prior.lower) + ", " + format_number("%.4g", u.prior.upper) + "] " +
+        u.unit + ": " + u.prior.source;
     for (const std::string& key : u.keys) m[key] = text;
   }
   return m;

@@ -33,7 +33,7 @@ struct Options {
   std::string design = "models/paper_tsk.design.toml";
   std::string scenarios = "scenarios";  ///< the directory of the experiments' scenario files
   ForcedReading reading = ForcedReading::Additive;
-  int budget = 300;  ///< calibration-cost evaluations after the start point
+  int budget = 3000;  ///< calibration-cost evaluations after the start point
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0 = all cores
 };
