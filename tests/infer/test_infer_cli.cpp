@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct Case {
   std::string args;    // INPUT stands for that file, DIR for the test's directory
   std::string expect;  // in the output, with the same tokens
 };
+
+// The case's name in test listings (not its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::string substitute(std::string s, const fs::path& dir) {
   for (const auto& [token, path] :
@@ -49,7 +53,7 @@ std::vector<Case> cases() {
       {"bad_bench", "[bench]\nname = 'x'\ndescription = 'y'\n[plant]\ninertia_kg_m2 = 'heavy'\n",
        "--bench INPUT", "INPUT:5:"},
       {"bench_outside_tables", "[bench]\nname = 'x'\ndescription = 'y'\n[loop]\nduration_s = 3.0\n",
-       "--bench INPUT", "INPUT:5:1: error: 'loop.duration_s' is not a bench key"},
+       "--bench INPUT", "INPUT:5:14: error: 'loop.duration_s' is not a bench key"},
       {"missing_targets", "", "--targets DIR/none.toml", "DIR/none.toml:1:1: error: cannot open"},
       {"targets_without_a_test", without_track_15, "--targets INPUT",
        "INPUT:1:1: error: the paper-results file gives no figure for track_15"},
