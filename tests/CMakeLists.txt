@@ -41,6 +41,7 @@ if(TARGET bicopter::fw_sil)
   add_subdirectory(identify) # bicopter identify: the round trip on SIL-flown rigs
 endif()
 add_subdirectory(tune)       # bicopter tune (NLopt)
+add_subdirectory(learn)      # bicopter learn: TSK models from data (hybrid learning)
 add_subdirectory(report)     # reproduce and compare
 add_subdirectory(output)     # the output layer, destinations and signals
 add_subdirectory(station)    # bicopter station, the ground station in the browser

@@ -14,7 +14,7 @@ list(JOIN test_headers "|" test_headers)
 
 # Each rule: folders (relative to the repository), a forbidden include pattern, the reason.
 set(rules
-  "apps:common:control:design:firmware:interop:output:report:sim:src:tune"
+  "apps:common:control:design:firmware:interop:learn:output:report:sim:src:tune"
   "#include \"([^\"]*/)?(tests/[^\"]*|${test_headers})\""
   "production code includes a test file"
   "control:src"
