@@ -17,9 +17,10 @@ target_link_libraries(bicopter_flight_log PUBLIC bicopter_telemetry_csv bicopter
 
 add_executable(bicopter main.cpp run_command.cpp report_cli.cpp keys_command.cpp
                         design_command.cpp rig_command.cpp serial_port.cpp
-                        mamdani_fll_command.cpp tune_command.cpp identify_command.cpp)
+                        mamdani_fll_command.cpp tune_command.cpp identify_command.cpp
+                        learn_command.cpp learn_data.cpp)
 target_link_libraries(bicopter PRIVATE bicopter::report bicopter::sim bicopter::design
-                                       bicopter::interop_cli bicopter::link bicopter::tune
+                                       bicopter::interop_cli bicopter::link bicopter::tune bicopter::learn
                                        bicopter::fw_core bicopter_telemetry_csv bicopter_flight_log
                                        CLI11::CLI11
                                        project_warnings)

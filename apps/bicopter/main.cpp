@@ -18,6 +18,7 @@
 #include "design_command.hpp"
 #include "fis_command.hpp"
 #include "identify_command.hpp"
+#include "learn_command.hpp"
 #include "keys_command.hpp"
 #include "mamdani_fll_command.hpp"
 #include "report_cli.hpp"
@@ -51,6 +52,7 @@ constexpr RegisterCommand kCommands[] = {
     register_mamdani_fll,
     register_tune,
     register_identify,
+    register_learn,
 };
 // clang-format on
 

@@ -16,7 +16,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 fit::Matrix regressors(const Partition& p, const std::vector<double>& premises, const Data& d) {
   const std::vector<double> w = rule_weights(p, premises, d);
   const std::size_t n = d.inputs, rules = p.rules();
-  fit::Matrix a(d.size(), p.regressors());
+  fit::Matrix a(d.size(), p.regressors(n));
   for (std::size_t k = 0; k < d.size(); ++k) {
     const double* x = d.x.data() + k * n;
     for (std::size_t r = 0; r < rules; ++r) {
@@ -62,7 +62,7 @@ std::vector<double> residuals(const Partition& p, const std::vector<double>& pre
 std::vector<double> rule_weights(const Partition& p, const std::vector<double>& premises,
                                  const Data& d) {
   const std::size_t n = p.inputs.size(), rules = p.rules();
-  if (d.inputs != n)
+  if (d.inputs < n)
     throw fit::FitError("the data have " + std::to_string(d.inputs) + " inputs, the partition " +
                         std::to_string(n));
   std::vector<std::vector<tsk::Term<double>>> terms;
@@ -77,7 +77,8 @@ std::vector<double> rule_weights(const Partition& p, const std::vector<double>& 
       const std::size_t count = terms[i].size();
       stride /= count;
       mu.clear();
-      for (const tsk::Term<double>& t : terms[i]) mu.push_back(tsk::membership(t, d.x[k * n + i]));
+      for (const tsk::Term<double>& t : terms[i])
+        mu.push_back(tsk::membership(t, d.x[k * d.inputs + i]));
       for (std::size_t r = 0; r < rules; ++r) row[r] *= mu[(r / stride) % count];
     }
     double sum = 0.0;
@@ -124,6 +125,7 @@ Learned learn(const Partition& p, const std::vector<double>& start, const Data& 
               const Data& validation, const Options& o) {
   Learned out;
   out.partition = p;
+  out.inputs = train.inputs;
   const bool validate = validation.size() > 0;
   auto record = [&](int epoch, const std::vector<double>& premises) {
     const Consequents c = fit_consequents(p, premises, train, o.rank_tolerance);

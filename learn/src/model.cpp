@@ -17,30 +17,34 @@ interop::Term term_of(const std::string& name, const tsk::Term<double>& t) {
 
 }  // namespace
 
-interop::Model to_model(const Learned& l, const std::vector<OutputRange>& outputs,
-                        const std::string& name, const std::string& description) {
+interop::Model to_model(const Learned& l, const std::vector<Variable>& inputs,
+                        const std::vector<Variable>& outputs, const std::string& name,
+                        const std::string& description) {
   const Partition& p = l.partition;
-  const std::size_t n = p.inputs.size();
+  const std::size_t n = l.inputs;
   interop::Model m;
   m.name = name;
   m.description = description;
   for (std::size_t i = 0; i < n; ++i) {
     interop::InputVariable v;
-    v.name = p.inputs[i].name;
-    v.min = p.inputs[i].min;
-    v.max = p.inputs[i].max;
-    const std::vector<tsk::Term<double>> terms = terms_of(p, l.premises, i);
-    for (std::size_t t = 0; t < terms.size(); ++t)
-      v.terms.push_back(term_of(v.name + std::to_string(t), terms[t]));
+    const bool premise = i < p.inputs.size();
+    v.name = premise ? p.inputs[i].name : inputs[i].name;
+    v.min = premise ? p.inputs[i].min : inputs[i].min;
+    v.max = premise ? p.inputs[i].max : inputs[i].max;
+    if (premise) {
+      const std::vector<tsk::Term<double>> terms = terms_of(p, l.premises, i);
+      for (std::size_t t = 0; t < terms.size(); ++t)
+        v.terms.push_back(term_of(v.name + std::to_string(t), terms[t]));
+    }
     m.inputs.push_back(std::move(v));
   }
   interop::RuleBlock block;
-  block.conjunction = n > 1 ? "AlgebraicProduct" : "none";
+  block.conjunction = p.inputs.size() > 1 ? "AlgebraicProduct" : "none";
   for (std::size_t r = 0; r < p.rules(); ++r) {
     interop::Rule rule;
     std::string cell = "r";
     std::size_t stride = p.rules();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < p.inputs.size(); ++i) {
       const auto count = static_cast<std::size_t>(p.inputs[i].terms);
       stride /= count;
       const std::size_t t = (r / stride) % count;

@@ -31,7 +31,9 @@ std::size_t Partition::rules() const {
 
 std::size_t Partition::premise_count() const { return offset_of(*this, inputs.size()); }
 
-std::size_t Partition::regressors() const { return rules() * (inputs.size() + 1); }
+std::size_t Partition::regressors(std::size_t consequent_inputs) const {
+  return rules() * (consequent_inputs + 1);
+}
 
 std::vector<double> uniform_premises(const Partition& p) {
   std::vector<double> x;

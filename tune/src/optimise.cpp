@@ -18,6 +18,14 @@ std::vector<fit::Parameter> parameters_of(const Spec& spec) {
   return out;
 }
 
+void append(std::string& s, double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, ",%.17g", v);
+  s += buf;
+}
+
+}  // namespace
+
 fit::Stages stages_of(const Spec& spec) {
   fit::Stages s;
   s.algorithm = spec.algorithm;
@@ -29,14 +37,6 @@ fit::Stages stages_of(const Spec& spec) {
   s.seed = spec.seed;
   return s;
 }
-
-void append(std::string& s, double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, ",%.17g", v);
-  s += buf;
-}
-
-}  // namespace
 
 TuneResult optimise(const Spec& spec, const Evaluator& evaluator, const Progress& progress) {
   TuneResult r;

@@ -28,7 +28,7 @@
 
 namespace learn {
 
-/// Samples: x row-major (size() × inputs), one target vector per output.
+/// Samples: x row-major (size() × inputs, the premise inputs first), one target vector per output.
 struct Data {
   std::size_t inputs = 0;
   std::vector<double> x;
@@ -54,6 +54,7 @@ struct Epoch {
 
 struct Learned {
   Partition partition;
+  std::size_t inputs = 0;  ///< consequent inputs (the data's columns)
   std::vector<double> premises;
   Consequents consequents;
   std::vector<Epoch> history;

@@ -1,7 +1,7 @@
 // learn/model.hpp — a learned TSK as the project's one fuzzy model type.
 //
-// The model has the partition's inputs in order (e, then de: the order the TSK controller
-// feeds them), one term per input term named <input><t> (e0, e1, …), one rule per grid cell
+// The model has the consequent inputs in order (e, de, ie: the order the TSK controller feeds
+// them), one term per premise term named <input><t> (e0, e1, …), one rule per grid cell
 // "if e is e<i> and de is de<j> then <output> is r<i>_<j>" with the product conjunction, and
 // one Linear term per rule and output with the rule's consequent. Written as FLL or FIS it
 // flies as controller.model, and fuzzylite and Octave evaluate it as learn::predict does.
@@ -16,13 +16,16 @@
 
 namespace learn {
 
-struct OutputRange {
+struct Variable {
   std::string name;
   double min = 0.0, max = 100.0;
 };
 
-bicopter::interop::Model to_model(const Learned& l, const std::vector<OutputRange>& outputs,
-                                  const std::string& name, const std::string& description);
+/// `inputs` names every consequent input with its Range (the premise inputs' Ranges are the
+/// partition's); consequent-only inputs get no terms.
+bicopter::interop::Model to_model(const Learned& l, const std::vector<Variable>& inputs,
+                                  const std::vector<Variable>& outputs, const std::string& name,
+                                  const std::string& description);
 
 }  // namespace learn
 

@@ -1,8 +1,10 @@
 // learn/partition.hpp — the premises a learned TSK has: a grid partition of its inputs.
 //
-// Each input is covered by `terms` membership functions of one shape; the rules are every
-// combination of one term per input (the grid), joined by the product. The premise parameters
-// are the numbers that place the terms, in input order:
+// Each premise input is covered by `terms` membership functions of one shape; the rules are
+// every combination of one term per input (the grid), joined by the product. The premise
+// inputs are the first of the model's inputs; the consequents may use more (e, ė premises and
+// e, ė, ∫e in the consequents, as the paper's rules with the project's rate and integral terms).
+// The premise parameters are the numbers that place the terms, in input order:
 //   triangle  the peaks c_0 < … < c_{k−1}: term t is the triangle (c_{t−1}, c_t, c_{t+1}), the
 //             outer terms open shoulders (1 beyond c_0 and c_{k−1}); neighbours cross at ½, so
 //             the degrees of every input sum to 1 (a Ruspini partition, the paper's layout);
@@ -38,7 +40,8 @@ struct Partition {
 
   std::size_t rules() const;          ///< Π terms
   std::size_t premise_count() const;  ///< premise parameters
-  std::size_t regressors() const;     ///< consequent unknowns per output: rules × (inputs + 1)
+  /// Consequent unknowns per output: rules × (consequent inputs + 1).
+  std::size_t regressors(std::size_t consequent_inputs) const;
 };
 
 /// Evenly spaced terms over each input's [min, max] (peaks or means at the ends and between).

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/minimise.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/spec.hpp"
 
@@ -38,6 +39,9 @@ struct TuneResult {
 
 /// Called after every evaluation; `improved` when it lowered the best cost.
 using Progress = std::function<void(const LogRow& row, bool improved)>;
+
+/// The spec's NLopt stages (algorithms, budgets, step, tolerance, seed) for fit::minimise.
+fit::Stages stages_of(const Spec& spec);
 
 TuneResult optimise(const Spec& spec, const Evaluator& evaluator, const Progress& progress = {});
 

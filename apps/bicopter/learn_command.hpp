@@ -1,0 +1,10 @@
+// learn_command.hpp — `bicopter learn RECORDING --inputs e[,de] --out PROFILE --model MODEL`:
+// a TSK learned from a recorded flight (docs/learn.md).
+#ifndef BICOPTER_LEARN_COMMAND_HPP
+#define BICOPTER_LEARN_COMMAND_HPP
+
+#include "command.hpp"
+
+Command register_learn(CLI::App& parent);
+
+#endif  // BICOPTER_LEARN_COMMAND_HPP
