@@ -124,6 +124,8 @@ std::string number(double v) {
   return buf;
 }
 
+std::string exact(double v) { return bicopter::interop::format_number(v); }
+
 std::string command_line(const LearnOptions& o) {
   std::string s = "bicopter learn " + o.recording + " --inputs " + o.inputs + " --terms " +
                   o.terms + " --shape " + o.shape + " --out " + o.out + " --model " + o.model;
@@ -140,7 +142,8 @@ std::string history_csv(const learn::Learned& l) {
   return s;
 }
 
-// Every sample with its set and both commands, recorded and learned.
+// Every sample with its set and both commands, recorded and learned (numbers that read back
+// exactly: the cross-checks compare the learned column with other evaluators).
 std::string samples_csv(const bicopter::CommandRecording& r, const Split& s,
                         const learn::Learned& l) {
   learn::Data all;
@@ -153,9 +156,9 @@ std::string samples_csv(const bicopter::CommandRecording& r, const Split& s,
       "learned2_pct\n";
   for (std::size_t k = 0; k < r.size(); ++k)
     out += std::to_string(k) + "," + std::to_string(r.line[k]) + "," + std::to_string(s.set[k]) +
-           "," + number(r.e_deg[k]) + "," + number(r.de_deg_s[k]) + "," + number(r.ie_deg_s[k]) +
-           "," + number(r.duty_pct[0][k]) + "," + number(r.duty_pct[1][k]) + "," + number(y[0][k]) +
-           "," + number(y[1][k]) + "\n";
+           "," + exact(r.e_deg[k]) + "," + exact(r.de_deg_s[k]) + "," + exact(r.ie_deg_s[k]) + "," +
+           exact(r.duty_pct[0][k]) + "," + exact(r.duty_pct[1][k]) + "," + exact(y[0][k]) + "," +
+           exact(y[1][k]) + "\n";
   return out;
 }
 
