@@ -28,7 +28,8 @@
 namespace {
 
 struct LearnOptions {
-  std::string recording, out, model, report, closed_loop, bench;
+  std::vector<std::string> recordings;
+  std::string out, model, report, closed_loop, bench;
   std::string inputs = "e", terms = "7", shape = "triangle";
   double validation = 0.25;
   int epochs = 50, patience = 5, max_evals = 0, threads = 0;
@@ -98,24 +99,45 @@ struct Split {
   std::vector<int> set;  ///< per sample: 0 training, 1 validation
 };
 
-// Blocks of one second; every m-th block (m = round(1/fraction)) is held out for validation, so
-// both sets cover the whole flight.
-Split split_of(const bicopter::CommandRecording& r, std::size_t inputs, double fraction) {
+// Blocks of one second; every m-th block of each recording (m = round(1/fraction)) is held out
+// for validation, so both sets cover every flight from start to end.
+Split split_of(const std::vector<bicopter::CommandRecording>& recordings, std::size_t inputs,
+               double fraction) {
   Split s;
   for (learn::Data* d : {&s.train, &s.validation}) {
     d->inputs = inputs;
     d->y.assign(2, {});
   }
-  const auto block = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / r.period_s)));
   const auto every = static_cast<std::size_t>(fraction > 0.0 ? std::round(1.0 / fraction) : 0);
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    const bool held = every > 0 && (k / block) % every == every - 1;
-    learn::Data& d = held ? s.validation : s.train;
-    for (std::size_t i = 0; i < inputs; ++i) d.x.push_back(column(r, i)[k]);
-    for (int j = 0; j < 2; ++j) d.y[static_cast<std::size_t>(j)].push_back(r.duty_pct[j][k]);
-    s.set.push_back(held ? 1 : 0);
+  for (const bicopter::CommandRecording& r : recordings) {
+    const auto block = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / r.period_s)));
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const bool held = every > 0 && (k / block) % every == every - 1;
+      learn::Data& d = held ? s.validation : s.train;
+      for (std::size_t i = 0; i < inputs; ++i) d.x.push_back(column(r, i)[k]);
+      for (int j = 0; j < 2; ++j) d.y[static_cast<std::size_t>(j)].push_back(r.duty_pct[j][k]);
+      s.set.push_back(held ? 1 : 0);
+    }
   }
   return s;
+}
+
+// The recordings one after the other (their samples, lines and the file each came from).
+bicopter::CommandRecording joined(const std::vector<bicopter::CommandRecording>& recordings,
+                                  std::vector<std::size_t>& source) {
+  bicopter::CommandRecording all;
+  for (std::size_t f = 0; f < recordings.size(); ++f) {
+    const bicopter::CommandRecording& r = recordings[f];
+    all.kind += (f ? ", " : "") + r.kind;
+    all.line.insert(all.line.end(), r.line.begin(), r.line.end());
+    all.e_deg.insert(all.e_deg.end(), r.e_deg.begin(), r.e_deg.end());
+    all.de_deg_s.insert(all.de_deg_s.end(), r.de_deg_s.begin(), r.de_deg_s.end());
+    all.ie_deg_s.insert(all.ie_deg_s.end(), r.ie_deg_s.begin(), r.ie_deg_s.end());
+    for (int j = 0; j < 2; ++j)
+      all.duty_pct[j].insert(all.duty_pct[j].end(), r.duty_pct[j].begin(), r.duty_pct[j].end());
+    source.insert(source.end(), r.size(), f);
+  }
+  return all;
 }
 
 std::string number(double v) {
@@ -124,10 +146,16 @@ std::string number(double v) {
   return buf;
 }
 
+std::string list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : " ") + n;
+  return s;
+}
+
 std::string exact(double v) { return bicopter::interop::format_number(v); }
 
 std::string command_line(const LearnOptions& o) {
-  std::string s = "bicopter learn " + o.recording + " --inputs " + o.inputs + " --terms " +
+  std::string s = "bicopter learn " + list(o.recordings) + " --inputs " + o.inputs + " --terms " +
                   o.terms + " --shape " + o.shape + " --out " + o.out + " --model " + o.model;
   if (o.fixed_premises) s += " --fixed-premises";
   if (!o.closed_loop.empty()) s += " --closed-loop " + o.closed_loop;
@@ -144,8 +172,8 @@ std::string history_csv(const learn::Learned& l) {
 
 // Every sample with its set and both commands, recorded and learned (numbers that read back
 // exactly: the cross-checks compare the learned column with other evaluators).
-std::string samples_csv(const bicopter::CommandRecording& r, const Split& s,
-                        const learn::Learned& l) {
+std::string samples_csv(const bicopter::CommandRecording& r, const std::vector<std::size_t>& source,
+                        const Split& s, const learn::Learned& l) {
   learn::Data all;
   all.inputs = l.inputs;
   for (std::size_t k = 0; k < r.size(); ++k)
@@ -158,7 +186,7 @@ std::string samples_csv(const bicopter::CommandRecording& r, const Split& s,
     out += std::to_string(k) + "," + std::to_string(r.line[k]) + "," + std::to_string(s.set[k]) +
            "," + exact(r.e_deg[k]) + "," + exact(r.de_deg_s[k]) + "," + exact(r.ie_deg_s[k]) + "," +
            exact(r.duty_pct[0][k]) + "," + exact(r.duty_pct[1][k]) + "," + exact(y[0][k]) + "," +
-           exact(y[1][k]) + "\n";
+           exact(y[1][k]) + "," + std::to_string(source[k]) + "\n";
   return out;
 }
 
@@ -175,11 +203,11 @@ do for [fmt in "png svg"] {
          title + R"gp(
   set xlabel "sample"
   set ylabel "rotor 1 [duty %]"
-  plot "samples.csv" using 1:($3 == 1 ? $7 : 1/0) with points pt 7 ps 0.3 lc "grey" title "recorded (validation)", \
+  plot "samples.csv" using 1:($3 == 1 ? $7 : 1/0) with points pt 7 ps 0.5 lc "blue" title "recorded (validation)", \
        "" using 1:($3 == 0 ? $7 : 1/0) with points pt 7 ps 0.3 lc "black" title "recorded (training)", \
        "" using 1:9 with lines lc "red" title "learned"
   set ylabel "rotor 2 [duty %]"
-  plot "samples.csv" using 1:($3 == 1 ? $8 : 1/0) with points pt 7 ps 0.3 lc "grey" title "recorded (validation)", \
+  plot "samples.csv" using 1:($3 == 1 ? $8 : 1/0) with points pt 7 ps 0.5 lc "blue" title "recorded (validation)", \
        "" using 1:($3 == 0 ? $8 : 1/0) with points pt 7 ps 0.3 lc "black" title "recorded (training)", \
        "" using 1:10 with lines lc "red" title "learned"
   unset multiplot
@@ -187,6 +215,7 @@ do for [fmt in "png svg"] {
   set title "hybrid learning: RMSE per epoch"
   set xlabel "epoch"
   set ylabel "RMSE [duty %]"
+  set logscale y
   plot "history.csv" using 1:2 with linespoints title "training", "" using 1:3 with linespoints title "validation"
   unset output
 }
@@ -206,28 +235,39 @@ void learn_command(const LearnOptions& o) {
   learn::Partition p = partition_of(o, names);
   if (!bicopter::interop::format_of(o.model))
     fail_at("--model", 0, "'" + o.model + "': the model file is .fll or .fis");
-  bicopter::CommandRecording r;
+  std::vector<bicopter::CommandRecording> recordings;
+  bicopter::DiagnosticList problems;
+  for (const std::string& f : o.recordings) {
+    try {
+      recordings.push_back(bicopter::read_command_recording(f));
+      if (recordings.back().size() == 0) problems.add({f, 2, 1}, "no sample in the recording");
+    } catch (const bicopter::InputError& e) {
+      for (const bicopter::Diagnostic& d : e.diagnostics()) problems.add(d.place, d.message);
+    }
+  }
   try {
-    r = bicopter::read_command_recording(o.recording);
+    problems.throw_if_any();
   } catch (const bicopter::InputError& e) {
     fail(e);
   }
-  if (r.size() == 0) fail_at(o.recording, 2, "no sample in the recording");
+  std::vector<std::size_t> source;
+  const bicopter::CommandRecording r = joined(recordings, source);
+  const std::string& last = o.recordings.back();
   std::vector<learn::Variable> inputs;
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto [lo, hi] = std::minmax_element(column(r, i).begin(), column(r, i).end());
     if (!(*hi > *lo))
-      fail_at(o.recording, r.line.back(),
-              "input " + names[i] + " never changes in the recording: nothing to learn");
+      fail_at(last, r.line.back(),
+              "input " + names[i] + " never changes in the recordings: nothing to learn");
     inputs.push_back({names[i], *lo, *hi});
     if (i < p.inputs.size()) p.inputs[i].min = *lo, p.inputs[i].max = *hi;
   }
-  const Split split = split_of(r, names.size(), o.validation);
+  const Split split = split_of(recordings, names.size(), o.validation);
   // Twice the consequent unknowns, so the least squares are overdetermined with room to spare.
   const std::size_t needed = 2 * p.regressors(names.size());
   if (split.train.size() < needed)
-    fail_at(o.recording, r.size() > 0 ? r.line.back() : 1,
-            "the recording has " + std::to_string(split.train.size()) + " training samples; a " +
+    fail_at(last, r.line.back(),
+            "the recordings have " + std::to_string(split.train.size()) + " training samples; a " +
                 o.terms + "-term model needs at least " + std::to_string(needed));
   const std::vector<learn::Variable> outputs = {{"rotor1", 0.0, 100.0}, {"rotor2", 0.0, 100.0}};
 
@@ -245,7 +285,7 @@ void learn_command(const LearnOptions& o) {
     try {
       l = learn::learn(p, learn::uniform_premises(p), split.train, split.validation, options);
     } catch (const fit::FitError& e) {
-      throw bicopter::InputError({{{o.recording, r.line.front(), 1}, e.what()}});
+      throw bicopter::InputError({{{o.recordings.front(), r.line.front(), 1}, e.what()}});
     }
     if (!o.quiet)
       std::printf(
@@ -261,7 +301,7 @@ void learn_command(const LearnOptions& o) {
         "revision: bicopter " BICOPTER_VERSION " (" BICOPTER_GIT_REVISION ")",
         "learned:  " + std::to_string(split.train.size()) + " training and " +
             std::to_string(split.validation.size()) + " validation samples of " +
-            bicopter::output::one_line(o.recording) + " (" + r.kind + "), " +
+            bicopter::output::one_line(list(o.recordings)) + " (" + r.kind + "), " +
             learn::to_string(p.shape) + " terms; RMSE training " + number(l.train_rmse) +
             " %, validation " + number(l.validation_rmse) + " % (epoch " +
             std::to_string(l.best_epoch) + ", " + l.stop_reason + ")"};
@@ -282,7 +322,7 @@ void learn_command(const LearnOptions& o) {
                     cl.final.cost, cl.evals);
     }
     const bicopter::interop::Model m = learn::to_model(
-        l, inputs, outputs, "learned", "learned by bicopter learn from " + o.recording);
+        l, inputs, outputs, "learned", "learned by bicopter learn from " + list(o.recordings));
     sim::Issues issues;
     if (sim::TskController::create(m, issues) == nullptr)
       throw std::logic_error("the learned model does not fly: " + issues.front().message);
@@ -290,8 +330,8 @@ void learn_command(const LearnOptions& o) {
     profile_file.write(learn::profile_text(o.out, o.model, header));
     if (report) {
       bicopter::output::write_file(report->file("history.csv"), history_csv(l));
-      bicopter::output::write_file(report->file("samples.csv"), samples_csv(r, split, l));
-      bicopter::output::write_file(report->file("plots.gp"), plot_script(o.recording));
+      bicopter::output::write_file(report->file("samples.csv"), samples_csv(r, source, split, l));
+      bicopter::output::write_file(report->file("plots.gp"), plot_script(list(o.recordings)));
       std::string message;
       if (o.plots && !bicopter::output::render_plots(report->path(), "plots.gp", message))
         std::fprintf(stderr, "learn: no figures: %s\n", message.c_str());
@@ -312,13 +352,14 @@ Command register_learn(CLI::App& parent) {
   auto o = std::make_shared<LearnOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "learn",
-      "Learn a TSK controller from a recorded flight (a trace.csv of bicopter run, or a "
-      "telemetry log of bicopter rig): a grid partition on e (or e and de), least squares for "
+      "Learn a TSK controller from recorded flights (trace.csv files of bicopter run, or "
+      "telemetry logs of bicopter rig): a grid partition on e (or e and de), least squares for "
       "the rules' linear consequents and Levenberg-Marquardt for the membership functions, "
       "with a validation split and early stopping (docs/learn.md); optionally refined in "
       "closed loop on a tuning spec's cost. Writes the model (FLL or FIS) and a controller "
       "profile that flies it.");
-  cmd->add_option("recording", o->recording, "trace.csv or telemetry CSV of the flight")
+  cmd->add_option("recordings", o->recordings,
+                  "trace.csv or telemetry CSV files of the flights (learned from together)")
       ->required();
   cmd->add_option("--inputs", o->inputs,
                   "the consequents' inputs: e (default), e,de or e,de,ie (ė and ∫e formed from "
@@ -347,7 +388,9 @@ Command register_learn(CLI::App& parent) {
                   "tuning spec whose scenarios, cost, constraints and budget refine the "
                   "consequents in closed loop (its [[parameter]] list is not used)");
   bicopter::add_bench_option(cmd, o->bench);
-  cmd->add_option("--max-evals", o->max_evals, "closed loop's budget (default: the spec's)")
+  cmd->add_option(
+         "--max-evals", o->max_evals,
+         "closed loop's budget: N local evaluations, no global stage (default: the spec's stages)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--threads", o->threads, "closed loop's workers per evaluation (0: all cores)")
       ->check(CLI::Range(0, 256));

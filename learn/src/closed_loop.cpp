@@ -94,7 +94,10 @@ ClosedLoop refine_closed_loop(const Learned& learned, const std::vector<Variable
   const tune::Spec spec = tune::load_spec(o.spec, profile, o.bench);
   const tune::Evaluator evaluator(spec, o.threads);
   fit::Stages stages = tune::stages_of(spec);
-  if (o.max_evals > 0) stages.max_evals = o.max_evals;
+  if (o.max_evals > 0) {  // the whole budget: local evaluations only
+    stages.max_evals = o.max_evals;
+    stages.global_evals = 0;
+  }
   ClosedLoop out;
   tune::Evaluation last;
   const fit::Minimum m = fit::minimise(

@@ -24,7 +24,7 @@ namespace learn {
 struct ClosedLoopOptions {
   std::string spec;   ///< the tuning spec file
   std::string bench;  ///< "" = the reference bench
-  int max_evals = 0;  ///< local stage's budget (0: the spec's)
+  int max_evals = 0;  ///< the budget, local stage only (0: the spec's stages)
   int threads = 0;    ///< workers per evaluation (0: all cores)
 };
 
