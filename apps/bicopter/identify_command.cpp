@@ -68,15 +68,11 @@ std::string command_line(const IdentifyOptions& o, const std::string& report) {
 
 std::string plot_script(const std::string& log) {
   const std::string title = bicopter::output::gnuplot_string("identified bench against " + log);
-  return R"gp(# The identified bench against the log (run: gnuplot plots.gp).
-set datafile separator ","
-set key autotitle columnhead
-set grid
-do for [fmt in "png svg"] {
-  if (fmt eq "png") { set terminal pngcairo size 1000,700 noenhanced } else { set terminal svg size 1000,700 noenhanced }
-  set output "overlay.".fmt
+  return bicopter::output::gnuplot_csv_figures(
+      "The identified bench against the log (run: gnuplot plots.gp).",
+      R"gp(  set output "overlay.".fmt
   set multiplot layout 2,1 title )gp" +
-         title + R"gp(
+          title + R"gp(
   set xlabel "time [s]"
   set ylabel "estimate [deg]"
   plot "overlay.csv" using 1:($2 == 2 ? $3 : 1/0) with lines lc "grey" title "logged (held out)", \
@@ -94,8 +90,7 @@ do for [fmt in "png svg"] {
        "" using ($1 + 0.2):3 with impulses lw 2 title "rate", \
        "" using 1:4 with lines dt 2 lc "black" title "band", "" using 1:(-$4) with lines dt 2 lc "black" notitle
   unset output
-}
-)gp";
+)gp");
 }
 
 void identify_command(const IdentifyOptions& o) {

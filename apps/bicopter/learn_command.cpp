@@ -192,15 +192,11 @@ std::string samples_csv(const bicopter::CommandRecording& r, const std::vector<s
 
 std::string plot_script(const std::string& recording) {
   const std::string title = bicopter::output::gnuplot_string("learned TSK against " + recording);
-  return R"gp(# The learned TSK against the recording (run: gnuplot plots.gp).
-set datafile separator ","
-set key autotitle columnhead
-set grid
-do for [fmt in "png svg"] {
-  if (fmt eq "png") { set terminal pngcairo size 1000,700 noenhanced } else { set terminal svg size 1000,700 noenhanced }
-  set output "commands.".fmt
+  return bicopter::output::gnuplot_csv_figures(
+      "The learned TSK against the recording (run: gnuplot plots.gp).",
+      R"gp(  set output "commands.".fmt
   set multiplot layout 2,1 title )gp" +
-         title + R"gp(
+          title + R"gp(
   set xlabel "sample"
   set ylabel "rotor 1 [duty %]"
   plot "samples.csv" using 1:($3 == 1 ? $7 : 1/0) with points pt 7 ps 0.5 lc "blue" title "recorded (validation)", \
@@ -218,8 +214,7 @@ do for [fmt in "png svg"] {
   set logscale y
   plot "history.csv" using 1:2 with linespoints title "training", "" using 1:3 with linespoints title "validation"
   unset output
-}
-)gp";
+)gp");
 }
 
 std::string model_text(const bicopter::interop::Model& m, const std::string& path) {

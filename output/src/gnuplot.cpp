@@ -27,6 +27,20 @@ std::string gnuplot_string(std::string_view text) {
   return s + "'";
 }
 
+std::string gnuplot_csv_figures(std::string_view comment, std::string_view body) {
+  std::string s = "# ";
+  s += comment;
+  s += R"gp(
+set datafile separator ","
+set key autotitle columnhead
+set grid
+do for [fmt in "png svg"] {
+  if (fmt eq "png") { set terminal pngcairo size 1000,700 noenhanced } else { set terminal svg size 1000,700 noenhanced }
+)gp";
+  s += body;
+  return s + "}\n";
+}
+
 bool render_plots(const std::string& dir, const std::string& script, std::string& message,
                   const std::string& program) {
   const ToolRun r = run_tool({program, script}, dir, dir + "/gnuplot.log", kGnuplotLimit);

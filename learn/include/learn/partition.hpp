@@ -26,13 +26,13 @@ namespace learn {
 
 enum class Shape { Triangle, Gaussian };
 
-const char* to_string(Shape s) noexcept;
-
 struct InputPartition {
   std::string name;  ///< as the model names the input (e, de)
   double min = -1.0, max = 1.0;
   int terms = 3;  ///< at least 2
 };
+
+const char* to_string(Shape s) noexcept;
 
 struct Partition {
   Shape shape = Shape::Triangle;
