@@ -77,6 +77,25 @@ const Command kCommands[] = {
            "tune", kSource + "/tests/tune/data/short.toml", "--max-evals", "1", "--quiet", "--out",
            d};
      }},
+    {"learn --out", false, "learned.toml",
+     [](const std::string& d, const std::string& s) {
+       return std::vector<std::string>{
+           "learn",   kSource + "/tests/learn/data/paper_tsk_track_10.csv",
+           "--terms", "3",
+           "--out",   d,
+           "--model", s + "/learned.fll",
+           "--quiet"};
+     }},
+    {"learn --report", true, "out",
+     [](const std::string& d, const std::string& s) {
+       return std::vector<std::string>{
+           "learn",      kSource + "/tests/learn/data/paper_tsk_track_10.csv",
+           "--terms",    "3",
+           "--out",      s + "/learned.toml",
+           "--model",    s + "/learned.fll",
+           "--report",   d,
+           "--no-plots", "--quiet"};
+     }},
     {"fis convert", false, "out.fis",
      [](const std::string& d, const std::string&) {
        return std::vector<std::string>{"fis", "convert", kSource + "/tests/interop/data/rig.fll",
