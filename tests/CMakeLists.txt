@@ -42,6 +42,7 @@ if(TARGET bicopter::fw_sil)
 endif()
 add_subdirectory(tune)       # bicopter tune (NLopt)
 add_subdirectory(infer)      # bicopter infer: the bench from the paper's figures
+add_subdirectory(learn)      # bicopter learn: TSK models from data (hybrid learning)
 add_subdirectory(report)     # reproduce and compare
 add_subdirectory(output)     # the output layer, destinations and signals
 add_subdirectory(station)    # bicopter station, the ground station in the browser

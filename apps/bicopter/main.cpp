@@ -21,6 +21,7 @@
 #include "identify_command.hpp"
 #include "infer_command.hpp"
 #include "keys_command.hpp"
+#include "learn_command.hpp"
 #include "mamdani_fll_command.hpp"
 #include "report_cli.hpp"
 #include "rig_command.hpp"
@@ -54,6 +55,7 @@ constexpr RegisterCommand kCommands[] = {
     register_tune,
     register_identify,
     register_infer,
+    register_learn,
 };
 // clang-format on
 
