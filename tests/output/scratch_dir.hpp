@@ -3,6 +3,7 @@
 #define TESTS_OUTPUT_SCRATCH_DIR_HPP
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -42,8 +43,10 @@ class ScratchDir : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    // The process id keeps two checkouts' test runs on one machine out of each other's way.
     dir_ = std::filesystem::temp_directory_path() /
-           (std::string("bicopter_output_") + info->test_suite_name() + "_" + info->name());
+           (std::string("bicopter_output_") + info->test_suite_name() + "_" + info->name() + "_" +
+            std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
