@@ -14,6 +14,7 @@ add_library(bicopter_report STATIC
   src/report.cpp
   src/estimator_section.cpp
   src/forced_readings.cpp
+  src/reproduction.cpp
   src/design_section.cpp
   src/report_command.cpp
   src/exit_code.cpp)

@@ -14,9 +14,8 @@ void add_report_options(CLI::App* cmd, bicopter::ReportOptions& r) {
                   "run only these suite experiments (comma-separated ids, e.g. "
                   "step_10,track_10; default: all)")
       ->delimiter(',');
-  bicopter::add_bench_option(cmd, r.bench);
   cmd->add_option("--root", r.root,
-                  "directory holding scenarios/, controllers/ and data/ (default: .)");
+                  "directory holding scenarios/, controllers/, benches/ and data/ (default: .)");
   cmd->add_option("--paper-data", r.paper_data,
                   "the paper's reported numbers (default: ROOT/data/paper_results.toml)");
   cmd->add_option("--threads", r.threads, "worker threads for Monte Carlo (0 = all cores)")
@@ -33,12 +32,18 @@ Command register_reproduce(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "reproduce",
       "Run every experiment of the paper in simulation (10-degree step, five tracking cases, "
-      "three robustness runs, three Monte Carlo batches) and write report.md, report.html "
-      "(self-contained), summary.json and one run directory per experiment, atomically.");
+      "the robustness runs in both readings, three Monte Carlo batches) under the paper's "
+      "controller and the project's improved TSK on every bench, and write report.md, "
+      "report.html (self-contained), summary.json and one run directory per bench, controller "
+      "and experiment, atomically.");
   cmd->add_option("--out", o->out_dir, "output directory (default out)");
   cmd->add_option("--controller", o->controllers,
-                  std::string("controller profile reported on (default ROOT/") +
-                      bicopter::kDefaultReportController + ")");
+                  std::string("controller profile (repeatable; default ROOT/") +
+                      bicopter::kReproduceControllers[0] + " and ROOT/" +
+                      bicopter::kReproduceControllers[1] + ")");
+  cmd->add_option("--bench", o->benches,
+                  "bench file (repeatable; default: every ROOT/benches/*.toml, sorted; "
+                  "docs/benches.md)");
   add_report_options(cmd, *o);
   return {cmd, [o] { return bicopter::reproduce_command(*o); }};
 }
@@ -52,6 +57,7 @@ Command register_compare(CLI::App& parent) {
   cmd->add_option("--out", o->out_dir, "output directory (default runs/compare)");
   cmd->add_option("--controller", o->controllers,
                   "controller profile (repeatable; default: every ROOT/controllers/*.toml)");
+  bicopter::add_bench_option(cmd, o->bench);
   add_report_options(cmd, *o);
   return {cmd, [o] { return bicopter::compare_command(*o); }};
 }

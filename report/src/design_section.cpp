@@ -29,6 +29,22 @@ std::string inline_svg(const fs::path& file) {
   return start == std::string::npos ? "" : text.substr(start);
 }
 
+// What the rules carry besides the curve: nothing in the paper's form.
+std::string common_terms(const design::Design& d) {
+  const design::RotorDesign &r1 = d.rotor[0], &r2 = d.rotor[1];
+  if (r1.rate_pct_per_deg_s == 0.0 && r2.rate_pct_per_deg_s == 0.0 &&
+      r1.integral_pct_per_deg_s == 0.0 && r2.integral_pct_per_deg_s == 0.0)
+    return "No rate or integral term: the paper's form.";
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "Every rule also carries the same rate term (%g and %g %%/(deg/s)) and integral "
+                "term (%g and %g %%/(deg·s)) on rotors 1 and 2: the project's addition, which "
+                "leaves the curve unchanged.",
+                r1.rate_pct_per_deg_s, r2.rate_pct_per_deg_s, r1.integral_pct_per_deg_s,
+                r2.integral_pct_per_deg_s);
+  return buf;
+}
+
 }  // namespace
 
 std::string design_file_of(const std::string& model_file) {
@@ -39,17 +55,19 @@ std::string design_file_of(const std::string& model_file) {
   return fs::is_regular_file(d, ec) ? d.lexically_normal().string() : "";
 }
 
-bool add_design_section(Document& doc, const std::string& design_file,
+bool add_design_section(Document& doc, const std::string& design_file, const std::string& label,
                         const std::string& scratch_dir, std::string& message) {
   const design::Design d = design::load_design(design_file);
   const design::DesignResult r = design::run_design(d);
-  doc.heading(2, "The controller's design (paper Figures 8–10)");
+  doc.heading(2, "The design of " + label + " (paper Figures 8–10)");
   doc.paragraph("Designed by control curves with `bicopter design " + design_file +
                 "` (fit: " + design::to_string(d.fit) +
                 "; rationale in docs/design.md): " + std::to_string(d.header.rules.size()) +
                 " membership functions on e, one rule per term and rotor with a linear "
-                "consequent, the consequents computed from each rotor's curve. The gap is "
-                "between the realised TSK curve and the designed one, over the input range.");
+                "consequent, the consequents computed from each rotor's curve. " +
+                common_terms(d) +
+                " The gap is between the realised TSK curve and the designed one, over the "
+                "input range.");
   std::vector<std::vector<std::string>> rows;
   for (int j = 0; j < 2; ++j) {
     rows.push_back(
@@ -62,13 +80,13 @@ bool add_design_section(Document& doc, const std::string& design_file,
   if (!rendered) return false;
   const fs::path dir(scratch_dir);
   doc.figure("membership functions of e (Figure 8)", inline_svg(dir / "membership.svg"),
-             "figures/design_membership.svg");
+             "figures/" + label + "_design_membership.svg");
   for (int j = 1; j <= 2; ++j) {
     const std::string n = std::to_string(j);
     doc.figure("rotor " + n + ": designed and realised control curves (Figure " +
                    std::to_string(8 + j) + ")",
                inline_svg(dir / ("curve_rotor" + n + ".svg")),
-               "figures/design_curve_rotor" + n + ".svg");
+               "figures/" + label + "_design_curve_rotor" + n + ".svg");
   }
   return true;
 }

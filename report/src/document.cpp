@@ -15,7 +15,9 @@ std::string md_cell(const std::string& s) {
   return out;
 }
 
-std::string anchor(const std::string& text) {
+}  // namespace
+
+std::string anchor_of(const std::string& text) {
   std::string a;
   for (char c : text) {
     if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_') {
@@ -28,6 +30,8 @@ std::string anchor(const std::string& text) {
   }
   return a;
 }
+
+namespace {
 
 const char* const kStyle = R"css(
 body { font-family: sans-serif; max-width: 1100px; margin: 1em auto; padding: 0 1em; color: #222; }
@@ -146,7 +150,8 @@ std::string Document::html(const std::string& title) const {
     switch (b.kind) {
       case Block::Kind::Heading: {
         const std::string h = "h" + std::to_string(b.level);
-        s += "<" + h + " id=\"" + anchor(b.text) + "\">" + inline_html(b.text) + "</" + h + ">\n";
+        s +=
+            "<" + h + " id=\"" + anchor_of(b.text) + "\">" + inline_html(b.text) + "</" + h + ">\n";
         break;
       }
       case Block::Kind::Paragraph: s += "<p>" + inline_html(b.text) + "</p>\n"; break;

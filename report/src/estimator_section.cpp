@@ -27,7 +27,8 @@ double estimation_rms_deg(const sim::Trace& t) {
                              : std::sqrt(sum / static_cast<double>(t.theta_deg.size()));
 }
 
-void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& with_kalman) {
+void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& with_kalman,
+                           const std::string& title) {
   std::vector<std::vector<std::string>> rows;
   for (const ExperimentOutcome& o : main.outcomes) {
     if (o.spec.kind != ExperimentKind::Tracking) continue;
@@ -42,7 +43,7 @@ void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& 
     rows.push_back(row);
   }
   if (rows.empty()) return;
-  doc.heading(2, "What limits the true-angle figures");
+  doc.heading(3, "What limits the true-angle figures — " + title);
   doc.paragraph(
       "The controller sees only the estimate θ̂. On the simulator's default sensor chain "
       "(docs/plant.md §10: the sensor's offsets calibrated away before the experiment as the "

@@ -36,19 +36,25 @@ std::string verdict(const Worst& over, const Worst& add, double bound) {
 
 std::string additive_twin(const std::string& override_id) { return override_id + "_additive"; }
 
-void add_forced_readings_section(Document& doc, const SuiteRun& run, double bound_deg) {
+void add_forced_readings_section(Document& doc, const std::vector<TitledRun>& runs,
+                                 double bound_deg) {
   std::vector<std::vector<std::string>> rows;
-  Worst over, add;
-  for (const ExperimentOutcome& o : run.outcomes) {
-    if (o.spec.kind != ExperimentKind::Robustness) continue;
-    const ExperimentOutcome* a = run.find(additive_twin(o.spec.id));
-    if (a == nullptr) continue;
-    over.add(o);
-    add.add(*a);
-    rows.push_back({o.spec.id, deg(o.result.estimate.max_abs_error_deg),
-                    deg(o.result.truth.max_abs_error_deg),
-                    deg(a->result.estimate.max_abs_error_deg),
-                    deg(a->result.truth.max_abs_error_deg), deg(bound_deg)});
+  std::vector<std::string> verdicts;
+  for (const TitledRun& t : runs) {
+    Worst over, add;
+    for (const ExperimentOutcome& o : t.run->outcomes) {
+      if (o.spec.kind != ExperimentKind::Robustness) continue;
+      const ExperimentOutcome* a = t.run->find(additive_twin(o.spec.id));
+      if (a == nullptr) continue;
+      over.add(o);
+      add.add(*a);
+      rows.push_back({t.title, o.spec.id, deg(o.result.estimate.max_abs_error_deg),
+                      deg(o.result.truth.max_abs_error_deg),
+                      deg(a->result.estimate.max_abs_error_deg),
+                      deg(a->result.truth.max_abs_error_deg), deg(bound_deg)});
+    }
+    if (!rows.empty() && rows.back().front() == t.title)
+      verdicts.push_back("**" + t.title + "**: " + verdict(over, add, bound_deg));
   }
   if (rows.empty()) return;
   doc.heading(2, "The forced-rotor test, in both readings");
@@ -61,10 +67,10 @@ void add_forced_readings_section(Document& doc, const SuiteRun& run, double boun
       "that keeps running, and the sum is clamped to [0, 100] %. In both the controller keeps "
       "integrating what it sees. Maximum deviation |θd − θ| over the run, on the estimate (the "
       "paper's figure came from its IMU) and on the true angle:");
-  doc.table({"run", "override: estimate [°]", "override: true [°]", "additive: estimate [°]",
-             "additive: true [°]", "paper [°]"},
+  doc.table({"suite", "run", "override: estimate [°]", "override: true [°]",
+             "additive: estimate [°]", "additive: true [°]", "paper [°]"},
             rows);
-  doc.paragraph(verdict(over, add, bound_deg));
+  doc.bullets(verdicts);
 }
 
 }  // namespace bicopter

@@ -16,33 +16,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct MetricRow {
-  const char* key;  ///< the metric's name in sim::kMetricFields
-  const char* label;
-  const char* short_label;  ///< in the comparison's table and sentences
-  const char* unit;
-  const char* format;
-};
-
-// The paper's metrics, in the order of its Table 9 plus the maximum error.
-constexpr MetricRow kRows[] = {
-    {"rmse_deg", "RMSE", "RMSE", "°", "%.4f"},
-    {"iae_deg_s", "IAE", "IAE", "°·s", "%.4f"},
-    {"steady_state_error_deg", "SE", "SE", "°", "%.4f"},
-    {"overshoot_pct", "OS", "OS", "%", "%.3f"},
-    {"settling_time_s", "ST (2 %)", "ST", "s", "%.3f"},
-    {"max_abs_error_deg", "max |e|", "max |e|", "°", "%.4f"},
-};
-
-// "mean ± std" for a batch, the value for a single trial. `estimate` picks the estimate's keys.
-std::string value_cell(const ExperimentResult& r, const MetricRow& m, bool estimate) {
-  const std::string v =
-      format_number(m.format, sim::metric_value(estimate ? r.estimate : r.truth, m.key));
-  if (r.trials == 0) return v;
-  const sim::Metrics& sd = (estimate ? r.estimate_spread : r.truth_spread).std;
-  return v + " ± " + format_number(m.format, sim::metric_value(sd, m.key));
-}
-
 double metric(const ExperimentOutcome& o, const char* key) {
   return sim::metric_value(o.result.truth, key);
 }
@@ -83,8 +56,16 @@ std::string links(const ExperimentOutcome& o, const std::string& dir) {
 
 }  // namespace
 
-std::string run_dir(const SuiteRun& run, const std::string& id, bool is_reference_of_report) {
-  return is_reference_of_report ? id : "compare/" + run.label + "/" + id;
+std::string value_cell(const ExperimentResult& r, const MetricRow& m, bool estimate) {
+  const std::string v =
+      format_number(m.format, sim::metric_value(estimate ? r.estimate : r.truth, m.key));
+  if (r.trials == 0) return v;
+  const sim::Metrics& sd = (estimate ? r.estimate_spread : r.truth_spread).std;
+  return v + " ± " + format_number(m.format, sim::metric_value(sd, m.key));
+}
+
+std::string run_dir(const SuiteRun& run, const std::string& id) {
+  return "compare/" + run.label + "/" + id;
 }
 
 std::string host_cpu() {
@@ -99,9 +80,15 @@ std::string host_cpu() {
   return "unknown host";
 }
 
-void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResults& paper) {
+std::string experiment_heading(const RunPlace& place, const std::string& id) {
+  return id + " — " + place.title;
+}
+
+void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResults& paper,
+                            const RunPlace& place) {
+  doc.heading(2, place.title);
   // Summary table first.
-  doc.heading(2, "Summary");
+  doc.heading(3, "Summary — " + place.title);
   doc.paragraph(
       "Ours: true bar angle of the simulation (the estimate-based figures, what an IMU-based rig "
       "would report, are in each experiment's table). Paper: its reported experimental "
@@ -109,12 +96,14 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
       "the trials. The last column is computed against the project's targets (" +
       paper.targets_source + ").");
   std::vector<std::string> header = {"experiment"};
-  for (const MetricRow& m : kRows) header.push_back(std::string(m.label) + " [" + m.unit + "]");
+  for (const MetricRow& m : kPaperMetrics)
+    header.push_back(std::string(m.label) + " [" + m.unit + "]");
   header.push_back("vs targets");
   std::vector<std::vector<std::string>> rows;
   for (const ExperimentOutcome& o : run.outcomes) {
-    std::vector<std::string> row = {"[" + o.spec.id + "](#" + o.spec.id + ")"};
-    for (const MetricRow& m : kRows) {
+    std::vector<std::string> row = {"[" + o.spec.id + "](#" +
+                                    anchor_of(experiment_heading(place, o.spec.id)) + ")"};
+    for (const MetricRow& m : kPaperMetrics) {
       const PaperValue* p = paper.find(o.spec.id, m.key);
       row.push_back(value_cell(o.result, m, false) + " (" + (p ? p->display() : "—") + ")");
     }
@@ -125,15 +114,17 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
 
   for (const ExperimentOutcome& o : run.outcomes) {
     const std::string& id = o.spec.id;
-    doc.heading(2, id);
-    doc.paragraph("**" + o.spec.title + "** — scenario [scenarios/" + id + ".toml](" + id +
+    const std::string dir = place.dir + "/" + id;
+    const std::string figure = place.tag + "_" + id;
+    doc.heading(3, experiment_heading(place, id));
+    doc.paragraph("**" + o.spec.title + "** — scenario [scenarios/" + id + ".toml](" + dir +
                   "/manifest.json) under " + run.label +
                   (o.result.trials > 0 ? "; " + std::to_string(o.result.trials) +
                                              " trials, mean ± std (figures: trial 0)"
                                        : "") +
                   ".");
     std::vector<std::vector<std::string>> t;
-    for (const MetricRow& m : kRows) {
+    for (const MetricRow& m : kPaperMetrics) {
       const PaperValue* p = paper.find(id, m.key);
       t.push_back({std::string(m.label) + " [" + m.unit + "]", p ? p->display() : "not reported",
                    value_cell(o.result, m, false), value_cell(o.result, m, true),
@@ -173,21 +164,22 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
     angle.series = {series("reference", tr.t_s, tr.reference_deg, true),
                     series("true angle", tr.t_s, tr.theta_deg),
                     series("estimate", tr.t_s, tr.theta_est_deg)};
-    add_figure(doc, id + ": reference, true angle and estimate", angle, id + "_angle.svg");
+    add_figure(doc, id + ": reference, true angle and estimate", angle, figure + "_angle.svg");
     Chart error{id + ": tracking error", "time [s]", "error [deg]", {}};
     error.series = {series("true", tr.t_s, difference(tr.reference_deg, tr.theta_deg)),
                     series("estimate", tr.t_s, difference(tr.reference_deg, tr.theta_est_deg))};
-    add_figure(doc, id + ": tracking error θd − θ", error, id + "_error.svg");
+    add_figure(doc, id + ": tracking error θd − θ", error, figure + "_error.svg");
     if (o.spec.kind == ExperimentKind::Tracking) {
       Chart v{id + ": Lyapunov function V = ½Jθ'² + ½kθ²", "time [s]", "V [J]", {}};
       v.series = {series("V", tr.t_s, tr.energy_j)};
-      add_figure(doc, id + ": V on the true state (paper §2.2, Eq. 6)", v, id + "_lyapunov_v.svg");
+      add_figure(doc, id + ": V on the true state (paper §2.2, Eq. 6)", v,
+                 figure + "_lyapunov_v.svg");
       Chart vd{id + ": V' = −bθ'² + uθ'", "time [s]", "V' [W]", {}};
       vd.series = {series("V'", tr.t_s, tr.energy_rate_w)};
       add_figure(doc, id + ": V' on the true state (paper Eq. 9; u = L(F1 − F2))", vd,
-                 id + "_lyapunov_vdot.svg");
+                 figure + "_lyapunov_vdot.svg");
     }
-    doc.paragraph(links(o, id));
+    doc.paragraph(links(o, dir));
   }
 }
 
@@ -220,11 +212,11 @@ double stable_pct(const ExperimentOutcome& o, const char*) {
                                                 : kNaN;
 }
 
-// The paper's metrics (kRows) and the control effort.
+// The paper's metrics (kPaperMetrics) and the control effort.
 const std::vector<Scored>& scored() {
   static const std::vector<Scored> all = [] {
     std::vector<Scored> v;
-    for (const MetricRow& m : kRows)
+    for (const MetricRow& m : kPaperMetrics)
       v.push_back({m.short_label, m.unit, m.format, from_metrics, m.key});
     v.push_back({"effort (Σ|Δu|)", "%", "%.1f", from_effort, ""});
     return v;
@@ -299,8 +291,7 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
 }
 
 void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
-                             std::size_t reference, const PaperResults& paper,
-                             bool reproduce_layout) {
+                             std::size_t reference, const PaperResults& paper) {
   doc.heading(2, "Comparison of controllers (simulation)");
   std::vector<std::string> names;
   for (const SuiteRun& r : runs) names.push_back(r.label + " (" + r.kind + ", " + r.profile + ")");
@@ -355,7 +346,7 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
       std::vector<std::string> row = {runs[i].label};
       for (const Scored& s : scored()) row.push_back(format_number(s.format, s.get(*o, s.key)));
       row.push_back(format_number("%.0f", runs[i].update_ns));
-      const std::string dir = run_dir(runs[i], id, reproduce_layout && i == reference);
+      const std::string dir = run_dir(runs[i], id);
       row.push_back("[" + dir + "](" + dir + "/metrics.json)");
       rows.push_back(row);
     }
@@ -378,8 +369,8 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
                     std::to_string(s.stable) + "/" + std::to_string(s.trials) + " (" +
                         format_number("%.0f", stable_pct(*o, "")) + " %)",
                     std::to_string(s.stop_contacts), std::to_string(s.final_error_misses),
-                    value_cell(o->result, kRows[0], false),
-                    value_cell(o->result, kRows[1], false)});
+                    value_cell(o->result, kPaperMetrics[0], false),
+                    value_cell(o->result, kPaperMetrics[1], false)});
     }
     const std::string sentence = wins_and_losses(runs, reference, ro.spec.id);
     if (!sentence.empty()) mc_sentences.push_back(sentence);
@@ -492,7 +483,7 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
         {"timed_on", r.timed_on}};
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
-      for (const MetricRow& m : kRows) {
+      for (const MetricRow& m : kPaperMetrics) {
         const double v = metric(o, m.key);
         e[m.key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
       }

@@ -17,11 +17,14 @@
 #include "bicopter/report/exit_code.hpp"
 #include "bicopter/report/forced_readings.hpp"
 #include "bicopter/report/report.hpp"
+#include "bicopter/report/reproduction.hpp"
 #include "sim/bench_file.hpp"
 
 namespace bicopter {
 
-const char* const kDefaultReportController = "controllers/paper_tsk.toml";
+const char* const kReproduceControllers[2] = {"controllers/paper_tsk.toml",
+                                              "controllers/improved_tsk.toml"};
+const char* const kDefaultReportController = "controllers/improved_tsk.toml";
 
 namespace fs = std::filesystem;
 
@@ -35,18 +38,30 @@ constexpr const char* kDisclaimer =
     "on its rig through an MPU6050; ours are computed on the simulated true bar angle, with "
     "the simulated estimate (what an IMU-based rig would report) beside them.";
 
-// Every *.toml profile in <root>/controllers, sorted.
-std::vector<std::string> all_profiles(const std::string& root) {
-  const fs::path dir = fs::path(root) / "controllers";
+// Which benches stand for which rig: said in the report whatever benches it was given.
+constexpr const char* kBenchesNote =
+    "No bench here is the paper's rig as measured. The reference bench (benches/reference.toml) "
+    "is built from datasheets and comparable benches, each value with its source "
+    "(docs/plant.md); the paper_rig bench (benches/paper_rig.toml), where it is among the "
+    "benches below, was not measured either: its parameters were inferred from the paper's own "
+    "reported figures, within stated prior ranges (docs/infer.md says how).";
+
+// Every *.toml file in <root>/<sub>, sorted; `what` names them in the error when there is none.
+std::vector<std::string> toml_files(const std::string& root, const char* sub, const char* what) {
+  const fs::path dir = fs::path(root) / sub;
   std::vector<std::string> out;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     if (e.is_regular_file() && e.path().extension() == ".toml") out.push_back(e.path().string());
   }
   if (ec || out.empty())
-    throw bicopter::InputError({{{dir.string(), 1, 1}, "no controller profiles (*.toml) found"}});
+    throw bicopter::InputError({{{dir.string(), 1, 1}, std::string("no ") + what + " found"}});
   std::sort(out.begin(), out.end());
   return out;
+}
+
+std::vector<std::string> all_profiles(const std::string& root) {
+  return toml_files(root, "controllers", "controller profiles (*.toml)");
 }
 
 // Drops profiles naming the same file twice, keeping the first; makes labels unique.
@@ -63,52 +78,104 @@ std::vector<std::string> unique_files(const std::vector<std::string>& files) {
   return out;
 }
 
-void make_labels_unique(std::vector<LoadedController>& cs) {
-  for (std::size_t i = 0; i < cs.size(); ++i) {
+// Appends _2, _3, ... to a label seen before.
+void make_unique(std::vector<std::string>& labels) {
+  for (std::size_t i = 0; i < labels.size(); ++i) {
     int n = 1;
-    for (std::size_t j = 0; j < i; ++j) n += cs[j].label == cs[i].label ? 1 : 0;
-    if (n > 1) cs[i].label += "_" + std::to_string(n);
+    for (std::size_t j = 0; j < i; ++j) n += labels[j] == labels[i] ? 1 : 0;
+    if (n > 1) labels[i] += "_" + std::to_string(n);
   }
+}
+
+void make_labels_unique(std::vector<LoadedController>& cs) {
+  std::vector<std::string> labels;
+  for (const LoadedController& c : cs) labels.push_back(c.label);
+  make_unique(labels);
+  for (std::size_t i = 0; i < cs.size(); ++i) cs[i].label = labels[i];
+}
+
+PaperResults load_paper(const ReportOptions& o) {
+  return load_paper_results(o.paper_data.empty()
+                                ? (fs::path(o.root) / "data" / "paper_results.toml").string()
+                                : o.paper_data);
+}
+
+std::vector<ExperimentSpec> selected_experiments(const ReportOptions& o) {
+  try {
+    return select_experiments(o.experiments);
+  } catch (const std::invalid_argument& e) {
+    throw bicopter::InputError({{{"--experiments", 1, 1}, e.what()}});
+  }
+}
+
+std::vector<ExperimentSpec> tracking_of(const std::vector<ExperimentSpec>& experiments) {
+  std::vector<ExperimentSpec> tracking;
+  for (const ExperimentSpec& e : experiments) {
+    if (e.kind == ExperimentKind::Tracking) tracking.push_back(e);
+  }
+  return tracking;
 }
 
 struct Loaded {
   PaperResults paper;
   std::vector<LoadedController> controllers;
-  LoadedController sensitivity;  ///< the first controller, tracking cases, kalman_bias estimator
-  sim::BenchInfo bench;          ///< the bench every run uses
+  sim::BenchInfo bench;  ///< the bench every run uses
 };
 
 // All input is read and checked here, before any output exists.
 Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles) {
   Loaded l;
-  l.paper = load_paper_results(o.paper_data.empty()
-                                   ? (fs::path(o.root) / "data" / "paper_results.toml").string()
-                                   : o.paper_data);
-  std::vector<ExperimentSpec> experiments;
-  try {
-    experiments = select_experiments(o.experiments);
-  } catch (const std::invalid_argument& e) {
-    throw bicopter::InputError({{{"--experiments", 1, 1}, e.what()}});
-  }
+  l.paper = load_paper(o);
+  const std::vector<ExperimentSpec> experiments = selected_experiments(o);
   for (const std::string& p : profiles)
     l.controllers.push_back(load_controller(p, o.root, experiments, {}, o.bench));
   make_labels_unique(l.controllers);
   if (!l.controllers.empty() && !l.controllers.front().scenarios.empty())
     l.bench = l.controllers.front().scenarios.front().bench;
-  std::vector<ExperimentSpec> tracking;
-  for (const ExperimentSpec& e : experiments) {
-    if (e.kind == ExperimentKind::Tracking) tracking.push_back(e);
-  }
-  if (!profiles.empty()) {
-    l.sensitivity =
-        load_controller(profiles.front(), o.root, tracking, kalman_bias_overrides(), o.bench);
-  }
   return l;
 }
 
-SuiteRun run_estimator_sensitivity(const Loaded& l, const ReportOptions& o) {
-  if (l.sensitivity.experiments.empty()) return {};
-  return run_suite(l.sensitivity, l.paper.targets, o.threads, nullptr);
+// One bench of `reproduce`: every controller on it, and each again on the tracking cases with the
+// kalman_bias estimator.
+struct LoadedBench {
+  std::string label;
+  sim::BenchInfo info;
+  std::vector<LoadedController> controllers, sensitivity;
+};
+
+struct LoadedReproduction {
+  PaperResults paper;
+  std::vector<LoadedBench> benches;
+};
+
+LoadedReproduction load_reproduction(const ReportOptions& o) {
+  LoadedReproduction l;
+  l.paper = load_paper(o);
+  const std::vector<ExperimentSpec> experiments = selected_experiments(o);
+  const std::vector<ExperimentSpec> tracking = tracking_of(experiments);
+  std::vector<std::string> profiles = o.controllers;
+  if (profiles.empty()) {
+    for (const char* p : kReproduceControllers) profiles.push_back((fs::path(o.root) / p).string());
+  }
+  profiles = unique_files(profiles);
+  const std::vector<std::string> benches = unique_files(
+      o.benches.empty() ? toml_files(o.root, "benches", "bench files (*.toml)") : o.benches);
+  std::vector<std::string> labels;
+  for (const std::string& b : benches) labels.push_back(fs::path(b).stem().string());
+  make_unique(labels);
+  for (std::size_t i = 0; i < benches.size(); ++i) {
+    LoadedBench b;
+    b.label = labels[i];
+    for (const std::string& p : profiles) {
+      b.controllers.push_back(load_controller(p, o.root, experiments, {}, benches[i]));
+      b.sensitivity.push_back(
+          load_controller(p, o.root, tracking, kalman_bias_overrides(), benches[i]));
+    }
+    make_labels_unique(b.controllers);
+    b.info = b.controllers.front().scenarios.front().bench;
+    l.benches.push_back(std::move(b));
+  }
+  return l;
 }
 
 class Progress {
@@ -133,6 +200,35 @@ std::vector<SuiteRun> run_all(const Loaded& l, const ReportOptions& o) {
   for (const LoadedController& c : l.controllers) {
     runs.push_back(run_suite(c, l.paper.targets, o.threads,
                              [&](const std::string& id) { progress(c.label, id); }));
+  }
+  return runs;
+}
+
+// Every controller on every bench, bench by bench, with the sensitivity reruns.
+std::vector<BenchRun> run_reproduction(const LoadedReproduction& l, const ReportOptions& o) {
+  std::size_t total = 0;
+  for (const LoadedBench& b : l.benches) {
+    for (std::size_t i = 0; i < b.controllers.size(); ++i)
+      total += b.controllers[i].experiments.size() + b.sensitivity[i].experiments.size();
+  }
+  Progress progress(o.quiet, total);
+  std::vector<BenchRun> runs;
+  for (const LoadedBench& b : l.benches) {
+    for (std::size_t i = 0; i < b.controllers.size(); ++i) {
+      const LoadedController& c = b.controllers[i];
+      const std::string name = b.label + "/" + c.label;
+      BenchRun r;
+      r.bench_label = b.label;
+      r.bench = b.info;
+      r.run = run_suite(c, l.paper.targets, o.threads,
+                        [&](const std::string& id) { progress(name, id); });
+      r.kalman = run_suite(b.sensitivity[i], l.paper.targets, o.threads,
+                           [&](const std::string& id) { progress(name + " kalman_bias", id); });
+      r.place = {c.label + " on the " + b.label + " bench",
+                 output::safe_component(b.label) + "/" + output::safe_component(c.label),
+                 output::safe_component(b.label) + "_" + output::safe_component(c.label)};
+      runs.push_back(std::move(r));
+    }
   }
   return runs;
 }
@@ -182,24 +278,48 @@ std::string provenance(const std::string& root) {
          (fs::path(root) / "scenarios").string() + "/.";
 }
 
+// The design sections: one per controller whose TSK model has its design file beside it.
+void add_design_sections(Document& doc, const LoadedBench& bench, const std::string& out_dir) {
+  for (const LoadedController& c : bench.controllers) {
+    if (c.scenarios.empty()) continue;
+    const std::string design = design_file_of(c.scenarios.front().model_file);
+    if (design.empty()) continue;
+    const fs::path scratch = fs::path(out_dir) / "design" / output::safe_component(c.label);
+    output::make_directories(scratch.string());
+    std::string message;
+    if (!add_design_section(doc, design, c.label, scratch.string(), message))
+      std::fprintf(stderr, "warning: design figures: %s\n", message.c_str());
+  }
+}
+
+nlohmann::json benches_json(const LoadedReproduction& l, const std::vector<BenchRun>& runs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const LoadedBench& b : l.benches) {
+    nlohmann::json suites = nlohmann::json::array();
+    for (const BenchRun& r : runs) {
+      if (r.bench_label != b.label) continue;
+      suites.push_back({{"controller", r.run.label},
+                        {"profile", r.run.profile},
+                        {"kind", r.run.kind},
+                        {"dir", r.place.dir},
+                        {"experiments", experiments_json(r.run, l.paper)},
+                        {"estimator_sensitivity",
+                         {{"overrides", kalman_bias_overrides()},
+                          {"experiments", experiments_json(r.kalman, l.paper)}}}});
+    }
+    out.push_back({{"label", b.label}, {"bench", sim::bench_json(b.info)}, {"runs", suites}});
+  }
+  return out;
+}
+
 }  // namespace
 
 int reproduce_command(const ReportOptions& o) {
   output::stop_on_signals();
   const auto start = std::chrono::steady_clock::now();
-  if (o.controllers.size() > 1) {
-    std::fprintf(stderr,
-                 "bicopter reproduce: give at most one --controller (compare takes many)\n");
-    return 2;
-  }
-  const std::string primary = o.controllers.empty()
-                                  ? (fs::path(o.root) / kDefaultReportController).string()
-                                  : o.controllers.front();
-  Loaded l;
+  LoadedReproduction l;
   try {
-    std::vector<std::string> profiles = {primary};
-    for (const std::string& p : all_profiles(o.root)) profiles.push_back(p);
-    l = load_all(o, unique_files(profiles));
+    l = load_reproduction(o);
   } catch (const bicopter::InputError& e) {
     print_diagnostics(e);
     return 2;
@@ -207,61 +327,63 @@ int reproduce_command(const ReportOptions& o) {
   return exit_code_of([&] {
     const std::string out = o.out_dir.empty() ? "out" : o.out_dir;
     output::DirectoryOutput dir(out);
-    const std::vector<SuiteRun> runs = run_all(l, o);
-    const SuiteRun& main = runs.front();
-    write_runs(dir.path(), main, l.controllers.front(), "", o.plots);
-    for (std::size_t i = 1; i < runs.size(); ++i)
-      write_runs(dir.path(), runs[i], l.controllers[i],
-                 "compare/" + output::safe_component(runs[i].label), false);
+    const std::vector<BenchRun> runs = run_reproduction(l, o);
+    std::size_t k = 0;
+    for (const LoadedBench& b : l.benches) {
+      for (std::size_t i = 0; i < b.controllers.size(); ++i, ++k) {
+        write_runs(dir.path(), runs[k].run, b.controllers[i], runs[k].place.dir, o.plots);
+        write_runs(dir.path(), runs[k].kalman, b.sensitivity[i],
+                   runs[k].place.dir + "/sensitivity/kalman_bias", false);
+      }
+    }
     const double seconds = seconds_since(start);
+    const std::vector<ReproductionCheck> checks = reproduction_checks(runs, l.paper);
 
     Document doc;
     doc.heading(1, "The paper's experiments, reproduced in simulation");
     doc.paragraph(kDisclaimer);
-    doc.paragraph("Controller: **" + main.label + "** (" + main.profile + "). " +
-                  bench_sentence(l.bench) + " Paper: " + l.paper.citation + ". " +
-                  provenance(o.root) + " Runs and report took " + fixed(seconds, "%.1f") +
-                  " s on this host. Machine-readable: [summary.json](summary.json).");
-    add_reproduce_sections(doc, main, l.paper);
-    add_forced_readings_section(doc, main, l.paper.targets.robust_max_deviation_deg);
-    const SuiteRun kalman = run_estimator_sensitivity(l, o);
-    write_runs(dir.path(), kalman, l.sensitivity, "sensitivity/kalman_bias", false);
-    add_estimator_section(doc, main, kalman);
-    const LoadedController& reference = l.controllers.front();
-    if (!reference.scenarios.empty()) {
-      const std::string design = design_file_of(reference.scenarios.front().model_file);
-      if (!design.empty()) {
-        const fs::path scratch = fs::path(dir.path()) / "design";
-        output::make_directories(scratch.string());
-        std::string message;
-        if (!add_design_section(doc, design, scratch.string(), message))
-          std::fprintf(stderr, "warning: design figures: %s\n", message.c_str());
-      }
+    doc.paragraph(kBenchesNote);
+    std::vector<std::string> about;
+    for (const LoadedController& c : l.benches.front().controllers)
+      about.push_back("Controller **" + c.label + "** (" + c.kind + ", " + c.profile + ").");
+    for (const LoadedBench& b : l.benches) about.push_back(bench_sentence(b.info));
+    doc.bullets(about);
+    doc.paragraph("Paper: " + l.paper.citation + ". " + provenance(o.root) +
+                  " Runs and report took " + fixed(seconds, "%.1f") +
+                  " s on this host. Machine-readable: [summary.json](summary.json). Every "
+                  "controller of controllers/ on the same experiments: `bicopter compare`.");
+    add_headline_section(doc, runs, l.paper);
+    add_checks_section(doc, checks);
+    add_monte_carlo_section(doc, runs, l.paper);
+    std::vector<TitledRun> titled;
+    for (const BenchRun& r : runs) titled.push_back({r.place.title, &r.run});
+    add_forced_readings_section(doc, titled, l.paper.targets.robust_max_deviation_deg);
+    add_design_sections(doc, l.benches.front(), dir.path());
+    for (const BenchRun& r : runs) {
+      add_reproduce_sections(doc, r.run, l.paper, r.place);
+      add_estimator_section(doc, r.run, r.kalman, r.place.title);
     }
-    add_comparison_sections(doc, runs, 0, l.paper, true);
     write_document(dir.path(), doc, "report",
                    "bicopter-tsk: the paper's experiments in simulation");
 
-    nlohmann::json summary = {
+    nlohmann::json controllers = nlohmann::json::array();
+    for (const LoadedController& c : l.benches.front().controllers)
+      controllers.push_back({{"label", c.label}, {"profile", c.profile}, {"kind", c.kind}});
+    const nlohmann::json summary = {
         {"note", "simulated on a reconstructed plant, not hardware measurements"},
-        {"controller", {{"label", main.label}, {"profile", main.profile}, {"kind", main.kind}}},
-        {"bench", sim::bench_json(l.bench)},
+        {"benches_note", kBenchesNote},
+        {"controllers", controllers},
         {"paper", l.paper.citation},
         {"targets_source", l.paper.targets_source},
         {"wall_time_s", seconds},
-        {"experiments", experiments_json(main, l.paper)},
-        {"estimator_sensitivity",
-         {{"overrides", kalman_bias_overrides()},
-          {"experiments", experiments_json(kalman, l.paper)}}},
-        {"comparison", comparison_json(runs, 0)}};
+        {"benches", benches_json(l, runs)},
+        {"checks", checks_json(checks)}};
     output::write_file(dir.file("summary.json"), summary.dump(2) + "\n");
     dir.commit();
     if (!o.quiet) {
-      for (const ExperimentOutcome& e : main.outcomes) {
-        std::printf("%-20s RMSE %s deg  max|e| %s deg  %s\n", e.spec.id.c_str(),
-                    fixed(e.result.truth.rmse_deg, "%.4f").c_str(),
-                    fixed(e.result.truth.max_abs_error_deg, "%.4f").c_str(),
-                    e.verdict.checks.empty() ? "no target" : e.verdict.summary().c_str());
+      for (const ReproductionCheck& c : checks) {
+        std::printf("%-10s %-14s %-62s %s\n", c.bench.c_str(), c.controller.c_str(), c.what.c_str(),
+                    c.verdict.pass() ? "met" : "not met");
       }
       std::printf("report: %s/report.html, %s/report.md (%.1f s)\n", out.c_str(), out.c_str(),
                   seconds_since(start));
@@ -294,7 +416,7 @@ int compare_command(const ReportOptions& o) {
     doc.paragraph(kDisclaimer);
     doc.paragraph(bench_sentence(l.bench) + " " + provenance(o.root) + " Runs took " +
                   fixed(seconds, "%.1f") + " s. Machine-readable: [compare.json](compare.json).");
-    add_comparison_sections(doc, runs, reference, l.paper, false);
+    add_comparison_sections(doc, runs, reference, l.paper);
     write_document(dir.path(), doc, "compare", "bicopter-tsk: controllers compared in simulation");
     nlohmann::json j = comparison_json(runs, reference);
     j["note"] = "simulated on a reconstructed plant, not hardware measurements";

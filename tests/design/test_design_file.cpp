@@ -28,9 +28,13 @@ const char* kTerms =
     "[[term]]\nname = \"N\"\nshape = \"left_shoulder\"\npoints_deg = [-1.0, 0.0]\n"
     "[[term]]\nname = \"P\"\nshape = \"right_shoulder\"\npoints_deg = [0.0, 1.0]\n";
 
-TEST(DesignFile, ShippedPaperDesign) {
-  const design::Design d =
-      design::load_design(std::string(BICOPTER_SOURCE_DIR) + "/models/paper_tsk.design.toml");
+// The shipped designs: the paper's e-only form and the project's improved TSK (the same layout
+// and curves plus common rate and integral terms).
+class ShippedDesign : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedDesign, HasThePapersLayoutAndItsModelIsUpToDate) {
+  const std::string models = std::string(BICOPTER_SOURCE_DIR) + "/models/";
+  const design::Design d = design::load_design(models + GetParam() + ".design.toml");
   ASSERT_EQ(d.header.rules.size(), 15U);
   int triangles = 0;
   for (const sim::TskRule& r : d.header.rules) triangles += r.term.shape == tsk::Shape::Triangle;
@@ -40,9 +44,8 @@ TEST(DesignFile, ShippedPaperDesign) {
   EXPECT_EQ(d.header.rules.back().name, "VLP");
   const design::DesignResult r = design::run_design(d);
   for (int j = 0; j < 2; ++j) EXPECT_LE(r.least_squares_gap[j].rms_pct, r.local_gap[j].rms_pct);
-  // models/paper_tsk.toml is the design tool's output, not hand-edited: same consequents.
-  const sim::TskModel shipped =
-      sim::load_tsk_model(std::string(BICOPTER_SOURCE_DIR) + "/models/paper_tsk.toml");
+  // The shipped model is the design tool's output, not hand-edited: same consequents.
+  const sim::TskModel shipped = sim::load_tsk_model(models + GetParam() + ".toml");
   ASSERT_EQ(shipped.rules.size(), r.model.rules.size());
   for (std::size_t i = 0; i < shipped.rules.size(); ++i) {
     for (int j = 0; j < 2; ++j) {
@@ -50,10 +53,34 @@ TEST(DesignFile, ShippedPaperDesign) {
         EXPECT_NEAR(shipped.rules[i].consequent[j][k], r.model.rules[i].consequent[j][k],
                     1e-9 * (1.0 + std::abs(r.model.rules[i].consequent[j][k])))
             << "rule " << shipped.rules[i].name << " rotor " << j + 1 << " coefficient " << k
-            << ": regenerate models/paper_tsk.toml with bicopter design";
+            << ": regenerate models/" << GetParam() << ".toml with bicopter design";
       }
     }
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ShippedDesign, ::testing::Values("paper_tsk", "paper_e_only"));
+
+// Whether every rule of the model a controller profile flies has zero rate and integral
+// coefficients (the paper's consequents a_i·e + b_i), after checking the paper's 15 terms.
+bool flies_e_only(const std::string& profile) {
+  const sim::Scenario s =
+      sim::load_scenario(std::string(BICOPTER_SOURCE_DIR) + "/scenarios/track_10.toml", {},
+                         {std::string(BICOPTER_SOURCE_DIR) + "/controllers/" + profile});
+  EXPECT_EQ(s.config.controller.kind, sim::ControllerKind::Tsk) << profile;
+  const sim::TskModel m = sim::load_tsk_model(s.model_file);
+  EXPECT_EQ(m.rules.size(), 15U) << profile;
+  bool e_only = true;
+  for (const sim::TskRule& r : m.rules) {
+    for (int j = 0; j < 2; ++j)
+      e_only = e_only && r.consequent[j][2] == 0.0 && r.consequent[j][3] == 0.0;
+  }
+  return e_only;
+}
+
+TEST(DesignFile, ThePaperProfileIsThePapersFormAndTheImprovedOneIsNot) {
+  EXPECT_TRUE(flies_e_only("paper_tsk.toml"));
+  EXPECT_FALSE(flies_e_only("improved_tsk.toml"));
 }
 
 TEST(DesignFile, ModelRoundTripsThroughTheWriter) {

@@ -117,8 +117,9 @@ std::vector<std::string> shipped_profiles() {
 
 TEST(ProfileParity, EveryShippedProfileIsFlown) {
   // The list is spelled out so that a profile cannot drop out of the parity test unnoticed.
-  const std::vector<std::string> expected = {"initial_tsk.toml", "lqr.toml", "mamdani.toml",
-                                             "paper_tsk.toml",   "pid.toml", "state_feedback.toml"};
+  const std::vector<std::string> expected = {"improved_tsk.toml",  "initial_tsk.toml", "lqr.toml",
+                                             "mamdani.toml",       "paper_tsk.toml",   "pid.toml",
+                                             "state_feedback.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 

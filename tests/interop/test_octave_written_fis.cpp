@@ -87,7 +87,7 @@ TEST(OctaveWrittenFis, RunsUnconvertedInBicopterRunAndInTheFirmwareForm) {
 
   // The same trial with the TOML model and with Octave's file.
   const std::string scenario = kSource + "/scenarios/step_10.toml";
-  const std::string profile = kSource + "/controllers/paper_tsk.toml";
+  const std::string profile = kSource + "/controllers/improved_tsk.toml";  // models/paper_tsk.toml
   const std::string toml_out = dir + "/toml", fis_out = dir + "/fis";
   const Proc a = run(quote(kTool) + " run " + quote(scenario) + " --controller " + quote(profile) +
                      " --no-plots --quiet --out " + quote(toml_out));

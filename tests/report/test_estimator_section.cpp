@@ -34,13 +34,16 @@ TEST(EstimatorSection, OneRowPerTrackingCase) {
   SuiteRun kalman;
   kalman.outcomes = {tracking("track_10", 0.538, 0.204)};
   Document doc;
-  add_estimator_section(doc, main, kalman);
+  add_estimator_section(doc, main, kalman, "tsk on the reference bench");
   const std::string md = doc.markdown();
   EXPECT_NE(md.find("| track_10 | 0.676 | 0.255 | 0.300 | 0.538 | 0.204 | 0.300 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| track_20 | 0.826 | 0.430 | 0.300 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("step_10"), std::string::npos);
+  EXPECT_NE(md.find("### What limits the true-angle figures — tsk on the reference bench"),
+            std::string::npos)
+      << md;
 }
 
 }  // namespace

@@ -147,20 +147,27 @@ TEST(ForcedReadings, SaysWhichReadingTheBoundSupports) {
                 "Neither reading reaches the paper's bound on this bench; the "
                 "additive reading comes closer"},
        }) {
+    const bicopter::SuiteRun r = readings(c.over, c.add);
     bicopter::Document d;
-    bicopter::add_forced_readings_section(d, readings(c.over, c.add), 3.81);
+    bicopter::add_forced_readings_section(d, {{"tsk on the reference bench", &r}}, 3.81);
     const std::string md = d.markdown();
+    EXPECT_NE(md.find("- **tsk on the reference bench**: "), std::string::npos) << md;
     EXPECT_NE(md.find(c.sentence), std::string::npos) << md;
   }
-  bicopter::Document d;
-  bicopter::add_forced_readings_section(d, readings(12.0, 3.5), 3.81);
-  EXPECT_NE(d.markdown().find("| robust_x | 12.00 | 12.50 | 3.50 | 4.00 | 3.81 |"),
-            std::string::npos)
-      << d.markdown();
+  // One table over every run; a run without an additive twin adds nothing.
+  const bicopter::SuiteRun a = readings(12.0, 3.5), b = readings(46.0, 13.0);
   bicopter::SuiteRun alone = readings(12.0, 3.5);
-  alone.outcomes.pop_back();  // no additive twin: no section
+  alone.outcomes.pop_back();
+  bicopter::Document d;
+  bicopter::add_forced_readings_section(d, {{"a", &a}, {"alone", &alone}, {"b", &b}}, 3.81);
+  const std::string md = d.markdown();
+  EXPECT_NE(md.find("| a | robust_x | 12.00 | 12.50 | 3.50 | 4.00 | 3.81 |\n"
+                    "| b | robust_x | 46.00 | 46.50 | 13.00 | 13.50 | 3.81 |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("alone"), std::string::npos) << md;
   bicopter::Document empty;
-  bicopter::add_forced_readings_section(empty, alone, 3.81);
+  bicopter::add_forced_readings_section(empty, {{"alone", &alone}}, 3.81);
   EXPECT_EQ(empty.markdown(), "");
 }
 

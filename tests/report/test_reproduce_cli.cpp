@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "damped_bench.hpp"
 #include "run_bicopter.hpp"
 
 namespace fs = std::filesystem;
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kRoot = std::string(" --root ") + BICOPTER_SOURCE_DIR;
+const std::string kReferenceBench = std::string(BICOPTER_SOURCE_DIR) + "/benches/reference.toml";
 
 class Reproduce : public ::testing::Test {
  protected:
@@ -38,10 +40,12 @@ class Reproduce : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(Reproduce, SummaryHasEveryExperimentItsMetricsAndComputedVerdicts) {
+TEST_F(Reproduce, EveryBenchAndControllerHasEveryExperimentItsMetricsAndComputedChecks) {
   const fs::path out = dir_ / "out";
+  const std::string damped = write_damped_bench(dir_);
   const auto start = std::chrono::steady_clock::now();
-  const Result r = run("reproduce --quiet --no-plots --out " + out.string() + kRoot);
+  const Result r = run("reproduce --quiet --no-plots --out " + out.string() + kRoot + " --bench " +
+                       kReferenceBench + " --bench " + damped);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.code, 0) << r.output;
@@ -64,60 +68,125 @@ TEST_F(Reproduce, SummaryHasEveryExperimentItsMetricsAndComputedVerdicts) {
                        "mc_track_10",
                        "mc_track_20",
                        "mc_step_10"};
-  ASSERT_EQ(s["experiments"].size(), std::size(ids));
-  for (const char* id : ids) {
-    const nlohmann::json& e = s["experiments"][id];
-    ASSERT_TRUE(e.is_object()) << id;
-    nlohmann::json m;
-    std::ifstream(out / id / "metrics.json") >> m;
-    EXPECT_EQ(e["metrics"], m) << id;  // the keys (and values) of metrics.json
-    for (const char* k : {"rmse_deg", "iae_deg_s", "steady_state_error_deg", "overshoot_pct",
-                          "settling_time_s", "max_abs_error_deg"}) {
-      EXPECT_TRUE(e["metrics"].contains(k)) << id << " " << k;
-      EXPECT_TRUE(e["metrics"]["estimate"].contains(k)) << id << " " << k;
-    }
-    for (const char* f : {"trace.csv", "manifest.json"}) EXPECT_TRUE(fs::exists(out / id / f));
-    if (e["kind"] == "monte_carlo") {
-      EXPECT_EQ(e["trials"], 50) << id;
-      EXPECT_TRUE(e["metrics"]["std"].contains("rmse_deg")) << id;
-      EXPECT_EQ(e["stability"]["trials"], 50) << id;
-      EXPECT_EQ(e["pass"], e["stability"]["stable"] == 50) << id;
-    }
-    if (e["kind"] == "tracking") {
-      const nlohmann::json& t = e["metrics"];
-      const bool expected = t["rmse_deg"].get<double>() <= 0.2049 &&
-                            t["overshoot_pct"].get<double>() <= 2.9 &&
-                            t["steady_state_error_deg"].get<double>() <= 0.415 &&
-                            t["max_abs_error_deg"].get<double>() <= 0.86;
-      EXPECT_EQ(e["pass"], expected) << id;
-      ASSERT_EQ(e["checks"].size(), 4u);
-      EXPECT_DOUBLE_EQ(e["checks"][0]["value"].get<double>(), t["rmse_deg"].get<double>());
-    }
-    if (e["kind"] == "step") {
-      EXPECT_TRUE(e["pass"].is_null());
+  // The benches in the order given, each under the two default controllers.
+  ASSERT_EQ(s["benches"].size(), 2u);
+  EXPECT_EQ(s["benches"][0]["label"], "reference");
+  EXPECT_EQ(s["benches"][1]["label"], "damped");
+  EXPECT_EQ(s["benches"][1]["bench"]["name"], "damped");
+  std::size_t checked_cases = 0;
+  for (const nlohmann::json& bench : s["benches"]) {
+    ASSERT_EQ(bench["runs"].size(), 2u);
+    EXPECT_EQ(bench["runs"][0]["controller"], "paper_tsk");
+    EXPECT_EQ(bench["runs"][1]["controller"], "improved_tsk");
+    for (const nlohmann::json& run : bench["runs"]) {
+      const fs::path dir = out / run["dir"].get<std::string>();
+      EXPECT_EQ(run["dir"],
+                bench["label"].get<std::string>() + "/" + run["controller"].get<std::string>());
+      ASSERT_EQ(run["experiments"].size(), std::size(ids));
+      EXPECT_EQ(run["estimator_sensitivity"]["experiments"].size(), 5u);
+      for (const char* id : ids) {
+        const nlohmann::json& e = run["experiments"][id];
+        ASSERT_TRUE(e.is_object()) << id;
+        nlohmann::json m, manifest;
+        std::ifstream(dir / id / "metrics.json") >> m;
+        std::ifstream(dir / id / "manifest.json") >> manifest;
+        EXPECT_EQ(e["metrics"], m) << dir << " " << id;  // the keys (and values) of metrics.json
+        EXPECT_EQ(manifest["bench"]["name"], bench["bench"]["name"]) << dir << " " << id;
+        for (const char* k : {"rmse_deg", "iae_deg_s", "steady_state_error_deg", "overshoot_pct",
+                              "settling_time_s", "max_abs_error_deg"}) {
+          EXPECT_TRUE(e["metrics"].contains(k)) << id << " " << k;
+          EXPECT_TRUE(e["metrics"]["estimate"].contains(k)) << id << " " << k;
+        }
+        EXPECT_TRUE(fs::exists(dir / id / "trace.csv"));
+        if (e["kind"] == "monte_carlo") {
+          EXPECT_EQ(e["trials"], 50) << id;
+          EXPECT_TRUE(e["metrics"]["std"].contains("rmse_deg")) << id;
+          EXPECT_EQ(e["stability"]["trials"], 50) << id;
+          EXPECT_EQ(e["pass"], e["stability"]["stable"] == 50) << id;
+        }
+        if (e["kind"] == "tracking") {
+          const nlohmann::json& t = e["metrics"];
+          const bool expected = t["rmse_deg"].get<double>() <= 0.2049 &&
+                                t["overshoot_pct"].get<double>() <= 2.9 &&
+                                t["steady_state_error_deg"].get<double>() <= 0.415 &&
+                                t["max_abs_error_deg"].get<double>() <= 0.86;
+          EXPECT_EQ(e["pass"], expected) << id;
+          ASSERT_EQ(e["checks"].size(), 4u);
+          EXPECT_DOUBLE_EQ(e["checks"][0]["value"].get<double>(), t["rmse_deg"].get<double>());
+          EXPECT_TRUE(fs::exists(dir / "sensitivity" / "kalman_bias" / id / "metrics.json"));
+          // The reproduction's check of this case: the estimate against the paper's figures.
+          const nlohmann::json& est = t["estimate"];
+          const nlohmann::json& paper = e["paper"];
+          const auto limit = [&](const char* key, double target) {
+            return paper.contains(key) ? paper[key]["value"].get<double>() : target;
+          };
+          const bool met =
+              est["rmse_deg"].get<double>() <= limit("rmse_deg", 0.2049) &&
+              est["overshoot_pct"].get<double>() <= limit("overshoot_pct", 2.9) &&
+              est["steady_state_error_deg"].get<double>() <=
+                  limit("steady_state_error_deg", 0.415) &&
+              est["max_abs_error_deg"].get<double>() <= limit("max_abs_error_deg", 0.86);
+          for (const nlohmann::json& c : s["checks"]) {
+            if (c["bench"] == bench["label"] && c["controller"] == run["controller"] &&
+                c["check"] == std::string(id) + " on the estimate") {
+              EXPECT_EQ(c["met"], met) << bench["label"] << " " << run["controller"] << " " << id;
+              ++checked_cases;
+            }
+          }
+        }
+        if (e["kind"] == "step") {
+          EXPECT_TRUE(e["pass"].is_null());
+        }
+      }
     }
   }
-  EXPECT_DOUBLE_EQ(s["experiments"]["track_10"]["paper"]["rmse_deg"]["value"].get<double>(),
-                   0.2049);
-  // The comparison covers every profile in controllers/, whichever profiles ship there.
-  std::set<std::string> shipped, compared;
-  for (const auto& f : fs::directory_iterator(fs::path(BICOPTER_SOURCE_DIR) / "controllers"))
-    if (f.path().extension() == ".toml") shipped.insert(f.path().stem().string());
-  for (const auto& c : s["comparison"]["controllers"])
-    compared.insert(c["label"].get<std::string>());
-  EXPECT_GE(shipped.size(), 2u);
-  EXPECT_EQ(compared, shipped);
+  EXPECT_EQ(checked_cases, 2u * 2u * 5u);
+  // Per bench and controller: five cases, every case, Monte Carlo convergence.
+  EXPECT_EQ(s["checks"].size(), 2u * 2u * 7u);
+  EXPECT_DOUBLE_EQ(
+      s["benches"][0]["runs"][0]["experiments"]["track_10"]["paper"]["rmse_deg"]["value"]
+          .get<double>(),
+      0.2049);
   std::ifstream md(out / "report.md");
-  std::string first, second;
-  std::getline(md, first);
-  std::getline(md, second);
-  std::getline(md, second);
-  EXPECT_NE(second.find("simulations on a reconstructed plant, not hardware measurements"),
+  std::string text, line;
+  while (std::getline(md, line)) text += line + "\n";
+  EXPECT_NE(text.find("simulations on a reconstructed plant, not hardware measurements"),
             std::string::npos);
+  EXPECT_NE(text.find("inferred from the paper's own reported figures"), std::string::npos);
+  for (const char* heading :
+       {"## The paper's figures against ours, on the estimate", "## Checks of the reproduction",
+        "## Monte Carlo statistics", "## The forced-rotor test, in both readings",
+        "## The design of paper_tsk (paper Figures 8–10)", "## improved_tsk on the damped bench"})
+    EXPECT_NE(text.find(heading), std::string::npos) << heading;
+  EXPECT_NE(text.find("No rate or integral term: the paper's form."), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "report.html"));
-  EXPECT_TRUE(fs::exists(out / "figures" / "track_10_lyapunov_v.svg"));
-  EXPECT_TRUE(fs::exists(out / "figures" / "compare_track_20_angle.svg"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "damped_improved_tsk_track_10_lyapunov_v.svg"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "paper_tsk_design_membership.svg"));
   EXPECT_EQ(hidden_leftovers(), 0u);
+}
+
+TEST_F(Reproduce, WithoutBenchItRunsEveryBenchOfTheRootOnce) {
+  // A root whose benches/ holds the reference bench and a damped one; the rest is the source's.
+  const fs::path root = dir_ / "root";
+  fs::create_directories(root / "benches");
+  for (const char* sub : {"scenarios", "controllers", "models", "data"})
+    fs::create_directory_symlink(fs::path(BICOPTER_SOURCE_DIR) / sub, root / sub);
+  fs::copy_file(kReferenceBench, root / "benches" / "reference.toml");
+  fs::copy_file(write_damped_bench(dir_), root / "benches" / "damped.toml");
+  const fs::path out = dir_ / "out";
+  const Result r =
+      run("reproduce --quiet --no-plots --experiments step_10 --root " + root.string() + " --out " +
+          out.string() + " --controller " + (root / "controllers" / "pid.toml").string() +
+          " --controller " + (root / "controllers" / "pid.toml").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  ASSERT_EQ(s["benches"].size(), 2u);  // sorted by file name
+  EXPECT_EQ(s["benches"][0]["label"], "damped");
+  EXPECT_EQ(s["benches"][1]["label"], "reference");
+  ASSERT_EQ(s["benches"][0]["runs"].size(), 1u);  // the profile given twice runs once
+  EXPECT_TRUE(fs::exists(out / "damped" / "pid" / "step_10" / "trace.csv"));
+  EXPECT_TRUE(s["checks"].empty());  // no tracking case, no batch: nothing to check
 }
 
 TEST_F(Reproduce, BadControllerExitsTwoAndWritesNothing) {

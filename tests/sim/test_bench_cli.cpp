@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "damped_bench.hpp"
 #include "run_bicopter.hpp"
 
 namespace fs = std::filesystem;
@@ -37,15 +38,7 @@ class BenchCli : public ::testing::Test {
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // The reference bench with five times its bearing damping.
-    std::string text = read(kReference);
-    const std::string from = "bearing_damping_n_m_s_per_rad = 0.006 ";
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos);
-    text.replace(at, from.size(), "bearing_damping_n_m_s_per_rad = 0.03  ");
-    text.replace(text.find("name = \"reference\""), 18, "name = \"damped\"");
-    heavy_ = (dir_ / "damped.toml").string();
-    std::ofstream(heavy_) << text;
+    heavy_ = write_damped_bench(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string out(const char* name) const { return (dir_ / name).string(); }
@@ -87,8 +80,10 @@ TEST_F(BenchCli, ReproduceAndCompareRunOnTheBench) {
   const Result r = run("reproduce --root " + kSource + " --experiments step_10 --bench " + heavy_ +
                        " --quiet --no-plots --out " + out("reproduce"));
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(read_json(out("reproduce") + "/summary.json")["bench"]["name"], "damped");
-  EXPECT_EQ(read_json(out("reproduce") + "/step_10/manifest.json")["bench"]["file"], heavy_);
+  EXPECT_EQ(read_json(out("reproduce") + "/summary.json")["benches"][0]["bench"]["name"], "damped");
+  EXPECT_EQ(
+      read_json(out("reproduce") + "/damped/paper_tsk/step_10/manifest.json")["bench"]["file"],
+      heavy_);
   EXPECT_NE(read(out("reproduce") + "/report.md").find("Bench: **damped**"), std::string::npos);
   const Result c = run("compare --root " + kSource + " --experiments step_10 --controller " +
                        kSource + "/controllers/pid.toml --bench " + heavy_ +

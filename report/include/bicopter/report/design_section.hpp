@@ -13,9 +13,10 @@ namespace bicopter {
 /// The design file of a model file ("" when there is none).
 std::string design_file_of(const std::string& model_file);
 
-/// Adds the section, rendering the figures in `scratch_dir` (an existing directory); returns
-/// false with a message when gnuplot is missing (the section then has no figures).
-bool add_design_section(Document& doc, const std::string& design_file,
+/// Adds the section on controller `label` (its heading and figure names carry the label),
+/// rendering the figures in `scratch_dir` (an existing directory); returns false with a message
+/// when gnuplot is missing (the section then has no figures).
+bool add_design_section(Document& doc, const std::string& design_file, const std::string& label,
                         const std::string& scratch_dir, std::string& message);
 
 }  // namespace bicopter

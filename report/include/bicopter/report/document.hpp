@@ -40,6 +40,10 @@ class Document {
 /// HTML text escaping, then [label](href) → <a>, **x** → <strong>.
 std::string inline_html(const std::string& text);
 
+/// The id of a heading in the HTML (and GitHub's Markdown anchor for plain ASCII headings):
+/// lower-case letters, digits and '_' kept, spaces and '-' → '-', the rest dropped.
+std::string anchor_of(const std::string& heading);
+
 /// A number for a table or a sentence: printf_format ("%.3f") applied to v, "n/a" when v is not
 /// finite.
 std::string format_number(const char* printf_format, double v);

@@ -19,9 +19,11 @@ const std::vector<std::string>& kalman_bias_overrides();
 /// √mean (θ̂ − θ)² of a trial [deg].
 double estimation_rms_deg(const sim::Trace& t);
 
-/// Adds the section; `with_kalman` is the same controller on the tracking cases with
-/// kalman_bias_overrides() (may have no outcomes, then only the first table is written).
-void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& with_kalman);
+/// Adds the section (a level-3 heading ending in `title`); `with_kalman` is the same controller on
+/// the tracking cases with kalman_bias_overrides() (may have no outcomes, then only the first
+/// table is written).
+void add_estimator_section(Document& doc, const SuiteRun& main, const SuiteRun& with_kalman,
+                           const std::string& title);
 
 }  // namespace bicopter
 

@@ -7,6 +7,7 @@
 #define BICOPTER_REPORT_FORCED_READINGS_HPP
 
 #include <string>
+#include <vector>
 
 #include "bicopter/report/document.hpp"
 #include "bicopter/report/suite_run.hpp"
@@ -16,9 +17,17 @@ namespace bicopter {
 /// The additive twin of a robustness experiment: "<id>_additive".
 std::string additive_twin(const std::string& override_id);
 
-/// Adds the section when the run holds at least one override/additive pair; bound_deg is the
-/// paper's maximum deviation (3.81°).
-void add_forced_readings_section(Document& doc, const SuiteRun& run, double bound_deg);
+/// A suite and what the report calls it ("paper_tsk on the reference bench").
+struct TitledRun {
+  std::string title;
+  const SuiteRun* run;
+};
+
+/// Adds the section when a run holds at least one override/additive pair: one table of every
+/// run's pairs and, per run, which reading the bound supports; bound_deg is the paper's maximum
+/// deviation (3.81°).
+void add_forced_readings_section(Document& doc, const std::vector<TitledRun>& runs,
+                                 double bound_deg);
 
 }  // namespace bicopter
 

@@ -1,9 +1,9 @@
 // bicopter/report/report.hpp — the reproduce report and the comparison, as Documents plus summary
 // JSON.
 //
-// Run directories: the reference controller's runs live in <out>/<id>/; every compared
-// controller's runs in <out>/compare/<label>/<id>/ (the reference's comparison entries point
-// at its own <id>/ directories when `reproduce` wrote them). Figures go to <out>/figures/.
+// Run directories: `reproduce` writes a controller's runs on a bench into
+// <out>/<bench>/<controller>/<id>/ (RunPlace::dir); `compare` writes every controller's runs into
+// <out>/compare/<label>/<id>/. Figures go to <out>/figures/.
 #ifndef BICOPTER_REPORT_REPORT_HPP
 #define BICOPTER_REPORT_REPORT_HPP
 
@@ -18,18 +18,49 @@
 
 namespace bicopter {
 
-/// Where a controller's run of an experiment was written, relative to the report.
-std::string run_dir(const SuiteRun& run, const std::string& id, bool is_reference_of_report);
+/// The paper's metrics, in the order of its Table 9 plus the maximum error.
+struct MetricRow {
+  const char* key;  ///< the metric's name in sim::kMetricFields
+  const char* label;
+  const char* short_label;  ///< in the comparison's table and sentences
+  const char* unit;
+  const char* format;
+};
+inline constexpr MetricRow kPaperMetrics[] = {
+    {"rmse_deg", "RMSE", "RMSE", "°", "%.4f"},
+    {"iae_deg_s", "IAE", "IAE", "°·s", "%.4f"},
+    {"steady_state_error_deg", "SE", "SE", "°", "%.4f"},
+    {"overshoot_pct", "OS", "OS", "%", "%.3f"},
+    {"settling_time_s", "ST (2 %)", "ST", "s", "%.3f"},
+    {"max_abs_error_deg", "max |e|", "max |e|", "°", "%.4f"},
+};
 
-/// The per-experiment sections of `bicopter reproduce` (paper beside ours, pass/miss, figures).
-void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResults& paper);
+/// "mean ± std" for a batch, the value for a single trial; `estimate` picks the estimate's
+/// metrics, else the true angle's.
+std::string value_cell(const ExperimentResult& r, const MetricRow& m, bool estimate);
+
+/// Where `compare` wrote a controller's run of an experiment, relative to its report.
+std::string run_dir(const SuiteRun& run, const std::string& id);
+
+/// Where a suite is shown in the report and written beside it.
+struct RunPlace {
+  std::string title;  ///< e.g. "paper_tsk on the reference bench"
+  std::string dir;  ///< its run directories' parent, relative to the report ("reference/paper_tsk")
+  std::string tag;  ///< prefix of its figure files ("reference_paper_tsk")
+};
+
+/// The heading of experiment `id` in `place`'s sections (links point at its anchor_of()).
+std::string experiment_heading(const RunPlace& place, const std::string& id);
+
+/// The sections of one suite in `bicopter reproduce`: a level-2 heading (place.title), the
+/// summary table, then per experiment the paper beside ours, pass/miss and the figures.
+void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResults& paper,
+                            const RunPlace& place);
 
 /// The comparison sections (Table 9-style tables, overlays, stability, wins and losses, the
-/// literature table). `reference` indexes the TSK controller the sentences are about;
-/// `reproduce_layout` says whether runs[reference] lives in <out>/<id>/.
+/// literature table). `reference` indexes the TSK controller the sentences are about.
 void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
-                             std::size_t reference, const PaperResults& paper,
-                             bool reproduce_layout);
+                             std::size_t reference, const PaperResults& paper);
 
 /// summary.json's "experiments" object for one controller's suite.
 nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper);

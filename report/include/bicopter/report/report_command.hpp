@@ -8,16 +8,20 @@
 
 namespace bicopter {
 
-/// The controller `reproduce` reports on when --controller is not given (relative to --root).
-/// The paper's TSK controller once it ships as controllers/paper_tsk.toml.
+/// The controllers `reproduce` runs when --controller is not given (relative to --root): the
+/// paper's controller as the paper describes it, and the project's improved TSK.
+extern const char* const kReproduceControllers[2];
+/// The TSK controller compare's sentences are about (relative to --root): the project's
+/// improved TSK.
 extern const char* const kDefaultReportController;
 
 struct ReportOptions {
   std::string out_dir;                   ///< "" → the command's default
-  std::vector<std::string> controllers;  ///< profiles (reproduce: at most one)
+  std::vector<std::string> controllers;  ///< profiles; empty = the command's default
   std::vector<std::string> experiments;  ///< suite ids; empty = all
-  std::string root = ".";                ///< where scenarios/, controllers/ and data/ are
-  std::string bench;                     ///< bench file ("" = the reference bench)
+  std::string root = ".";                ///< where scenarios/, controllers/, benches/, data/ are
+  std::string bench;                     ///< compare: bench file ("" = the reference bench)
+  std::vector<std::string> benches;      ///< reproduce: bench files; empty = ROOT/benches/*.toml
   std::string paper_data;                ///< "" → <root>/data/paper_results.toml
   int threads = 0;                       ///< Monte Carlo threads (0 = all cores)
   bool plots = true;                     ///< gnuplot figures in each run directory
