@@ -160,16 +160,19 @@ void add_headline_section(Document& doc, const std::vector<BenchRun>& runs,
   doc.table(header, rows);
 }
 
+// What the checks compare, said above their table.
+constexpr const char* kChecksIntro =
+    "Computed from the numbers above. Tracking: each case on the estimate against the paper's "
+    "figure for that case (RMSE, overshoot, steady error, max |e|; where the paper gives no "
+    "figure for a case, the project's target from data/paper_results.toml). Monte Carlo: every "
+    "trial of every batch converged — no contact with a stop, and the final |e| below the limit "
+    "on the estimate and on the true angle (the true angle carries the calibration's residuals, "
+    "which no controller fed by the estimate can remove).";
+
 void add_checks_section(Document& doc, const std::vector<ReproductionCheck>& checks) {
   if (checks.empty()) return;
   doc.heading(2, "Checks of the reproduction");
-  doc.paragraph(
-      "Computed from the numbers above. Tracking: each case on the estimate against the "
-      "paper's figure for that case (RMSE, overshoot, steady error, max |e|; where the paper "
-      "gives no figure for a case, the project's target from data/paper_results.toml). Monte "
-      "Carlo: every trial of every batch converged — no contact with a stop, and the final "
-      "|e| below the limit on the estimate and on the true angle (the true angle carries the "
-      "calibration's residuals, which no controller fed by the estimate can remove).");
+  doc.paragraph(kChecksIntro);
   std::vector<std::vector<std::string>> rows;
   for (const ReproductionCheck& c : checks) {
     rows.push_back(
