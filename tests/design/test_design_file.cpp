@@ -9,6 +9,7 @@
 
 #include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
+#include "sim/fuzzy_model.hpp"
 #include "sim/scenario.hpp"
 
 namespace {
@@ -70,6 +71,11 @@ bool flies_e_only(const std::string& profile) {
   EXPECT_EQ(s.config.controller.kind, sim::ControllerKind::Tsk) << profile;
   const sim::TskModel m = sim::load_tsk_model(s.model_file);
   EXPECT_EQ(m.rules.size(), 15U) << profile;
+  // The inference the controller builds from it: both rotors by weighted average.
+  const bicopter::interop::Model fuzzy = sim::to_fuzzy_model(m);
+  EXPECT_EQ(fuzzy.outputs.size(), 2U) << profile;
+  for (const bicopter::interop::OutputVariable& o : fuzzy.outputs)
+    EXPECT_EQ(o.defuzzifier, bicopter::interop::Defuzzifier::WeightedAverage) << profile;
   bool e_only = true;
   for (const sim::TskRule& r : m.rules) {
     for (int j = 0; j < 2; ++j)
