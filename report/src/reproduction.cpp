@@ -203,9 +203,12 @@ void add_monte_carlo_section(Document& doc, const std::vector<BenchRun>& runs,
   if (rows.empty()) return;
   doc.heading(2, "Monte Carlo statistics");
   doc.paragraph(
-      "Each batch draws the bench's physical parameters and the sensor's physical offsets, and "
-      "calibrates the offsets away before the trial as the firmware does (docs/plant.md §10); "
-      "mean ± std over the trials.");
+      "Each trial draws the bar's, the rotors', the ESC's and the sensor's parameters from the "
+      "fixed ranges of docs/plant.md §10, whatever the bench: the bench sets only what the "
+      "draws leave alone (the command mapping, the stops, the sensor's noise densities, the "
+      "calibration procedure), so two benches that differ only in drawn parameters give the "
+      "same batches. The drawn physical offsets of the sensor are calibrated away before each "
+      "trial, as the firmware does. Mean ± std over the trials.");
   doc.table({"bench", "controller", "batch", "RMSE estimate [°]", "RMSE true [°]",
              "SE estimate [°] (paper)", "stop contacts", "final estimate |e| < " + limit + "°",
              "final true |e| < " + limit + "°"},
