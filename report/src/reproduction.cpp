@@ -181,6 +181,15 @@ void add_checks_section(Document& doc, const std::vector<ReproductionCheck>& che
   doc.table({"bench", "controller", "check", "criteria", "ours", "result"}, rows);
 }
 
+// Where the batches' parameters come from, said above their table.
+constexpr const char* kMonteCarloIntro =
+    "Each trial draws the bar's, the rotors', the ESC's and the sensor's parameters from the "
+    "fixed ranges of docs/plant.md §10, whatever the bench: the bench sets only what the "
+    "draws leave alone (the command mapping, the stops, the sensor's noise densities, the "
+    "calibration procedure), so two benches that differ only in drawn parameters give the "
+    "same batches. The drawn physical offsets of the sensor are calibrated away before each "
+    "trial, as the firmware does. Mean ± std over the trials.";
+
 void add_monte_carlo_section(Document& doc, const std::vector<BenchRun>& runs,
                              const PaperResults& paper) {
   std::vector<std::vector<std::string>> rows;
@@ -202,13 +211,7 @@ void add_monte_carlo_section(Document& doc, const std::vector<BenchRun>& runs,
   }
   if (rows.empty()) return;
   doc.heading(2, "Monte Carlo statistics");
-  doc.paragraph(
-      "Each trial draws the bar's, the rotors', the ESC's and the sensor's parameters from the "
-      "fixed ranges of docs/plant.md §10, whatever the bench: the bench sets only what the "
-      "draws leave alone (the command mapping, the stops, the sensor's noise densities, the "
-      "calibration procedure), so two benches that differ only in drawn parameters give the "
-      "same batches. The drawn physical offsets of the sensor are calibrated away before each "
-      "trial, as the firmware does. Mean ± std over the trials.");
+  doc.paragraph(kMonteCarloIntro);
   doc.table({"bench", "controller", "batch", "RMSE estimate [°]", "RMSE true [°]",
              "SE estimate [°] (paper)", "stop contacts", "final estimate |e| < " + limit + "°",
              "final true |e| < " + limit + "°"},
