@@ -263,10 +263,38 @@ std::string resolve_model_path(const std::string& model, const std::string& scen
   return (fs::path(scenario_file).parent_path() / m).string();
 }
 
-void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrides,
-            const std::vector<std::string>& profiles) {
+// What a load reads before any override applies: the config after the bench file, and the
+// scenario's and profiles' parsed tables.
+struct ScenarioInputs {
+  SimConfig config;
+  BenchInfo bench;
+  KeyPlaces bench_places;
+  toml::table table;
+  std::vector<std::pair<std::string, toml::table>> profiles;  // (file, table)
+};
+
+ScenarioInputs read_inputs(const std::function<toml::table()>& parse,
+                           const std::vector<std::string>& profiles, const std::string& bench) {
+  ScenarioInputs in;
+  if (!bench.empty()) in.bench = load_bench(bench, in.config, &in.bench_places);
+  in.table = parse();
   for (const std::string& p : profiles)
-    loader.load_profile(parse_toml_file(p, "controller profile"), p);
+    in.profiles.emplace_back(p, parse_toml_file(p, "controller profile"));
+  return in;
+}
+
+// The scenario from what was read, with `overrides` applied; a TSK model at `known.model_file`
+// is taken from `known` instead of its file.
+Scenario assemble(const std::string& name, const ScenarioInputs& in,
+                  const std::vector<std::string>& overrides, const Scenario* known = nullptr) {
+  Scenario s;
+  s.file = name;
+  s.config = in.config;
+  s.bench = in.bench;
+  Loader loader(s.config, name);
+  loader.inherit(in.bench_places);
+  loader.load_table(in.table, "");
+  for (const auto& [file, table] : in.profiles) loader.load_profile(table, file);
   for (std::size_t i = 0; i < overrides.size(); ++i) loader.apply_override(overrides[i], i);
   // Range checks run even after type errors, so one pass reports every error in the file.
   loader.report_issues(validate(s.config));
@@ -280,22 +308,13 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
             ? set_by->second.file
             : s.file;
     s.model_file = resolve_model_path(s.config.controller.model_path, base);
-    s.model = load_fuzzy_model(s.model_file, &s.model_places);
+    if (known != nullptr && !known->model_file.empty() && known->model_file == s.model_file) {
+      s.model = known->model;
+      s.model_places = known->model_places;
+    } else {
+      s.model = load_fuzzy_model(s.model_file, &s.model_places);
+    }
   }
-}
-
-Scenario load_parsed(const std::string& name, const std::function<toml::table()>& parse,
-                     const std::vector<std::string>& overrides,
-                     const std::vector<std::string>& profiles, const std::string& bench) {
-  Scenario s;
-  s.file = name;
-  KeyPlaces bench_places;
-  if (!bench.empty()) s.bench = load_bench(bench, s.config, &bench_places);
-  const toml::table table = parse();
-  Loader loader(s.config, name);
-  loader.inherit(bench_places);
-  loader.load_table(table, "");
-  finish(s, loader, overrides, profiles);
   return s;
 }
 
@@ -303,15 +322,39 @@ Scenario load_parsed(const std::string& name, const std::function<toml::table()>
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
                        const std::vector<std::string>& profiles, const std::string& bench) {
-  return load_parsed(
-      path, [&] { return parse_toml_file(path, "scenario file"); }, overrides, profiles, bench);
+  return assemble(
+      path, read_inputs([&] { return parse_toml_file(path, "scenario file"); }, profiles, bench),
+      overrides);
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& overrides,
                             const std::vector<std::string>& profiles, const std::string& bench) {
-  return load_parsed(
-      name, [&] { return parse_toml_text(text, name); }, overrides, profiles, bench);
+  return assemble(name, read_inputs([&] { return parse_toml_text(text, name); }, profiles, bench),
+                  overrides);
+}
+
+struct ScenarioFiles::Read {
+  ScenarioInputs inputs;
+  Scenario plain;  // loaded without overrides, for its TSK model (empty when that load failed)
+};
+
+ScenarioFiles::ScenarioFiles(const std::string& path, const std::vector<std::string>& profiles,
+                             const std::string& bench)
+    : path_(path) {
+  auto read = std::make_shared<Read>();
+  read->inputs =
+      read_inputs([&] { return parse_toml_file(path, "scenario file"); }, profiles, bench);
+  try {
+    read->plain = assemble(path_, read->inputs, {});
+  } catch (const bicopter::InputError&) {
+    // Overrides may make it valid; then load() reads the model itself.
+  }
+  read_ = std::move(read);
+}
+
+Scenario ScenarioFiles::load(const std::vector<std::string>& overrides) const {
+  return assemble(path_, read_->inputs, overrides, &read_->plain);
 }
 
 std::unique_ptr<Controller> make_controller(const Scenario& s) {

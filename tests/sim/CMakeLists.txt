@@ -15,6 +15,7 @@ set(SIM_UNIT_TESTS
   test_reader_errors.cpp
   test_input_bounds.cpp
   test_controller_profiles.cpp
+  test_scenario_files.cpp
   test_fuzzy_model_errors.cpp
   test_determinism.cpp
   test_loop_timing.cpp

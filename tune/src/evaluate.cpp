@@ -81,6 +81,23 @@ MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sampl
   return out;
 }
 
+Evaluator::Evaluator(const Spec& spec, int threads) : spec_(spec), threads_(threads) {
+  for (const ScenarioRef& s : spec_.scenarios) {
+    try {
+      start_files_.emplace_back(std::in_place, s.path, std::vector{spec_.start_profile},
+                                spec_.bench);
+    } catch (const bicopter::InputError&) {
+      start_files_.emplace_back();
+    }
+  }
+}
+
+sim::Scenario Evaluator::load(std::size_t s, const std::string& profile,
+                              const std::vector<std::string>& overrides) const {
+  if (profile == spec_.start_profile && start_files_[s]) return start_files_[s]->load(overrides);
+  return sim::load_scenario(spec_.scenarios[s].path, overrides, {profile}, spec_.bench);
+}
+
 Evaluation Evaluator::evaluate(const std::vector<double>& x) const {
   std::vector<std::string> overrides;
   for (std::size_t i = 0; i < spec_.parameters.size(); ++i)
@@ -101,8 +118,7 @@ Evaluation Evaluator::run(const std::string& profile,
     ScenarioOutcome& out = e.scenarios[s];
     out.name = spec_.scenarios[s].name;
     try {
-      const sim::Scenario sc =
-          sim::load_scenario(spec_.scenarios[s].path, overrides, {profile}, spec_.bench);
+      const sim::Scenario sc = load(s, profile, overrides);
       const std::unique_ptr<sim::Controller> prototype = sim::make_controller(sc);
       const int trials = sc.config.montecarlo.trials;
       for (int i = 0; i < std::max(trials, 1); ++i) {

@@ -60,6 +60,23 @@ Scenario load_scenario_text(const std::string& text, const std::string& name,
                             const std::vector<std::string>& profiles = {},
                             const std::string& bench = "");
 
+/// A scenario's files (bench, scenario, controller profiles) read and parsed once, to load the
+/// scenario again with other overrides, as the tuner does at every evaluation. load() gives
+/// what load_scenario() with the same arguments would; the TSK model the scenario names without
+/// overrides is read once too. The constructor throws InputError for a file that cannot be
+/// read or parsed; load() for what the overrides or the validation find.
+class ScenarioFiles {
+ public:
+  explicit ScenarioFiles(const std::string& path, const std::vector<std::string>& profiles = {},
+                         const std::string& bench = "");
+  Scenario load(const std::vector<std::string>& overrides = {}) const;
+
+ private:
+  struct Read;
+  std::string path_;
+  std::shared_ptr<const Read> read_;
+};
+
 /// The controller a scenario asks for, configured and validated. Throws InputError, each issue
 /// at the place its key was set.
 std::unique_ptr<Controller> make_controller(const Scenario& s);

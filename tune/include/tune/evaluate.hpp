@@ -11,9 +11,11 @@
 #define TUNE_EVALUATE_HPP
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/scenario.hpp"
 #include "sim/trace.hpp"
 #include "tune/spec.hpp"
 
@@ -54,8 +56,9 @@ MetricMap trace_metrics(const sim::Trace& t, double stop_angle_deg, double sampl
 
 class Evaluator {
  public:
-  /// threads: worker threads per evaluation (0 = all cores).
-  Evaluator(const Spec& spec, int threads) : spec_(spec), threads_(threads) {}
+  /// threads: worker threads per evaluation (0 = all cores). The scenarios' files are read
+  /// here, once, for the evaluations over the start profile.
+  Evaluator(const Spec& spec, int threads);
 
   /// The cost with the parameters set to x (one value per spec parameter) over the start profile.
   Evaluation evaluate(const std::vector<double>& x) const;
@@ -64,8 +67,13 @@ class Evaluator {
 
  private:
   Evaluation run(const std::string& profile, const std::vector<std::string>& overrides) const;
+  sim::Scenario load(std::size_t scenario, const std::string& profile,
+                     const std::vector<std::string>& overrides) const;
   const Spec& spec_;
   int threads_;
+  /// Per scenario, its files under the start profile (none when they could not be read:
+  /// then every evaluation reads them, and reports why they fail).
+  std::vector<std::optional<sim::ScenarioFiles>> start_files_;
 };
 
 }  // namespace tune
