@@ -127,6 +127,9 @@ void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
   // could alias the member), so the steps' dependency chain does not pass through memory.
   RigState x = x_;
   SineCosine sc = bar_sine_cosine(x.theta_rad);
+  // The IMU reads the history at a period's start only, and the period's last n steps fill
+  // all n entries of the ring: the steps before them need not be stored.
+  const int first_kept = substeps_ - static_cast<int>(history_.size());
   for (int j = 0; j < substeps_; ++j) {
     const double tj = t + static_cast<double>(j) * h;
     if (j == delay_steps_) {
@@ -146,7 +149,7 @@ void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
       x = model_.step(x, hold_, step_, sc);
     }
     if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
-    history_[head_] = truth_of(model_, x, hold_, need_accel_);
+    if (j >= first_kept) history_[head_] = truth_of(model_, x, hold_, need_accel_);
   }
   x_ = x;
   ++period_;

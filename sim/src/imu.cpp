@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "sim/units.hpp"
 
@@ -30,9 +31,18 @@ Imu::Imu(const ImuParams& p, double sample_period_s, std::uint64_t seed)
 }
 
 namespace {
+// std::round(q), inline (the libm call was a tenth of the sensor model's time): below 2⁵² in
+// magnitude q − trunc(q) is exact, so halves round away from zero as std::round does; the sign
+// is copied so −0.3 gives −0, which atan2 tells from +0.
+double round_half_away(double q) noexcept {
+  if (!(std::fabs(q) < 0x1p52)) return std::round(q);  // large, infinite or NaN
+  const double t = static_cast<double>(static_cast<std::int64_t>(q));
+  return std::copysign(std::fabs(q - t) >= 0.5 ? t + std::copysign(1.0, q) : t, q);
+}
+
 double adc(double value, double lsb, double full_scale) noexcept {
   const double clamped = std::clamp(value, -full_scale, full_scale - lsb);
-  return std::round(clamped / lsb) * lsb;
+  return round_half_away(clamped / lsb) * lsb;
 }
 }  // namespace
 
