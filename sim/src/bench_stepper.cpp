@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sim/disturbance.hpp"
+#include "sim/rig_pair.hpp"
 #include "sim/rng.hpp"
 
 namespace sim {
@@ -118,6 +119,32 @@ void BenchStepper::step_reference() noexcept {
     x_ = rk4_step(x_, h, [&](const RigState& s) { return model_.derivatives(s, hold_); });
 }
 
+void BenchStepper::prepare_step(int j, double tj, const double requested_pulse_us[2]) noexcept {
+  if (j == delay_steps_) {
+    for (int i = 0; i < 2; ++i) esc_[i].requested_us = requested_pulse_us[i];
+  }
+  // One test per step for both ESCs' frames; latch() tests each as before.
+  if (!(tj + 1e-12 < next_latch_s_)) {
+    for (int i = 0; i < 2; ++i) latch(esc_[i], i, tj);
+    update_next_latch();
+  }
+  if (has_torque_) hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
+}
+
+void BenchStepper::record_step(int j, const RigState& x) noexcept {
+  if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
+  // The IMU reads the history at a period's start only, and the period's last n steps fill
+  // all n entries of the ring: the steps before them need not be stored.
+  if (j >= substeps_ - static_cast<int>(history_.size()))
+    history_[head_] = truth_of(model_, x, hold_, need_accel_);
+}
+
+void BenchStepper::finish_period(const RigState& x) noexcept {
+  x_ = x;
+  ++period_;
+  use_payload_of(time_s());
+}
+
 void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
   const double t = time_s();
   const double h = plant_step_s_;
@@ -127,20 +154,8 @@ void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
   // could alias the member), so the steps' dependency chain does not pass through memory.
   RigState x = x_;
   SineCosine sc = bar_sine_cosine(x.theta_rad);
-  // The IMU reads the history at a period's start only, and the period's last n steps fill
-  // all n entries of the ring: the steps before them need not be stored.
-  const int first_kept = substeps_ - static_cast<int>(history_.size());
   for (int j = 0; j < substeps_; ++j) {
-    const double tj = t + static_cast<double>(j) * h;
-    if (j == delay_steps_) {
-      for (int i = 0; i < 2; ++i) esc_[i].requested_us = requested_pulse_us[i];
-    }
-    // One test per step for both ESCs' frames; latch() tests each as before.
-    if (!(tj + 1e-12 < next_latch_s_)) {
-      for (int i = 0; i < 2; ++i) latch(esc_[i], i, tj);
-      update_next_latch();
-    }
-    if (has_torque_) hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
+    prepare_step(j, t + static_cast<double>(j) * h, requested_pulse_us);
     if (integrator_.reference_rk4) {
       x_ = x;
       step_reference();
@@ -148,12 +163,38 @@ void BenchStepper::advance_period(const double requested_pulse_us[2]) noexcept {
     } else {
       x = model_.step(x, hold_, step_, sc);
     }
-    if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
-    if (j >= first_kept) history_[head_] = truth_of(model_, x, hold_, need_accel_);
+    record_step(j, x);
   }
-  x_ = x;
-  ++period_;
-  use_payload_of(time_s());
+  finish_period(x);
+}
+
+bool BenchStepper::can_pair(const BenchStepper& a, const BenchStepper& b) noexcept {
+  return !a.integrator_.reference_rk4 && !b.integrator_.reference_rk4 && a.substeps_ == b.substeps_;
+}
+
+void BenchStepper::advance_periods(BenchStepper* const benches[2],
+                                   const double* const requested_pulse_us[2]) noexcept {
+  const RigModel* const models[2] = {&benches[0]->model_, &benches[1]->model_};
+  const RigStep* const steps[2] = {&benches[0]->step_, &benches[1]->step_};
+  const RigPair pair(models, steps);
+  double t[2];
+  RigState x[2];
+  SineCosine sc[2];
+  for (int l = 0; l < 2; ++l) {
+    t[l] = benches[l]->time_s();
+    x[l] = benches[l]->x_;
+    sc[l] = bar_sine_cosine(x[l].theta_rad);
+  }
+  for (int j = 0; j < benches[0]->substeps_; ++j) {
+    for (int l = 0; l < 2; ++l) {
+      BenchStepper& b = *benches[l];
+      b.prepare_step(j, t[l] + static_cast<double>(j) * b.plant_step_s_, requested_pulse_us[l]);
+    }
+    const RigHold holds[2] = {benches[0]->hold_, benches[1]->hold_};
+    pair.step(holds, x, sc);
+    for (int l = 0; l < 2; ++l) benches[l]->record_step(j, x[l]);
+  }
+  for (int l = 0; l < 2; ++l) benches[l]->finish_period(x[l]);
 }
 
 }  // namespace sim

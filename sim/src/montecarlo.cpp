@@ -1,6 +1,9 @@
 #include "sim/montecarlo.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+
 #include "sim/parallel.hpp"
 #include "sim/rng.hpp"
 
@@ -26,16 +29,36 @@ BatchResult run_batch(const SimConfig& base, const Controller& prototype, int tr
   b.calibration.resize(n);
   for (int i = 0; i < trials; ++i) b.configs[static_cast<std::size_t>(i)] = trial_config(base, i);
 
-  run_parallel(n, threads, [&] {
-    // Each worker: its own controller copy and buffers, reused by every trial it runs.
-    return [&, controller = prototype.clone(), scratch = TrialResult{}](std::size_t i) mutable {
-      // Trial 0 is kept in full (plots, trace.csv); the others only give their metrics.
-      TrialResult& r = i == 0 ? b.first : scratch;
-      run_trial(b.configs[i], *controller, i == 0 ? Recording::Trace : Recording::MetricsOnly, r);
-      b.truth[i] = r.truth;
-      b.estimate[i] = r.estimate;
-      b.calibration[i] = r.calibration;
-      if (done != nullptr) ++*done;
+  // Trials 2p and 2p + 1 run in lockstep on one worker (run_trial_pair).
+  run_parallel((n + 1) / 2, threads, [&] {
+    // Each worker: its own two controller copies and buffers, reused by every pair it runs.
+    return [&, controllers = std::array{prototype.clone(), prototype.clone()},
+            scratch = std::array<TrialResult, 2>{}](std::size_t p) mutable {
+      const std::size_t first = 2 * p, count = std::min<std::size_t>(2, n - first);
+      const SimConfig* configs[2];
+      Controller* workers[2];
+      Recording recordings[2];
+      TrialResult* results[2];
+      for (std::size_t l = 0; l < count; ++l) {
+        const std::size_t i = first + l;
+        configs[l] = &b.configs[i];
+        workers[l] = controllers[l].get();
+        // Trial 0 is kept in full (plots, trace.csv); the others only give their metrics.
+        recordings[l] = i == 0 ? Recording::Trace : Recording::MetricsOnly;
+        results[l] = i == 0 ? &b.first : &scratch[l];
+      }
+      if (count == 2) {
+        run_trial_pair(configs, workers, recordings, results);
+      } else {
+        run_trial(*configs[0], *workers[0], recordings[0], *results[0]);
+      }
+      for (std::size_t l = 0; l < count; ++l) {
+        const std::size_t i = first + l;
+        b.truth[i] = results[l]->truth;
+        b.estimate[i] = results[l]->estimate;
+        b.calibration[i] = results[l]->calibration;
+        if (done != nullptr) ++*done;
+      }
     };
   });
   return b;

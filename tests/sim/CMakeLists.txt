@@ -20,6 +20,7 @@ set(SIM_UNIT_TESTS
   test_determinism.cpp
   test_loop_timing.cpp
   test_bench_stepper.cpp
+  test_trial_pair.cpp
   test_plant_step_accuracy.cpp
   test_batch_summary.cpp
   test_metric_fields.cpp

@@ -2,6 +2,7 @@
 #include "tune/evaluate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -134,15 +135,31 @@ Evaluation Evaluator::run(const std::string& profile,
   }
 
   const bool estimate = spec_.signal == Signal::Estimate;
-  sim::run_parallel(jobs.size(), threads_, [&] {
+  // Jobs 2p and 2p + 1 run in lockstep on one worker (sim::run_trial_pair).
+  sim::run_parallel((jobs.size() + 1) / 2, threads_, [&] {
     // Each worker's buffers are reused by its trials; the cost needs no full trace.
-    return [&, r = sim::TrialResult{}](std::size_t i) mutable {
-      Job& j = jobs[i];
-      sim::run_trial(j.config, *j.controller, sim::Recording::MetricsOnly, r);
-      j.metrics = metric_map(estimate ? r.estimate : r.truth);
-      for (auto& [k, v] : trace_metrics(r.trace, sim::rad_to_deg(j.config.plant.stop_angle_rad),
-                                        j.config.loop.control_period_s))
-        j.metrics[k] = v;
+    return [&, r = std::array<sim::TrialResult, 2>{}](std::size_t p) mutable {
+      const std::size_t first = 2 * p, count = std::min<std::size_t>(2, jobs.size() - first);
+      if (count == 2) {
+        const sim::SimConfig* configs[2] = {&jobs[first].config, &jobs[first + 1].config};
+        sim::Controller* controllers[2] = {jobs[first].controller.get(),
+                                           jobs[first + 1].controller.get()};
+        const sim::Recording recordings[2] = {sim::Recording::MetricsOnly,
+                                              sim::Recording::MetricsOnly};
+        sim::TrialResult* results[2] = {&r[0], &r[1]};
+        sim::run_trial_pair(configs, controllers, recordings, results);
+      } else {
+        sim::run_trial(jobs[first].config, *jobs[first].controller, sim::Recording::MetricsOnly,
+                       r[0]);
+      }
+      for (std::size_t l = 0; l < count; ++l) {
+        Job& j = jobs[first + l];
+        j.metrics = metric_map(estimate ? r[l].estimate : r[l].truth);
+        for (auto& [k, v] :
+             trace_metrics(r[l].trace, sim::rad_to_deg(j.config.plant.stop_angle_rad),
+                           j.config.loop.control_period_s))
+          j.metrics[k] = v;
+      }
     };
   });
 

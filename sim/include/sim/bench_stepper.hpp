@@ -65,6 +65,13 @@ class BenchStepper {
   void restart_imu_noise(std::uint64_t seed);
   /// Integrates this period with the pulses requested at its start; then the next one begins.
   void advance_period(const double requested_pulse_us[2]) noexcept;
+  /// Whether two benches can advance their periods together (both step the plant with
+  /// RigModel::step, the same number of plant steps per period).
+  static bool can_pair(const BenchStepper& a, const BenchStepper& b) noexcept;
+  /// advance_period() of two benches (can_pair) at once, their plant steps in the lanes of one
+  /// instruction stream (sim/rig_pair.hpp): each ends bit for bit as advance_period() leaves it.
+  static void advance_periods(BenchStepper* const benches[2],
+                              const double* const requested_pulse_us[2]) noexcept;
 
   std::int64_t period() const noexcept { return period_; }
   double time_s() const noexcept { return static_cast<double>(period_) * control_period_s_; }
@@ -86,6 +93,11 @@ class BenchStepper {
   void latch(Esc& esc, int i, double t_s) noexcept;
   void update_next_latch() noexcept;  // the earliest next frame of an ESC with frames
   void step_reference() noexcept;
+  // One period's plant step j at t_j: the ESCs and the disturbance before it, the IMU's delay
+  // line after it; then the period's end state.
+  void prepare_step(int j, double tj, const double requested_pulse_us[2]) noexcept;
+  void record_step(int j, const RigState& x) noexcept;
+  void finish_period(const RigState& x) noexcept;
   ImuTruth truth() const noexcept;
   ImuTruth delayed_truth() const noexcept;
 

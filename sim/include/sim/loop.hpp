@@ -47,6 +47,13 @@ void run_trial(const SimConfig& config, Controller& controller, Recording record
 void run_trial(const SimConfig& config, Controller& controller, Recording recording,
                TrialResult& out, const PlantIntegrator& integrator);
 
+/// Two trials (distinct controllers) on one thread in lockstep, each into its result as
+/// run_trial() would leave it, bit for bit. When they have the same periods, their plant steps
+/// run in the lanes of one instruction stream (sim/rig_pair.hpp), which costs little more than
+/// one trial's; otherwise they run one after the other.
+void run_trial_pair(const SimConfig* const configs[2], Controller* const controllers[2],
+                    const Recording recordings[2], TrialResult* const results[2]);
+
 /// The metrics window of a config (t0, θ0, θf from the last move of its trajectory).
 MetricsWindow metrics_window(const SimConfig& config);
 
