@@ -6,8 +6,14 @@
 //                        MPU6050 + estimator models), with_settle: the 5 s pre-trial settling
 //                        simulated too; trace: 1 = every column recorded, 0 = metrics only (as
 //                        tuning and Monte Carlo batches run), into a reused result.
+//   BM_ClosedLoopTrialPair  two such trials (metrics only, no settling, different noise seeds)
+//                        in lockstep on one thread (run_trial_pair, as Monte Carlo batches and
+//                        the tuner run them): x_real_time counts both, per CPU second of the one
+//                        core, so it is the throughput per core; BM_ClosedLoopTrial is one
+//                        trial's speed (its latency).
 //   BM_PlantSteps        the plant alone (the trial's 9000 plant steps, inputs switched every
-//                        control period): what a trial cannot go below.
+//                        control period): what a trial cannot go below. BM_PlantStepsPair: two
+//                        plants in the lanes of RigPair, both counted.
 //   BM_MonteCarlo150     a 150-trial randomised batch on 1 and 2 threads (the ratio of the two
 //                        medians is the thread scaling, given two otherwise idle cores).
 //   BM_TunerCost         one cost evaluation of the PID tuning spec (tuning/pid.toml: 18 trials)
@@ -16,11 +22,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <string>
 
 #include "sim/loop.hpp"
 #include "sim/montecarlo.hpp"
 #include "sim/rig.hpp"
+#include "sim/rig_pair.hpp"
 #include "sim/scenario.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/spec.hpp"
@@ -63,6 +72,29 @@ BENCHMARK(BM_ClosedLoopTrial)
     ->Repetitions(5)
     ->Unit(benchmark::kMicrosecond);
 
+void BM_ClosedLoopTrialPair(benchmark::State& state) {
+  sim::Scenario s[2] = {tracking(), tracking()};
+  std::unique_ptr<sim::Controller> controllers[2];
+  for (int l = 0; l < 2; ++l) {
+    s[l].config.loop.settle_s = 0.0;
+    s[l].config.seed += static_cast<std::uint64_t>(l);  // the lanes' noise differs
+    controllers[l] = sim::make_controller(s[l]);
+  }
+  const sim::SimConfig* configs[2] = {&s[0].config, &s[1].config};
+  sim::Controller* workers[2] = {controllers[0].get(), controllers[1].get()};
+  const sim::Recording recordings[2] = {sim::Recording::MetricsOnly, sim::Recording::MetricsOnly};
+  sim::TrialResult r[2];
+  sim::TrialResult* results[2] = {&r[0], &r[1]};
+  for (auto _ : state) {
+    sim::run_trial_pair(configs, workers, recordings, results);
+    benchmark::DoNotOptimize(r[0].truth.rmse_deg);
+    benchmark::DoNotOptimize(r[1].truth.rmse_deg);
+  }
+  state.counters["x_real_time"] =
+      real_time_ratio(simulated_s(s[0].config) + simulated_s(s[1].config), state);
+}
+BENCHMARK(BM_ClosedLoopTrialPair)->Repetitions(5)->Unit(benchmark::kMicrosecond);
+
 // The plant alone: the 9 s trial's 9000 RK4 steps of bar and rotors, with the pulses switched
 // between 1295/1305 and 1305/1295 µs every control period and nothing else (no sensor,
 // estimator, controller or ESC frames). The floor under BM_ClosedLoopTrial/with_settle:0.
@@ -96,6 +128,48 @@ void BM_PlantSteps(benchmark::State& state) {
   state.counters["x_real_time"] = real_time_ratio(c.loop.duration_s, state);
 }
 BENCHMARK(BM_PlantSteps)->Repetitions(5)->Unit(benchmark::kMicrosecond);
+
+// The same 9000 steps for two plants in RigPair's lanes, the second one's pulses in the
+// opposite phase.
+void BM_PlantStepsPair(benchmark::State& state) {
+  const sim::SimConfig c = tracking().config;
+  sim::RigModel model{&c.plant, {&c.rotor[0], &c.rotor[1]}, {}};
+  model.bar =
+      sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}});
+  const double h = c.loop.plant_step_s;
+  const sim::RigStep step = sim::rig_step(model.rotor, h);
+  const sim::RigModel* const models[2] = {&model, &model};
+  const sim::RigStep* const steps[2] = {&step, &step};
+  const sim::RigPair pair(models, steps);
+  const auto substeps = static_cast<int>(std::lround(c.loop.control_period_s / h));
+  const auto periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
+  double speed[2][2];  // [phase][rotor]
+  for (int i = 0; i < 2; ++i) {
+    speed[0][i] = sim::steady_speed_rad_s(i == 0 ? 1295.0 : 1305.0, c.rotor[i]);
+    speed[1][i] = sim::steady_speed_rad_s(i == 0 ? 1305.0 : 1295.0, c.rotor[i]);
+  }
+  for (auto _ : state) {
+    sim::RigState x[2];
+    sim::RigHold hold[2];
+    for (int l = 0; l < 2; ++l) {
+      x[l].speed_rad_s[0] = speed[l][0];
+      x[l].speed_rad_s[1] = speed[l][1];
+    }
+    for (int k = 0; k < periods; ++k) {
+      sim::SineCosine sc[2];
+      for (int l = 0; l < 2; ++l) {
+        hold[l].steady_speed_rad_s[0] = speed[(k + l) % 2][0];
+        hold[l].steady_speed_rad_s[1] = speed[(k + l) % 2][1];
+        sc[l] = sim::bar_sine_cosine(x[l].theta_rad);
+      }
+      for (int j = 0; j < substeps; ++j) pair.step(hold, x, sc);
+    }
+    benchmark::DoNotOptimize(x[0].theta_rad);
+    benchmark::DoNotOptimize(x[1].theta_rad);
+  }
+  state.counters["x_real_time"] = real_time_ratio(2.0 * c.loop.duration_s, state);
+}
+BENCHMARK(BM_PlantStepsPair)->Repetitions(5)->Unit(benchmark::kMicrosecond);
 
 void BM_MonteCarlo150(benchmark::State& state) {
   sim::Scenario s = tracking();

@@ -119,7 +119,9 @@ void BenchStepper::step_reference() noexcept {
     x_ = rk4_step(x_, h, [&](const RigState& s) { return model_.derivatives(s, hold_); });
 }
 
-void BenchStepper::prepare_step(int j, double tj, const double requested_pulse_us[2]) noexcept {
+// Inline in both period loops: out of line, the calls cost more than the bookkeeping.
+[[gnu::always_inline]] inline void BenchStepper::prepare_step(
+    int j, double tj, const double requested_pulse_us[2]) noexcept {
   if (j == delay_steps_) {
     for (int i = 0; i < 2; ++i) esc_[i].requested_us = requested_pulse_us[i];
   }
@@ -131,7 +133,7 @@ void BenchStepper::prepare_step(int j, double tj, const double requested_pulse_u
   if (has_torque_) hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
 }
 
-void BenchStepper::record_step(int j, const RigState& x) noexcept {
+[[gnu::always_inline]] inline void BenchStepper::record_step(int j, const RigState& x) noexcept {
   if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
   // The IMU reads the history at a period's start only, and the period's last n steps fill
   // all n entries of the ring: the steps before them need not be stored.
@@ -139,7 +141,7 @@ void BenchStepper::record_step(int j, const RigState& x) noexcept {
     history_[head_] = truth_of(model_, x, hold_, need_accel_);
 }
 
-void BenchStepper::finish_period(const RigState& x) noexcept {
+[[gnu::always_inline]] inline void BenchStepper::finish_period(const RigState& x) noexcept {
   x_ = x;
   ++period_;
   use_payload_of(time_s());
