@@ -98,76 +98,73 @@ BENCHMARK(BM_ClosedLoopTrialPair)->Repetitions(5)->Unit(benchmark::kMicrosecond)
 // The plant alone: the 9 s trial's 9000 RK4 steps of bar and rotors, with the pulses switched
 // between 1295/1305 and 1305/1295 µs every control period and nothing else (no sensor,
 // estimator, controller or ESC frames). The floor under BM_ClosedLoopTrial/with_settle:0.
-void BM_PlantSteps(benchmark::State& state) {
-  const sim::SimConfig c = tracking().config;
-  sim::RigModel model{&c.plant, {&c.rotor[0], &c.rotor[1]}, {}};
-  model.bar =
-      sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}});
-  const double h = c.loop.plant_step_s;
-  const sim::RigStep step = sim::rig_step(model.rotor, h);
-  const auto substeps = static_cast<int>(std::lround(c.loop.control_period_s / h));
-  const auto periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
+struct PlantAlone {
+  sim::SimConfig c = tracking().config;
+  sim::RigModel model{
+      &c.plant,
+      {&c.rotor[0], &c.rotor[1]},
+      sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}})};
+  sim::RigStep step = sim::rig_step(model.rotor, c.loop.plant_step_s);
+  int substeps = static_cast<int>(std::lround(c.loop.control_period_s / c.loop.plant_step_s));
+  int periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
   double speed[2][2];  // [phase][rotor]
-  for (int i = 0; i < 2; ++i) {
-    speed[0][i] = sim::steady_speed_rad_s(i == 0 ? 1295.0 : 1305.0, c.rotor[i]);
-    speed[1][i] = sim::steady_speed_rad_s(i == 0 ? 1305.0 : 1295.0, c.rotor[i]);
+
+  PlantAlone() {
+    for (int i = 0; i < 2; ++i) {
+      speed[0][i] = sim::steady_speed_rad_s(i == 0 ? 1295.0 : 1305.0, c.rotor[i]);
+      speed[1][i] = sim::steady_speed_rad_s(i == 0 ? 1305.0 : 1295.0, c.rotor[i]);
+    }
   }
-  for (auto _ : state) {
+  // Plant `lane` at the start (the second one in the opposite phase), and its hold in period k.
+  sim::RigState start(int lane) const {
     sim::RigState x;
-    x.speed_rad_s[0] = speed[0][0];
-    x.speed_rad_s[1] = speed[0][1];
+    x.speed_rad_s[0] = speed[lane][0];
+    x.speed_rad_s[1] = speed[lane][1];
+    return x;
+  }
+  void hold_in(int k, int lane, sim::RigHold& hold) const {
+    hold.steady_speed_rad_s[0] = speed[(k + lane) % 2][0];
+    hold.steady_speed_rad_s[1] = speed[(k + lane) % 2][1];
+  }
+};
+
+void BM_PlantSteps(benchmark::State& state) {
+  const PlantAlone p;
+  for (auto _ : state) {
+    sim::RigState x = p.start(0);
     sim::RigHold hold;
-    for (int k = 0; k < periods; ++k) {
-      hold.steady_speed_rad_s[0] = speed[k % 2][0];
-      hold.steady_speed_rad_s[1] = speed[k % 2][1];
+    for (int k = 0; k < p.periods; ++k) {
+      p.hold_in(k, 0, hold);
       sim::SineCosine sc = sim::bar_sine_cosine(x.theta_rad);
-      for (int j = 0; j < substeps; ++j) x = model.step(x, hold, step, sc);
+      for (int j = 0; j < p.substeps; ++j) x = p.model.step(x, hold, p.step, sc);
     }
     benchmark::DoNotOptimize(x.theta_rad);
   }
-  state.counters["x_real_time"] = real_time_ratio(c.loop.duration_s, state);
+  state.counters["x_real_time"] = real_time_ratio(p.c.loop.duration_s, state);
 }
 BENCHMARK(BM_PlantSteps)->Repetitions(5)->Unit(benchmark::kMicrosecond);
 
-// The same 9000 steps for two plants in RigPair's lanes, the second one's pulses in the
-// opposite phase.
+// The same for two plants in RigPair's lanes.
 void BM_PlantStepsPair(benchmark::State& state) {
-  const sim::SimConfig c = tracking().config;
-  sim::RigModel model{&c.plant, {&c.rotor[0], &c.rotor[1]}, {}};
-  model.bar =
-      sim::bar_constants(c.plant, {{c.rotor[0].thrust_coeff_n_s2, c.rotor[1].thrust_coeff_n_s2}});
-  const double h = c.loop.plant_step_s;
-  const sim::RigStep step = sim::rig_step(model.rotor, h);
-  const sim::RigModel* const models[2] = {&model, &model};
-  const sim::RigStep* const steps[2] = {&step, &step};
+  const PlantAlone p;
+  const sim::RigModel* const models[2] = {&p.model, &p.model};
+  const sim::RigStep* const steps[2] = {&p.step, &p.step};
   const sim::RigPair pair(models, steps);
-  const auto substeps = static_cast<int>(std::lround(c.loop.control_period_s / h));
-  const auto periods = static_cast<int>(std::lround(c.loop.duration_s / c.loop.control_period_s));
-  double speed[2][2];  // [phase][rotor]
-  for (int i = 0; i < 2; ++i) {
-    speed[0][i] = sim::steady_speed_rad_s(i == 0 ? 1295.0 : 1305.0, c.rotor[i]);
-    speed[1][i] = sim::steady_speed_rad_s(i == 0 ? 1305.0 : 1295.0, c.rotor[i]);
-  }
   for (auto _ : state) {
-    sim::RigState x[2];
+    sim::RigState x[2] = {p.start(0), p.start(1)};
     sim::RigHold hold[2];
-    for (int l = 0; l < 2; ++l) {
-      x[l].speed_rad_s[0] = speed[l][0];
-      x[l].speed_rad_s[1] = speed[l][1];
-    }
-    for (int k = 0; k < periods; ++k) {
+    for (int k = 0; k < p.periods; ++k) {
       sim::SineCosine sc[2];
       for (int l = 0; l < 2; ++l) {
-        hold[l].steady_speed_rad_s[0] = speed[(k + l) % 2][0];
-        hold[l].steady_speed_rad_s[1] = speed[(k + l) % 2][1];
+        p.hold_in(k, l, hold[l]);
         sc[l] = sim::bar_sine_cosine(x[l].theta_rad);
       }
-      for (int j = 0; j < substeps; ++j) pair.step(hold, x, sc);
+      for (int j = 0; j < p.substeps; ++j) pair.step(hold, x, sc);
     }
     benchmark::DoNotOptimize(x[0].theta_rad);
     benchmark::DoNotOptimize(x[1].theta_rad);
   }
-  state.counters["x_real_time"] = real_time_ratio(2.0 * c.loop.duration_s, state);
+  state.counters["x_real_time"] = real_time_ratio(2.0 * p.c.loop.duration_s, state);
 }
 BENCHMARK(BM_PlantStepsPair)->Repetitions(5)->Unit(benchmark::kMicrosecond);
 

@@ -11,6 +11,7 @@
 #define SIM_RIG_PAIR_HPP
 
 #include <cstdint>
+#include <cstring>
 
 #include "sim/rig.hpp"
 
@@ -22,8 +23,15 @@ using Lanes = double __attribute__((vector_size(16)));
 using Mask = std::int64_t __attribute__((vector_size(16)));
 
 inline Lanes lanes(double a, double b) noexcept { return Lanes{a, b}; }
-// std::fabs per lane (+ 0.0 turns −0 into +0, as fabs does).
-inline Lanes abs(Lanes a) noexcept { return a < 0.0 ? -a : a + 0.0; }
+inline bool any(Mask m) noexcept { return (m[0] | m[1]) != 0; }
+// std::fabs per lane: the sign bit cleared.
+inline Lanes abs(Lanes a) noexcept {
+  Mask bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  bits &= Mask{0x7FFFFFFFFFFFFFFF, 0x7FFFFFFFFFFFFFFF};
+  std::memcpy(&a, &bits, sizeof a);
+  return a;
+}
 
 struct LaneSineCosine {
   Lanes sin, cos;
@@ -31,8 +39,7 @@ struct LaneSineCosine {
 
 // rotated() per lane; a lane beyond its small-angle range gets the scalar function's answer.
 inline LaneSineCosine rotated(const LaneSineCosine& a, Lanes theta, Lanes delta) noexcept {
-  const Mask big = ~(abs(delta) <= 0.02);
-  if (big[0] != 0 || big[1] != 0) {
+  if (any(~(abs(delta) <= 0.02))) {
     const SineCosine r0 = sim::rotated({a.sin[0], a.cos[0]}, theta[0], delta[0]);
     const SineCosine r1 = sim::rotated({a.sin[1], a.cos[1]}, theta[1], delta[1]);
     return {lanes(r0.sin, r1.sin), lanes(r0.cos, r1.cos)};
@@ -49,6 +56,7 @@ struct LaneRig {
   Lanes thrust_coeff[2], arm, bearing, aero_per_speed[2], restoring, payload_torque, stop_angle,
       stop_stiffness, stop_damping, coulomb, inv_smoothing, inv_inertia, step_s;
   Mask aero, payload;
+  bool all_aero, any_payload;
   Lanes decay_half[2][2], decay_full[2][2];  // [rotor][0: up, 1: down]
 };
 
@@ -76,6 +84,8 @@ inline LaneRig lane_rig(const RigModel* const m[2], const RigStep* const k[2]) n
   r.step_s = both([&](int l) { return k[l]->step_s; });
   r.aero = Mask{m[0]->plant->aero_damping ? -1 : 0, m[1]->plant->aero_damping ? -1 : 0};
   r.payload = r.payload_torque != 0.0;
+  r.all_aero = r.aero[0] != 0 && r.aero[1] != 0;
+  r.any_payload = any(r.payload);
   return r;
 }
 
@@ -83,13 +93,16 @@ inline LaneRig lane_rig(const RigModel* const m[2], const RigStep* const k[2]) n
 inline Lanes bar_torque(Lanes theta, const LaneSineCosine& sc, Lanes rate, Lanes drive,
                         Lanes damping, const LaneRig& r) noexcept {
   Lanes torque = drive - r.restoring * sc.sin;
-  torque = r.payload ? torque - r.payload_torque * sc.cos : torque;
+  if (r.any_payload) torque = r.payload ? torque - r.payload_torque * sc.cos : torque;
   const Lanes beyond = abs(theta) - r.stop_angle;
   const Mask at_stop = beyond > 0.0;
-  const Lanes push =
-      (theta > 0.0 ? lanes(1.0, 1.0) : lanes(-1.0, -1.0)) * r.stop_stiffness * beyond;
-  torque = at_stop ? torque - push : torque;
-  const Lanes rate_damping = at_stop ? damping + r.stop_damping : damping;
+  Lanes rate_damping = damping;
+  if (any(at_stop)) {  // what neither lane needs is skipped, as the scalar code skips it
+    const Lanes push =
+        (theta > 0.0 ? lanes(1.0, 1.0) : lanes(-1.0, -1.0)) * r.stop_stiffness * beyond;
+    torque = at_stop ? torque - push : torque;
+    rate_damping = at_stop ? damping + r.stop_damping : damping;
+  }
   const Lanes s = rate * r.inv_smoothing;
   const Lanes q = s > 1.0 ? lanes(1.0, 1.0) : (s < -1.0 ? lanes(-1.0, -1.0) : s);
   const Lanes friction = r.coulomb * (q * (1.5 - 0.5 * q * q));
@@ -136,7 +149,7 @@ class RigPair {
     };
     auto damping = [&](const Lanes s[2]) {
       const Lanes aero = r.aero_per_speed[0] * abs(s[0]) + r.aero_per_speed[1] * abs(s[1]);
-      return r.bearing + (r.aero ? aero : lanes(0.0, 0.0));
+      return r.bearing + (r.all_aero ? aero : (r.aero ? aero : lanes(0.0, 0.0)));
     };
     const Lanes drive0 = drive(speed), drive_h = drive(half), drive_f = drive(full);
     const Lanes damp0 = damping(speed), damp_h = damping(half), damp_f = damping(full);
