@@ -15,10 +15,12 @@ set(SIM_UNIT_TESTS
   test_reader_errors.cpp
   test_input_bounds.cpp
   test_controller_profiles.cpp
+  test_scenario_files.cpp
   test_fuzzy_model_errors.cpp
   test_determinism.cpp
   test_loop_timing.cpp
   test_bench_stepper.cpp
+  test_trial_pair.cpp
   test_plant_step_accuracy.cpp
   test_batch_summary.cpp
   test_metric_fields.cpp
