@@ -11,6 +11,7 @@ add_library(bicopter_report STATIC
   src/svg_chart.cpp
   src/document.cpp
   src/suite_run.cpp
+  src/tuning_record.cpp
   src/report.cpp
   src/estimator_section.cpp
   src/forced_readings.cpp

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "bicopter/report/svg_chart.hpp"
+#include "bicopter/report/tuning_record.hpp"
 #include "sim/metric_fields.hpp"
 
 namespace bicopter {
@@ -214,7 +215,6 @@ struct Scored {
 };
 
 double from_metrics(const ExperimentOutcome& o, const char* key) { return metric(o, key); }
-double from_effort(const ExperimentOutcome& o, const char*) { return o.effort.total_variation_pct; }
 double stable_pct(const ExperimentOutcome& o, const char*) {
   return o.stability && o.stability->trials > 0 ? 100.0 * o.stability->stable / o.stability->trials
                                                 : kNaN;
@@ -226,7 +226,9 @@ const std::vector<Scored>& scored() {
     std::vector<Scored> v;
     for (const MetricRow& m : kRows)
       v.push_back({m.short_label, m.unit, m.format, from_metrics, m.key});
-    v.push_back({"effort (Σ|Δu|)", "%", "%.1f", from_effort, ""});
+    v.push_back({"effort (Σ|Δu|)", "%", "%.1f", from_metrics, "effort_variation_pct"});
+    v.push_back({"chatter (Δu RMS)", "%", "%.2f", from_metrics, "effort_delta_rms_pct"});
+    v.push_back({"effort > 5 Hz", "%", "%.1f", from_metrics, "effort_hf_pct"});
     return v;
   }();
   return all;
@@ -313,10 +315,17 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
         return s;
       }() +
       ". The sentences below are about " + runs[reference].label + ".");
+  std::vector<std::vector<std::string>> tuning;
+  for (const SuiteRun& r : runs)
+    tuning.push_back({r.label, read_tuning_record(r.profile).summary()});
+  doc.paragraph("How each controller's settings were chosen (from its profile's header):");
+  doc.table({"controller", "tuning"}, tuning);
   doc.bullets(
       {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
-       "the command mapping (samples under a forced-rotor disturbance left out); the RMS of the "
-       "differential duty u1 − u2 is in compare.json/summary.json.",
+       "the command mapping (samples under a forced-rotor disturbance left out); **chatter** = "
+       "RMS of the change of the differential duty u1 − u2 per control period; **effort > 5 Hz** "
+       "= the share of u1 − u2's power above 5 Hz, beyond what the bar follows (docs/simulator.md, "
+       "\"Metrics\"). The RMS of u1 − u2 is in compare.json/summary.json.",
        "**Cost per step** = wall-clock time of one controller update() measured in-process on "
        "this host (" +
            host_cpu() +
@@ -428,6 +437,20 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
   doc.table({"work", "method", "validation", "RMSE", "IAE", "SE", "OS", "ST", "source"}, lit);
 }
 
+namespace {
+
+nlohmann::json effort_json(const ExperimentOutcome& o) {
+  nlohmann::json e;
+  for (const char* key :
+       {"effort_variation_pct", "effort_rms_pct", "effort_delta_rms_pct", "effort_hf_pct"}) {
+    const double v = metric(o, key);
+    e[key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  }
+  return e;
+}
+
+}  // namespace
+
 nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) {
   nlohmann::json out = nlohmann::json::object();
   for (const ExperimentOutcome& o : run.outcomes) {
@@ -436,8 +459,7 @@ nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) 
     e["title"] = o.spec.title;
     e["trials"] = o.result.trials;
     e["metrics"] = metrics_json(o.result);
-    e["effort"] = {{"total_variation_pct", o.effort.total_variation_pct},
-                   {"rms_differential_pct", o.effort.rms_differential_pct}};
+    e["effort"] = effort_json(o);
     if (o.verdict.checks.empty()) {
       e["pass"] = nullptr;
     } else {
@@ -477,8 +499,8 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
   nlohmann::json j;
   j["reference"] = runs.empty() ? "" : runs[reference].label;
   j["effort_definition"] =
-      "total_variation_pct: sum over samples of |du1| + |du2| in % of the command mapping, "
-      "forced-rotor samples left out; rms_differential_pct: RMS of u1 - u2";
+      "the effort_* metrics of metrics.json (docs/simulator.md, Metrics), forced-rotor samples "
+      "left out";
   j["cost_definition"] =
       "median over 21 passes of the host wall-clock ns per controller update(), in-process";
   j["host"] = host_cpu();
@@ -489,15 +511,15 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
         {"kind", r.kind},
         {"update_ns_median",
          std::isfinite(r.update_ns) ? nlohmann::json(r.update_ns) : nlohmann::json()},
-        {"timed_on", r.timed_on}};
+        {"timed_on", r.timed_on},
+        {"tuning", read_tuning_record(r.profile).summary()}};
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
       for (const MetricRow& m : kRows) {
         const double v = metric(o, m.key);
         e[m.key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
       }
-      e["effort_total_variation_pct"] = o.effort.total_variation_pct;
-      e["effort_rms_differential_pct"] = o.effort.rms_differential_pct;
+      e["effort"] = effort_json(o);
       if (o.stability) {
         e["stable"] = o.stability->stable;
         e["trials"] = o.stability->trials;

@@ -11,25 +11,6 @@
 
 namespace bicopter {
 
-Effort control_effort(const sim::Trace& tr) {
-  Effort e;
-  double sq = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < tr.size(); ++k) {
-    if (tr.forced[k] != 0) continue;
-    const double diff = tr.duty_pct[0][k] - tr.duty_pct[1][k];
-    sq += diff * diff;
-    ++n;
-    if (k > 0 && tr.forced[k - 1] == 0) {
-      e.total_variation_pct += std::fabs(tr.duty_pct[0][k] - tr.duty_pct[0][k - 1]) +
-                               std::fabs(tr.duty_pct[1][k] - tr.duty_pct[1][k - 1]);
-    }
-  }
-  e.rms_differential_pct =
-      n > 0 ? std::sqrt(sq / static_cast<double>(n)) : std::numeric_limits<double>::quiet_NaN();
-  return e;
-}
-
 double median_update_ns(const sim::Controller& prototype, const sim::Trace& tr, double period_s,
                         int repeats) {
   if (tr.size() == 0 || repeats <= 0) return std::numeric_limits<double>::quiet_NaN();
@@ -90,7 +71,6 @@ ExperimentOutcome judge(const ExperimentSpec& spec, const sim::Scenario& s, Expe
                         const Targets& t) {
   ExperimentOutcome o;
   o.spec = spec;
-  o.effort = control_effort(r.trace);
   switch (spec.kind) {
     case ExperimentKind::Step: break;
     case ExperimentKind::Tracking: o.verdict = check_tracking(r.truth, t); break;

@@ -50,6 +50,7 @@ Issues validate(const SimConfig& c) {
   validate(c.estimator, issues);
   validate(c.trajectory, issues);
   validate(c.disturbance, issues);
+  if (c.controller.kind == ControllerKind::Tsk) validate(c.controller.tsk, issues);
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
   if (c.controller.kind == ControllerKind::Mamdani) validate(c.controller.mamdani, issues);
   if (c.controller.kind == ControllerKind::Lqr ||

@@ -143,6 +143,15 @@ Fields config_fields(SimConfig& c) {
                                             {"lqr", ControllerKind::Lqr},
                                             {"state_feedback", ControllerKind::StateFeedback}}));
   f.push_back(string_field("controller.model", k.model_path));
+  TskTuning& t = k.tsk;
+  f.push_back(real_field("controller.tsk.inner_band_deg", t.inner_band_deg));
+  f.push_back(real_field("controller.tsk.quick_band_deg", t.quick_band_deg));
+  f.push_back(real_field("controller.tsk.inner_slope_scale", t.inner_slope_scale));
+  f.push_back(real_field("controller.tsk.quick_slope_scale", t.quick_slope_scale));
+  f.push_back(real_field("controller.tsk.outer_slope_scale", t.outer_slope_scale));
+  f.push_back(real_field("controller.tsk.rate_scale", t.rate_scale));
+  f.push_back(real_field("controller.tsk.integral_scale", t.integral_scale));
+  f.push_back(real_field("controller.tsk.rate_filter_s", t.rate_filter_s));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
   f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));
   f.push_back(real_field("controller.pid.kd_us_s_per_deg", k.pid.kd_us_s_per_deg));

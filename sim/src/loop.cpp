@@ -136,6 +136,7 @@ void run_trial(const SimConfig& c, Controller& controller, Recording recording, 
       tr.theta_est_deg.push_back(rad_to_deg(estimate));
       for (int i = 0; i < 2; ++i)
         tr.duty_pct[i].push_back(std::clamp(command.duty_pct[i], 0.0, 100.0));
+      tr.forced.push_back(forced ? 1 : 0);
     }
     if (record && full_trace) {
       tr.rate_deg_s.push_back(rad_to_deg(x.rate_rad_s));
@@ -156,7 +157,6 @@ void run_trial(const SimConfig& c, Controller& controller, Recording recording, 
       tr.ctrl_error_rate_deg_s.push_back(status.error_rate_deg_s);
       tr.ctrl_error_integral_deg_s.push_back(status.error_integral_deg_s);
       tr.ctrl_saturated.push_back(status.saturated ? 1 : 0);
-      tr.forced.push_back(forced ? 1 : 0);
       tr.dropout.push_back(dropout != nullptr ? 1 : 0);
     }
     if (k + 1 == static_cast<std::ptrdiff_t>(samples)) break;
@@ -167,6 +167,8 @@ void run_trial(const SimConfig& c, Controller& controller, Recording recording, 
   const MetricsWindow w = metrics_window(c);
   result.truth = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_deg, w);
   result.estimate = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_est_deg, w);
+  compute_effort(tr.duty_pct[0], tr.duty_pct[1], tr.forced, ts, result.truth);
+  compute_effort(tr.duty_pct[0], tr.duty_pct[1], tr.forced, ts, result.estimate);
 }
 
 }  // namespace sim

@@ -1,8 +1,10 @@
 #include "sim/metrics.hpp"
 
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace sim {
 
@@ -33,7 +35,73 @@ double first_reach(const std::vector<double>& t, const std::vector<double>& y, s
   return kNaN;
 }
 
+// In-place radix-2 FFT (x.size() a power of two).
+void fft(std::vector<std::complex<double>>& x) {
+  const std::size_t n = x.size();
+  for (std::size_t i = 1, j = 0; i < n; ++i) {
+    std::size_t bit = n >> 1;
+    for (; (j & bit) != 0; bit >>= 1) j ^= bit;
+    j ^= bit;
+    if (i < j) std::swap(x[i], x[j]);
+  }
+  for (std::size_t len = 2; len <= n; len <<= 1) {
+    const double angle = -2.0 * 3.14159265358979323846 / static_cast<double>(len);
+    const std::complex<double> step(std::cos(angle), std::sin(angle));
+    for (std::size_t i = 0; i < n; i += len) {
+      std::complex<double> w(1.0, 0.0);
+      for (std::size_t k = 0; k < len / 2; ++k) {
+        const std::complex<double> a = x[i + k], b = x[i + k + len / 2] * w;
+        x[i + k] = a + b;
+        x[i + k + len / 2] = a - b;
+        w *= step;
+      }
+    }
+  }
+}
+
+// The share of d's power above split_hz (mean removed, zero-padded periodogram).
+double high_band_fraction(const std::vector<double>& d, double sample_period_s, double split_hz) {
+  if (d.size() < 2) return 0.0;
+  double mean = 0.0;
+  for (const double v : d) mean += v / static_cast<double>(d.size());
+  std::size_t n = 1;
+  while (n < d.size()) n <<= 1;
+  std::vector<std::complex<double>> x(n);
+  for (std::size_t k = 0; k < d.size(); ++k) x[k] = d[k] - mean;
+  fft(x);
+  double total = 0.0, high = 0.0;
+  for (std::size_t k = 1; k <= n / 2; ++k) {  // one side; the mirror bins carry the same power
+    const double p = std::norm(x[k]);
+    total += p;
+    if (static_cast<double>(k) / (static_cast<double>(n) * sample_period_s) > split_hz) high += p;
+  }
+  return total > 0.0 ? high / total : 0.0;
+}
+
 }  // namespace
+
+void compute_effort(const std::vector<double>& u1, const std::vector<double>& u2,
+                    const std::vector<int>& forced, double sample_period_s, Metrics& m) {
+  auto in_charge = [&](std::size_t k) { return forced.empty() || forced[k] == 0; };
+  std::vector<double> d;
+  double variation = 0.0, sum_sq = 0.0, delta_sq = 0.0;
+  std::size_t deltas = 0;
+  for (std::size_t k = 0; k < u1.size(); ++k) {
+    if (!in_charge(k)) continue;
+    d.push_back(u1[k] - u2[k]);
+    sum_sq += d.back() * d.back();
+    if (k > 0 && in_charge(k - 1)) {
+      variation += std::fabs(u1[k] - u1[k - 1]) + std::fabs(u2[k] - u2[k - 1]);
+      const double step = d.back() - (u1[k - 1] - u2[k - 1]);
+      delta_sq += step * step;
+      ++deltas;
+    }
+  }
+  m.effort_variation_pct = variation;
+  m.effort_rms_pct = d.empty() ? kNaN : std::sqrt(sum_sq / static_cast<double>(d.size()));
+  m.effort_delta_rms_pct = deltas > 0 ? std::sqrt(delta_sq / static_cast<double>(deltas)) : kNaN;
+  m.effort_hf_pct = 100.0 * high_band_fraction(d, sample_period_s, kEffortSplitHz);
+}
 
 Metrics compute_metrics(const std::vector<double>& t, const std::vector<double>& r,
                         const std::vector<double>& y, const MetricsWindow& w) {

@@ -334,7 +334,14 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
   } else {
-    c = TskController::create(s.model, issues);
+    Issues tuning;
+    const bicopter::interop::Model model = apply_tuning(s.model, spec.tsk, tuning);
+    if (!tuning.empty()) {
+      bicopter::DiagnosticList d;
+      report_issues(d, tuning, s.places, s.file);
+      d.throw_if_any();
+    }
+    c = TskController::create(model, issues);
   }
   if (c == nullptr) {
     const bool tsk = spec.kind == ControllerKind::Tsk;

@@ -1,5 +1,5 @@
-// The report's parts: Markdown/HTML rendering, SVG charts, control effort, the update timing
-// and the computed win/lose sentences.
+// The report's parts: Markdown/HTML rendering, SVG charts, the update timing, the computed
+// win/lose sentences and the tuning record of a profile.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,14 +57,6 @@ sim::Trace duties(const std::vector<double>& u1, const std::vector<double>& u2,
   return t;
 }
 
-TEST(Effort, TotalVariationAndRmsDifferentialSkipForcedSamples) {
-  const bicopter::Effort e =
-      bicopter::control_effort(duties({50, 52, 49, 90, 51}, {50, 48, 50, 10, 50}, {0, 0, 0, 1, 0}));
-  // |Δ| over 0→1 and 1→2 only: (2 + 2) + (3 + 2) = 9; samples 0, 1, 2, 4 enter the RMS.
-  EXPECT_DOUBLE_EQ(e.total_variation_pct, 9.0);
-  EXPECT_DOUBLE_EQ(e.rms_differential_pct, std::sqrt((0.0 + 16.0 + 1.0 + 1.0) / 4.0));
-}
-
 class Constant final : public sim::Controller {
  public:
   const char* name() const noexcept override { return "constant"; }
@@ -99,7 +91,7 @@ bicopter::SuiteRun run(const std::string& label, const std::string& kind, double
   o.result.truth.overshoot_pct = os;
   o.result.truth.settling_time_2pct_s = std::nan("");  // undefined: counts as the worst
   o.result.truth.max_abs_error_deg = 0.5;
-  o.effort.total_variation_pct = 10.0;
+  o.result.truth.effort_variation_pct = 10.0;
   r.outcomes.push_back(o);
   return r;
 }

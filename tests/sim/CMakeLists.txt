@@ -7,6 +7,8 @@ set(SIM_UNIT_TESTS
   test_forced_rotors.cpp
   test_trajectory.cpp
   test_metrics.cpp
+  test_effort_metrics.cpp
+  test_tsk_tuning.cpp
   test_imu_estimator.cpp
   test_calibration.cpp
   test_validation.cpp

@@ -19,6 +19,7 @@
 #include "sim/rotor.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
+#include "sim/tsk_tuning.hpp"
 
 namespace sim {
 
@@ -38,6 +39,7 @@ enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback };
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
   std::string model_path = "models/initial_tsk.toml";  ///< TSK model (relative to the scenario)
+  TskTuning tsk;  ///< changes to the TSK model's design (tsk_tuning.hpp)
   PidParams pid;
   MamdaniParams mamdani;
   LqrParams lqr;

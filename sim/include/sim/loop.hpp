@@ -23,7 +23,7 @@ namespace sim {
 /// What a trial keeps of its signals. The metrics are the same bit for bit either way.
 enum class Recording {
   Trace,        ///< every column of the trace (plots, trace.csv)
-  MetricsOnly,  ///< only t, r, θ, θ̂ and the duties: what the metrics and the tuner read
+  MetricsOnly,  ///< only t, r, θ, θ̂, the duties and the forced flag: what the metrics read
 };
 
 struct TrialResult {

@@ -37,6 +37,13 @@ constexpr MetricField kMetricFields[] = {
     {"rise_time_s", "s", &Metrics::rise_time_s, "10 % to 90 % rise time of the move"},
     {"max_abs_angle_deg", "deg", &Metrics::max_abs_angle_deg, "largest |angle| (hard stops)"},
     {"final_abs_error_deg", "deg", &Metrics::final_abs_error_deg, "|e| of the last sample"},
+    {"effort_variation_pct", "%", &Metrics::effort_variation_pct,
+     "sum of |u1_k - u1_k-1| + |u2_k - u2_k-1| (controller in charge)"},
+    {"effort_rms_pct", "%", &Metrics::effort_rms_pct, "RMS of the differential command u1 - u2"},
+    {"effort_delta_rms_pct", "%", &Metrics::effort_delta_rms_pct,
+     "RMS change of u1 - u2 per control period (chatter)"},
+    {"effort_hf_pct", "%", &Metrics::effort_hf_pct,
+     "share of the power of u1 - u2 above 5 Hz (mean removed)"},
 };
 
 /// The metric called `name`, or nullptr.

@@ -17,6 +17,18 @@
 //   max |y|          max_k |y_k| over all samples (hard-stop contact checks)   [deg]
 //   final |e|        |e| of the last sample                                      [deg]
 // Metrics that need a move (overshoot, settling, rise) are NaN when Δ = 0.
+//
+// Control effort (compute_effort), from the rotor duties u1, u2 [% of the command window] on
+// the samples where the controller is in charge (a forced-rotor disturbance's samples, and the
+// steps into and out of them, are left out), with the differential command d = u1 − u2:
+//   effort variation      Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}|                 [%]
+//   effort RMS            √(mean d_k²)                                               [%]
+//   Δ RMS                 √(mean (d_k − d_{k−1})²), per control period: the chatter  [%]
+//   HF share              the share of d's power (mean removed) above kEffortSplitHz, from
+//                         the periodogram of the samples zero-padded to a power of two; 0
+//                         when d is constant                                         [%]
+// The effort does not depend on the signal the error metrics use: truth and estimate carry
+// the same values.
 #ifndef SIM_METRICS_HPP
 #define SIM_METRICS_HPP
 
@@ -47,11 +59,24 @@ struct Metrics {
   double rise_time_s = 0;
   double max_abs_angle_deg = 0;
   double final_abs_error_deg = 0;
+  double effort_variation_pct = 0;
+  double effort_rms_pct = 0;
+  double effort_delta_rms_pct = 0;
+  double effort_hf_pct = 0;
 };
+
+/// Where the effort's high band starts. The closed loops' bandwidths are 1–3 Hz and the rotors
+/// lag 60–90 ms (a 2–3 Hz corner, docs/plant.md §10): command power above 5 Hz hardly moves the
+/// bar, it is what the estimate's noise drives through the rate and error terms.
+constexpr double kEffortSplitHz = 5.0;
 
 /// t, r and y have equal length; t in seconds from the trial start, r and y in degrees.
 Metrics compute_metrics(const std::vector<double>& t_s, const std::vector<double>& r_deg,
                         const std::vector<double>& y_deg, const MetricsWindow& w);
+
+/// Sets m's effort metrics from the duties (equal length) and the forced flags (empty: none).
+void compute_effort(const std::vector<double>& u1_pct, const std::vector<double>& u2_pct,
+                    const std::vector<int>& forced, double sample_period_s, Metrics& m);
 
 }  // namespace sim
 

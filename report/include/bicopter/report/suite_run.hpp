@@ -1,7 +1,7 @@
 // bicopter/report/suite_run.hpp — one controller through the whole suite: load every scenario under
 // its profile (all input checked before anything runs), run them, and judge each run against the
-// targets. Also the two comparison figures that are not in metrics.json: control effort and the
-// measured cost of one controller update.
+// targets. Also the comparison figure that is not in metrics.json: the measured cost of one
+// controller update.
 #ifndef BICOPTER_REPORT_SUITE_RUN_HPP
 #define BICOPTER_REPORT_SUITE_RUN_HPP
 
@@ -16,16 +16,6 @@
 #include "bicopter/report/targets.hpp"
 
 namespace bicopter {
-
-/// Control effort of a trace, over the samples where the controller was in charge (a forced-
-/// rotor disturbance's samples and the steps into and out of them are left out):
-///   total_variation_pct  Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}|   [% of command window]
-///   rms_differential_pct √(mean (u1_k − u2_k)²)                       [% of command window]
-struct Effort {
-  double total_variation_pct = 0.0;
-  double rms_differential_pct = 0.0;
-};
-Effort control_effort(const sim::Trace& trace);
 
 /// Median over `repeats` passes of the wall-clock time of one update() [ns], measured on this
 /// host by replaying the (reference, estimate) sequence of `trace` through a fresh copy.
@@ -52,7 +42,6 @@ LoadedController load_controller(const std::string& profile, const std::string& 
 struct ExperimentOutcome {
   ExperimentSpec spec;
   ExperimentResult result;
-  Effort effort;
   Verdict verdict;                          ///< empty for experiments without a target (the step)
   std::optional<StabilityCount> stability;  ///< Monte Carlo batches
   int estimate_final_within = 0;  ///< batches: trials whose final |e| on the estimate is in range

@@ -1,0 +1,26 @@
+// bicopter/report/tuning_record.hpp — what tuning a controller profile had, read from the header
+// `bicopter tune` writes above a tuned profile (docs/tuning.md, "Outputs"), so a comparison can
+// say which controllers were tuned, by which spec, on which bench and with what budget.
+#ifndef BICOPTER_REPORT_TUNING_RECORD_HPP
+#define BICOPTER_REPORT_TUNING_RECORD_HPP
+
+#include <string>
+
+namespace bicopter {
+
+struct TuningRecord {
+  bool tuned = false;     ///< the profile carries a `bicopter tune` header
+  std::string spec;       ///< "tuning/pid.toml, start profile tuning/pid_start.toml"
+  std::string bench;      ///< "reference (built in)" or the bench file
+  std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"
+  std::string evals;      ///< "844 after the start point (...)"
+  std::string cost;       ///< "76.37 → 42.18, all constraints met"
+  std::string summary() const;  ///< one cell for a table
+};
+
+/// The record of `profile` (not tuned when the file is missing or has no such header).
+TuningRecord read_tuning_record(const std::string& profile);
+
+}  // namespace bicopter
+
+#endif  // BICOPTER_REPORT_TUNING_RECORD_HPP

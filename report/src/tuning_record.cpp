@@ -1,0 +1,61 @@
+#include "bicopter/report/tuning_record.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+namespace bicopter {
+
+namespace {
+
+// "76.37152370738173 (start) -> 42.18117393473058 (tuned), all constraints met" → rounded.
+std::string short_cost(const std::string& line) {
+  const std::size_t arrow = line.find("->");
+  const std::size_t comma = line.find(',', arrow == std::string::npos ? 0 : arrow);
+  if (arrow == std::string::npos || comma == std::string::npos) return line;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f → %.2f", std::strtod(line.c_str(), nullptr),
+                std::strtod(line.c_str() + arrow + 2, nullptr));
+  return buf + line.substr(comma);
+}
+
+}  // namespace
+
+std::string TuningRecord::summary() const {
+  if (!tuned) return "not tuned by `bicopter tune` (hand-designed settings)";
+  const std::size_t comma = spec.find(',');
+  const std::size_t paren = evals.find(" after");
+  return "`bicopter tune " + spec.substr(0, comma) + "` on " + bench + ": " + algorithm + "; " +
+         evals.substr(0, paren) + " evaluations; cost " + cost;
+}
+
+TuningRecord read_tuning_record(const std::string& profile) {
+  TuningRecord r;
+  std::ifstream in(profile);
+  std::string line;
+  bool written_by_tune = false;
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+    if (line.find("written by `bicopter tune`") != std::string::npos) written_by_tune = true;
+    const struct {
+      const char* label;
+      std::string* field;
+    } fields[] = {{"# spec:", &r.spec},
+                  {"# bench:", &r.bench},
+                  {"# algorithm:", &r.algorithm},
+                  {"# evals:", &r.evals},
+                  {"# cost:", &r.cost}};
+    for (const auto& f : fields) {
+      const std::string label = f.label;
+      if (line.rfind(label, 0) != 0) continue;
+      const std::size_t start = line.find_first_not_of(' ', label.size());
+      *f.field = start == std::string::npos ? "" : line.substr(start);
+    }
+  }
+  r.tuned = written_by_tune && !r.spec.empty() && !r.evals.empty();
+  if (r.bench.empty()) r.bench = "the reference bench";  // headers from before the bench line
+  if (r.bench == "reference (built in)") r.bench = "the reference bench";
+  r.cost = short_cost(r.cost);
+  return r;
+}
+
+}  // namespace bicopter
