@@ -1,5 +1,6 @@
 #include "sim/metrics.hpp"
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstddef>
@@ -35,9 +36,8 @@ double first_reach(const std::vector<double>& t, const std::vector<double>& y, s
   return kNaN;
 }
 
-// In-place radix-2 FFT (x.size() a power of two).
-void fft(std::vector<std::complex<double>>& x) {
-  const std::size_t n = x.size();
+// In-place radix-2 FFT of n (a power of two) values.
+void fft(std::complex<double>* x, std::size_t n) {
   for (std::size_t i = 1, j = 0; i < n; ++i) {
     std::size_t bit = n >> 1;
     for (; (j & bit) != 0; bit >>= 1) j ^= bit;
@@ -59,48 +59,68 @@ void fft(std::vector<std::complex<double>>& x) {
   }
 }
 
-// The share of d's power above split_hz (mean removed, zero-padded periodogram).
-double high_band_fraction(const std::vector<double>& d, double sample_period_s, double split_hz) {
-  if (d.size() < 2) return 0.0;
-  double mean = 0.0;
-  for (const double v : d) mean += v / static_cast<double>(d.size());
-  std::size_t n = 1;
-  while (n < d.size()) n <<= 1;
-  std::vector<std::complex<double>> x(n);
-  for (std::size_t k = 0; k < d.size(); ++k) x[k] = d[k] - mean;
-  fft(x);
+// Bartlett's estimate of a spectrum: the periodograms of consecutive segments of kSegment
+// samples (the last one zero-padded), summed. 256 samples resolve 0.2 Hz at 50 Hz, fine for a
+// split at 5 Hz, and keep the scratch on the stack: a trial allocates nothing for it.
+constexpr std::size_t kSegment = 256;
+
+struct BandPower {
   double total = 0.0, high = 0.0;
-  for (std::size_t k = 1; k <= n / 2; ++k) {  // one side; the mirror bins carry the same power
-    const double p = std::norm(x[k]);
-    total += p;
-    if (static_cast<double>(k) / (static_cast<double>(n) * sample_period_s) > split_hz) high += p;
+  void add_segment(std::array<std::complex<double>, kSegment>& x, std::size_t filled,
+                   double sample_period_s, double split_hz) {
+    for (std::size_t k = filled; k < kSegment; ++k) x[k] = 0.0;
+    fft(x.data(), kSegment);
+    for (std::size_t k = 1; k <= kSegment / 2; ++k) {  // one side; the mirror bins are equal
+      const double p = std::norm(x[k]);
+      total += p;
+      if (static_cast<double>(k) / (static_cast<double>(kSegment) * sample_period_s) > split_hz)
+        high += p;
+    }
   }
-  return total > 0.0 ? high / total : 0.0;
-}
+};
 
 }  // namespace
 
 void compute_effort(const std::vector<double>& u1, const std::vector<double>& u2,
                     const std::vector<int>& forced, double sample_period_s, Metrics& m) {
   auto in_charge = [&](std::size_t k) { return forced.empty() || forced[k] == 0; };
-  std::vector<double> d;
-  double variation = 0.0, sum_sq = 0.0, delta_sq = 0.0;
-  std::size_t deltas = 0;
+  double variation = 0.0, sum = 0.0, sum_sq = 0.0, delta_sq = 0.0;
+  std::size_t samples = 0, deltas = 0;
   for (std::size_t k = 0; k < u1.size(); ++k) {
     if (!in_charge(k)) continue;
-    d.push_back(u1[k] - u2[k]);
-    sum_sq += d.back() * d.back();
+    const double d = u1[k] - u2[k];
+    sum += d;
+    sum_sq += d * d;
+    ++samples;
     if (k > 0 && in_charge(k - 1)) {
       variation += std::fabs(u1[k] - u1[k - 1]) + std::fabs(u2[k] - u2[k - 1]);
-      const double step = d.back() - (u1[k - 1] - u2[k - 1]);
+      const double step = d - (u1[k - 1] - u2[k - 1]);
       delta_sq += step * step;
       ++deltas;
     }
   }
   m.effort_variation_pct = variation;
-  m.effort_rms_pct = d.empty() ? kNaN : std::sqrt(sum_sq / static_cast<double>(d.size()));
+  m.effort_rms_pct = samples > 0 ? std::sqrt(sum_sq / static_cast<double>(samples)) : kNaN;
   m.effort_delta_rms_pct = deltas > 0 ? std::sqrt(delta_sq / static_cast<double>(deltas)) : kNaN;
-  m.effort_hf_pct = 100.0 * high_band_fraction(d, sample_period_s, kEffortSplitHz);
+
+  const double mean = samples > 0 ? sum / static_cast<double>(samples) : 0.0;
+  BandPower power;
+  std::array<std::complex<double>, kSegment> segment;
+  std::size_t filled = 0;
+  double spread = 0.0;  // Σ(d − mean)², to tell a constant d from rounding
+  for (std::size_t k = 0; k < u1.size(); ++k) {
+    if (!in_charge(k)) continue;
+    const double v = u1[k] - u2[k] - mean;
+    spread += v * v;
+    segment[filled++] = v;
+    if (filled == kSegment) {
+      power.add_segment(segment, filled, sample_period_s, kEffortSplitHz);
+      filled = 0;
+    }
+  }
+  if (filled > 0) power.add_segment(segment, filled, sample_period_s, kEffortSplitHz);
+  const bool varies = spread > 1e-20 * sum_sq && power.total > 0.0;
+  m.effort_hf_pct = varies ? 100.0 * power.high / power.total : 0.0;
 }
 
 Metrics compute_metrics(const std::vector<double>& t, const std::vector<double>& r,

@@ -6,8 +6,9 @@
 //
 // The cycle gets what the firmware would be given: the profile's PID parameters, the
 // state-feedback gains the simulator designs on the desktop, or the TSK engine the simulator
-// builds from the profile's model (the cycle takes its engine from outside), or the Mamdani
-// profile's scalings, from which the cycle builds its rule base itself.
+// builds from the profile's model with its controller.tsk tuning applied (the cycle takes its
+// engine from outside), or the Mamdani profile's scalings, from which the cycle builds its rule
+// base itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,7 +119,8 @@ std::vector<std::string> shipped_profiles() {
 TEST(ProfileParity, EveryShippedProfileIsFlown) {
   // The list is spelled out so that a profile cannot drop out of the parity test unnoticed.
   const std::vector<std::string> expected = {"initial_tsk.toml", "lqr.toml", "mamdani.toml",
-                                             "paper_tsk.toml",   "pid.toml", "state_feedback.toml"};
+                                             "paper_tsk.toml",   "pid.toml", "state_feedback.toml",
+                                             "tsk_tuned.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 

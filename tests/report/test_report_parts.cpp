@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "bicopter/report/document.hpp"
 #include "bicopter/report/forced_readings.hpp"
@@ -10,6 +13,7 @@
 #include "bicopter/report/suite.hpp"
 #include "bicopter/report/suite_run.hpp"
 #include "bicopter/report/svg_chart.hpp"
+#include "bicopter/report/tuning_record.hpp"
 
 namespace {
 
@@ -154,6 +158,43 @@ TEST(ForcedReadings, SaysWhichReadingTheBoundSupports) {
   bicopter::Document empty;
   bicopter::add_forced_readings_section(empty, alone, 3.81);
   EXPECT_EQ(empty.markdown(), "");
+}
+
+struct RecordCase {
+  const char* name;
+  const char* text;
+  const char* summary;
+};
+
+TEST(TuningRecord, ReadFromTheProfileHeader) {
+  const RecordCase cases[] = {
+      {"tuned",
+       "# pid.toml — a controller profile written by `bicopter tune`; do not edit it by hand\n"
+       "# command:   bicopter tune tuning/pid.toml --out controllers/pid.toml\n"
+       "# spec:      tuning/pid.toml, start profile tuning/pid_start.toml\n"
+       "# bench:     reference (built in)\n"
+       "# algorithm: GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1\n"
+       "# evals:     844 after the start point (global GN_CRS2_LM: MAXEVAL_REACHED)\n"
+       "# cost:      76.37152370738173 (start) -> 42.18117393473058 (tuned), all constraints met\n"
+       "\n[controller]\nkind = \"pid\"\n",
+       "`bicopter tune tuning/pid.toml` on the reference bench: GN_CRS2_LM (max_evals 800), then "
+       "LN_BOBYQA (max_evals 300), seed 1; 844 evaluations; cost 76.37 → 42.18, all constraints "
+       "met"},
+      {"hand-written", "# paper_tsk.toml — the project's design\n[controller]\nkind = \"tsk\"\n",
+       "not tuned by `bicopter tune` (hand-designed settings)"},
+      // A header that names the tuner but lost its record lines is not a tuning record.
+      {"truncated", "# x.toml — a controller profile written by `bicopter tune`\n[controller]\n",
+       "not tuned by `bicopter tune` (hand-designed settings)"},
+  };
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tuning_record_test";
+  std::filesystem::create_directories(dir);
+  for (const RecordCase& c : cases) {
+    const std::string path = (dir / (std::string(c.name) + ".toml")).string();
+    std::ofstream(path) << c.text;
+    EXPECT_EQ(bicopter::read_tuning_record(path).summary(), c.summary) << c.name;
+  }
+  EXPECT_FALSE(bicopter::read_tuning_record((dir / "missing.toml").string()).tuned);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -24,9 +24,9 @@
 //   effort variation      Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}|                 [%]
 //   effort RMS            √(mean d_k²)                                               [%]
 //   Δ RMS                 √(mean (d_k − d_{k−1})²), per control period: the chatter  [%]
-//   HF share              the share of d's power (mean removed) above kEffortSplitHz, from
-//                         the periodogram of the samples zero-padded to a power of two; 0
-//                         when d is constant                                         [%]
+//   HF share              the share of d's power (mean removed) above kEffortSplitHz, by
+//                         Bartlett's method (periodograms of 256-sample segments, the last
+//                         zero-padded, summed); 0 when d is constant                [%]
 // The effort does not depend on the signal the error metrics use: truth and estimate carry
 // the same values.
 #ifndef SIM_METRICS_HPP
