@@ -1,10 +1,12 @@
 #include "bicopter/report/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <utility>
 
 #include "bicopter/report/svg_chart.hpp"
 #include "bicopter/report/tuning_record.hpp"
@@ -315,11 +317,24 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
         return s;
       }() +
       ". The sentences below are about " + runs[reference].label + ".");
+  // Tuned controllers first, by the cost their tuning reached (comparable between specs that
+  // share cost, scenarios and constraints, as tuning/*.toml do), then the untuned ones.
+  std::vector<std::pair<TuningRecord, std::string>> records;
+  for (const SuiteRun& r : runs) records.emplace_back(read_tuning_record(r.profile), r.label);
+  std::stable_sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+    return worst_if_missing(a.first.tuned_cost) < worst_if_missing(b.first.tuned_cost);
+  });
   std::vector<std::vector<std::string>> tuning;
-  for (const SuiteRun& r : runs)
-    tuning.push_back({r.label, read_tuning_record(r.profile).summary()});
-  doc.paragraph("How each controller's settings were chosen (from its profile's header):");
-  doc.table({"controller", "tuning"}, tuning);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const bool tuned = std::isfinite(records[i].first.tuned_cost);
+    tuning.push_back(
+        {tuned ? std::to_string(i + 1) : "—", records[i].second, records[i].first.summary()});
+  }
+  doc.paragraph(
+      "How each controller's settings were chosen, from its profile's header, ranked by the "
+      "cost its tuning reached (the ranking compares controllers tuned with the same cost, "
+      "scenarios, constraints and budget, as the specs in tuning/ are):");
+  doc.table({"rank", "controller", "tuning"}, tuning);
   doc.bullets(
       {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
        "the command mapping (samples under a forced-rotor disturbance left out); **chatter** = "
@@ -513,6 +528,8 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
          std::isfinite(r.update_ns) ? nlohmann::json(r.update_ns) : nlohmann::json()},
         {"timed_on", r.timed_on},
         {"tuning", read_tuning_record(r.profile).summary()}};
+    const double tuned_cost = read_tuning_record(r.profile).tuned_cost;
+    c["tuned_cost"] = std::isfinite(tuned_cost) ? nlohmann::json(tuned_cost) : nlohmann::json();
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
       for (const MetricRow& m : kRows) {

@@ -52,6 +52,9 @@ TuningRecord read_tuning_record(const std::string& profile) {
     }
   }
   r.tuned = written_by_tune && !r.spec.empty() && !r.evals.empty();
+  const std::size_t arrow = r.cost.find("->");
+  if (r.tuned && arrow != std::string::npos)
+    r.tuned_cost = std::strtod(r.cost.c_str() + arrow + 2, nullptr);
   if (r.bench.empty()) r.bench = "the reference bench";  // headers from before the bench line
   if (r.bench == "reference (built in)") r.bench = "the reference bench";
   r.cost = short_cost(r.cost);

@@ -191,7 +191,13 @@ TEST(TuningRecord, ReadFromTheProfileHeader) {
   for (const RecordCase& c : cases) {
     const std::string path = (dir / (std::string(c.name) + ".toml")).string();
     std::ofstream(path) << c.text;
-    EXPECT_EQ(bicopter::read_tuning_record(path).summary(), c.summary) << c.name;
+    const bicopter::TuningRecord r = bicopter::read_tuning_record(path);
+    EXPECT_EQ(r.summary(), c.summary) << c.name;
+    if (r.tuned) {
+      EXPECT_DOUBLE_EQ(r.tuned_cost, 42.18117393473058);
+    } else {
+      EXPECT_TRUE(std::isnan(r.tuned_cost)) << c.name;
+    }
   }
   EXPECT_FALSE(bicopter::read_tuning_record((dir / "missing.toml").string()).tuned);
   std::filesystem::remove_all(dir);

@@ -4,6 +4,7 @@
 #ifndef BICOPTER_REPORT_TUNING_RECORD_HPP
 #define BICOPTER_REPORT_TUNING_RECORD_HPP
 
+#include <limits>
 #include <string>
 
 namespace bicopter {
@@ -15,7 +16,8 @@ struct TuningRecord {
   std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"
   std::string evals;      ///< "844 after the start point (...)"
   std::string cost;       ///< "76.37 → 42.18, all constraints met"
-  std::string summary() const;  ///< one cell for a table
+  double tuned_cost = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not tuned
+  std::string summary() const;                                   ///< one cell for a table
 };
 
 /// The record of `profile` (not tuned when the file is missing or has no such header).
