@@ -1,4 +1,7 @@
 // The scenario keys: one line per parameter, edge units in the names (see docs/simulator.md).
+#include <string>
+#include <utility>
+
 #include "sim/scenario.hpp"
 #include "sim/units.hpp"
 
@@ -143,15 +146,17 @@ Fields config_fields(SimConfig& c) {
                                             {"lqr", ControllerKind::Lqr},
                                             {"state_feedback", ControllerKind::StateFeedback}}));
   f.push_back(string_field("controller.model", k.model_path));
-  TskTuning& t = k.tsk;
-  f.push_back(real_field("controller.tsk.inner_band_deg", t.inner_band_deg));
-  f.push_back(real_field("controller.tsk.quick_band_deg", t.quick_band_deg));
-  f.push_back(real_field("controller.tsk.inner_slope_scale", t.inner_slope_scale));
-  f.push_back(real_field("controller.tsk.quick_slope_scale", t.quick_slope_scale));
-  f.push_back(real_field("controller.tsk.outer_slope_scale", t.outer_slope_scale));
-  f.push_back(real_field("controller.tsk.rate_scale", t.rate_scale));
-  f.push_back(real_field("controller.tsk.integral_scale", t.integral_scale));
-  f.push_back(real_field("controller.tsk.rate_filter_s", t.rate_filter_s));
+  const std::pair<const char*, double TskTuning::*> tsk_keys[] = {
+      {"inner_band_deg", &TskTuning::inner_band_deg},
+      {"quick_band_deg", &TskTuning::quick_band_deg},
+      {"inner_slope_scale", &TskTuning::inner_slope_scale},
+      {"quick_slope_scale", &TskTuning::quick_slope_scale},
+      {"outer_slope_scale", &TskTuning::outer_slope_scale},
+      {"rate_scale", &TskTuning::rate_scale},
+      {"integral_scale", &TskTuning::integral_scale},
+      {"rate_filter_s", &TskTuning::rate_filter_s}};
+  for (const auto& [name, member] : tsk_keys)
+    f.push_back(real_field(std::string("controller.tsk.") + name, k.tsk.*member));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
   f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));
   f.push_back(real_field("controller.pid.kd_us_s_per_deg", k.pid.kd_us_s_per_deg));

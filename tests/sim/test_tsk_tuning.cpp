@@ -63,18 +63,10 @@ struct Case {
   double rate, integral, filter_s;
 };
 
+// Bands [0, 1] inner; [1, 2] half quick (to 1.5), half outer.
 sim::TskTuning tuning(double inner, double quick, double outer, double rate, double integral,
                       double filter_s) {
-  sim::TskTuning t;
-  t.inner_band_deg = 1.0;  // [0, 1] inner; [1, 2] half quick (to 1.5), half outer
-  t.quick_band_deg = 1.5;
-  t.inner_slope_scale = inner;
-  t.quick_slope_scale = quick;
-  t.outer_slope_scale = outer;
-  t.rate_scale = rate;
-  t.integral_scale = integral;
-  t.rate_filter_s = filter_s;
-  return t;
+  return {1.0, 1.5, inner, quick, outer, rate, integral, filter_s};
 }
 
 TEST(TskTuning, ScalesBandSlopesCoefficientsAndFilter) {
