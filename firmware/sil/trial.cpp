@@ -182,16 +182,21 @@ SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model) {
   out.telemetry_frames = link.telemetry_frames();
   out.rejected_frames = link.stats().rejected();
 
-  std::vector<double> t, r, y, e;
+  std::vector<double> t, r, y, e, u1, u2;
   for (const CycleRecord& rec : out.records) {
     t.push_back(rec.t_s);
     r.push_back(static_cast<double>(rec.telemetry.ref_deg));
     y.push_back(rec.theta_deg);
     e.push_back(static_cast<double>(rec.telemetry.theta_deg));
+    u1.push_back(static_cast<double>(rec.telemetry.u1_pct));
+    u2.push_back(static_cast<double>(rec.telemetry.u2_pct));
   }
   const ::sim::MetricsWindow w = ::sim::metrics_window(c);
   out.truth = ::sim::compute_metrics(t, r, y, w);
   out.estimate = ::sim::compute_metrics(t, r, e, w);
+  // The firmware's commands, every cycle (the SIL rig has no forced-rotor override).
+  ::sim::compute_effort(u1, u2, {}, w.sample_period_s, out.truth);
+  ::sim::compute_effort(u1, u2, {}, w.sample_period_s, out.estimate);
   return out;
 }
 
