@@ -160,7 +160,9 @@ TEST_F(Reproduce, CompareRunsEachProfileAndSaysWhereTskWinsAndLoses) {
   for (const auto& ctl : j["controllers"]) {
     EXPECT_GT(ctl["update_ns_median"].get<double>(), 0.0);
     EXPECT_EQ(ctl["experiments"]["mc_step_10"]["trials"], 50);
-    EXPECT_TRUE(ctl["experiments"]["track_10"].contains("effort_total_variation_pct"));
+    for (const char* key :
+         {"effort_variation_pct", "effort_rms_pct", "effort_delta_rms_pct", "effort_hf_pct"})
+      EXPECT_TRUE(ctl["experiments"]["track_10"]["effort"][key].is_number()) << key;
     EXPECT_TRUE(
         fs::exists(out / "compare" / ctl["label"].get<std::string>() / "track_10" / "trace.csv"));
   }
@@ -168,6 +170,12 @@ TEST_F(Reproduce, CompareRunsEachProfileAndSaysWhereTskWinsAndLoses) {
   std::string text, line;
   while (std::getline(md, line)) text += line + "\n";
   EXPECT_NE(text.find("**track_10**: initial_tsk wins on"), std::string::npos);
+  // The tuning of each: pid.toml's header records its tuning, initial_tsk.toml is hand-made.
+  EXPECT_TRUE(j["controllers"][0]["tuned_cost"].is_number());
+  EXPECT_TRUE(j["controllers"][1]["tuned_cost"].is_null());
+  EXPECT_NE(text.find("| 1 | pid | `bicopter tune tuning/pid.toml` on the reference bench"),
+            std::string::npos);
+  EXPECT_NE(text.find("| — | initial_tsk | not tuned"), std::string::npos);
   EXPECT_NE(text.find("The paper's Table 9 (literature values"), std::string::npos);
 }
 
