@@ -103,6 +103,8 @@ class TrialRun {
     const Trace& tr = result_.trace;
     result_.truth = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_deg, w);
     result_.estimate = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_est_deg, w);
+    compute_effort(tr.duty_pct[0], tr.duty_pct[1], tr.forced, ts_, result_.truth);
+    compute_effort(tr.duty_pct[0], tr.duty_pct[1], tr.forced, ts_, result_.estimate);
   }
 
  private:
@@ -181,6 +183,7 @@ bool TrialRun::control() {
     tr.theta_est_deg.push_back(rad_to_deg(estimate));
     for (int i = 0; i < 2; ++i)
       tr.duty_pct[i].push_back(std::clamp(command.duty_pct[i], 0.0, 100.0));
+    tr.forced.push_back(forced ? 1 : 0);
   }
   if (record && full_trace_) {
     tr.rate_deg_s.push_back(rad_to_deg(x.rate_rad_s));
@@ -201,7 +204,6 @@ bool TrialRun::control() {
     tr.ctrl_error_rate_deg_s.push_back(status.error_rate_deg_s);
     tr.ctrl_error_integral_deg_s.push_back(status.error_integral_deg_s);
     tr.ctrl_saturated.push_back(status.saturated ? 1 : 0);
-    tr.forced.push_back(forced ? 1 : 0);
     tr.dropout.push_back(dropout != nullptr ? 1 : 0);
   }
   return k + 1 != samples_;

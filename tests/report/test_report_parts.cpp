@@ -1,8 +1,11 @@
-// The report's parts: Markdown/HTML rendering, SVG charts, control effort, the update timing
-// and the computed win/lose sentences.
+// The report's parts: Markdown/HTML rendering, SVG charts, the update timing, the computed
+// win/lose sentences and the tuning record of a profile.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "bicopter/report/document.hpp"
 #include "bicopter/report/forced_readings.hpp"
@@ -10,6 +13,7 @@
 #include "bicopter/report/suite.hpp"
 #include "bicopter/report/suite_run.hpp"
 #include "bicopter/report/svg_chart.hpp"
+#include "bicopter/report/tuning_record.hpp"
 
 namespace {
 
@@ -57,14 +61,6 @@ sim::Trace duties(const std::vector<double>& u1, const std::vector<double>& u2,
   return t;
 }
 
-TEST(Effort, TotalVariationAndRmsDifferentialSkipForcedSamples) {
-  const bicopter::Effort e =
-      bicopter::control_effort(duties({50, 52, 49, 90, 51}, {50, 48, 50, 10, 50}, {0, 0, 0, 1, 0}));
-  // |Δ| over 0→1 and 1→2 only: (2 + 2) + (3 + 2) = 9; samples 0, 1, 2, 4 enter the RMS.
-  EXPECT_DOUBLE_EQ(e.total_variation_pct, 9.0);
-  EXPECT_DOUBLE_EQ(e.rms_differential_pct, std::sqrt((0.0 + 16.0 + 1.0 + 1.0) / 4.0));
-}
-
 class Constant final : public sim::Controller {
  public:
   const char* name() const noexcept override { return "constant"; }
@@ -99,7 +95,7 @@ bicopter::SuiteRun run(const std::string& label, const std::string& kind, double
   o.result.truth.overshoot_pct = os;
   o.result.truth.settling_time_2pct_s = std::nan("");  // undefined: counts as the worst
   o.result.truth.max_abs_error_deg = 0.5;
-  o.effort.total_variation_pct = 10.0;
+  o.result.truth.effort_variation_pct = 10.0;
   r.outcomes.push_back(o);
   return r;
 }
@@ -169,6 +165,49 @@ TEST(ForcedReadings, SaysWhichReadingTheBoundSupports) {
   bicopter::Document empty;
   bicopter::add_forced_readings_section(empty, {{"alone", &alone}}, 3.81);
   EXPECT_EQ(empty.markdown(), "");
+}
+
+struct RecordCase {
+  const char* name;
+  const char* text;
+  const char* summary;
+};
+
+TEST(TuningRecord, ReadFromTheProfileHeader) {
+  const RecordCase cases[] = {
+      {"tuned",
+       "# pid.toml — a controller profile written by `bicopter tune`; do not edit it by hand\n"
+       "# command:   bicopter tune tuning/pid.toml --out controllers/pid.toml\n"
+       "# spec:      tuning/pid.toml, start profile tuning/pid_start.toml\n"
+       "# bench:     reference (built in)\n"
+       "# algorithm: GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1\n"
+       "# evals:     844 after the start point (global GN_CRS2_LM: MAXEVAL_REACHED)\n"
+       "# cost:      76.37152370738173 (start) -> 42.18117393473058 (tuned), all constraints met\n"
+       "\n[controller]\nkind = \"pid\"\n",
+       "`bicopter tune tuning/pid.toml` on the reference bench: GN_CRS2_LM (max_evals 800), then "
+       "LN_BOBYQA (max_evals 300), seed 1; 844 evaluations; cost 76.37 → 42.18, all constraints "
+       "met"},
+      {"hand-written", "# paper_tsk.toml — the project's design\n[controller]\nkind = \"tsk\"\n",
+       "not tuned by `bicopter tune` (hand-designed settings)"},
+      // A header that names the tuner but lost its record lines is not a tuning record.
+      {"truncated", "# x.toml — a controller profile written by `bicopter tune`\n[controller]\n",
+       "not tuned by `bicopter tune` (hand-designed settings)"},
+  };
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tuning_record_test";
+  std::filesystem::create_directories(dir);
+  for (const RecordCase& c : cases) {
+    const std::string path = (dir / (std::string(c.name) + ".toml")).string();
+    std::ofstream(path) << c.text;
+    const bicopter::TuningRecord r = bicopter::read_tuning_record(path);
+    EXPECT_EQ(r.summary(), c.summary) << c.name;
+    if (r.tuned) {
+      EXPECT_DOUBLE_EQ(r.tuned_cost, 42.18117393473058);
+    } else {
+      EXPECT_TRUE(std::isnan(r.tuned_cost)) << c.name;
+    }
+  }
+  EXPECT_FALSE(bicopter::read_tuning_record((dir / "missing.toml").string()).tuned);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
