@@ -19,6 +19,7 @@ add_library(bicopter_sim STATIC
   src/metric_fields.cpp
   src/disturbance.cpp
   src/pid_controller.cpp
+  src/adaptive_tsk_controller.cpp
   src/mamdani_controller.cpp
   src/linear_design.cpp
   src/observer_feedback.cpp

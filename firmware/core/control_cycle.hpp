@@ -7,16 +7,18 @@
 // supervisor's decision, not this class's.
 //
 // Every piece is the control library's (control/): the complementary filter, the parabolic
-// move, the TSK, PID, state-feedback and Mamdani laws and the pulse map, the same code the
-// simulator's controllers run. S is the TSK engine's scalar (float, or tsk::q16_16 without an FPU),
-// T the loop's (float on the target; double when a test flies the cycle against the simulator), and
-// Engine the TSK engine (the firmware's 15-term partition engine unless a test gives another).
+// move, the TSK (fixed and adaptive), PID, state-feedback and Mamdani laws and the pulse map, the
+// same code the simulator's controllers run. S is the TSK engine's scalar (float, or tsk::q16_16
+// without an FPU), T the loop's (float on the target; double when a test flies the cycle against
+// the simulator), and Engine the TSK engine (the firmware's 15-term partition engine unless a test
+// gives another).
 #ifndef FW_CORE_CONTROL_CYCLE_HPP
 #define FW_CORE_CONTROL_CYCLE_HPP
 
 #include <cmath>
 #include <cstdint>
 
+#include "control/adaptive_tsk_law.hpp"
 #include "control/complementary_filter.hpp"
 #include "control/mamdani_law.hpp"
 #include "control/pid.hpp"
@@ -30,7 +32,14 @@
 namespace fw {
 
 /// The laws the cycle can fly (the `ctrl` parameter and the telemetry's controller field).
-enum class ControllerKind : std::uint8_t { Tsk = 0, Pid = 1, StateFeedback = 2, Mamdani = 3 };
+/// AdaptiveTsk is the TSK law with its consequents adapted on line (control/adaptive_tsk_law.hpp).
+enum class ControllerKind : std::uint8_t {
+  Tsk = 0,
+  Pid = 1,
+  StateFeedback = 2,
+  Mamdani = 3,
+  AdaptiveTsk = 5
+};
 
 template <typename T>
 struct BasicCycleOutput {
@@ -69,6 +78,8 @@ constexpr tsk::Status configure(control::TskLaw<T, BasicTskEngine<S>>& law,
 template <typename S, typename T = float, typename Engine = BasicTskEngine<S>>
 class BasicControlCycle {
  public:
+  using Adaptation = control::Adaptation<T, control::RuleCapacity<Engine>::value>;
+
   /// Configures the TSK law from a firmware model. Returns the build status.
   tsk::Status configure(const BasicTskModel<S>& model) noexcept {
     return fw::configure(tsk_, model);
@@ -79,6 +90,11 @@ class BasicControlCycle {
     tsk_.engine() = engine;
   }
   const control::TskLaw<T, Engine>& tsk_law() const noexcept { return tsk_; }
+  /// The adaptive TSK's settings; its consequents carry on, projected into the new box.
+  void set_adaptation(const control::AdaptiveSettings<T>& a) noexcept {
+    adaptation_.set_settings(a);
+  }
+  const Adaptation& adaptation() const noexcept { return adaptation_; }
 
   void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
   void set_level_offset_rad(T offset) noexcept { level_offset_rad_ = offset; }
@@ -108,15 +124,17 @@ class BasicControlCycle {
       case ControllerKind::Pid: return true;
       case ControllerKind::StateFeedback: return state_feedback_.valid();
       case ControllerKind::Mamdani: return mamdani_.valid();
-      case ControllerKind::Tsk: break;
+      case ControllerKind::AdaptiveTsk: return tsk_.valid() && adaptation_.valid();
+      case ControllerKind::Tsk: return tsk_.valid();
     }
-    return tsk_.valid();
+    return false;  // a kind this cycle does not fly (the `ctrl` range has a gap)
   }
 
   /// Forgets the laws' memory (integrals, previous error, observer); done at arming.
   void reset_law() noexcept {
     pid_.reset();
     tsk_.reset();
+    adaptation_.reset();
     state_feedback_.reset();
     mamdani_.reset();
   }
@@ -164,6 +182,7 @@ class BasicControlCycle {
       case ControllerKind::Pid: return pid_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::StateFeedback: return state_feedback_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::Mamdani: return mamdani_.update(ref_rad, theta_rad, dt_s);
+      case ControllerKind::AdaptiveTsk: return adaptation_.update(tsk_, ref_rad, theta_rad, dt_s);
       case ControllerKind::Tsk: break;
     }
     return tsk_.update(ref_rad, theta_rad, dt_s);
@@ -172,6 +191,7 @@ class BasicControlCycle {
   control::ComplementaryFilter<T> filter_{};
   control::Move<T> move_{};
   control::TskLaw<T, Engine> tsk_{};
+  Adaptation adaptation_{};  // over tsk_: the adaptive TSK shares the TSK's engine
   control::PulseMap<T> map_{};
   control::Pid<T> pid_{control::PidParams<T>{}, control::PulseMap<T>{}.pct_per_us()};
   control::StateFeedbackParams<T> state_feedback_params_{};

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "control/rule_degrees.hpp"
 #include "control/units.hpp"
 
 namespace fw {
@@ -9,18 +10,9 @@ namespace {
 
 static_assert(kTskTerms <= kMaxRules, "the rule-degrees frame holds every rule of the law");
 
-// Each rule's firing degree at the law's input e, as the engine weighs it: the term's
-// membership at the (clamped) input times the rule's weight, 0 below the firing threshold.
+// Each rule's firing degree at the law's input e (control/rule_degrees.hpp).
 void rule_degrees(const TskEngine& engine, float e_deg, RuleDegrees& r) noexcept {
-  const tsk::InputOptions<float>& in = engine.input();
-  const float x = in.clamp ? control::clamp(e_deg, in.min, in.max) : e_deg;
-  r.count = static_cast<std::uint8_t>(engine.num_terms());
-  for (std::size_t i = 0; i < engine.num_terms(); ++i) {
-    const auto t = static_cast<tsk::Index>(i);
-    const float w =
-        control::finite(x) ? tsk::membership(engine.term(t), x) * engine.weight(t) : 0.0f;
-    r.degree[i] = tsk::detail::fires(w, engine.firing_threshold()) ? w : 0.0f;
-  }
+  r.count = static_cast<std::uint8_t>(control::rule_degrees(engine, e_deg, r.degree));
 }
 
 }  // namespace
@@ -60,6 +52,7 @@ void FlightComputer::apply_params() noexcept {
   pulse_map_.max_us = params_.pulse_max_us;
   cycle_.set_pulse_map(pulse_map_);
   cycle_.set_pid(pid_params(params_));
+  cycle_.set_adaptation(adaptive_settings(params_));
   const control::MamdaniParams<float> mamdani = mamdani_params(params_);
   if (!mamdani_built_ || std::memcmp(&mamdani, &mamdani_built_from_, sizeof mamdani) != 0) {
     cycle_.set_mamdani(mamdani);  // rebuilds the rule base and resets it: only on a change
@@ -110,7 +103,9 @@ void FlightComputer::run_cycle() noexcept {
     if (!supervisor_.motors_enabled() && !esc_calibration_.active()) idle_outputs();
   }
   send_telemetry(out);
-  if (cycle_.controller() == ControllerKind::Tsk && cycle_.controller_valid()) {
+  const ControllerKind kind = cycle_.controller();
+  if ((kind == ControllerKind::Tsk || kind == ControllerKind::AdaptiveTsk) &&
+      cycle_.controller_valid()) {
     send_rule_degrees(out);
   }
 }

@@ -11,7 +11,7 @@ constexpr ParamInfo kParams[] = {
     {"arm_level_deg", &Params::arm_level_deg, 0.5f, 15.0f, false},
     {"link_timeout_s", &Params::link_timeout_s, 0.1f, 5.0f, false},
     {"link_loss_s", &Params::link_loss_s, 0.5f, 30.0f, false},
-    {"ctrl", &Params::controller, 0.0f, 3.0f, true},
+    {"ctrl", &Params::controller, 0.0f, 5.0f, true},
     // Positive, and at most 100 µs/° (2.5 windows per degree): the simulator accepts ±1e4, the
     // rig refuses a sign slip or a typo that would slam the rotors.
     {"kp", &Params::kp, 0.0f, 100.0f, false},
@@ -35,6 +35,13 @@ constexpr ParamInfo kParams[] = {
     {"mam_filter_s", &Params::mam_filter_s, 0.0f, 1.0f, true},
     {"mam_base1_pct", &Params::mam_base1_pct, 0.0f, 100.0f, true},
     {"mam_base2_pct", &Params::mam_base2_pct, 0.0f, 100.0f, true},
+    // The simulator's ranges (control::valid(AdaptiveSettings)); the box must hold 0.
+    {"ad_gain", &Params::ad_gain, 0.0f, 1e3f, false},
+    {"ad_lambda", &Params::ad_lambda, 0.0f, 1e3f, false},
+    {"ad_dead_zone", &Params::ad_dead_zone, 0.0f, 1e4f, false},
+    {"ad_leakage", &Params::ad_leakage, 0.0f, 1e3f, false},
+    {"ad_lo_pct", &Params::ad_lo_pct, -100.0f, 0.0f, false},
+    {"ad_hi_pct", &Params::ad_hi_pct, 0.0f, 100.0f, false},
     {"pulse_base1_us", &Params::pulse_base1_us, 1000.0f, 1500.0f, true},
     {"pulse_base2_us", &Params::pulse_base2_us, 1000.0f, 1500.0f, true},
     {"authority_us", &Params::authority_us, 1.0f, 500.0f, true},
@@ -131,6 +138,17 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept {
   q.base_duty_pct[0] = p.mam_base1_pct;
   q.base_duty_pct[1] = p.mam_base2_pct;
   return q;
+}
+
+control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept {
+  control::AdaptiveSettings<float> a;
+  a.gain_pct_per_deg = p.ad_gain;
+  a.lambda_per_s = p.ad_lambda;
+  a.dead_zone_deg_s = p.ad_dead_zone;
+  a.leakage_per_s = p.ad_leakage;
+  a.lo_pct = p.ad_lo_pct;
+  a.hi_pct = p.ad_hi_pct;
+  return a;
 }
 
 }  // namespace fw

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 
+#include "control/adaptive_tsk_law.hpp"
 #include "control/mamdani_law.hpp"
 #include "control/pid.hpp"
 #include "core/ident_mode.hpp"
@@ -21,7 +22,8 @@ struct Params {
   float arm_level_deg = 5.0f;     // arming needs |theta| below this
   float link_timeout_s = 0.5f;    // failsafe while a trajectory runs without valid commands
   float link_loss_s = 2.0f;       // armed and holding without valid commands: land, disarm
-  float controller = 0.0f;        // ControllerKind: 0 TSK, 1 PID, 2 state feedback, 3 Mamdani
+  float controller =
+      0.0f;  // ControllerKind: 0 TSK, 1 PID, 2 state feedback, 3 Mamdani, 5 adaptive TSK
   // The PID, in the simulator's units and with its defaults (control/pid.hpp; a tuned
   // controllers/pid.toml maps key for key, see pid_params()).
   float kp = 6.0f, ki = 3.0f, kd = 1.2f;                    // µs/°, µs/(°·s), µs·s/°
@@ -36,6 +38,10 @@ struct Params {
   float mam_error_range_deg = 20.0f, mam_rate_range_deg_s = 100.0f, mam_output_range_us = 120.0f;
   float mam_ki = 5.0f, mam_integral_limit = 30.0f, mam_filter_s = 0.0f;
   float mam_base1_pct = 50.0f, mam_base2_pct = 50.0f;
+  // The adaptive TSK's adaptation, in the simulator's units and with its defaults
+  // (control/adaptive_tsk_law.hpp; controllers/adaptive_tsk.toml maps key for key).
+  float ad_gain = 1.0f, ad_lambda = 2.0f, ad_dead_zone = 5.0f, ad_leakage = 1.0f;
+  float ad_lo_pct = -15.0f, ad_hi_pct = 15.0f;
   // The command mapping (control::PulseMap, the simulator's [command_mapping]): 50 % is a
   // rotor's base pulse, 0 %/100 % base ∓ authority; min/max are hard limits on every pulse.
   float pulse_base1_us = 1300.0f, pulse_base2_us = 1300.0f, authority_us = 40.0f;
@@ -74,6 +80,8 @@ Result get_param(const Params& p, const char* name, std::size_t& index, float& v
 control::PidParams<float> pid_params(const Params& p) noexcept;
 /// The Mamdani law's parameters from the run-time ones.
 control::MamdaniParams<float> mamdani_params(const Params& p) noexcept;
+/// The adaptive TSK's adaptation settings from the run-time ones.
+control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept;
 
 /// The identification manoeuvre with `signal` and the ident_* parameters (`ident start` takes
 /// the signal from ident_signal too).

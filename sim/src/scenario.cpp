@@ -250,6 +250,10 @@ class Loader {
   std::set<std::string> rejected_;  // keys whose value had the wrong type
 };
 
+bool uses_model(ControllerKind k) {
+  return k == ControllerKind::Tsk || k == ControllerKind::AdaptiveTsk;
+}
+
 std::string resolve_model_path(const std::string& model, const std::string& scenario_file) {
   namespace fs = std::filesystem;
   const fs::path m(model);
@@ -272,7 +276,7 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
   loader.report_issues(validate(s.config));
   loader.throw_if_errors();
   s.places = loader.origin();
-  if (s.config.controller.kind == ControllerKind::Tsk) {
+  if (uses_model(s.config.controller.kind)) {
     // A relative model path is relative to the file that named it (scenario or profile).
     const auto set_by = loader.origin().find("controller.model");
     const std::string base =
@@ -333,11 +337,13 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c = StateFeedbackController::create(spec.state_feedback, plant, cfg.mapping, ts, issues);
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
+  } else if (spec.kind == ControllerKind::AdaptiveTsk) {
+    c = AdaptiveTskController::create(s.model, spec.adaptive, issues);
   } else {
     c = TskController::create(s.model, issues);
   }
   if (c == nullptr) {
-    const bool tsk = spec.kind == ControllerKind::Tsk;
+    const bool tsk = uses_model(spec.kind);
     bicopter::DiagnosticList d;
     report_issues(d, issues, tsk ? s.model_places : s.places, tsk ? s.model_file : s.file);
     d.throw_if_any();

@@ -6,7 +6,8 @@
 //
 // The cycle gets what the firmware would be given: the profile's PID parameters, the
 // state-feedback gains the simulator designs on the desktop, or the TSK engine the simulator
-// builds from the profile's model (the cycle takes its engine from outside), or the Mamdani
+// builds from the profile's model (the cycle takes its engine from outside; the adaptive TSK's
+// adaptation settings besides), or the Mamdani
 // profile's scalings, from which the cycle builds its rule base itself.
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "core/control_cycle.hpp"
+#include "sim/adaptive_tsk_controller.hpp"
 #include "sim/calibration.hpp"
 #include "sim/estimator.hpp"
 #include "sim/lqr_controller.hpp"
@@ -102,6 +104,13 @@ void configure(Cycle& cycle, const sim::Scenario& s, const sim::Controller& c) {
       cycle.select(fw::ControllerKind::Tsk);
       return;
     }
+    case sim::ControllerKind::AdaptiveTsk: {
+      const auto& adaptive = dynamic_cast<const sim::AdaptiveTskController&>(c);
+      cycle.configure(adaptive.engine(), adaptive.settings());
+      cycle.set_adaptation(spec.adaptive);
+      cycle.select(fw::ControllerKind::AdaptiveTsk);
+      return;
+    }
     default: FAIL() << "the firmware has no " << sim::to_string(spec.kind) << " law";
   }
 }
@@ -117,8 +126,9 @@ std::vector<std::string> shipped_profiles() {
 
 TEST(ProfileParity, EveryShippedProfileIsFlown) {
   // The list is spelled out so that a profile cannot drop out of the parity test unnoticed.
-  const std::vector<std::string> expected = {"initial_tsk.toml", "lqr.toml", "mamdani.toml",
-                                             "paper_tsk.toml",   "pid.toml", "state_feedback.toml"};
+  const std::vector<std::string> expected = {"adaptive_tsk.toml",  "initial_tsk.toml", "lqr.toml",
+                                             "mamdani.toml",       "paper_tsk.toml",   "pid.toml",
+                                             "state_feedback.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 
@@ -175,6 +185,16 @@ TEST_P(ProfileParity, FirmwareCycleAndSimulatorGiveTheSameCommandsBitForBit) {
   }
   // The stream exercises the law: rotor 1's command swings over a wide part of the window.
   EXPECT_GT(hi - lo, 20.0) << "rotor 1 stayed in [" << lo << ", " << hi << "] %";
+  if (s.config.controller.kind == sim::ControllerKind::AdaptiveTsk) {
+    // ... and the adaptation: it moved, and to the same consequents on both sides.
+    const auto& adaptive = dynamic_cast<const sim::AdaptiveTskController&>(*controller);
+    int moved = 0;
+    for (std::size_t i = 0; i < fw::kTskTerms; ++i) {
+      EXPECT_EQ(cycle.adaptation().consequents()[i], adaptive.adaptation().consequents()[i]) << i;
+      moved += adaptive.adaptation().consequents()[i] != 0.0;
+    }
+    EXPECT_GE(moved, 3);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ProfileParity, ::testing::ValuesIn(shipped_profiles()),

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "sim/adaptive_tsk_controller.hpp"
 #include "sim/calibration.hpp"
 #include "sim/disturbance.hpp"
 #include "sim/esc.hpp"
@@ -33,11 +34,12 @@ struct LoopParams {
   double base_duty_pct[2] = {50.0, 50.0};  ///< duties used for that initial spin
 };
 
-enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback };
+enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback, AdaptiveTsk };
 
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
   std::string model_path = "models/initial_tsk.toml";  ///< TSK model (relative to the scenario)
+  AdaptiveParams adaptive;  ///< the adaptive TSK's adaptation (over the model's law)
   PidParams pid;
   MamdaniParams mamdani;
   LqrParams lqr;

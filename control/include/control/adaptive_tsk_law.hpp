@@ -1,0 +1,187 @@
+// control/adaptive_tsk_law.hpp — the TSK law with consequents adapted on line.
+//
+// A fixed TSK law (control/tsk_law.hpp, any engine layout it takes) gives the rotor duties; on
+// top of them every rule i carries a differential consequent θ_i [duty-%], added to rotor 1 and
+// taken from rotor 2 with the rule's normalised firing degree ξ_i(e) = w_i / Σw:
+//   u_1 = u_1,TSK + Σ ξ_i θ_i,   u_2 = u_2,TSK − Σ ξ_i θ_i.
+// θ follows the direct adaptive fuzzy law of L.-X. Wang ("Stable adaptive fuzzy control of
+// nonlinear systems", IEEE Trans. Fuzzy Systems 1(2), 1993, 146–155), with the fuzzy basis
+// functions ξ as regressor and the filtered tracking error s = ė + λ·e as its error signal
+// (Slotine & Li, "Applied Nonlinear Control", 1991, §7.1), made robust by the three
+// modifications of Ioannou & Sun ("Robust Adaptive Control", 1996, ch. 8):
+//   s_Δ = s − clamp(s, −s0, s0)                   dead zone: |s| ≤ s0 (noise) adapts nothing
+//   θ̇_i = γ·s_Δ·ξ_i − σ·θ_i   while s_Δ ≠ 0       leakage σ pulls θ home against slow drift
+//   θ_i ← clamp(θ_i, lo, hi)                       projection onto the box [lo, hi]
+// discretised by forward Euler over the control period, after the output was formed (the
+// output at k uses θ_k). e and ė are the fixed law's own signals (ė through its rate filter).
+// Adaptation stops where it would drive a saturated output further into its limit (the plant
+// cannot follow) and when the fixed law falls back; a non-finite sample never reaches θ, so θ stays
+// finite and inside the box.
+#ifndef CONTROL_ADAPTIVE_TSK_LAW_HPP
+#define CONTROL_ADAPTIVE_TSK_LAW_HPP
+
+#include <cstddef>
+
+#include "control/rotor_command.hpp"
+#include "control/rule_degrees.hpp"
+#include "control/tsk_law.hpp"
+#include "control/units.hpp"
+
+namespace control {
+
+/// The adaptation's settings. Defaults: the best of a 24-point grid on the drifted benches
+/// (docs/adaptive.md, "Choosing the settings"), not tuned further.
+template <typename T>
+struct AdaptiveSettings {
+  T gain_pct_per_deg = T(1);          ///< γ: θ̇ [%/s] per deg/s of s_Δ at ξ = 1
+  T lambda_per_s = T(2);              ///< λ of s = ė + λ·e
+  T dead_zone_deg_s = T(5);           ///< s0, above the raw ė's noise of a steady hold
+  T leakage_per_s = T(1);             ///< σ
+  T lo_pct = T(-15), hi_pct = T(15);  ///< the box of every θ_i
+};
+
+/// True when the settings make a law that cannot run away: finite, non-negative rates, and a
+/// box that holds 0 (where θ starts).
+template <typename T>
+constexpr bool valid(const AdaptiveSettings<T>& a) noexcept {
+  return a.gain_pct_per_deg >= T(0) && a.gain_pct_per_deg <= T(1e3) && a.lambda_per_s >= T(0) &&
+         a.lambda_per_s <= T(1e3) && a.dead_zone_deg_s >= T(0) && a.dead_zone_deg_s <= T(1e4) &&
+         a.leakage_per_s >= T(0) && a.leakage_per_s <= T(1e3) && a.lo_pct <= T(0) &&
+         a.hi_pct >= T(0) && a.lo_pct >= T(-100) && a.hi_pct <= T(100);
+}
+
+/// Firing degrees of the fixed law's engine at its current signals (the inputs it evaluates).
+template <typename T, typename S, std::size_t N, std::size_t O>
+std::size_t law_degrees(const tsk::PartitionEngine<S, N, O>& engine, const ErrorSignals<T>& s,
+                        S* degrees) noexcept {
+  return rule_degrees(engine, static_cast<S>(s.error), degrees);
+}
+template <typename T, typename S, std::size_t I, std::size_t O, std::size_t N, std::size_t R>
+std::size_t law_degrees(const tsk::Engine<S, I, O, N, R>& engine, const ErrorSignals<T>& s,
+                        S* degrees) noexcept {
+  const S inputs[3] = {static_cast<S>(s.error), static_cast<S>(s.rate), static_cast<S>(s.integral)};
+  return rule_degrees(engine, inputs, degrees);
+}
+
+/// The adapted consequents θ of at most N rules, and the law that moves them.
+template <typename T, std::size_t N>
+class Adaptation {
+ public:
+  /// New settings and θ back to 0.
+  void configure(const AdaptiveSettings<T>& a) noexcept {
+    set_settings(a);
+    reset();
+  }
+  /// New settings; θ carries on, projected into the new box.
+  void set_settings(const AdaptiveSettings<T>& a) noexcept {
+    settings_ = a;
+    valid_ = control::valid(a);
+    for (T& t : theta_) t = valid_ ? clamp(t, a.lo_pct, a.hi_pct) : T(0);
+  }
+  const AdaptiveSettings<T>& settings() const noexcept { return settings_; }
+  bool valid() const noexcept { return valid_; }
+  void reset() noexcept {
+    for (T& t : theta_) t = T(0);
+    correction_ = s_ = T(0);
+  }
+  const T (&consequents() const noexcept)[N] { return theta_; }
+  /// Σ ξ_i θ_i of the last update [duty-%], and the filtered tracking error s [deg/s].
+  T correction_pct() const noexcept { return correction_; }
+  T tracking_error_deg_s() const noexcept { return s_; }
+
+  /// One control period over the fixed law `law` (a control::TskLaw): its output with the
+  /// adapted differential added, then θ one step on.
+  template <typename Law>
+  LawOutput<T> update(Law& law, T reference_rad, T measurement_rad, T dt_s) noexcept {
+    LawOutput<T> c = law.update(reference_rad, measurement_rad, dt_s);
+    correction_ = T(0);
+    if (c.fallback || !valid_) return c;  // the fixed law's fallback, untouched
+    using S = typename Law::engine_type::value_type;
+    S w[N] = {};
+    const std::size_t rules = law_degrees(law.engine(), law.signals(), w);
+    T xi[N] = {}, total = T(0);
+    for (std::size_t i = 0; i < rules; ++i) {
+      xi[i] = static_cast<T>(w[i]);
+      total += xi[i];
+    }
+    if (!(total > T(0))) return c;  // cannot happen without a fallback; keeps the division safe
+    for (std::size_t i = 0; i < rules; ++i) {
+      xi[i] /= total;
+      correction_ += xi[i] * theta_[i];
+    }
+    // +1: a larger correction would push further into saturation (rotor 1 above 100 % or
+    // rotor 2 below 0 %), −1: a smaller one would; 0: neither rotor saturates.
+    int pushes = 0;
+    c.saturated = false;
+    const T sign[kRotors] = {T(1), T(-1)};
+    for (int j = 0; j < kRotors; ++j) {
+      const T raw = c.raw_duty_pct[j] + sign[j] * correction_;
+      c.raw_duty_pct[j] = raw;
+      c.duty_pct[j] = clamp(raw, T(0), T(100));
+      if (raw > T(100)) pushes = j == 0 ? 1 : -1;
+      if (raw < T(0)) pushes = j == 0 ? -1 : 1;
+    }
+    c.saturated = pushes != 0;
+
+    const ErrorSignals<T>& e = law.signals();
+    s_ = e.rate + settings_.lambda_per_s * e.error;
+    const T s0 = settings_.dead_zone_deg_s;
+    const T s_delta = s_ - clamp(s_, -s0, s0);
+    // Conditional adaptation (the PID's clamping anti-windup): θ moves unless the move would
+    // drive the output further into saturation, so noise at the limit leaves no bias in θ.
+    if (s_delta == T(0) || !finite(s_delta) || (pushes > 0 && s_delta > T(0)) ||
+        (pushes < 0 && s_delta < T(0)))
+      return c;
+    for (std::size_t i = 0; i < rules; ++i) {
+      const T step = dt_s * (settings_.gain_pct_per_deg * s_delta * xi[i] -
+                             settings_.leakage_per_s * theta_[i]);
+      const T next = theta_[i] + step;
+      // Projection; a non-finite step (an absurd dt) leaves θ_i where it was.
+      if (finite(next)) theta_[i] = clamp(next, settings_.lo_pct, settings_.hi_pct);
+    }
+    return c;
+  }
+
+ private:
+  AdaptiveSettings<T> settings_{};
+  T theta_[N] = {};
+  T correction_ = T(0), s_ = T(0);
+  bool valid_ = true;
+};
+
+/// The fixed TSK law and its adaptation as one law (the simulator's controller).
+template <typename T, typename Engine>
+class AdaptiveTskLaw {
+ public:
+  using engine_type = Engine;
+  static constexpr std::size_t kMaxRules = RuleCapacity<Engine>::value;
+  using Adaptation = control::Adaptation<T, kMaxRules>;
+
+  void configure(const TskSettings<T>& s, const AdaptiveSettings<T>& a) noexcept {
+    law_.configure(s);
+    adaptation_.configure(a);
+  }
+  /// New adaptation settings; θ carries on, projected into the new box.
+  void set_adaptation(const AdaptiveSettings<T>& a) noexcept { adaptation_.set_settings(a); }
+  Engine& engine() noexcept { return law_.engine(); }
+  const Engine& engine() const noexcept { return law_.engine(); }
+  const TskLaw<T, Engine>& fixed_law() const noexcept { return law_; }
+  const Adaptation& adaptation() const noexcept { return adaptation_; }
+  bool valid() const noexcept { return law_.valid() && adaptation_.valid(); }
+  void reset() noexcept {
+    law_.reset();
+    adaptation_.reset();
+  }
+  const ErrorSignals<T>& signals() const noexcept { return law_.signals(); }
+  LawOutput<T> update(T reference_rad, T measurement_rad, T dt_s) noexcept {
+    return adaptation_.update(law_, reference_rad, measurement_rad, dt_s);
+  }
+
+ private:
+  TskLaw<T, Engine> law_{};
+  Adaptation adaptation_{};
+};
+
+}  // namespace control
+
+#endif  // CONTROL_ADAPTIVE_TSK_LAW_HPP

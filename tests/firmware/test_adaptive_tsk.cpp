@@ -1,0 +1,271 @@
+// The adaptive TSK law (control/adaptive_tsk_law.hpp) over the firmware's default model, in
+// float and in double: the direct adaptive law's values, its dead zone, leakage and projection,
+// conditional adaptation at saturation, and no NaN whatever comes in. And the cycle's kind 5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "control/adaptive_tsk_law.hpp"
+#include "core/control_cycle.hpp"
+#include "core/default_model.hpp"
+#include "core/params.hpp"
+
+namespace fw {
+namespace {
+
+using control::deg_to_rad;
+
+template <typename T>
+class AdaptiveTsk : public ::testing::Test {
+ public:
+  using Engine = BasicTskEngine<T>;
+  using Law = control::AdaptiveTskLaw<T, Engine>;
+  using Fixed = control::TskLaw<T, Engine>;
+  using Settings = control::AdaptiveSettings<T>;
+
+  static Settings settings() {
+    Settings a;
+    a.gain_pct_per_deg = T(1);
+    a.lambda_per_s = T(2);
+    a.dead_zone_deg_s = T(0.5);
+    a.leakage_per_s = T(0);
+    a.lo_pct = T(-5);
+    a.hi_pct = T(5);
+    return a;
+  }
+  static void build(Law& law, const Settings& a) {
+    const BasicTskModel<T> m = convert_model<T>(kDefaultModel);
+    law.configure(tsk_settings<T>(m), a);
+    ASSERT_EQ(build_engine(m, law.engine()), tsk::Status::Ok);
+  }
+  static void build(Fixed& law) {
+    ASSERT_EQ(configure(law, convert_model<T>(kDefaultModel)), tsk::Status::Ok);
+  }
+};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(AdaptiveTsk, Scalars);
+
+TYPED_TEST(AdaptiveTsk, WithoutGainItIsTheFixedLawBitForBit) {
+  using T = TypeParam;
+  typename TestFixture::Law adaptive;
+  typename TestFixture::Settings a = TestFixture::settings();
+  a.gain_pct_per_deg = T(0);
+  TestFixture::build(adaptive, a);
+  typename TestFixture::Fixed fixed;
+  TestFixture::build(fixed);
+  for (int k = 0; k < 200; ++k) {
+    const T measured = deg_to_rad(T(12) * std::sin(T(0.1) * static_cast<T>(k)));
+    const auto u = adaptive.update(T(0), measured, T(0.02));
+    const auto v = fixed.update(T(0), measured, T(0.02));
+    ASSERT_EQ(u.duty_pct[0], v.duty_pct[0]) << k;
+    ASSERT_EQ(u.duty_pct[1], v.duty_pct[1]) << k;
+    ASSERT_EQ(u.status, v.status) << k;
+  }
+  EXPECT_EQ(adaptive.adaptation().correction_pct(), T(0));
+}
+
+// A constant e = +2° (ė = 0 after the first sample): s = λ·e = 4 deg/s, s_Δ = 3.5 deg/s. The
+// paper's partition puts e = 2° at 2/3 in rule 11 (peak 1.5°) and 1/3 in rule 12 (peak 3°), so
+// one step moves θ_11 by dt·γ·s_Δ·2/3 and θ_12 by dt·γ·s_Δ/3, and the next output carries
+// Σ ξ θ on rotor 1 and takes it from rotor 2.
+TYPED_TEST(AdaptiveTsk, MovesTheFiringRulesConsequentsByTheLaw) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  TestFixture::build(law, TestFixture::settings());
+  typename TestFixture::Fixed fixed;
+  TestFixture::build(fixed);
+  const T dt = T(0.02), r = deg_to_rad(T(2));
+  law.update(r, T(0), dt);  // first sample: ė = 0 as well (no previous sample)
+  fixed.update(r, T(0), dt);
+  const auto& theta = law.adaptation().consequents();
+  const T tol = std::is_same<T, float>::value ? T(1e-5) : T(1e-12);
+  const T step = dt * T(1) * T(3.5);
+  EXPECT_NEAR(theta[11], step * T(2) / T(3), tol);
+  EXPECT_NEAR(theta[12], step / T(3), tol);
+  for (std::size_t i = 0; i < kTskTerms; ++i) {
+    if (i != 11 && i != 12) {
+      EXPECT_EQ(theta[i], T(0)) << i;
+    }
+  }
+  const T theta11 = theta[11], theta12 = theta[12];  // before the step below
+  const auto u = law.update(r, T(0), dt);
+  const auto v = fixed.update(r, T(0), dt);
+  const T c = T(2) / T(3) * theta11 + T(1) / T(3) * theta12;
+  EXPECT_NEAR(u.duty_pct[0] - v.duty_pct[0], c, 10 * tol);
+  EXPECT_NEAR(v.duty_pct[1] - u.duty_pct[1], c, 10 * tol);
+  EXPECT_GT(c, T(0));  // e > 0: more rotor 1, less rotor 2, towards the reference
+}
+
+TYPED_TEST(AdaptiveTsk, InsideTheDeadZoneNothingMoves) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  TestFixture::build(law, TestFixture::settings());
+  // e = 0.2°: s = 0.4 deg/s < s0 = 0.5.
+  for (int k = 0; k < 500; ++k) law.update(deg_to_rad(T(0.2)), T(0), T(0.02));
+  for (const T t : law.adaptation().consequents()) EXPECT_EQ(t, T(0));
+}
+
+TYPED_TEST(AdaptiveTsk, LeakagePullsTheConsequentsHomeAtItsRate) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  typename TestFixture::Settings a = TestFixture::settings();
+  TestFixture::build(law, a);
+  const T r = deg_to_rad(T(1));  // s = 2 deg/s, outside the dead zone; no saturation
+  for (int k = 0; k < 20; ++k) law.update(r, T(0), T(0.02));
+  T before[kTskTerms];
+  int moved = 0;
+  for (std::size_t i = 0; i < kTskTerms; ++i) {
+    before[i] = law.adaptation().consequents()[i];
+    moved += before[i] > T(0);
+  }
+  ASSERT_GE(moved, 1);
+  // No gain, leakage 1/s: θ_{k+1} = (1 − σ·dt)·θ_k while s stays outside the dead zone.
+  a.gain_pct_per_deg = T(0);
+  a.leakage_per_s = T(1);
+  law.set_adaptation(a);
+  for (int k = 0; k < 50; ++k) ASSERT_FALSE(law.update(r, T(0), T(0.02)).saturated) << k;
+  for (std::size_t i = 0; i < kTskTerms; ++i) {
+    const T want = before[i] * std::pow(T(1) - T(0.02), T(50));
+    EXPECT_NEAR(law.adaptation().consequents()[i], want, std::abs(want) * T(1e-4)) << i;
+  }
+}
+
+TYPED_TEST(AdaptiveTsk, NoiseAndHugeErrorsStayInsideTheBoxAndNeverNaN) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  typename TestFixture::Settings a = TestFixture::settings();
+  a.gain_pct_per_deg = T(50);  // a reckless gain on the raw noisy ė: only the box holds θ
+  a.lambda_per_s = T(0);
+  TestFixture::build(law, a);
+  std::uint32_t lcg = 7;
+  auto noise = [&lcg] {
+    lcg = lcg * 1664525u + 1013904223u;
+    return static_cast<T>(lcg >> 8) / T(16777216) - T(0.5);
+  };
+  bool touched_hi = false, touched_lo = false;
+  for (int k = 0; k < 20000; ++k) {
+    // e sweeps ±40° (beyond the partition's ±30° range) with 3° of noise on top.
+    const T e = T(40) * std::sin(static_cast<T>(k) / T(500)) + T(3) * noise();
+    const auto u = law.update(T(0), deg_to_rad(-e), T(0.02));
+    for (int j = 0; j < 2; ++j) {
+      ASSERT_TRUE(std::isfinite(u.duty_pct[j])) << k;
+      ASSERT_GE(u.duty_pct[j], T(0));
+      ASSERT_LE(u.duty_pct[j], T(100));
+    }
+    for (const T t : law.adaptation().consequents()) {
+      ASSERT_TRUE(t >= a.lo_pct && t <= a.hi_pct) << k << ": " << t;
+      touched_hi = touched_hi || t == a.hi_pct;
+      touched_lo = touched_lo || t == a.lo_pct;
+    }
+  }
+  EXPECT_TRUE(touched_hi);  // the box was reached, so it is what held θ
+  EXPECT_TRUE(touched_lo);
+}
+
+TYPED_TEST(AdaptiveTsk, ANonFiniteSampleFallsBackAndLeavesTheConsequents) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  TestFixture::build(law, TestFixture::settings());
+  for (int k = 0; k < 10; ++k) law.update(deg_to_rad(T(2)), T(0), T(0.02));
+  const T kept = law.adaptation().consequents()[11];
+  const T bad[] = {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity()};
+  for (const T x : bad) {
+    const auto u = law.update(T(0), x, T(0.02));
+    EXPECT_TRUE(u.fallback);
+    EXPECT_EQ(u.duty_pct[0], T(50));  // the model's fallback duties
+    EXPECT_EQ(u.duty_pct[1], T(50));
+    EXPECT_EQ(law.adaptation().consequents()[11], kept);
+  }
+  // An absurd period: the step is not finite, θ stays where it was.
+  law.update(deg_to_rad(T(2)), T(0), std::numeric_limits<T>::max());
+  for (const T t : law.adaptation().consequents()) EXPECT_TRUE(std::isfinite(t));
+}
+
+// Conditional adaptation: rotor 1 pinned above 100 % by a large positive error, s > 0 would
+// push it further; θ stays. The same error with the box open below lets a negative s move it.
+TYPED_TEST(AdaptiveTsk, DoesNotWindUpIntoSaturation) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  TestFixture::build(law, TestFixture::settings());
+  for (int k = 0; k < 100; ++k) {
+    const auto u = law.update(deg_to_rad(T(25)), T(0), T(0.02));
+    ASSERT_TRUE(u.saturated);
+    ASSERT_GT(u.raw_duty_pct[0], T(100));
+  }
+  for (const T t : law.adaptation().consequents()) EXPECT_EQ(t, T(0));
+}
+
+struct SettingsRow {
+  const char* what;
+  float gain, lambda, dead_zone, leakage, lo, hi;
+  bool valid;
+};
+
+TEST(AdaptiveSettings, RefusesWhatCouldRunAway) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const SettingsRow rows[] = {
+      {"the defaults", 1.0f, 2.0f, 3.0f, 1.0f, -15.0f, 15.0f, true},
+      {"no adaptation", 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, true},
+      {"negative gain", -1.0f, 2.0f, 3.0f, 1.0f, -15.0f, 15.0f, false},
+      {"NaN gain", nan, 2.0f, 3.0f, 1.0f, -15.0f, 15.0f, false},
+      {"negative lambda", 1.0f, -2.0f, 3.0f, 1.0f, -15.0f, 15.0f, false},
+      {"negative dead zone", 1.0f, 2.0f, -3.0f, 1.0f, -15.0f, 15.0f, false},
+      {"negative leakage", 1.0f, 2.0f, 3.0f, -1.0f, -15.0f, 15.0f, false},
+      {"box above 0", 1.0f, 2.0f, 3.0f, 1.0f, 1.0f, 15.0f, false},
+      {"box below 0", 1.0f, 2.0f, 3.0f, 1.0f, -15.0f, -1.0f, false},
+      {"box wider than the window", 1.0f, 2.0f, 3.0f, 1.0f, -150.0f, 15.0f, false},
+      {"NaN bound", 1.0f, 2.0f, 3.0f, 1.0f, -15.0f, nan, false},
+  };
+  for (const SettingsRow& r : rows) {
+    const control::AdaptiveSettings<float> a{r.gain, r.lambda, r.dead_zone, r.leakage, r.lo, r.hi};
+    EXPECT_EQ(control::valid(a), r.valid) << r.what;
+  }
+}
+
+TEST(AdaptiveTskCycle, KindFiveFliesTheAdaptiveLawAndAnInvalidOneCannotArm) {
+  ControlCycle cycle;
+  ASSERT_EQ(cycle.configure(kDefaultModel), tsk::Status::Ok);
+  Params p;
+  ASSERT_EQ(set_param(p, "ctrl", 5.0f, false), Result::Ok);
+  cycle.select(static_cast<ControllerKind>(static_cast<int>(p.controller)));
+  EXPECT_EQ(cycle.controller(), ControllerKind::AdaptiveTsk);
+  cycle.set_adaptation(adaptive_settings(p));
+  EXPECT_TRUE(cycle.controller_valid());
+  EXPECT_EQ(set_param(p, "ad_lo_pct", 1.0f, false), Result::OutOfRange);  // the box holds 0
+  EXPECT_EQ(set_param(p, "ad_hi_pct", -1.0f, false), Result::OutOfRange);
+  control::AdaptiveSettings<float> bad = adaptive_settings(p);
+  bad.gain_pct_per_deg = -1.0f;
+  cycle.set_adaptation(bad);
+  EXPECT_FALSE(cycle.controller_valid());
+  // The gap in the kinds: a value the cycle does not fly is never valid, so it cannot arm.
+  cycle.select(static_cast<ControllerKind>(4));
+  EXPECT_FALSE(cycle.controller_valid());
+}
+
+TEST(AdaptiveTskCycle, AdaptsOnACycleWhileTheTskKindDoesNot) {
+  ImuSample level;
+  level.accel_m_s2[2] = control::kGravity_m_s2<float>;
+  for (const ControllerKind kind : {ControllerKind::Tsk, ControllerKind::AdaptiveTsk}) {
+    ControlCycle cycle;
+    ASSERT_EQ(cycle.configure(kDefaultModel), tsk::Status::Ok);
+    cycle.set_adaptation(adaptive_settings(Params{}));
+    cycle.select(kind);
+    // Bar level, reference 3°: e = +3°, s = λ·e = 6 deg/s, beyond the default dead zone.
+    cycle.hold(deg_to_rad(3.0f));
+    for (int k = 0; k < 10; ++k) cycle.run(level, 0.02f);
+    float sum = 0.0f;
+    for (const float t : cycle.adaptation().consequents()) sum += t;
+    if (kind == ControllerKind::AdaptiveTsk) {
+      EXPECT_GT(sum, 0.0f);
+    } else {
+      EXPECT_EQ(sum, 0.0f);
+    }
+    cycle.reset_law();
+    for (const float t : cycle.adaptation().consequents()) EXPECT_EQ(t, 0.0f);
+  }
+}
+
+}  // namespace
+}  // namespace fw
