@@ -11,7 +11,8 @@
 #      minus the same loop with an empty step) and the stack depth of a cycle;
 #   3. takes the core's code (.core_text + .core_data initialisers) and static RAM (.core_data
 #      + .core_bss) from the linker's dedicated sections; RAM = static + measured stack;
-#   4. fails if a budget is exceeded: 2000 instructions per cycle, 32 KiB code, 4 KiB RAM.
+#   4. fails if a budget is exceeded: 2000 instructions per cycle (the TSK, with the chirp, and
+#      the adaptive TSK), 32 KiB code, 8 KiB RAM; the stack is the deeper of the two TSK kinds.
 # The last line is   cycle_instructions=<n> code_bytes=<n> ram_bytes=<n>
 # A missing toolchain or qemu-system-arm is a failure, not a skip: CI installs them.
 set -euo pipefail
@@ -86,8 +87,9 @@ core_ticks=$(value core_ticks)
 base_ticks=$(value base_ticks)
 core_max=$(value core_max_ticks)
 ident_ticks=$(value ident_ticks)
+adaptive_ticks=$(value adaptive_ticks)
 stack=$(value stack_bytes)
-for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks stack; do
+for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks adaptive_ticks stack; do
   [[ -n "${!v}" ]] || fail "no $v in the QEMU output"
 done
 [[ "$known_ticks" -gt 0 ]] || fail "SysTick did not count"
@@ -103,6 +105,10 @@ ident_instructions=$(( ( (ident_ticks - base_ticks) * known_instr + known_ticks 
                       / (known_ticks * cycles) ))
 echo "with the identification chirp: mean $ident_instructions instructions" \
   "($(( ident_instructions - cycle_instructions )) more)"
+adaptive_instructions=$(( ( (adaptive_ticks - base_ticks) * known_instr + known_ticks * cycles / 2 )
+                         / (known_ticks * cycles) ))
+echo "with the adaptive TSK (ctrl 5): mean $adaptive_instructions instructions" \
+  "($(( adaptive_instructions - cycle_instructions )) more)"
 
 # ---- 3. sizes --------------------------------------------------------------------------------
 section() { arm-none-eabi-size -A measure.elf | awk -v s="$1" '$1 == s { print $2 }'; }
@@ -120,6 +126,7 @@ echo "(core = libfwcore.a + the libm functions it calls; compiled -O2 for Cortex
 status=0
 (( cycle_instructions <= 2000 )) || { echo "over budget: $cycle_instructions > 2000 instructions" >&2; status=1; }
 (( ident_instructions <= 2000 )) || { echo "over budget: $ident_instructions > 2000 instructions with the chirp" >&2; status=1; }
+(( adaptive_instructions <= 2000 )) || { echo "over budget: $adaptive_instructions > 2000 instructions with the adaptive TSK" >&2; status=1; }
 (( code_bytes <= 32768 )) || { echo "over budget: $code_bytes > 32768 code bytes" >&2; status=1; }
 (( ram_bytes <= 8192 )) || { echo "over budget: $ram_bytes > 8192 RAM bytes" >&2; status=1; }
 echo "cycle_instructions=$cycle_instructions code_bytes=$code_bytes ram_bytes=$ram_bytes"

@@ -28,6 +28,12 @@ extern "C" int core_init() {
   return g_cycle.configure(fw::kDefaultModel) == tsk::Status::Ok ? 0 : 1;
 }
 
+// The adaptive law starts with its default settings, the firmware's `ad_` defaults (tested).
+extern "C" void core_select(int kind) {
+  g_cycle.select(static_cast<fw::ControllerKind>(kind));
+  g_cycle.reset_law();
+}
+
 extern "C" void core_start_move() {
   g_cycle.start_move(control::deg_to_rad(-10.0f), control::deg_to_rad(10.0f), 1.7f);
 }

@@ -133,7 +133,12 @@ int main() {
   const Timing base = time_cycles(empty_step);
   const Timing core = time_cycles(core_step);
   const Timing ident = time_cycles(core_ident_step);
-  const std::uint32_t stack = stack_bytes_of_one_cycle();
+  const std::uint32_t tsk_stack = stack_bytes_of_one_cycle();
+  core_select(5);  // the adaptive TSK over the same model
+  const Timing adaptive = time_cycles(core_step);
+  const std::uint32_t adaptive_stack = stack_bytes_of_one_cycle();
+  core_select(0);
+  const std::uint32_t stack = adaptive_stack > tsk_stack ? adaptive_stack : tsk_stack;
 
   std::printf("known_loop_instructions=%lu known_loop_ticks=%lu\n",
               static_cast<unsigned long>(2 * loop_iterations),
@@ -146,6 +151,9 @@ int main() {
   std::printf("ident_ticks=%lu ident_max_ticks=%lu\n",
               static_cast<unsigned long>(ident.total_ticks),
               static_cast<unsigned long>(ident.max_ticks));
+  std::printf("adaptive_ticks=%lu adaptive_max_ticks=%lu\n",
+              static_cast<unsigned long>(adaptive.total_ticks),
+              static_cast<unsigned long>(adaptive.max_ticks));
   std::printf("stack_bytes=%lu dwt_cyccnt=%s\n", static_cast<unsigned long>(stack),
               dwt_counts() ? "counts" : "absent");
   return 0;

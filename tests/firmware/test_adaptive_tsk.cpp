@@ -224,6 +224,17 @@ TEST(AdaptiveSettings, RefusesWhatCouldRunAway) {
   }
 }
 
+TEST(AdaptiveTskCycle, TheParametersDefaultsAreTheLawsDefaults) {
+  // The QEMU measurement flies the law's defaults; the firmware boots with its `ad_` defaults.
+  const control::AdaptiveSettings<float> p = adaptive_settings(Params{}), law{};
+  EXPECT_EQ(p.gain_pct_per_deg, law.gain_pct_per_deg);
+  EXPECT_EQ(p.lambda_per_s, law.lambda_per_s);
+  EXPECT_EQ(p.dead_zone_deg_s, law.dead_zone_deg_s);
+  EXPECT_EQ(p.leakage_per_s, law.leakage_per_s);
+  EXPECT_EQ(p.lo_pct, law.lo_pct);
+  EXPECT_EQ(p.hi_pct, law.hi_pct);
+}
+
 TEST(AdaptiveTskCycle, KindFiveFliesTheAdaptiveLawAndAnInvalidOneCannotArm) {
   ControlCycle cycle;
   ASSERT_EQ(cycle.configure(kDefaultModel), tsk::Status::Ok);

@@ -1,0 +1,134 @@
+// The adaptive TSK in closed loop: bounded over the nominal Monte Carlo trials, and its figures
+// against the fixed TSK on the drifted benches (benches/drift_*.toml, docs/adaptive.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "bicopter/diagnostic.hpp"
+#include "sim/adaptive_tsk_controller.hpp"
+#include "sim/loop.hpp"
+#include "sim/montecarlo.hpp"
+#include "sim/scenario.hpp"
+
+namespace sim {
+namespace {
+
+const std::string kRoot = BICOPTER_SOURCE_DIR;
+
+Scenario scenario(const std::string& name, const std::string& profile,
+                  const std::string& bench = "") {
+  return load_scenario(kRoot + "/scenarios/" + name + ".toml", {},
+                       {kRoot + "/controllers/" + profile},
+                       bench.empty() ? "" : kRoot + "/" + bench);
+}
+
+// mc_track_10's 50 randomised trials (docs/plant.md §10 ranges), the first 20 of them: in
+// every trial each consequent ends inside its box, the errors stay finite and the adaptive law
+// tracks within 20 % (+0.05°) of the fixed TSK on the same trial — no divergence, no drift.
+TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
+  const Scenario adaptive = scenario("mc_track_10", "adaptive_tsk.toml");
+  const Scenario fixed = scenario("mc_track_10", "paper_tsk.toml");
+  ASSERT_EQ(adaptive.config.controller.kind, ControllerKind::AdaptiveTsk);
+  ASSERT_TRUE(adaptive.config.montecarlo.randomise);
+  const std::unique_ptr<Controller> a = make_controller(adaptive);
+  const std::unique_ptr<Controller> f = make_controller(fixed);
+  const auto& law = dynamic_cast<const AdaptiveTskController&>(*a);
+  const AdaptiveParams& box = adaptive.config.controller.adaptive;
+  TrialResult ra, rf;
+  int adapted = 0;
+  for (int i = 0; i < 20; ++i) {
+    const SimConfig c = trial_config(adaptive.config, i);
+    run_trial(c, *a, Recording::MetricsOnly, ra);
+    run_trial(trial_config(fixed.config, i), *f, Recording::MetricsOnly, rf);
+    bool moved = false;
+    for (const double t : law.adaptation().consequents()) {
+      ASSERT_TRUE(t >= box.lo_pct && t <= box.hi_pct) << "trial " << i << ": " << t;
+      moved = moved || t != 0.0;
+    }
+    adapted += moved;
+    ASSERT_TRUE(std::isfinite(ra.estimate.rmse_deg)) << i;
+    EXPECT_LE(ra.estimate.max_abs_error_deg, 1.2 * rf.estimate.max_abs_error_deg + 0.05) << i;
+    EXPECT_LE(ra.estimate.rmse_deg, 1.2 * rf.estimate.rmse_deg + 0.05) << i;
+    EXPECT_LE(ra.truth.max_abs_error_deg, 1.2 * rf.truth.max_abs_error_deg + 0.05) << i;
+  }
+  EXPECT_GE(adapted, 15);  // the adaptation did run in (nearly) every trial
+}
+
+// The drifted benches, fixed against adaptive on the paper's two tracking cases (estimate
+// RMSE and max error, what the paper could measure, and the true angle's). The drift is real:
+// the fixed TSK tracks worse on each than on the reference bench. The adaptive law does not
+// beat the fixed one there: its figures stay within 3 % (+0.01°) of the fixed TSK's either way
+// (docs/adaptive.md, "Results", explains why).
+class DriftedBench : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DriftedBench, TheAdaptiveTskTracksLikeTheFixedOne) {
+  for (const char* track : {"track_10", "track_20"}) {
+    double fixed[4], adaptive[4], nominal[4];
+    const auto figures = [&](const std::string& profile, const std::string& bench, double* out) {
+      const Scenario s = scenario(track, profile, bench);
+      const std::unique_ptr<Controller> c = make_controller(s);
+      const TrialResult r = run_trial(s.config, *c);
+      out[0] = r.estimate.rmse_deg;
+      out[1] = r.estimate.max_abs_error_deg;
+      out[2] = r.truth.rmse_deg;
+      out[3] = r.truth.max_abs_error_deg;
+    };
+    figures("paper_tsk.toml", GetParam(), fixed);
+    figures("adaptive_tsk.toml", GetParam(), adaptive);
+    figures("paper_tsk.toml", "", nominal);
+    EXPECT_GT(fixed[0], nominal[0]) << track << ": the bench does not drift";
+    for (int m = 0; m < 4; ++m) {
+      EXPECT_NEAR(adaptive[m], fixed[m], 0.03 * fixed[m] + 0.01) << track << ", figure " << m;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Benches, DriftedBench,
+                         ::testing::Values("benches/drift_payload.toml", "benches/drift_rotor.toml",
+                                           "benches/drift_damping.toml"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                           const std::string p = i.param;
+                           return p.substr(p.find("drift_") + 6,
+                                           p.find(".toml") - p.find("drift_") - 6);
+                         });
+
+struct BadAdaptation {
+  const char* line;
+  const char* error;
+};
+
+// Every adaptation key is range-checked at its place in the file, like the other laws' keys.
+TEST(AdaptiveTskController, BadSettingsAreErrorsAtTheirPlace) {
+  const BadAdaptation rows[] = {
+      {"gain_pct_per_deg = -1",
+       "s.toml:5:20: error: controller.adaptive.gain_pct_per_deg must be in [0, 1000] %/deg, got "
+       "-1"},
+      {"lambda_per_s = nan",
+       "s.toml:5:16: error: controller.adaptive.lambda_per_s must be in [0, 1000] 1/s, got nan"},
+      {"dead_zone_deg_s = -0.5",
+       "s.toml:5:19: error: controller.adaptive.dead_zone_deg_s must be in [0, 10000] deg/s, got "
+       "-0.5"},
+      {"leakage_per_s = -1",
+       "s.toml:5:17: error: controller.adaptive.leakage_per_s must be in [0, 1000] 1/s, got -1"},
+      {"lo_pct = 1",
+       "s.toml:5:10: error: controller.adaptive.lo_pct must be in [-100, 0] %, got 1"},
+      {"hi_pct = -1",
+       "s.toml:5:10: error: controller.adaptive.hi_pct must be in [0, 100] %, got -1"},
+  };
+  for (const BadAdaptation& r : rows) {
+    const std::string text = "[controller]\nkind = \"adaptive_tsk\"\nmodel = \"" + kRoot +
+                             "/models/paper_tsk.toml\"\n[controller.adaptive]\n" + r.line + "\n";
+    std::string got;
+    try {
+      load_scenario_text(text, "s.toml");
+    } catch (const bicopter::InputError& e) {
+      got = e.diagnostics().front().format();
+    }
+    EXPECT_EQ(got, r.error) << r.line;
+  }
+}
+
+}  // namespace
+}  // namespace sim
