@@ -141,14 +141,8 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept {
 }
 
 control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept {
-  control::AdaptiveSettings<float> a;
-  a.gain_pct_per_deg = p.ad_gain;
-  a.lambda_per_s = p.ad_lambda;
-  a.dead_zone_deg_s = p.ad_dead_zone;
-  a.leakage_per_s = p.ad_leakage;
-  a.lo_pct = p.ad_lo_pct;
-  a.hi_pct = p.ad_hi_pct;
-  return a;
+  // In control::AdaptiveSettings' member order.
+  return {p.ad_gain, p.ad_lambda, p.ad_dead_zone, p.ad_leakage, p.ad_lo_pct, p.ad_hi_pct};
 }
 
 }  // namespace fw

@@ -21,14 +21,8 @@ std::unique_ptr<Controller> AdaptiveTskController::clone() const {
 }
 
 void validate(const AdaptiveParams& p, Issues& issues, const std::string& prefix) {
-  // The ranges of control::valid(AdaptiveSettings), one key at a time.
-  const std::string k = prefix + ".";
-  check_range(issues, k + "gain_pct_per_deg", p.gain_pct_per_deg, 0.0, 1e3, "%/deg");
-  check_range(issues, k + "lambda_per_s", p.lambda_per_s, 0.0, 1e3, "1/s");
-  check_range(issues, k + "dead_zone_deg_s", p.dead_zone_deg_s, 0.0, 1e4, "deg/s");
-  check_range(issues, k + "leakage_per_s", p.leakage_per_s, 0.0, 1e3, "1/s");
-  check_range(issues, k + "lo_pct", p.lo_pct, -100.0, 0.0, "%");
-  check_range(issues, k + "hi_pct", p.hi_pct, 0.0, 100.0, "%");
+  for (const AdaptiveKey& k : kAdaptiveKeys)
+    check_range(issues, prefix + "." + k.name, p.*k.member, k.lo, k.hi, k.unit);
 }
 
 }  // namespace sim

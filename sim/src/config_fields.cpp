@@ -160,13 +160,8 @@ Fields config_fields(SimConfig& c) {
       {{"error", DerivativeOn::Error}, {"measurement", DerivativeOn::Measurement}}));
   f.push_back(real_field("controller.pid.base_duty1_pct", k.pid.base_duty_pct[0]));
   f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
-  AdaptiveParams& a = k.adaptive;
-  f.push_back(real_field("controller.adaptive.gain_pct_per_deg", a.gain_pct_per_deg));
-  f.push_back(real_field("controller.adaptive.lambda_per_s", a.lambda_per_s));
-  f.push_back(real_field("controller.adaptive.dead_zone_deg_s", a.dead_zone_deg_s));
-  f.push_back(real_field("controller.adaptive.leakage_per_s", a.leakage_per_s));
-  f.push_back(real_field("controller.adaptive.lo_pct", a.lo_pct));
-  f.push_back(real_field("controller.adaptive.hi_pct", a.hi_pct));
+  for (const AdaptiveKey& a : kAdaptiveKeys)
+    f.push_back(real_field(std::string("controller.adaptive.") + a.name, k.adaptive.*a.member));
   MamdaniParams& m = k.mamdani;
   f.push_back(real_field("controller.mamdani.error_range_deg", m.error_range_deg));
   f.push_back(real_field("controller.mamdani.rate_range_deg_s", m.rate_range_deg_s));

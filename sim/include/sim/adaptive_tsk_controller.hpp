@@ -41,6 +41,23 @@ class AdaptiveTskController final : public LawController<AdaptiveTskController, 
   AdaptiveTskController() = default;
 };
 
+/// The adaptation's keys under [controller.adaptive]: member, range and unit (the ranges of
+/// control::valid(AdaptiveSettings)), one table for the scenario fields and the checks.
+struct AdaptiveKey {
+  const char* name;
+  double AdaptiveParams::*member;
+  double lo, hi;
+  const char* unit;
+};
+inline constexpr AdaptiveKey kAdaptiveKeys[] = {
+    {"gain_pct_per_deg", &AdaptiveParams::gain_pct_per_deg, 0.0, 1e3, "%/deg"},
+    {"lambda_per_s", &AdaptiveParams::lambda_per_s, 0.0, 1e3, "1/s"},
+    {"dead_zone_deg_s", &AdaptiveParams::dead_zone_deg_s, 0.0, 1e4, "deg/s"},
+    {"leakage_per_s", &AdaptiveParams::leakage_per_s, 0.0, 1e3, "1/s"},
+    {"lo_pct", &AdaptiveParams::lo_pct, -100.0, 0.0, "%"},
+    {"hi_pct", &AdaptiveParams::hi_pct, 0.0, 100.0, "%"},
+};
+
 void validate(const AdaptiveParams& p, Issues& issues,
               const std::string& prefix = "controller.adaptive");
 
