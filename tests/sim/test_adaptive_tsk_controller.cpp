@@ -24,7 +24,7 @@ Scenario scenario(const std::string& name, const std::string& profile,
                        bench.empty() ? "" : kRoot + "/" + bench);
 }
 
-// mc_track_10's 50 randomised trials (docs/plant.md §10 ranges), the first 20 of them: in
+// mc_track_10's 50 randomised trials (docs/plant.md §10 ranges): in
 // every trial each consequent ends inside its box, the errors stay finite and the adaptive law
 // tracks within 20 % (+0.05°) of the fixed TSK on the same trial — no divergence, no drift.
 TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
@@ -38,7 +38,8 @@ TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
   const AdaptiveParams& box = adaptive.config.controller.adaptive;
   TrialResult ra, rf;
   int adapted = 0;
-  for (int i = 0; i < 20; ++i) {
+  ASSERT_EQ(adaptive.config.montecarlo.trials, 50);
+  for (int i = 0; i < adaptive.config.montecarlo.trials; ++i) {
     const SimConfig c = trial_config(adaptive.config, i);
     run_trial(c, *a, Recording::MetricsOnly, ra);
     run_trial(trial_config(fixed.config, i), *f, Recording::MetricsOnly, rf);
@@ -53,7 +54,7 @@ TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
     EXPECT_LE(ra.estimate.rmse_deg, 1.2 * rf.estimate.rmse_deg + 0.05) << i;
     EXPECT_LE(ra.truth.max_abs_error_deg, 1.2 * rf.truth.max_abs_error_deg + 0.05) << i;
   }
-  EXPECT_GE(adapted, 15);  // the adaptation did run in (nearly) every trial
+  EXPECT_GE(adapted, 40);  // the adaptation did run in (nearly) every trial
 }
 
 // The drifted benches, fixed against adaptive on the paper's two tracking cases (estimate
