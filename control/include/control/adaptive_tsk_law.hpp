@@ -29,13 +29,13 @@
 
 namespace control {
 
-/// The adaptation's settings. Defaults: the best of a 24-point grid on the drifted benches
+/// The adaptation's settings. Defaults: the best of a 20-setting sweep on the drifted benches
 /// (docs/adaptive.md, "Choosing the settings"), not tuned further.
 template <typename T>
 struct AdaptiveSettings {
   T gain_pct_per_deg = T(1);          ///< γ: θ̇ [%/s] per deg/s of s_Δ at ξ = 1
   T lambda_per_s = T(2);              ///< λ of s = ė + λ·e
-  T dead_zone_deg_s = T(5);           ///< s0, above the raw ė's noise of a steady hold
+  T dead_zone_deg_s = T(5);           ///< s0 [deg/s]
   T leakage_per_s = T(1);             ///< σ
   T lo_pct = T(-15), hi_pct = T(15);  ///< the box of every θ_i
 };
