@@ -144,7 +144,8 @@ Fields config_fields(SimConfig& c) {
                                             {"pid", ControllerKind::Pid},
                                             {"mamdani", ControllerKind::Mamdani},
                                             {"lqr", ControllerKind::Lqr},
-                                            {"state_feedback", ControllerKind::StateFeedback}}));
+                                            {"state_feedback", ControllerKind::StateFeedback},
+                                            {"adaptive_tsk", ControllerKind::AdaptiveTsk}}));
   f.push_back(string_field("controller.model", k.model_path));
   const std::pair<const char*, double TskTuning::*> tsk_keys[] = {
       {"inner_band_deg", &TskTuning::inner_band_deg},
@@ -173,6 +174,8 @@ Fields config_fields(SimConfig& c) {
       {{"error", DerivativeOn::Error}, {"measurement", DerivativeOn::Measurement}}));
   f.push_back(real_field("controller.pid.base_duty1_pct", k.pid.base_duty_pct[0]));
   f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
+  for (const AdaptiveKey& a : kAdaptiveKeys)
+    f.push_back(real_field(std::string("controller.adaptive.") + a.name, k.adaptive.*a.member));
   MamdaniParams& m = k.mamdani;
   f.push_back(real_field("controller.mamdani.error_range_deg", m.error_range_deg));
   f.push_back(real_field("controller.mamdani.rate_range_deg_s", m.rate_range_deg_s));

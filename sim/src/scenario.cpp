@@ -250,6 +250,10 @@ class Loader {
   std::set<std::string> rejected_;  // keys whose value had the wrong type
 };
 
+bool uses_model(ControllerKind k) {
+  return k == ControllerKind::Tsk || k == ControllerKind::AdaptiveTsk;
+}
+
 std::string resolve_model_path(const std::string& model, const std::string& scenario_file) {
   namespace fs = std::filesystem;
   const fs::path m(model);
@@ -300,7 +304,7 @@ Scenario assemble(const std::string& name, const ScenarioInputs& in,
   loader.report_issues(validate(s.config));
   loader.throw_if_errors();
   s.places = loader.origin();
-  if (s.config.controller.kind == ControllerKind::Tsk) {
+  if (uses_model(s.config.controller.kind)) {
     // A relative model path is relative to the file that named it (scenario or profile).
     const auto set_by = loader.origin().find("controller.model");
     const std::string base =
@@ -377,6 +381,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
   } else {
+    // Both TSK kinds fly the model with its controller.tsk tuning applied.
     Issues tuning;
     const bicopter::interop::Model model = apply_tuning(s.model, spec.tsk, tuning);
     if (!tuning.empty()) {
@@ -384,10 +389,12 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
       report_issues(d, tuning, s.places, s.file);
       d.throw_if_any();
     }
-    c = TskController::create(model, issues);
+    c = spec.kind == ControllerKind::AdaptiveTsk
+            ? AdaptiveTskController::create(model, spec.adaptive, issues)
+            : TskController::create(model, issues);
   }
   if (c == nullptr) {
-    const bool tsk = spec.kind == ControllerKind::Tsk;
+    const bool tsk = uses_model(spec.kind);
     bicopter::DiagnosticList d;
     report_issues(d, issues, tsk ? s.model_places : s.places, tsk ? s.model_file : s.file);
     d.throw_if_any();
