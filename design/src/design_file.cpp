@@ -6,6 +6,10 @@
 //   [rotor1]   curve = [[error_deg, duty_pct], ...] (strictly increasing error),
 //              rate_pct_per_deg_s, integral_pct_per_deg_s (optional, common to every rule)
 //   [rotor2]   the same
+// A two-input design (design/surface.hpp) adds a partition of ė and a duty curve along it:
+//   [rate]        input_range_deg_s = [min, max], grid_step_deg_s
+//   [[rate_term]] name, shape, points_deg_s
+//   [rotorN]      rate_curve = [[rate_deg_s, duty_pct], ...] instead of rate_pct_per_deg_s
 #include <cmath>
 #include <functional>
 
@@ -31,13 +35,33 @@ class DesignReader {
         read_header(*v.as_table());
       } else if (key == "term" && v.is_array_of_tables()) {
         r_.record("rule", r_.place(v));
-        for (const toml::node& t : *v.as_array()) read_term(*t.as_table());
+        for (const toml::node& t : *v.as_array())
+          read_term(*t.as_table(), d_.header.rules, "points_deg");
+      } else if (key == "rate_term" && v.is_array_of_tables()) {
+        for (const toml::node& t : *v.as_array())
+          read_term(*t.as_table(), d_.rate_terms, "points_deg_s");
+      } else if (key == "rate" && v.is_table()) {
+        read_rate(*v.as_table());
       } else if ((key == "rotor1" || key == "rotor2") && v.is_table()) {
         const int j = key == "rotor1" ? 0 : 1;
         seen[j] = true;
         read_rotor(*v.as_table(), key, d_.rotor[j]);
       } else {
-        fail(v, "unknown key '" + key + "' (expected [design], [[term]], [rotor1], [rotor2])");
+        fail(v, "unknown key '" + key +
+                    "' (expected [design], [[term]], [rotor1], [rotor2], [rate], [[rate_term]])");
+      }
+    }
+    if (d_.rate_terms.size() == 1)
+      fail(root, "a two-input design needs at least two [[rate_term]]");
+    for (int j = 0; j < 2 && seen[j]; ++j) {
+      const bool curve = !d_.rotor[j].rate_curve.points().empty();
+      if (curve != d_.two_input()) {
+        fail(root, std::string("[rotor") + char('1' + j) + "]: rate_curve goes with [[rate_term]]" +
+                       (curve ? "; add the rate partition" : "; give it a rate_curve"));
+      }
+      if (curve && d_.rotor[j].rate_pct_per_deg_s != 0.0) {
+        fail(root, std::string("[rotor") + char('1' + j) +
+                       "]: rate_pct_per_deg_s and rate_curve exclude each other");
       }
     }
     if (d_.header.rules.size() < 2) fail(root, "a design needs at least two [[term]]");
@@ -88,19 +112,38 @@ class DesignReader {
     }
   }
 
-  void read_term(const toml::table& t) {
+  void read_rate(const toml::table& t) {
+    const sim::Fields f = {sim::real_field("grid_step_deg_s", d_.grid_step_deg_s),
+                           {"input_range_deg_s", "", nullptr, nullptr}};
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      if (key == "input_range_deg_s") {
+        if (read_pair(v, key, d_.rate_min_deg_s, d_.rate_max_deg_s) &&
+            !(d_.rate_min_deg_s < d_.rate_max_deg_s))
+          fail(v, "input_range_deg_s: expected [min, max] with min < max");
+      } else {
+        set(f, key, v, "[rate]");
+      }
+    }
+    if (!(d_.grid_step_deg_s >= 1e-3 && d_.grid_step_deg_s <= 100.0)) {
+      fail(t, "grid_step_deg_s must be in [0.001, 100]");
+    }
+  }
+
+  void read_term(const toml::table& t, std::vector<sim::TskRule>& into, const char* points_key) {
     sim::TskRule r;
     std::string shape;
     std::vector<double> points;
     const toml::node* where = &t;
     const sim::Fields f = {sim::string_field("name", r.name),
                            sim::string_field("shape", shape),
-                           {"points_deg", "", nullptr, nullptr}};
+                           {points_key, "", nullptr, nullptr}};
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
-      if (key == "points_deg") {
+      if (key == points_key) {
         where = &v;
-        r_.record("rule." + std::to_string(d_.header.rules.size()) + ".points_deg", r_.place(v));
+        if (&into == &d_.header.rules)
+          r_.record("rule." + std::to_string(into.size()) + ".points_deg", r_.place(v));
         points = numbers(v, key);
       } else {
         set(f, key, v, "[[term]]");
@@ -110,39 +153,49 @@ class DesignReader {
     if (!sim::make_model_term(shape, points, r.term, why)) {
       fail(*where, "term '" + r.name + "': " + why);
     }
-    d_.header.rules.push_back(r);
+    into.push_back(r);
   }
 
   void read_rotor(const toml::table& t, const std::string& name, RotorDesign& rd) {
     const sim::Fields f = {sim::real_field("rate_pct_per_deg_s", rd.rate_pct_per_deg_s),
                            sim::real_field("integral_pct_per_deg_s", rd.integral_pct_per_deg_s),
-                           {"curve", "", nullptr, nullptr}};
+                           {"curve", "", nullptr, nullptr},
+                           {"rate_curve", "", nullptr, nullptr}};
     bool has_curve = false;
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
+      if (key == "rate_curve") {
+        rd.rate_curve = read_curve(v, key);
+        continue;
+      }
       if (key != "curve") {
         set(f, key, v, "[" + name + "]");
         continue;
       }
       has_curve = true;
-      std::vector<CurvePoint> points;
-      const auto* arr = v.as_array();
-      if (arr == nullptr) {
-        fail(v, "curve: expected an array of [error_deg, duty_pct] pairs");
-        continue;
-      }
-      for (const toml::node& p : *arr) {
-        CurvePoint c;
-        if (!read_pair(p, "curve point", c.error_deg, c.duty_pct)) continue;
-        if (!points.empty() && !(c.error_deg > points.back().error_deg)) {
-          fail(p, "curve: error_deg must increase strictly from point to point");
-        }
-        points.push_back(c);
-      }
-      if (points.size() < 2) fail(v, "curve: needs at least two points");
-      rd.curve = ControlCurve(std::move(points));
+      rd.curve = read_curve(v, key);
     }
     if (!has_curve) fail(t, "[" + name + "] needs a curve = [[error_deg, duty_pct], ...]");
+  }
+
+  ControlCurve read_curve(const toml::node& v, const std::string& key) {
+    const std::string x = key == "curve" ? "error_deg" : "rate_deg_s";
+    std::vector<CurvePoint> points;
+    const auto* arr = v.as_array();
+    if (arr == nullptr) {
+      fail(v, key + ": expected an array of [" + x + ", duty_pct] pairs");
+      return {};
+    }
+    for (const toml::node& p : *arr) {
+      CurvePoint c;
+      if (!read_pair(p, key + " point", c.error_deg, c.duty_pct)) continue;
+      if (!points.empty() && !(c.error_deg > points.back().error_deg)) {
+        fail(p, key + ": " + x + " must increase strictly from point to point");
+      }
+      points.push_back(c);
+    }
+    if (points.size() < 2) fail(v, key + ": needs at least two points");
+    return ControlCurve(std::move(points));
   }
 
   std::vector<double> numbers(const toml::node& v, const std::string& key) {

@@ -5,26 +5,14 @@
 
 #include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
+#include "fit_detail.hpp"
 
 namespace design {
 
 namespace {
 
-// The stretch of the curve a rule stands for, in the local rule: a triangle's line passes
-// through the curve at its peak with the curve's mean slope over its support; a trapezoid's or
-// shoulder's line joins the curve's values at the two ends of its plateau (inside the range).
-struct TermSpan {
-  double core = 0.0;
-  double lo = 0.0;
-  double hi = 0.0;
-};
-
-TermSpan span_of(const tsk::Term<double>& t, double min_deg, double max_deg) {
-  if (t.shape == tsk::Shape::Triangle) return {t.b, std::max(t.a, min_deg), std::min(t.c, max_deg)};
-  const double lo = std::clamp(t.b, min_deg, max_deg);
-  const double hi = std::clamp(t.c, min_deg, max_deg);
-  return {0.5 * (lo + hi), lo, hi};
-}
+using detail::span_of;
+using detail::TermSpan;
 
 void set_line(sim::TskRule& r, int rotor, double slope, double offset, const RotorDesign& rd) {
   r.consequent[rotor][0] = offset;
@@ -73,33 +61,52 @@ sim::TskModel least_squares_fit(const Design& d, const sim::TskModel& local,
   const Eigen::MatrixXd w = weights(local, grid, d.file);
   const Eigen::Index n = w.cols();
   const auto rows = static_cast<Eigen::Index>(grid.size());
-  Eigen::MatrixXd a(rows + 2 * n, 2 * n);
-  a.setZero();
+  Eigen::MatrixXd a(rows, 2 * n);
+  Eigen::MatrixXd b(rows, 2);
   for (Eigen::Index k = 0; k < rows; ++k) {
-    a.block(k, 0, 1, n) = w.row(k) * grid[static_cast<std::size_t>(k)];
+    const double e = grid[static_cast<std::size_t>(k)];
+    a.block(k, 0, 1, n) = w.row(k) * e;
     a.block(k, n, 1, n) = w.row(k);
+    for (int j = 0; j < 2; ++j) b(k, j) = d.rotor[j].curve.value(e);
   }
-  const double lambda = 1e-10 * a.topRows(rows).squaredNorm() / static_cast<double>(2 * n);
-  a.bottomRows(2 * n) = std::sqrt(lambda) * Eigen::MatrixXd::Identity(2 * n, 2 * n);
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd prior(2 * n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const auto& c = local.rules[static_cast<std::size_t>(i)].consequent[j];
+      prior(i, j) = c[1];
+      prior(n + i, j) = c[0];
+    }
+  }
+  const Eigen::MatrixXd x = detail::regularised_solve(a, b, prior);
   sim::TskModel m = local;
   for (int j = 0; j < 2; ++j) {
-    Eigen::VectorXd rhs(rows + 2 * n);
-    for (Eigen::Index k = 0; k < rows; ++k)
-      rhs(k) = d.rotor[j].curve.value(grid[static_cast<std::size_t>(k)]);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto& c = local.rules[static_cast<std::size_t>(i)].consequent[j];
-      rhs(rows + i) = std::sqrt(lambda) * c[1];
-      rhs(rows + n + i) = std::sqrt(lambda) * c[0];
-    }
-    const Eigen::VectorXd x = qr.solve(rhs);
     for (Eigen::Index i = 0; i < n; ++i)
-      set_line(m.rules[static_cast<std::size_t>(i)], j, x(i), x(n + i), d.rotor[j]);
+      set_line(m.rules[static_cast<std::size_t>(i)], j, x(i, j), x(n + i, j), d.rotor[j]);
   }
   return m;
 }
 
 }  // namespace
+
+detail::TermSpan detail::span_of(const tsk::Term<double>& t, double min, double max) {
+  if (t.shape == tsk::Shape::Triangle) return {t.b, std::max(t.a, min), std::min(t.c, max)};
+  const double lo = std::clamp(t.b, min, max);
+  const double hi = std::clamp(t.c, min, max);
+  return {0.5 * (lo + hi), lo, hi};
+}
+
+Eigen::MatrixXd detail::regularised_solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                          const Eigen::MatrixXd& prior) {
+  const Eigen::Index rows = a.rows(), cols = a.cols();
+  const double lambda = 1e-10 * a.squaredNorm() / static_cast<double>(cols);
+  Eigen::MatrixXd stacked(rows + cols, cols);
+  stacked.topRows(rows) = a;
+  stacked.bottomRows(cols) = std::sqrt(lambda) * Eigen::MatrixXd::Identity(cols, cols);
+  Eigen::MatrixXd rhs(rows + cols, b.cols());
+  rhs.topRows(rows) = b;
+  rhs.bottomRows(cols) = std::sqrt(lambda) * prior;
+  return Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(stacked).solve(rhs);
+}
 
 const char* to_string(FitMethod m) noexcept {
   return m == FitMethod::Local ? "local" : "least_squares";

@@ -7,7 +7,8 @@
 // supervisor's decision, not this class's.
 //
 // Every piece is the control library's (control/): the complementary filter, the parabolic
-// move, the TSK, PID, state-feedback and Mamdani laws and the pulse map, the same code the
+// move, the TSK (one and two inputs), PID, state-feedback and Mamdani laws and the pulse map,
+// the same code the
 // simulator's controllers run. S is the TSK engine's scalar (float, or tsk::q16_16 without an FPU),
 // T the loop's (float on the target; double when a test flies the cycle against the simulator), and
 // Engine the TSK engine (the firmware's 15-term partition engine unless a test gives another).
@@ -23,6 +24,7 @@
 #include "control/rotor_command.hpp"
 #include "control/state_feedback.hpp"
 #include "control/trajectory.hpp"
+#include "control/tsk2_law.hpp"
 #include "control/tsk_law.hpp"
 #include "core/tsk_model.hpp"
 #include "drivers/imu_sample.hpp"
@@ -30,7 +32,13 @@
 namespace fw {
 
 /// The laws the cycle can fly (the `ctrl` parameter and the telemetry's controller field).
-enum class ControllerKind : std::uint8_t { Tsk = 0, Pid = 1, StateFeedback = 2, Mamdani = 3 };
+enum class ControllerKind : std::uint8_t {
+  Tsk = 0,
+  Pid = 1,
+  StateFeedback = 2,
+  Mamdani = 3,
+  Tsk2 = 4,
+};
 
 template <typename T>
 struct BasicCycleOutput {
@@ -79,6 +87,30 @@ class BasicControlCycle {
     tsk_.engine() = engine;
   }
   const control::TskLaw<T, Engine>& tsk_law() const noexcept { return tsk_; }
+  /// The two-input TSK's engine (built on the desktop or from a generated header); the law
+  /// stays invalid until one is given.
+  void configure_tsk2(const control::Tsk2Engine<S>& engine,
+                      const control::TskSettings<T>& settings) noexcept {
+    tsk2_.configure(settings);
+    tsk2_.engine() = engine;
+  }
+  /// Builds the two-input TSK's engine in place with a generated builder
+  /// (`bicopter fis --header`'s build()); anything but Ok leaves that law invalid.
+  tsk::Status configure_tsk2(tsk::Status (*build)(control::Tsk2Engine<S>&),
+                             const control::TskSettings<T>& settings) noexcept {
+    tsk2_.configure(settings);
+    control::Tsk2Engine<S>& e = tsk2_.engine();
+    e = control::Tsk2Engine<S>{};
+    const tsk::Status s = build(e);
+    if (s != tsk::Status::Ok) return s;
+    e.set_firing_threshold(S(0));  // every rule of positive degree fires, as in the simulator
+    return e.validate();
+  }
+  /// New signal settings for the two-input TSK (its memory restarts).
+  void set_tsk2_settings(const control::TskSettings<T>& settings) noexcept {
+    tsk2_.configure(settings);
+  }
+  const control::Tsk2Law<T, S>& tsk2_law() const noexcept { return tsk2_; }
 
   void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
   void set_level_offset_rad(T offset) noexcept { level_offset_rad_ = offset; }
@@ -108,6 +140,7 @@ class BasicControlCycle {
       case ControllerKind::Pid: return true;
       case ControllerKind::StateFeedback: return state_feedback_.valid();
       case ControllerKind::Mamdani: return mamdani_.valid();
+      case ControllerKind::Tsk2: return tsk2_.valid();
       case ControllerKind::Tsk: break;
     }
     return tsk_.valid();
@@ -119,6 +152,7 @@ class BasicControlCycle {
     tsk_.reset();
     state_feedback_.reset();
     mamdani_.reset();
+    tsk2_.reset();
   }
   /// Forgets the estimate; the next sample restarts it from the accelerometer.
   void reset_estimator() noexcept { filter_.reset(); }
@@ -164,6 +198,7 @@ class BasicControlCycle {
       case ControllerKind::Pid: return pid_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::StateFeedback: return state_feedback_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::Mamdani: return mamdani_.update(ref_rad, theta_rad, dt_s);
+      case ControllerKind::Tsk2: return tsk2_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::Tsk: break;
     }
     return tsk_.update(ref_rad, theta_rad, dt_s);
@@ -177,6 +212,7 @@ class BasicControlCycle {
   control::StateFeedbackParams<T> state_feedback_params_{};
   control::StateFeedback<T> state_feedback_{};
   control::MamdaniLaw<T> mamdani_{};  // invalid until set_mamdani()
+  control::Tsk2Law<T, S> tsk2_{};     // invalid until configure_tsk2()
   ImuMounting mounting_{};
   ControllerKind kind_ = ControllerKind::Tsk;
   T level_offset_rad_ = T(0);

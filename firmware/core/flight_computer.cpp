@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "control/units.hpp"
+#include "models/tsk2_engine.hpp"
 
 namespace fw {
 namespace {
@@ -39,6 +40,10 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
   ok = ok && imu_ready_;
   cycle_.set_mounting(config.mounting);
   ok = cycle_.configure(model) == tsk::Status::Ok && ok;
+  // The two-input TSK's engine, generated from models/tsk2.fll; its signals come with the
+  // parameters (apply_params). Should it not build, only that law is invalid.
+  cycle_.configure_tsk2(&tsk2_model::build, {});
+  tsk2_applied_ = false;
 
   last_command_us_ = ports_.clock.micros();  // link-loss timers count from boot
   watchdog_.start(last_command_us_, config.watchdog_timeout_us);
@@ -65,6 +70,12 @@ void FlightComputer::apply_params() noexcept {
     cycle_.set_mamdani(mamdani);  // rebuilds the rule base and resets it: only on a change
     mamdani_built_from_ = mamdani;
     mamdani_built_ = true;
+  }
+  const control::TskSettings<float> tsk2 = tsk2_settings(params_, cycle_.tsk2_law().engine());
+  if (!tsk2_applied_ || std::memcmp(&tsk2, &tsk2_applied_from_, sizeof tsk2) != 0) {
+    cycle_.set_tsk2_settings(tsk2);  // restarts its memory: only on a change
+    tsk2_applied_from_ = tsk2;
+    tsk2_applied_ = true;
   }
   monitor_.configure(static_cast<std::uint32_t>(params_.stuck_cycles), params_.accel_min_g,
                      params_.accel_max_g);

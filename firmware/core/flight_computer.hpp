@@ -124,6 +124,8 @@ class FlightComputer {
   control::PulseMap<float> pulse_map_{};
   control::MamdaniParams<float> mamdani_built_from_{};
   bool mamdani_built_ = false;
+  control::TskSettings<float> tsk2_applied_from_{};
+  bool tsk2_applied_ = false;
   CommandReader reader_{};
   Calibration calibration_{};
   Telemetry telemetry_{};

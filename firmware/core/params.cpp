@@ -11,7 +11,7 @@ constexpr ParamInfo kParams[] = {
     {"arm_level_deg", &Params::arm_level_deg, 0.5f, 15.0f, false},
     {"link_timeout_s", &Params::link_timeout_s, 0.1f, 5.0f, false},
     {"link_loss_s", &Params::link_loss_s, 0.5f, 30.0f, false},
-    {"ctrl", &Params::controller, 0.0f, 3.0f, true},
+    {"ctrl", &Params::controller, 0.0f, 4.0f, true},
     // Positive, and at most 100 µs/° (2.5 windows per degree): the simulator accepts ±1e4, the
     // rig refuses a sign slip or a typo that would slam the rotors.
     {"kp", &Params::kp, 0.0f, 100.0f, false},
@@ -35,6 +35,11 @@ constexpr ParamInfo kParams[] = {
     {"mam_filter_s", &Params::mam_filter_s, 0.0f, 1.0f, true},
     {"mam_base1_pct", &Params::mam_base1_pct, 0.0f, 100.0f, true},
     {"mam_base2_pct", &Params::mam_base2_pct, 0.0f, 100.0f, true},
+    // The two-input TSK's signals (sim/src/tsk2_controller.cpp's ranges); its rules are the
+    // generated engine's.
+    {"t2_filter_s", &Params::t2_filter_s, 0.0f, 1.0f, true},
+    {"t2_integral_limit", &Params::t2_integral_limit, 0.0f, 1e4f, true},
+    {"t2_integral_band", &Params::t2_integral_band, 0.0f, 1e9f, true},
     {"pulse_base1_us", &Params::pulse_base1_us, 1000.0f, 1500.0f, true},
     {"pulse_base2_us", &Params::pulse_base2_us, 1000.0f, 1500.0f, true},
     {"authority_us", &Params::authority_us, 1.0f, 500.0f, true},
@@ -131,6 +136,17 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept {
   q.base_duty_pct[0] = p.mam_base1_pct;
   q.base_duty_pct[1] = p.mam_base2_pct;
   return q;
+}
+
+control::TskSettings<float> tsk2_settings(const Params& p,
+                                          const control::Tsk2Engine<float>& engine) noexcept {
+  control::TskSettings<float> s;
+  s.rate_filter_s = p.t2_filter_s;
+  s.integral_limit_deg_s = p.t2_integral_limit;
+  s.integral_band_deg = p.t2_integral_band;
+  for (std::size_t j = 0; j < control::kRotors && j < engine.num_outputs(); ++j)
+    s.fallback_pct[j] = engine.output(static_cast<tsk::Index>(j)).fallback;
+  return s;
 }
 
 }  // namespace fw

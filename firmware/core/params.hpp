@@ -10,6 +10,7 @@
 
 #include "control/mamdani_law.hpp"
 #include "control/pid.hpp"
+#include "control/tsk2_law.hpp"
 #include "core/ident_mode.hpp"
 #include "core/result.hpp"
 
@@ -21,7 +22,7 @@ struct Params {
   float arm_level_deg = 5.0f;     // arming needs |theta| below this
   float link_timeout_s = 0.5f;    // failsafe while a trajectory runs without valid commands
   float link_loss_s = 2.0f;       // armed and holding without valid commands: land, disarm
-  float controller = 0.0f;        // ControllerKind: 0 TSK, 1 PID, 2 state feedback, 3 Mamdani
+  float controller = 0.0f;  // ControllerKind: 0 TSK, 1 PID, 2 state feedback, 3 Mamdani, 4 TSK2
   // The PID, in the simulator's units and with its defaults (control/pid.hpp; a tuned
   // controllers/pid.toml maps key for key, see pid_params()).
   float kp = 6.0f, ki = 3.0f, kd = 1.2f;                    // µs/°, µs/(°·s), µs·s/°
@@ -36,6 +37,8 @@ struct Params {
   float mam_error_range_deg = 20.0f, mam_rate_range_deg_s = 100.0f, mam_output_range_us = 120.0f;
   float mam_ki = 5.0f, mam_integral_limit = 30.0f, mam_filter_s = 0.0f;
   float mam_base1_pct = 50.0f, mam_base2_pct = 50.0f;
+  // The two-input TSK's signals, with controllers/tsk2.toml's values ([controller.tsk2]).
+  float t2_filter_s = 0.0f, t2_integral_limit = 20.0f, t2_integral_band = 1e9f;
   // The command mapping (control::PulseMap, the simulator's [command_mapping]): 50 % is a
   // rotor's base pulse, 0 %/100 % base ∓ authority; min/max are hard limits on every pulse.
   float pulse_base1_us = 1300.0f, pulse_base2_us = 1300.0f, authority_us = 40.0f;
@@ -74,6 +77,10 @@ Result get_param(const Params& p, const char* name, std::size_t& index, float& v
 control::PidParams<float> pid_params(const Params& p) noexcept;
 /// The Mamdani law's parameters from the run-time ones.
 control::MamdaniParams<float> mamdani_params(const Params& p) noexcept;
+
+/// The two-input TSK's signal settings from the run-time ones, its fallback the engine's.
+control::TskSettings<float> tsk2_settings(const Params& p,
+                                          const control::Tsk2Engine<float>& engine) noexcept;
 
 /// The identification manoeuvre with `signal` and the ident_* parameters (`ident start` takes
 /// the signal from ident_signal too).

@@ -52,6 +52,7 @@ Issues validate(const SimConfig& c) {
   validate(c.disturbance, issues);
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
   if (c.controller.kind == ControllerKind::Mamdani) validate(c.controller.mamdani, issues);
+  if (c.controller.kind == ControllerKind::Tsk2) validate(c.controller.tsk2, issues);
   if (c.controller.kind == ControllerKind::Lqr ||
       c.controller.kind == ControllerKind::StateFeedback)
     validate_linear_design(c, issues);
@@ -89,6 +90,7 @@ const char* to_string(ControllerKind k) noexcept {
     case ControllerKind::Mamdani: return "mamdani";
     case ControllerKind::Lqr: return "lqr";
     case ControllerKind::StateFeedback: return "state_feedback";
+    case ControllerKind::Tsk2: return "tsk2";
   }
   return "unknown";
 }

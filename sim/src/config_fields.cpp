@@ -141,7 +141,8 @@ Fields config_fields(SimConfig& c) {
                                             {"pid", ControllerKind::Pid},
                                             {"mamdani", ControllerKind::Mamdani},
                                             {"lqr", ControllerKind::Lqr},
-                                            {"state_feedback", ControllerKind::StateFeedback}}));
+                                            {"state_feedback", ControllerKind::StateFeedback},
+                                            {"tsk2", ControllerKind::Tsk2}}));
   f.push_back(string_field("controller.model", k.model_path));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));
   f.push_back(real_field("controller.pid.ki_us_per_deg_s", k.pid.ki_us_per_deg_s));
@@ -159,6 +160,9 @@ Fields config_fields(SimConfig& c) {
       {{"error", DerivativeOn::Error}, {"measurement", DerivativeOn::Measurement}}));
   f.push_back(real_field("controller.pid.base_duty1_pct", k.pid.base_duty_pct[0]));
   f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
+  f.push_back(real_field("controller.tsk2.rate_filter_s", k.tsk2.rate_filter_s));
+  f.push_back(real_field("controller.tsk2.integral_limit_deg_s", k.tsk2.integral_limit_deg_s));
+  f.push_back(real_field("controller.tsk2.integral_band_deg", k.tsk2.integral_band_deg));
   MamdaniParams& m = k.mamdani;
   f.push_back(real_field("controller.mamdani.error_range_deg", m.error_range_deg));
   f.push_back(real_field("controller.mamdani.rate_range_deg_s", m.rate_range_deg_s));

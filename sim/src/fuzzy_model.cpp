@@ -16,7 +16,9 @@ namespace {
 constexpr double kRateRangeDegS = 1000.0;
 const double kDefaultFallbackPct = TskModel{}.fallback_duty_pct[0];
 
-interop::Term term_of(const std::string& name, const tsk::Term<double>& t) {
+}  // namespace
+
+interop::Term fuzzy_term(const std::string& name, const tsk::Term<double>& t) {
   interop::Term r;
   r.name = name;
   // Open shoulders are trapezoids with an infinite end, as fuzzylite writes them.
@@ -27,8 +29,6 @@ interop::Term term_of(const std::string& name, const tsk::Term<double>& t) {
   if (t.height != 1.0) r.height = t.height;
   return r;
 }
-
-}  // namespace
 
 interop::Model to_fuzzy_model(const TskModel& m) {
   interop::Model f;
@@ -60,7 +60,7 @@ interop::Model to_fuzzy_model(const TskModel& m) {
   }
   for (std::size_t i = 0; i < m.rules.size(); ++i) {
     const TskRule& r = m.rules[i];
-    e.terms.push_back(term_of(r.name, r.term));
+    e.terms.push_back(fuzzy_term(r.name, r.term));
     interop::Rule rule;
     rule.antecedent.push_back({0, i, false, false});
     for (std::size_t j = 0; j < 2; ++j) {

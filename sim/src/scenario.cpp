@@ -250,6 +250,8 @@ class Loader {
   std::set<std::string> rejected_;  // keys whose value had the wrong type
 };
 
+bool uses_model(ControllerKind k) { return k == ControllerKind::Tsk || k == ControllerKind::Tsk2; }
+
 std::string resolve_model_path(const std::string& model, const std::string& scenario_file) {
   namespace fs = std::filesystem;
   const fs::path m(model);
@@ -272,7 +274,7 @@ void finish(Scenario& s, Loader& loader, const std::vector<std::string>& overrid
   loader.report_issues(validate(s.config));
   loader.throw_if_errors();
   s.places = loader.origin();
-  if (s.config.controller.kind == ControllerKind::Tsk) {
+  if (uses_model(s.config.controller.kind)) {
     // A relative model path is relative to the file that named it (scenario or profile).
     const auto set_by = loader.origin().find("controller.model");
     const std::string base =
@@ -333,11 +335,16 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c = StateFeedbackController::create(spec.state_feedback, plant, cfg.mapping, ts, issues);
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
+  } else if (spec.kind == ControllerKind::Tsk2) {
+    c = Tsk2Controller::create(s.model, spec.tsk2, issues);
   } else {
     c = TskController::create(s.model, issues);
   }
   if (c == nullptr) {
-    const bool tsk = spec.kind == ControllerKind::Tsk;
+    // A model's issues point into the model file; a tsk2 setting's into the scenario/profile.
+    const bool tsk =
+        spec.kind == ControllerKind::Tsk || (spec.kind == ControllerKind::Tsk2 && !issues.empty() &&
+                                             issues.front().key.rfind("controller.", 0) != 0);
     bicopter::DiagnosticList d;
     report_issues(d, issues, tsk ? s.model_places : s.places, tsk ? s.model_file : s.file);
     d.throw_if_any();

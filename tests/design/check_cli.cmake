@@ -51,3 +51,25 @@ function(expect_shipped_header name)  # ARGN: extra design options
 endfunction()
 expect_shipped_header(paper_tsk_model.hpp)
 expect_shipped_header(paper_tsk_q16_model.hpp --scalar q16_16)
+
+# The two-input design writes its FLL model and its profile; the shipped ones must be its output
+# (run where the shipped paths are the same relative paths).
+file(MAKE_DIRECTORY "${WORK_DIR}/tsk2/models" "${WORK_DIR}/tsk2/controllers")
+file(COPY "${SOURCE_DIR}/models/tsk2.design.toml" DESTINATION "${WORK_DIR}/tsk2/models")
+expect_run(EXIT 0 WORKING_DIRECTORY "${WORK_DIR}/tsk2"
+           COMMAND "${BICOPTER}" design models/tsk2.design.toml --out models/tsk2.fll
+                   --profile controllers/tsk2.toml)
+if(NOT expect_run_out MATCHES "7 x 5 terms on e and de")
+  message(FATAL_ERROR "no two-input report in: ${expect_run_out}")
+endif()
+foreach(f models/tsk2.fll controllers/tsk2.toml)
+  file(READ "${WORK_DIR}/tsk2/${f}" written)
+  file(READ "${SOURCE_DIR}/${f}" shipped)
+  if(NOT written STREQUAL shipped)
+    message(FATAL_ERROR "${f} is stale: regenerate it with bicopter design "
+                        "models/tsk2.design.toml --out models/tsk2.fll --profile controllers/tsk2.toml")
+  endif()
+endforeach()
+expect_run(EXIT 2 STDERR "a two-input design writes an FLL or FIS model"
+           COMMAND "${BICOPTER}" design "${SOURCE_DIR}/models/tsk2.design.toml"
+                   --out "${WORK_DIR}/tsk2/m.toml")

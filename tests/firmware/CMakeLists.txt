@@ -49,12 +49,13 @@ target_link_libraries(firmware_esp32_host_build PRIVATE bicopter::control projec
 add_test(NAME firmware.esp32_host_boot COMMAND firmware_esp32_host_build)
 set_tests_properties(firmware.esp32_host_boot PROPERTIES LABELS unit)
 
-# The firmware's TSK against the simulator's, on the shipped model file, and the shipped
+# The firmware's TSKs against the simulator's, on the shipped model files, and the shipped
 # profiles through both (needs the simulator library, so only where it is part of the build).
 if(TARGET bicopter::sim)
   # test_profile_parity: every shipped profile the firmware can fly, through its cycle and
   # through the simulator's controller on one sensor stream, bit for bit.
-  add_executable(firmware_sim_parity_tests test_sim_parity.cpp test_profile_parity.cpp)
+  add_executable(firmware_sim_parity_tests test_sim_parity.cpp test_profile_parity.cpp
+                                           test_tsk2_engine.cpp)
   target_link_libraries(firmware_sim_parity_tests PRIVATE bicopter::fw_core bicopter::sim
                                                           project_warnings GTest::gtest_main)
   target_compile_definitions(firmware_sim_parity_tests PRIVATE

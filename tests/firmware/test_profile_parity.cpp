@@ -6,7 +6,8 @@
 //
 // The cycle gets what the firmware would be given: the profile's PID parameters, the
 // state-feedback gains the simulator designs on the desktop, or the TSK engine the simulator
-// builds from the profile's model (the cycle takes its engine from outside), or the Mamdani
+// builds from the profile's model (the cycle takes its engine from outside, for the one- and the
+// two-input TSK alike), or the Mamdani
 // profile's scalings, from which the cycle builds its rule base itself.
 #include <gtest/gtest.h>
 
@@ -27,6 +28,7 @@
 #include "sim/scenario.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
+#include "sim/tsk2_controller.hpp"
 #include "sim/tsk_controller.hpp"
 
 #ifndef BICOPTER_SOURCE_DIR
@@ -96,6 +98,12 @@ void configure(Cycle& cycle, const sim::Scenario& s, const sim::Controller& c) {
       ASSERT_EQ(cycle.set_mamdani(spec.mamdani), tsk::Status::Ok);
       cycle.select(fw::ControllerKind::Mamdani);
       return;
+    case sim::ControllerKind::Tsk2: {
+      const auto& tsk2 = dynamic_cast<const sim::Tsk2Controller&>(c);
+      cycle.configure_tsk2(tsk2.engine(), tsk2.settings());
+      cycle.select(fw::ControllerKind::Tsk2);
+      return;
+    }
     case sim::ControllerKind::Tsk: {
       const auto& tsk = dynamic_cast<const sim::TskController&>(c);
       cycle.configure(tsk.engine(), tsk.settings());
@@ -118,7 +126,8 @@ std::vector<std::string> shipped_profiles() {
 TEST(ProfileParity, EveryShippedProfileIsFlown) {
   // The list is spelled out so that a profile cannot drop out of the parity test unnoticed.
   const std::vector<std::string> expected = {"initial_tsk.toml", "lqr.toml", "mamdani.toml",
-                                             "paper_tsk.toml",   "pid.toml", "state_feedback.toml"};
+                                             "paper_tsk.toml",   "pid.toml", "state_feedback.toml",
+                                             "tsk2.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 

@@ -24,6 +24,7 @@ set(SIM_UNIT_TESTS
   test_metric_fields.cpp
   test_parallel.cpp
   test_mamdani_controller.cpp
+  test_tsk2_controller.cpp
   test_lyapunov.cpp
   test_golden_results.cpp
   test_allocations.cpp)

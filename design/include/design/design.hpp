@@ -30,6 +30,8 @@ const char* to_string(FitMethod m) noexcept;
 
 struct RotorDesign {
   ControlCurve curve;
+  /// The two-input design's duty added at each ė (x: deg/s); empty in a one-input design.
+  ControlCurve rate_curve;
   double rate_pct_per_deg_s = 0.0;      ///< common damping term (0 in the paper's form)
   double integral_pct_per_deg_s = 0.0;  ///< common integral term (0 in the paper's form)
 };
@@ -40,6 +42,12 @@ struct Design {
   RotorDesign rotor[2];
   FitMethod fit = FitMethod::LeastSquares;
   double grid_step_deg = 0.01;
+  /// A two-input design (design/surface.hpp) has a partition of ė as well: its terms (in deg/s),
+  /// the range ė is clamped into and the least-squares grid's step along ė.
+  std::vector<sim::TskRule> rate_terms;
+  double rate_min_deg_s = -100.0, rate_max_deg_s = 100.0;
+  double grid_step_deg_s = 1.0;
+  bool two_input() const noexcept { return !rate_terms.empty(); }
   /// Where the designed model's keys were set ("model.rate_filter_s", "rule.0.points_deg"), so a
   /// controller's refusal of the model points at the design file's line.
   sim::KeyPlaces places;

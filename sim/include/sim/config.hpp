@@ -19,6 +19,7 @@
 #include "sim/rotor.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
+#include "sim/tsk2_controller.hpp"
 
 namespace sim {
 
@@ -33,11 +34,12 @@ struct LoopParams {
   double base_duty_pct[2] = {50.0, 50.0};  ///< duties used for that initial spin
 };
 
-enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback };
+enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback, Tsk2 };
 
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
   std::string model_path = "models/initial_tsk.toml";  ///< TSK model (relative to the scenario)
+  Tsk2Params tsk2;  ///< the two-input TSK's signals (its rules are the model's)
   PidParams pid;
   MamdaniParams mamdani;
   LqrParams lqr;

@@ -23,6 +23,9 @@
 
 namespace sim {
 
+/// A model term as the one model type's: open shoulders become trapezoids with an infinite end.
+bicopter::interop::Term fuzzy_term(const std::string& name, const tsk::Term<double>& t);
+
 /// The TOML model as the one model type (lossless; see the mapping above).
 bicopter::interop::Model to_fuzzy_model(const TskModel& m);
 
