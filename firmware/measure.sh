@@ -87,7 +87,10 @@ base_ticks=$(value base_ticks)
 core_max=$(value core_max_ticks)
 ident_ticks=$(value ident_ticks)
 stack=$(value stack_bytes)
-for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks stack; do
+tsk2_ticks=$(value tsk2_ticks)
+tsk2_stack=$(value tsk2_stack_bytes)
+for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks stack \
+  tsk2_ticks tsk2_stack; do
   [[ -n "${!v}" ]] || fail "no $v in the QEMU output"
 done
 [[ "$known_ticks" -gt 0 ]] || fail "SysTick did not count"
@@ -103,6 +106,10 @@ ident_instructions=$(( ( (ident_ticks - base_ticks) * known_instr + known_ticks 
                       / (known_ticks * cycles) ))
 echo "with the identification chirp: mean $ident_instructions instructions" \
   "($(( ident_instructions - cycle_instructions )) more)"
+tsk2_instructions=$(( ( (tsk2_ticks - base_ticks) * known_instr + known_ticks * cycles / 2 )
+                     / (known_ticks * cycles) ))
+echo "with the two-input TSK (ctrl 4): mean $tsk2_instructions instructions, stack $tsk2_stack bytes"
+(( tsk2_stack > stack )) && stack=$tsk2_stack  # RAM counts the deeper of the two laws
 
 # ---- 3. sizes --------------------------------------------------------------------------------
 section() { arm-none-eabi-size -A measure.elf | awk -v s="$1" '$1 == s { print $2 }'; }
@@ -120,6 +127,7 @@ echo "(core = libfwcore.a + the libm functions it calls; compiled -O2 for Cortex
 status=0
 (( cycle_instructions <= 2000 )) || { echo "over budget: $cycle_instructions > 2000 instructions" >&2; status=1; }
 (( ident_instructions <= 2000 )) || { echo "over budget: $ident_instructions > 2000 instructions with the chirp" >&2; status=1; }
+(( tsk2_instructions <= 2000 )) || { echo "over budget: $tsk2_instructions > 2000 instructions with the two-input TSK" >&2; status=1; }
 (( code_bytes <= 32768 )) || { echo "over budget: $code_bytes > 32768 code bytes" >&2; status=1; }
 (( ram_bytes <= 8192 )) || { echo "over budget: $ram_bytes > 8192 RAM bytes" >&2; status=1; }
 echo "cycle_instructions=$cycle_instructions code_bytes=$code_bytes ram_bytes=$ram_bytes"

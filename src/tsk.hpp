@@ -4,8 +4,10 @@
 // tsk::q16_16 (tsk/fixed.hpp, for targets without an FPU). Include this one header.
 //   tsk::Engine          general engine: N inputs, M outputs, R rules (tsk/engine.hpp)
 //   tsk::PartitionEngine fast path for one input and an ordered partition (tsk/partition.hpp)
-//   tsk::MamdaniEngine   Mamdani rules with fuzzy consequents and centroid output (tsk/mamdani.hpp)
-//   tsk::membership      the membership functions and their formulas (tsk/membership.hpp)
+//   tsk::GridEngine      fast path for two ordered partitions, compiled from an Engine
+//   (tsk/grid.hpp) tsk::MamdaniEngine   Mamdani rules with fuzzy consequents and centroid output
+//   (tsk/mamdani.hpp) tsk::membership      the membership functions and their formulas
+//   (tsk/membership.hpp)
 // Do not compile with -ffast-math or -ffinite-math-only: the library's NaN guards need IEEE
 // comparisons.
 #ifndef TSK_HPP
@@ -13,6 +15,7 @@
 
 #include "tsk/engine.hpp"
 #include "tsk/fixed.hpp"
+#include "tsk/grid.hpp"
 #include "tsk/mamdani.hpp"
 #include "tsk/membership.hpp"
 #include "tsk/options.hpp"

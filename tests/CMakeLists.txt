@@ -7,6 +7,7 @@ set(TSK_UNIT_TESTS
   tsk/test_engine.cpp
   tsk/test_mamdani.cpp
   tsk/test_partition.cpp
+  tsk/test_grid.cpp
   tsk/test_precision.cpp
   tsk/test_fixed.cpp
   tsk/test_fixed_wide.cpp)

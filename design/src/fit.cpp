@@ -102,10 +102,15 @@ Eigen::MatrixXd detail::regularised_solve(const Eigen::MatrixXd& a, const Eigen:
   Eigen::MatrixXd stacked(rows + cols, cols);
   stacked.topRows(rows) = a;
   stacked.bottomRows(cols) = std::sqrt(lambda) * Eigen::MatrixXd::Identity(cols, cols);
-  Eigen::MatrixXd rhs(rows + cols, b.cols());
-  rhs.topRows(rows) = b;
-  rhs.bottomRows(cols) = std::sqrt(lambda) * prior;
-  return Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(stacked).solve(rhs);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(stacked);
+  Eigen::MatrixXd x(cols, b.cols());
+  for (Eigen::Index j = 0; j < b.cols(); ++j) {  // one column at a time: a block solve rounds
+    Eigen::VectorXd rhs(rows + cols);            // differently in the last bits
+    rhs.head(rows) = b.col(j);
+    rhs.tail(cols) = std::sqrt(lambda) * prior.col(j);
+    x.col(j) = qr.solve(rhs);
+  }
+  return x;
 }
 
 const char* to_string(FitMethod m) noexcept {

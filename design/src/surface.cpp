@@ -2,8 +2,12 @@
 #include "design/surface.hpp"
 
 #include <Eigen/Dense>
+#include <charconv>
 #include <cmath>
+#include <sstream>
 #include <string>
+
+#include "control/tsk2_law.hpp"
 
 #include "bicopter/diagnostic.hpp"
 #include "fit_detail.hpp"
@@ -232,6 +236,65 @@ interop::Model to_fuzzy_model(const SurfaceModel& m) {
   f.outputs = {std::move(rotor[0]), std::move(rotor[1])};
   f.blocks.push_back(std::move(block));
   return f;
+}
+
+namespace {
+
+// The shortest float literal that reads back as float(x); ±infinity as tsk::infinity.
+std::string float_literal(double x) {
+  if (std::isinf(x)) return std::string(x > 0 ? "" : "-") + "tsk::infinity<float>()";
+  char buf[48];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s + "f";
+}
+
+std::string term_literal(const tsk::Term<double>& t) {
+  return std::string("{tsk::Shape::") + tsk::to_string(t.shape) + ", " + float_literal(t.a) + ", " +
+         float_literal(t.b) + ", " + float_literal(t.c) + ", " + float_literal(t.d) + ", " +
+         float_literal(t.height) + "}";
+}
+
+}  // namespace
+
+std::string firmware_header(const SurfaceModel& m, const std::string& symbol,
+                            const std::string& guard, const std::string& provenance,
+                            const std::string& file) {
+  const sim::TskModel& h = m.header;
+  if (h.rules.size() > control::kTsk2MaxErrorTerms ||
+      m.rate_terms.size() > control::kTsk2MaxRateTerms) {
+    throw bicopter::InputError(
+        {{{file, 1, 1},
+          "--firmware-header: the firmware holds at most " +
+              std::to_string(control::kTsk2MaxErrorTerms) + " terms on e and " +
+              std::to_string(control::kTsk2MaxRateTerms) + " on de"}});
+  }
+  std::ostringstream o;
+  o << "// " << provenance << "\n// The two-input TSK " << h.name
+    << " as firmware data (control::Tsk2Model). Do not edit.\n#ifndef " << guard << "\n#define "
+    << guard << "\n\n#include \"control/tsk2_law.hpp\"\n\nnamespace fw {\n\n"
+    << "inline constexpr control::Tsk2Model<float> " << symbol << " = {\n    " << h.rules.size()
+    << ",\n    " << m.rate_terms.size() << ",\n    {\n";
+  for (const sim::TskRule& t : h.rules) o << "        " << term_literal(t.term) << ",\n";
+  o << "    },\n    {\n";
+  for (const sim::TskRule& t : m.rate_terms) o << "        " << term_literal(t.term) << ",\n";
+  o << "    },\n    {" << float_literal(h.input_min_deg) << ", " << float_literal(h.input_max_deg)
+    << "},\n    {" << float_literal(m.rate_min_deg_s) << ", " << float_literal(m.rate_max_deg_s)
+    << "},\n    " << float_literal(h.integral_limit_deg_s) << ",\n    {\n";
+  for (const SurfaceRule& r : m.rules) {
+    o << "        {";
+    for (int j = 0; j < 2; ++j) {
+      const double* c = r.consequent[j];
+      o << (j == 0 ? "{" : ", {") << float_literal(c[0]) << ", " << float_literal(c[1]) << ", "
+        << float_literal(c[2]) << ", " << float_literal(c[3]) << "}";
+    }
+    o << "},\n";
+  }
+  o << "    },\n    {" << float_literal(h.fallback_duty_pct[0]) << ", "
+    << float_literal(h.fallback_duty_pct[1]) << "},\n};\n\n}  // namespace fw\n\n#endif  // "
+    << guard << "\n";
+  return o.str();
 }
 
 }  // namespace design

@@ -33,11 +33,11 @@ namespace fw {
 
 /// The laws the cycle can fly (the `ctrl` parameter and the telemetry's controller field).
 enum class ControllerKind : std::uint8_t {
-  Tsk = 0,
-  Pid = 1,
-  StateFeedback = 2,
-  Mamdani = 3,
-  Tsk2 = 4,
+  Tsk = 0,            // control/tsk_law.hpp on the one-input partition engine
+  Pid = 1,            // control/pid.hpp
+  StateFeedback = 2,  // control/state_feedback.hpp (LQR, pole placement)
+  Mamdani = 3,        // control/mamdani_law.hpp
+  Tsk2 = 4,           // control/tsk2_law.hpp, the two-input TSK
 };
 
 template <typename T>
@@ -94,17 +94,16 @@ class BasicControlCycle {
     tsk2_.configure(settings);
     tsk2_.engine() = engine;
   }
-  /// Builds the two-input TSK's engine in place with a generated builder
-  /// (`bicopter fis --header`'s build()); anything but Ok leaves that law invalid.
-  tsk::Status configure_tsk2(tsk::Status (*build)(control::Tsk2Engine<S>&),
+  /// Builds the two-input TSK's rule base from a model (core/models/tsk2_model.hpp) and
+  /// compiles it into the law's grid engine; anything but Ok leaves that law invalid. The rule
+  /// base is a temporary (on the stack, once, at start-up).
+  tsk::Status configure_tsk2(const control::Tsk2Model<S>& model,
                              const control::TskSettings<T>& settings) noexcept {
     tsk2_.configure(settings);
-    control::Tsk2Engine<S>& e = tsk2_.engine();
-    e = control::Tsk2Engine<S>{};
-    const tsk::Status s = build(e);
-    if (s != tsk::Status::Ok) return s;
-    e.set_firing_threshold(S(0));  // every rule of positive degree fires, as in the simulator
-    return e.validate();
+    control::Tsk2RuleBase<S> rules{};
+    const tsk::Status s = control::build_tsk2(model, rules);
+    const tsk::Status compiled = tsk2_.engine().compile(rules);  // invalid unless s is Ok
+    return s != tsk::Status::Ok ? s : compiled;
   }
   /// New signal settings for the two-input TSK (its memory restarts).
   void set_tsk2_settings(const control::TskSettings<T>& settings) noexcept {

@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "control/units.hpp"
-#include "models/tsk2_engine.hpp"
+#include "models/tsk2_model.hpp"
 
 namespace fw {
 namespace {
@@ -40,9 +40,9 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
   ok = ok && imu_ready_;
   cycle_.set_mounting(config.mounting);
   ok = cycle_.configure(model) == tsk::Status::Ok && ok;
-  // The two-input TSK's engine, generated from models/tsk2.fll; its signals come with the
+  // The two-input TSK, generated from models/tsk2.design.toml; its signals come with the
   // parameters (apply_params). Should it not build, only that law is invalid.
-  cycle_.configure_tsk2(&tsk2_model::build, {});
+  cycle_.configure_tsk2(kTsk2Model, {});
   tsk2_applied_ = false;
 
   last_command_us_ = ports_.clock.micros();  // link-loss timers count from boot

@@ -5,7 +5,8 @@
 // ControlCycle::run() the firmware calls every 20 ms. core_start_move() starts the paper's
 // −10° → 10° move so the reference is a running trajectory, not a constant. core_ident_step()
 // is core_step() with the identification manoeuvre's chirp added (core/ident_mode.hpp), as
-// the flight computer adds it while `ident` runs.
+// the flight computer adds it while `ident` runs. core_select_tsk2() switches the cycle to the
+// two-input TSK, whose engine core_init() built too.
 #ifndef FW_QEMU_CORE_API_HPP
 #define FW_QEMU_CORE_API_HPP
 
@@ -16,6 +17,8 @@ int core_init();
 void core_start_move();
 void core_step(const fw::ImuSample* sample, float* pulses_us);
 void core_ident_step(const fw::ImuSample* sample, float* pulses_us);
+/// From now on core_step() flies the two-input TSK (core/models/tsk2_model.hpp).
+void core_select_tsk2();
 }
 
 #endif  // FW_QEMU_CORE_API_HPP

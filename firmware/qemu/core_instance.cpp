@@ -2,6 +2,7 @@
 #include "core/control_cycle.hpp"
 #include "core/default_model.hpp"
 #include "core/ident_mode.hpp"
+#include "core/models/tsk2_model.hpp"
 #include "core_api.hpp"
 
 namespace {
@@ -25,8 +26,12 @@ void start_ident() {
 }  // namespace
 
 extern "C" int core_init() {
-  return g_cycle.configure(fw::kDefaultModel) == tsk::Status::Ok ? 0 : 1;
+  const bool tsk = g_cycle.configure(fw::kDefaultModel) == tsk::Status::Ok;
+  const bool tsk2 = g_cycle.configure_tsk2(fw::kTsk2Model, {}) == tsk::Status::Ok;
+  return tsk && tsk2 ? 0 : 1;
 }
+
+extern "C" void core_select_tsk2() { g_cycle.select(fw::ControllerKind::Tsk2); }
 
 extern "C" void core_start_move() {
   g_cycle.start_move(control::deg_to_rad(-10.0f), control::deg_to_rad(10.0f), 1.7f);

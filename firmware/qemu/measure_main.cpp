@@ -134,6 +134,9 @@ int main() {
   const Timing core = time_cycles(core_step);
   const Timing ident = time_cycles(core_ident_step);
   const std::uint32_t stack = stack_bytes_of_one_cycle();
+  core_select_tsk2();
+  const Timing tsk2 = time_cycles(core_step);
+  const std::uint32_t tsk2_stack = stack_bytes_of_one_cycle();
 
   std::printf("known_loop_instructions=%lu known_loop_ticks=%lu\n",
               static_cast<unsigned long>(2 * loop_iterations),
@@ -146,6 +149,9 @@ int main() {
   std::printf("ident_ticks=%lu ident_max_ticks=%lu\n",
               static_cast<unsigned long>(ident.total_ticks),
               static_cast<unsigned long>(ident.max_ticks));
+  std::printf("tsk2_ticks=%lu tsk2_max_ticks=%lu tsk2_stack_bytes=%lu\n",
+              static_cast<unsigned long>(tsk2.total_ticks),
+              static_cast<unsigned long>(tsk2.max_ticks), static_cast<unsigned long>(tsk2_stack));
   std::printf("stack_bytes=%lu dwt_cyccnt=%s\n", static_cast<unsigned long>(stack),
               dwt_counts() ? "counts" : "absent");
   return 0;

@@ -91,7 +91,16 @@ bool build_tsk2_engine(const interop::Model& m, Tsk2Engine& engine, Issues& issu
     }
   }
   if (issues.size() != before) return false;
-  return build_engine(m, engine, 2, issues);
+  control::Tsk2RuleBase<double> rules;
+  if (!build_engine(m, rules, 2, issues)) return false;
+  const tsk::Status s = engine.compile(rules);
+  if (s != tsk::Status::Ok) {
+    issues.push_back({"model", std::string("the terms of e and de must each be an ordered "
+                                           "partition (only neighbours overlap): ") +
+                                   tsk::to_string(s)});
+    return false;
+  }
+  return true;
 }
 
 std::unique_ptr<TskController> TskController::create(const interop::Model& m, Issues& issues) {

@@ -30,6 +30,36 @@
 
 namespace tsk {
 
+namespace detail {
+
+/// Each output from its rules' summed degrees and degree-weighted values: the weighted average
+/// (or sum), clamped if asked; the fallback, and the more severe status, where no rule fired or
+/// the value is not finite.
+template <typename T>
+constexpr Status defuzzify(const T* weights, const T* sums, const OutputOptions<T>* options,
+                           std::size_t count, T* outputs) noexcept {
+  Status status = Status::Ok;
+  auto worse = [&status](Status s) { status = s > status ? s : status; };
+  for (std::size_t o = 0; o < count; ++o) {
+    const OutputOptions<T>& out = options[o];
+    if (!(weights[o] > T(0))) {
+      outputs[o] = out.fallback;
+      worse(Status::NoRuleFired);
+      continue;
+    }
+    T y = out.defuzzifier == Defuzzifier::WeightedAverage ? sums[o] / weights[o] : sums[o];
+    if (!finite(y)) {
+      outputs[o] = out.fallback;
+      worse(Status::NonFiniteOutput);
+      continue;
+    }
+    outputs[o] = out.clamp ? clamp(y, out.min, out.max) : y;
+  }
+  return status;
+}
+
+}  // namespace detail
+
 template <typename T, std::size_t MaxInputs, std::size_t MaxOutputs>
 struct Rule {
   T weight = 1;
@@ -161,23 +191,7 @@ class Engine : public detail::RuleEngineCapacities<T, MaxInputs, MaxOutputs, Max
       }
     }
 
-    Status status = Status::Ok;
-    for (std::size_t o = 0; o < num_outputs_; ++o) {
-      const OutputOptions<T>& out = outputs_[o];
-      if (!(weights[o] > T(0))) {
-        outputs[o] = out.fallback;
-        status = worse(status, Status::NoRuleFired);
-        continue;
-      }
-      T y = out.defuzzifier == Defuzzifier::WeightedAverage ? sums[o] / weights[o] : sums[o];
-      if (!detail::finite(y)) {
-        outputs[o] = out.fallback;
-        status = worse(status, Status::NonFiniteOutput);
-        continue;
-      }
-      outputs[o] = out.clamp ? detail::clamp(y, out.min, out.max) : y;
-    }
-    return status;
+    return detail::defuzzify(weights, sums, outputs_, num_outputs_, outputs);
   }
 
   // ---- inspection (for exporters, code generators and tests) -------------------------------
@@ -210,9 +224,6 @@ class Engine : public detail::RuleEngineCapacities<T, MaxInputs, MaxOutputs, Max
     }
     return any ? Status::Ok : Status::EmptyRuleBase;
   }
-
-  // Keeps the more severe of two evaluation statuses (the enum orders them).
-  static constexpr Status worse(Status a, Status b) noexcept { return b > a ? b : a; }
 
   detail::Premises<T, MaxInputs, MaxTerms> premises_;
   OutputOptions<T> outputs_[MaxOutputs] = {};

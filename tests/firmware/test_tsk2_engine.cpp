@@ -1,14 +1,13 @@
-// The firmware's two-input TSK: the generated engine (core/models/tsk2_engine.hpp) is the
+// The firmware's two-input TSK: the generated model (core/models/tsk2_model.hpp) is the
 // shipped model (models/tsk2.fll) in float, bit for bit, the cycle flies it as ControllerKind
 // Tsk2, and the t2_* parameters' defaults are the shipped profile's settings.
 #include <gtest/gtest.h>
 
 #include <string>
-#include <type_traits>
 
 #include "bicopter/interop/evaluate.hpp"
 #include "core/control_cycle.hpp"
-#include "core/models/tsk2_engine.hpp"
+#include "core/models/tsk2_model.hpp"
 #include "core/params.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/scenario.hpp"
@@ -22,8 +21,6 @@ namespace {
 const std::string kRoot = BICOPTER_SOURCE_DIR;
 
 TEST(Tsk2Engine, GeneratedHeaderIsTheShippedModelInFloat) {
-  static_assert(std::is_same_v<tsk2_model::Engine, control::Tsk2Engine<float>>,
-                "the generated engine is the law's engine type");
   // The model file through the simulator's path (grid check, premise inputs clamped, every
   // rule of positive degree fires), built in float.
   const bicopter::interop::Model m = sim::load_fuzzy_model(kRoot + "/models/tsk2.fll");
@@ -34,13 +31,12 @@ TEST(Tsk2Engine, GeneratedHeaderIsTheShippedModelInFloat) {
   ASSERT_TRUE(spec);
   spec.value->firing_threshold = 0.0;
   spec.value->inputs[0].clamp = spec.value->inputs[1].clamp = true;
-  control::Tsk2Engine<float> from_file;
+  control::Tsk2RuleBase<float> from_file;  // the general engine, not the fast path
   ASSERT_EQ(bicopter::interop::build_engine(*spec.value, from_file), tsk::Status::Ok);
 
   fw::ControlCycle cycle;
-  ASSERT_EQ(cycle.configure_tsk2(&tsk2_model::build, {}), tsk::Status::Ok);
-  const control::Tsk2Engine<float>& shipped = cycle.tsk2_law().engine();
-  EXPECT_EQ(shipped.firing_threshold(), 0.0f);
+  ASSERT_EQ(cycle.configure_tsk2(fw::kTsk2Model, {}), tsk::Status::Ok);
+  const control::Tsk2Engine<float>& shipped = cycle.tsk2_law().engine();  // the grid fast path
   int compared = 0;
   for (float e = -35.0f; e <= 35.0f; e += 0.35f) {
     for (float de = -120.0f; de <= 120.0f; de += 3.7f) {
@@ -48,7 +44,7 @@ TEST(Tsk2Engine, GeneratedHeaderIsTheShippedModelInFloat) {
       float a[2], b[2];
       ASSERT_EQ(shipped.evaluate(in, a), tsk::Status::Ok);
       ASSERT_EQ(from_file.evaluate(in, b), tsk::Status::Ok);
-      ASSERT_EQ(a[0], b[0]) << "stale core/models/tsk2_engine.hpp? at e = " << e << ", de = " << de;
+      ASSERT_EQ(a[0], b[0]) << "stale core/models/tsk2_model.hpp? at e = " << e << ", de = " << de;
       ASSERT_EQ(a[1], b[1]) << "at e = " << e << ", de = " << de;
       // and the double engine the simulator flies, to float's rounding
       const double ind[3] = {e, de, 1.5};
@@ -66,7 +62,7 @@ TEST(Tsk2Engine, TheCycleFliesItAsControllerKindFour) {
   cycle.select(fw::ControllerKind::Tsk2);
   EXPECT_EQ(static_cast<int>(fw::ControllerKind::Tsk2), 4);
   EXPECT_FALSE(cycle.controller_valid());  // no engine yet
-  ASSERT_EQ(cycle.configure_tsk2(&tsk2_model::build, {}), tsk::Status::Ok);
+  ASSERT_EQ(cycle.configure_tsk2(fw::kTsk2Model, {}), tsk::Status::Ok);
   EXPECT_TRUE(cycle.controller_valid());
   // Level bar, reference 5°: e = 5°, so rotor 1 speeds up and rotor 2 slows down.
   cycle.hold(control::deg_to_rad(5.0f));

@@ -21,14 +21,14 @@ InputVariable: e
   enabled: true
   range: -5.000 5.000
   lock-range: true
-  term: N Ramp 1.000 -1.000
-  term: P Ramp -1.000 1.000
+  term: N Trapezoid -inf -inf -1.000 1.000
+  term: P Trapezoid -1.000 1.000 inf inf
 InputVariable: de
   enabled: true
   range: -10.000 10.000
   lock-range: true
-  term: N Ramp 10.000 -10.000
-  term: P Ramp -10.000 10.000
+  term: N Trapezoid -inf -inf -10.000 10.000
+  term: P Trapezoid -10.000 10.000 inf inf
 InputVariable: ie
   enabled: true
   range: -20.000 20.000
@@ -134,6 +134,12 @@ INSTANTIATE_TEST_SUITE_P(
                               {},
                               "rule",
                               "rule 3: a two-input TSK rule reads"},
+                      Refusal{"a curved term",
+                              "term: N Trapezoid -inf -inf -10.000 10.000",
+                              "term: N Gaussian -10.000 5.000",
+                              {},
+                              "model",
+                              "the terms of e and de must each be an ordered partition"},
                       Refusal{"a filter beyond 1 s",
                               "",
                               "",

@@ -35,16 +35,24 @@ struct TskSettings {
   T fallback_pct[kRotors] = {T(50), T(50)};
 };
 
-/// Full consequents: the engine sees (e, ė, ∫e) and gives each rotor's duty.
-template <typename T, typename S, std::size_t I, std::size_t O, std::size_t N, std::size_t R>
-tsk::Status evaluate_consequents(const tsk::Engine<S, I, O, N, R>& engine, const ErrorSignals<T>& s,
-                                 T e, T (&u)[kRotors]) noexcept {
-  static_assert(I >= 3 && O >= kRotors, "the engine needs inputs e, ė, ∫e and two outputs");
+/// Full consequents: an engine of inputs (e, ė, ∫e) gives each rotor's duty (tsk::Engine, and
+/// the two-input TSK's tsk::GridEngine).
+template <typename S, typename T, typename E>
+tsk::Status evaluate_full(const E& engine, const ErrorSignals<T>& s, T e,
+                          T (&u)[kRotors]) noexcept {
+  static_assert(E::max_inputs >= 3 && E::max_outputs >= kRotors,
+                "the engine needs inputs e, ė, ∫e and two outputs");
   const S inputs[3] = {static_cast<S>(e), static_cast<S>(s.rate), static_cast<S>(s.integral)};
-  S out[O] = {};
+  S out[E::max_outputs] = {};
   const tsk::Status status = engine.evaluate(inputs, out);
   for (int j = 0; j < kRotors; ++j) u[j] = static_cast<T>(out[j]);
   return status;
+}
+
+template <typename T, typename S, std::size_t I, std::size_t O, std::size_t N, std::size_t R>
+tsk::Status evaluate_consequents(const tsk::Engine<S, I, O, N, R>& engine, const ErrorSignals<T>& s,
+                                 T e, T (&u)[kRotors]) noexcept {
+  return evaluate_full<S>(engine, s, e, u);
 }
 
 /// Split consequents: the one-input engine gives offset + a_e·e, the weighted a_d and a_i.

@@ -65,6 +65,14 @@ SurfaceResult run_surface_design(const Design& d);
 /// Linear term per rule, coefficients [a_e, a_d, a_i, offset]; conjunction AlgebraicProduct.
 bicopter::interop::Model to_fuzzy_model(const SurfaceModel& m);
 
+/// The model as firmware data: a header defining `inline constexpr control::Tsk2Model<float>
+/// <symbol>` with float literals (core/models/tsk2_model.hpp), its first comment lines
+/// `provenance`. Throws bicopter::InputError (naming `file`) when the model does not fit the
+/// firmware's capacities.
+std::string firmware_header(const SurfaceModel& m, const std::string& symbol,
+                            const std::string& guard, const std::string& provenance,
+                            const std::string& file);
+
 }  // namespace design
 
 #endif  // DESIGN_SURFACE_HPP

@@ -29,7 +29,8 @@ struct Tsk2Params {
   double integral_band_deg = 1e9;
 };
 
-/// The engine for `model`; false and issues when it is not a grid on e and de or does not fit.
+/// The engine for `model` (built as a general engine, compiled into the grid fast path); false
+/// and issues when it is not a grid over two ordered partitions of e and de or does not fit.
 bool build_tsk2_engine(const bicopter::interop::Model& model, Tsk2Engine& engine, Issues& issues);
 
 void validate(const Tsk2Params& p, Issues& issues, const std::string& prefix = "controller.tsk2");
