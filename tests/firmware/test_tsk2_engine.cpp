@@ -47,10 +47,10 @@ TEST(Tsk2Engine, GeneratedHeaderIsTheShippedModelInFloat) {
       ASSERT_EQ(a[0], b[0]) << "stale core/models/tsk2_model.hpp? at e = " << e << ", de = " << de;
       ASSERT_EQ(a[1], b[1]) << "at e = " << e << ", de = " << de;
       // and the double engine the simulator flies, to float's rounding
-      const double ind[3] = {e, de, 1.5};
+      const double ind[3] = {static_cast<double>(e), static_cast<double>(de), 1.5};
       double c[2];
       ASSERT_EQ(desktop.evaluate(ind, c), tsk::Status::Ok);
-      EXPECT_NEAR(a[0], c[0], 1e-3) << "at e = " << e << ", de = " << de;
+      EXPECT_NEAR(static_cast<double>(a[0]), c[0], 1e-3) << "at e = " << e << ", de = " << de;
       ++compared;
     }
   }
