@@ -89,7 +89,10 @@ core_max=$(value core_max_ticks)
 ident_ticks=$(value ident_ticks)
 adaptive_ticks=$(value adaptive_ticks)
 stack=$(value stack_bytes)
-for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks adaptive_ticks stack; do
+tsk2_ticks=$(value tsk2_ticks)
+tsk2_stack=$(value tsk2_stack_bytes)
+for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks adaptive_ticks stack \
+  tsk2_ticks tsk2_stack; do
   [[ -n "${!v}" ]] || fail "no $v in the QEMU output"
 done
 [[ "$known_ticks" -gt 0 ]] || fail "SysTick did not count"
@@ -109,6 +112,10 @@ adaptive_instructions=$(( ( (adaptive_ticks - base_ticks) * known_instr + known_
                          / (known_ticks * cycles) ))
 echo "with the adaptive TSK (ctrl 5): mean $adaptive_instructions instructions" \
   "($(( adaptive_instructions - cycle_instructions )) more)"
+tsk2_instructions=$(( ( (tsk2_ticks - base_ticks) * known_instr + known_ticks * cycles / 2 )
+                     / (known_ticks * cycles) ))
+echo "with the two-input TSK (ctrl 4): mean $tsk2_instructions instructions, stack $tsk2_stack bytes"
+(( tsk2_stack > stack )) && stack=$tsk2_stack  # RAM counts the deeper of the two laws
 
 # ---- 3. sizes --------------------------------------------------------------------------------
 section() { arm-none-eabi-size -A measure.elf | awk -v s="$1" '$1 == s { print $2 }'; }
@@ -127,6 +134,7 @@ status=0
 (( cycle_instructions <= 2000 )) || { echo "over budget: $cycle_instructions > 2000 instructions" >&2; status=1; }
 (( ident_instructions <= 2000 )) || { echo "over budget: $ident_instructions > 2000 instructions with the chirp" >&2; status=1; }
 (( adaptive_instructions <= 2000 )) || { echo "over budget: $adaptive_instructions > 2000 instructions with the adaptive TSK" >&2; status=1; }
+(( tsk2_instructions <= 2000 )) || { echo "over budget: $tsk2_instructions > 2000 instructions with the two-input TSK" >&2; status=1; }
 (( code_bytes <= 32768 )) || { echo "over budget: $code_bytes > 32768 code bytes" >&2; status=1; }
 (( ram_bytes <= 8192 )) || { echo "over budget: $ram_bytes > 8192 RAM bytes" >&2; status=1; }
 echo "cycle_instructions=$cycle_instructions code_bytes=$code_bytes ram_bytes=$ram_bytes"

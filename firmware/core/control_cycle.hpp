@@ -7,11 +7,11 @@
 // supervisor's decision, not this class's.
 //
 // Every piece is the control library's (control/): the complementary filter, the parabolic
-// move, the TSK (fixed and adaptive), PID, state-feedback and Mamdani laws and the pulse map, the
-// same code the simulator's controllers run. S is the TSK engine's scalar (float, or tsk::q16_16
-// without an FPU), T the loop's (float on the target; double when a test flies the cycle against
-// the simulator), and Engine the TSK engine (the firmware's 15-term partition engine unless a test
-// gives another).
+// move, the TSK (one and two inputs, fixed and adaptive), PID, state-feedback and Mamdani laws
+// and the pulse map, the same code the simulator's controllers run. S is the TSK engine's scalar
+// (float, or tsk::q16_16 without an FPU), T the loop's (float on the target; double when a test
+// flies the cycle against the simulator), and Engine the TSK engine (the firmware's 15-term
+// partition engine unless a test gives another).
 #ifndef FW_CORE_CONTROL_CYCLE_HPP
 #define FW_CORE_CONTROL_CYCLE_HPP
 
@@ -25,6 +25,7 @@
 #include "control/rotor_command.hpp"
 #include "control/state_feedback.hpp"
 #include "control/trajectory.hpp"
+#include "control/tsk2_law.hpp"
 #include "control/tsk_law.hpp"
 #include "core/tsk_model.hpp"
 #include "drivers/imu_sample.hpp"
@@ -32,13 +33,13 @@
 namespace fw {
 
 /// The laws the cycle can fly (the `ctrl` parameter and the telemetry's controller field).
-/// AdaptiveTsk is the TSK law with its consequents adapted on line (control/adaptive_tsk_law.hpp).
 enum class ControllerKind : std::uint8_t {
-  Tsk = 0,
-  Pid = 1,
-  StateFeedback = 2,
-  Mamdani = 3,
-  AdaptiveTsk = 5
+  Tsk = 0,            // control/tsk_law.hpp on the one-input partition engine
+  Pid = 1,            // control/pid.hpp
+  StateFeedback = 2,  // control/state_feedback.hpp (LQR, pole placement)
+  Mamdani = 3,        // control/mamdani_law.hpp
+  Tsk2 = 4,           // control/tsk2_law.hpp, the two-input TSK
+  AdaptiveTsk = 5     // control/adaptive_tsk_law.hpp: the TSK, its consequents adapted on line
 };
 
 template <typename T>
@@ -95,6 +96,29 @@ class BasicControlCycle {
     adaptation_.set_settings(a);
   }
   const Adaptation& adaptation() const noexcept { return adaptation_; }
+  /// The two-input TSK's engine (built on the desktop or from a generated header); the law
+  /// stays invalid until one is given.
+  void configure_tsk2(const control::Tsk2Engine<S>& engine,
+                      const control::TskSettings<T>& settings) noexcept {
+    tsk2_.configure(settings);
+    tsk2_.engine() = engine;
+  }
+  /// Builds the two-input TSK's rule base from a model (core/models/tsk2_model.hpp) and
+  /// compiles it into the law's grid engine; anything but Ok leaves that law invalid. The rule
+  /// base is a temporary (on the stack, once, at start-up).
+  tsk::Status configure_tsk2(const control::Tsk2Model<S>& model,
+                             const control::TskSettings<T>& settings) noexcept {
+    tsk2_.configure(settings);
+    control::Tsk2RuleBase<S> rules{};
+    const tsk::Status s = control::build_tsk2(model, rules);
+    const tsk::Status compiled = tsk2_.engine().compile(rules);  // invalid unless s is Ok
+    return s != tsk::Status::Ok ? s : compiled;
+  }
+  /// New signal settings for the two-input TSK (its memory restarts).
+  void set_tsk2_settings(const control::TskSettings<T>& settings) noexcept {
+    tsk2_.configure(settings);
+  }
+  const control::Tsk2Law<T, S>& tsk2_law() const noexcept { return tsk2_; }
 
   void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
   void set_level_offset_rad(T offset) noexcept { level_offset_rad_ = offset; }
@@ -125,6 +149,7 @@ class BasicControlCycle {
       case ControllerKind::StateFeedback: return state_feedback_.valid();
       case ControllerKind::Mamdani: return mamdani_.valid();
       case ControllerKind::AdaptiveTsk: return tsk_.valid() && adaptation_.valid();
+      case ControllerKind::Tsk2: return tsk2_.valid();
       case ControllerKind::Tsk: return tsk_.valid();
     }
     return false;  // a kind this cycle does not fly (the `ctrl` range has a gap)
@@ -137,6 +162,7 @@ class BasicControlCycle {
     adaptation_.reset();
     state_feedback_.reset();
     mamdani_.reset();
+    tsk2_.reset();
   }
   /// Forgets the estimate; the next sample restarts it from the accelerometer.
   void reset_estimator() noexcept { filter_.reset(); }
@@ -183,6 +209,7 @@ class BasicControlCycle {
       case ControllerKind::StateFeedback: return state_feedback_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::Mamdani: return mamdani_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::AdaptiveTsk: return adaptation_.update(tsk_, ref_rad, theta_rad, dt_s);
+      case ControllerKind::Tsk2: return tsk2_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::Tsk: break;
     }
     return tsk_.update(ref_rad, theta_rad, dt_s);
@@ -197,6 +224,7 @@ class BasicControlCycle {
   control::StateFeedbackParams<T> state_feedback_params_{};
   control::StateFeedback<T> state_feedback_{};
   control::MamdaniLaw<T> mamdani_{};  // invalid until set_mamdani()
+  control::Tsk2Law<T, S> tsk2_{};     // invalid until configure_tsk2()
   ImuMounting mounting_{};
   ControllerKind kind_ = ControllerKind::Tsk;
   T level_offset_rad_ = T(0);

@@ -42,6 +42,11 @@ constexpr ParamInfo kParams[] = {
     {"ad_leakage", &Params::ad_leakage, 0.0f, 1e3f, false},
     {"ad_lo_pct", &Params::ad_lo_pct, -100.0f, 0.0f, false},
     {"ad_hi_pct", &Params::ad_hi_pct, 0.0f, 100.0f, false},
+    // The two-input TSK's signals (sim/src/tsk2_controller.cpp's ranges); its rules are the
+    // generated engine's.
+    {"t2_filter_s", &Params::t2_filter_s, 0.0f, 1.0f, true},
+    {"t2_integral_limit", &Params::t2_integral_limit, 0.0f, 1e4f, true},
+    {"t2_integral_band", &Params::t2_integral_band, 0.0f, 1e9f, true},
     {"pulse_base1_us", &Params::pulse_base1_us, 1000.0f, 1500.0f, true},
     {"pulse_base2_us", &Params::pulse_base2_us, 1000.0f, 1500.0f, true},
     {"authority_us", &Params::authority_us, 1.0f, 500.0f, true},
@@ -143,6 +148,17 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept {
 control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept {
   // In control::AdaptiveSettings' member order.
   return {p.ad_gain, p.ad_lambda, p.ad_dead_zone, p.ad_leakage, p.ad_lo_pct, p.ad_hi_pct};
+}
+
+control::TskSettings<float> tsk2_settings(const Params& p,
+                                          const control::Tsk2Engine<float>& engine) noexcept {
+  control::TskSettings<float> s;
+  s.rate_filter_s = p.t2_filter_s;
+  s.integral_limit_deg_s = p.t2_integral_limit;
+  s.integral_band_deg = p.t2_integral_band;
+  for (std::size_t j = 0; j < control::kRotors && j < engine.num_outputs(); ++j)
+    s.fallback_pct[j] = engine.output(static_cast<tsk::Index>(j)).fallback;
+  return s;
 }
 
 }  // namespace fw

@@ -6,7 +6,8 @@
 // −10° → 10° move so the reference is a running trajectory, not a constant. core_ident_step()
 // is core_step() with the identification manoeuvre's chirp added (core/ident_mode.hpp), as
 // the flight computer adds it while `ident` runs. core_select() picks the law the cycle flies
-// (fw::ControllerKind: 0 the TSK, 5 the adaptive TSK over the same model).
+// (fw::ControllerKind: 0 the TSK, 4 the two-input TSK, whose engine core_init() built too, 5 the
+// adaptive TSK over the TSK's model).
 #ifndef FW_QEMU_CORE_API_HPP
 #define FW_QEMU_CORE_API_HPP
 

@@ -145,7 +145,8 @@ Fields config_fields(SimConfig& c) {
                                             {"mamdani", ControllerKind::Mamdani},
                                             {"lqr", ControllerKind::Lqr},
                                             {"state_feedback", ControllerKind::StateFeedback},
-                                            {"adaptive_tsk", ControllerKind::AdaptiveTsk}}));
+                                            {"adaptive_tsk", ControllerKind::AdaptiveTsk},
+                                            {"tsk2", ControllerKind::Tsk2}}));
   f.push_back(string_field("controller.model", k.model_path));
   const std::pair<const char*, double TskTuning::*> tsk_keys[] = {
       {"inner_band_deg", &TskTuning::inner_band_deg},
@@ -176,6 +177,9 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("controller.pid.base_duty2_pct", k.pid.base_duty_pct[1]));
   for (const AdaptiveKey& a : kAdaptiveKeys)
     f.push_back(real_field(std::string("controller.adaptive.") + a.name, k.adaptive.*a.member));
+  f.push_back(real_field("controller.tsk2.rate_filter_s", k.tsk2.rate_filter_s));
+  f.push_back(real_field("controller.tsk2.integral_limit_deg_s", k.tsk2.integral_limit_deg_s));
+  f.push_back(real_field("controller.tsk2.integral_band_deg", k.tsk2.integral_band_deg));
   MamdaniParams& m = k.mamdani;
   f.push_back(real_field("controller.mamdani.error_range_deg", m.error_range_deg));
   f.push_back(real_field("controller.mamdani.rate_range_deg_s", m.rate_range_deg_s));

@@ -251,7 +251,7 @@ class Loader {
 };
 
 bool uses_model(ControllerKind k) {
-  return k == ControllerKind::Tsk || k == ControllerKind::AdaptiveTsk;
+  return k == ControllerKind::Tsk || k == ControllerKind::AdaptiveTsk || k == ControllerKind::Tsk2;
 }
 
 std::string resolve_model_path(const std::string& model, const std::string& scenario_file) {
@@ -380,6 +380,8 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c = StateFeedbackController::create(spec.state_feedback, plant, cfg.mapping, ts, issues);
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
+  } else if (spec.kind == ControllerKind::Tsk2) {
+    c = Tsk2Controller::create(s.model, spec.tsk2, issues);
   } else {
     // Both TSK kinds fly the model with its controller.tsk tuning applied.
     Issues tuning;
@@ -394,7 +396,10 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
             : TskController::create(model, issues);
   }
   if (c == nullptr) {
-    const bool tsk = uses_model(spec.kind);
+    // A model's issues point into the model file; a tsk2 setting's into the scenario/profile.
+    const bool tsk = spec.kind == ControllerKind::Tsk || spec.kind == ControllerKind::AdaptiveTsk ||
+                     (spec.kind == ControllerKind::Tsk2 && !issues.empty() &&
+                      issues.front().key.rfind("controller.", 0) != 0);
     bicopter::DiagnosticList d;
     report_issues(d, issues, tsk ? s.model_places : s.places, tsk ? s.model_file : s.file);
     d.throw_if_any();

@@ -29,6 +29,7 @@
 #include "sim/scenario.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
+#include "sim/tsk2_controller.hpp"
 #include "sim/tsk_controller.hpp"
 
 #ifndef BICOPTER_SOURCE_DIR
@@ -98,6 +99,12 @@ void configure(Cycle& cycle, const sim::Scenario& s, const sim::Controller& c) {
       ASSERT_EQ(cycle.set_mamdani(spec.mamdani), tsk::Status::Ok);
       cycle.select(fw::ControllerKind::Mamdani);
       return;
+    case sim::ControllerKind::Tsk2: {
+      const auto& tsk2 = dynamic_cast<const sim::Tsk2Controller&>(c);
+      cycle.configure_tsk2(tsk2.engine(), tsk2.settings());
+      cycle.select(fw::ControllerKind::Tsk2);
+      return;
+    }
     case sim::ControllerKind::Tsk: {
       const auto& tsk = dynamic_cast<const sim::TskController&>(c);
       cycle.configure(tsk.engine(), tsk.settings());
@@ -127,9 +134,9 @@ std::vector<std::string> shipped_profiles() {
 TEST(ProfileParity, EveryShippedProfileIsFlown) {
   // The list is spelled out so that a profile cannot drop out of the parity test unnoticed.
   const std::vector<std::string> expected = {
-      "adaptive_tsk.toml", "improved_tsk.toml",   "initial_tsk.toml",
-      "lqr.toml",          "mamdani.toml",        "paper_tsk.toml",
-      "pid.toml",          "state_feedback.toml", "tsk_tuned.toml"};
+      "adaptive_tsk.toml", "improved_tsk.toml", "initial_tsk.toml", "lqr.toml",
+      "mamdani.toml",      "paper_tsk.toml",    "pid.toml",         "state_feedback.toml",
+      "tsk2.toml",         "tsk_tuned.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 

@@ -20,6 +20,7 @@
 #include "sim/rotor.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
+#include "sim/tsk2_controller.hpp"
 #include "sim/tsk_tuning.hpp"
 
 namespace sim {
@@ -35,13 +36,14 @@ struct LoopParams {
   double base_duty_pct[2] = {50.0, 50.0};  ///< duties used for that initial spin
 };
 
-enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback, AdaptiveTsk };
+enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback, AdaptiveTsk, Tsk2 };
 
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
   std::string model_path = "models/initial_tsk.toml";  ///< TSK model (relative to the scenario)
-  TskTuning tsk;  ///< changes to the TSK model's design (tsk_tuning.hpp)
+  TskTuning tsk;            ///< changes to the TSK model's design (tsk_tuning.hpp)
   AdaptiveParams adaptive;  ///< the adaptive TSK's adaptation (over the model's law)
+  Tsk2Params tsk2;          ///< the two-input TSK's signals (its rules are the model's)
   PidParams pid;
   MamdaniParams mamdani;
   LqrParams lqr;
