@@ -183,12 +183,12 @@ void add_checks_section(Document& doc, const std::vector<ReproductionCheck>& che
 
 // Where the batches' parameters come from, said above their table.
 constexpr const char* kMonteCarloIntro =
-    "Each trial draws the bar's, the rotors', the ESC's and the sensor's parameters from the "
-    "fixed ranges of docs/plant.md §10, whatever the bench: the bench sets only what the "
-    "draws leave alone (the command mapping, the stops, the sensor's noise densities, the "
-    "calibration procedure), so two benches that differ only in drawn parameters give the "
-    "same batches. The drawn physical offsets of the sensor are calibrated away before each "
-    "trial, as the firmware does. Mean ± std over the trials.";
+    "Each trial draws the bar's, the rotors', the ESC's and the sensor's parameters around "
+    "the bench: its own value times a factor (offsets and pulses: plus an offset) spanning "
+    "docs/plant.md §10's range relative to the reference bench; the sensor's datasheet "
+    "offsets and the firmware's settings (ESC frame rate, DLPF, filter α) are drawn from the "
+    "same ranges on every bench. The drawn physical offsets of the sensor are calibrated away "
+    "before each trial, as the firmware does. Mean ± std over the trials.";
 
 void add_monte_carlo_section(Document& doc, const std::vector<BenchRun>& runs,
                              const PaperResults& paper) {

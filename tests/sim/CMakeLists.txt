@@ -17,6 +17,7 @@ set(SIM_UNIT_TESTS
   test_controller_profiles.cpp
   test_fuzzy_model_errors.cpp
   test_determinism.cpp
+  test_randomise_bench.cpp
   test_loop_timing.cpp
   test_bench_stepper.cpp
   test_plant_step_accuracy.cpp

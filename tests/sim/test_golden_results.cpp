@@ -199,7 +199,7 @@ const std::vector<Case>& cases() {
        {"montecarlo.trials=6"},
        false,
        6,
-       {0x1.da63722b10532p-2, 0x1.35902ac7ed33fp-1, 0x29F78C4B35639983ull, 0x5AF7B5AA84A52333ull}},
+       {0x1.da63722b1055cp-2, 0x1.35902ac7ed33fp-1, 0x9587FD90F797DDA4ull, 0x47AC9D071E7499E8ull}},
   };
   return k;
 }

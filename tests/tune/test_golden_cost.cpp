@@ -41,20 +41,21 @@ TEST_P(GoldenCost, IsBitIdenticalToTheRecordedValue) {
   const tune::Evaluator evaluator(spec, 2);
   const tune::Evaluation e =
       p.x.empty() ? evaluator.evaluate_profile(spec.start_profile) : evaluator.evaluate(p.x);
-  EXPECT_EQ(e.cost, p.cost) << "got {" << hex(e.cost) << ", " << hex(e.objective) << ", "
-                            << hex(e.penalty) << "}";
-  EXPECT_EQ(e.objective, p.objective);
-  EXPECT_EQ(e.penalty, p.penalty);
+  const std::string got =
+      "got {" + hex(e.cost) + ", " + hex(e.objective) + ", " + hex(e.penalty) + "}";
+  EXPECT_EQ(e.cost, p.cost) << got;
+  EXPECT_EQ(e.objective, p.objective) << got;
+  EXPECT_EQ(e.penalty, p.penalty) << got;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     PidSpec, GoldenCost,
     testing::Values(
-        Point{"start", {}, 0x1.ed4f22a2eea81p+10, 0x1.4dfc0d46ca3dep+5, 0x1.e2df4238b8562p+10},
+        Point{"start", {}, 0x1.ed4f22a2eea81p+10, 0x1.4dfc0d46ca3e4p+5, 0x1.e2df4238b8562p+10},
         Point{"stiff",
               {20.0, 8.0, 2.5, 0.01},
-              0x1.857591158217ep+11,
-              0x1.1780f9ebd8122p+8,
+              0x1.857591158217fp+11,
+              0x1.1780f9ebd8125p+8,
               0x1.628571d80715ap+11}),
     [](const testing::TestParamInfo<Point>& i) { return i.param.name; });
 
