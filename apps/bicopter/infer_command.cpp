@@ -112,8 +112,8 @@ Command register_infer(CLI::App& parent) {
   cmd->add_option("--targets", o->run.targets,
                   "the paper's figures with their sources (default: data/paper_results.toml)");
   cmd->add_option("--design", o->run.design,
-                  "the control-curve design of the paper's controller; its rate and integral "
-                  "terms are dropped (default: models/paper_tsk.design.toml)");
+                  "the control-curve design of the paper's e-only controller, without rate or "
+                  "integral terms (default: models/paper_e_only.design.toml)");
   cmd->add_option("--scenarios", o->run.scenarios,
                   "directory of the paper's experiments (track_10.toml, ...; default: scenarios)");
   cmd->add_option("--out", o->out, "bench file to write (TOML, for --bench)")->required();

@@ -121,7 +121,7 @@ class DesignReader {
     for (auto&& [k, v] : t) {
       const std::string key(k.str());
       if (key != "curve") {
-        set(f, key, v, "[" + name + "]");
+        r_.set(f, key, v, "[" + name + "]", name + ".");  // places: "rotor1.rate_pct_per_deg_s"
         continue;
       }
       has_curve = true;

@@ -1,6 +1,11 @@
 #include "infer/paper_controller.hpp"
 
 #include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "bicopter/diagnostic.hpp"
+#include "sim/fields.hpp"
 
 #include "sim/rotor.hpp"
 
@@ -11,9 +16,20 @@ double design_thrust_ratio() {
 }
 
 design::Design paper_form(design::Design d) {
-  for (design::RotorDesign& r : d.rotor) {
-    r.rate_pct_per_deg_s = 0.0;
-    r.integral_pct_per_deg_s = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const std::string rotor = "rotor" + std::to_string(j + 1);
+    for (const auto& [key, value] :
+         {std::pair{"rate_pct_per_deg_s", d.rotor[j].rate_pct_per_deg_s},
+          {"integral_pct_per_deg_s", d.rotor[j].integral_pct_per_deg_s}}) {
+      if (value == 0.0) continue;
+      const std::string name = rotor + "." + key;
+      const auto at = d.places.find(name);
+      throw bicopter::InputError(
+          {{at != d.places.end() ? at->second : bicopter::SourcePlace{d.file, 1, 1},
+            name + " is " + sim::exact_number(value) +
+                ": infer designs the paper's e-only controller, which has no rate or integral "
+                "term; give a design without them (models/paper_e_only.design.toml)"}});
+    }
   }
   return d;
 }

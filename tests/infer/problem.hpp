@@ -11,7 +11,7 @@ inline infer::Options repository_options() {
   const std::string root = BICOPTER_SOURCE_DIR;
   infer::Options o;
   o.targets = root + "/data/paper_results.toml";
-  o.design = root + "/models/paper_tsk.design.toml";
+  o.design = root + "/models/paper_e_only.design.toml";
   o.scenarios = root + "/scenarios";
   o.threads = 2;
   return o;

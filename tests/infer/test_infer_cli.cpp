@@ -58,6 +58,12 @@ std::vector<Case> cases() {
       {"targets_without_a_test", without_track_15, "--targets INPUT",
        "INPUT:1:1: error: the paper-results file gives no figure for track_15"},
       {"bad_design", "[design]\nname = 'x'\nwhat = 1\n", "--design INPUT", "INPUT:3:"},
+      // A design with rate terms is another controller: refused at its first such key.
+      {"design_with_rate_terms", "",
+       "--design " + (kRoot / "models/paper_tsk.design.toml").string(),
+       (kRoot / "models/paper_tsk.design.toml").string() +
+           ":123:22: error: rotor1.rate_pct_per_deg_s is 2.25: infer designs the paper's e-only "
+           "controller"},
       {"no_scenarios", "", "--scenarios DIR",
        "DIR/track_10.toml:1:1: error: cannot open the scenario of the paper's experiment "
        "track_10"},
@@ -80,7 +86,7 @@ TEST_P(InferErrors, AreReportedAtTheirPlaceAndWriteNothing) {
   if (c.args.find("--targets") == std::string::npos)
     args += " --targets " + (kRoot / "data/paper_results.toml").string();
   if (c.args.find("--design") == std::string::npos)
-    args += " --design " + (kRoot / "models/paper_tsk.design.toml").string();
+    args += " --design " + (kRoot / "models/paper_e_only.design.toml").string();
   if (c.args.find("--scenarios") == std::string::npos)
     args += " --scenarios " + (kRoot / "scenarios").string();
   if (c.args.find("--out") == std::string::npos) args += " --out " + out.string();
@@ -106,7 +112,7 @@ TEST(InferCli, ATinyBudgetWritesABenchThatLoadsAndAReportWithEveryFigure) {
   const fs::path out = dir / "rig.toml";
   const Result r =
       run("infer --budget 3 --threads 2 --targets " + (kRoot / "data/paper_results.toml").string() +
-          " --design " + (kRoot / "models/paper_tsk.design.toml").string() + " --scenarios " +
+          " --design " + (kRoot / "models/paper_e_only.design.toml").string() + " --scenarios " +
           (kRoot / "scenarios").string() + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("calibration figures within 10 %"), std::string::npos) << r.output;

@@ -2,10 +2,16 @@
 // rotor 2's curve compensating the candidate's mismatch (on the reference bench: the file's).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "bicopter/diagnostic.hpp"
+
 #include "infer/paper_controller.hpp"
 #include "problem.hpp"
 
 namespace {
+
+namespace fs = std::filesystem;
 
 TEST(InferPaperController, IsTheDesignFileOnTheReferenceBenchWithoutRateOrIntegral) {
   const design::Design file = design::load_design(repository_options().design);
@@ -15,7 +21,6 @@ TEST(InferPaperController, IsTheDesignFileOnTheReferenceBenchWithoutRateOrIntegr
     EXPECT_EQ(r.rate_pct_per_deg_s, 0.0);
     EXPECT_EQ(r.integral_pct_per_deg_s, 0.0);
   }
-  ASSERT_NE(file.rotor[0].rate_pct_per_deg_s, 0.0);  // the file's own design has them
   const design::Design d = infer::design_for(paper, infer::design_thrust_ratio());
   for (int j = 0; j < 2; ++j) {
     const auto& got = d.rotor[j].curve.points();
@@ -24,6 +29,26 @@ TEST(InferPaperController, IsTheDesignFileOnTheReferenceBenchWithoutRateOrIntegr
     for (std::size_t i = 0; i < got.size(); ++i)
       EXPECT_NEAR(got[i].duty_pct, want[i].duty_pct, 1e-9);
   }
+}
+
+TEST(InferPaperController, HasTheCurvesOfTheDesignWithRateAndIntegralTerms) {
+  // The e-only design is the TSK design's curves without its rate and integral terms, so the
+  // inferred bench does not depend on which of the two files drew them.
+  const design::Design e_only = design::load_design(repository_options().design);
+  const fs::path root = fs::path(repository_options().design).parent_path();
+  const design::Design tsk = design::load_design((root / "paper_tsk.design.toml").string());
+  ASSERT_NE(tsk.rotor[0].rate_pct_per_deg_s, 0.0);
+  EXPECT_THROW(infer::paper_form(tsk), bicopter::InputError);
+  for (int j = 0; j < 2; ++j) {
+    const auto& a = e_only.rotor[j].curve.points();
+    const auto& b = tsk.rotor[j].curve.points();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].error_deg, b[i].error_deg);
+      EXPECT_EQ(a[i].duty_pct, b[i].duty_pct);
+    }
+  }
+  ASSERT_EQ(e_only.header.rules.size(), tsk.header.rules.size());
 }
 
 TEST(InferPaperController, SteepensRotorTwoForAWeakerRotorTwo) {

@@ -30,7 +30,7 @@ namespace infer {
 struct Options {
   std::string start_bench;  ///< "" = the reference bench (the built-in defaults)
   std::string targets = "data/paper_results.toml";
-  std::string design = "models/paper_tsk.design.toml";
+  std::string design = "models/paper_e_only.design.toml";
   std::string scenarios = "scenarios";  ///< the directory of the experiments' scenario files
   ForcedReading reading = ForcedReading::Additive;
   int budget = 3000;  ///< calibration-cost evaluations after the start point

@@ -26,7 +26,8 @@ namespace infer {
 /// mismatch the design file's rotor-2 curve was drawn for.
 double design_thrust_ratio();
 
-/// `d` in the paper's form: every rate and integral coefficient 0.
+/// `d`, which must be in the paper's form: throws bicopter::InputError at the first non-zero
+/// rate or integral coefficient (a design with them is another controller, not the paper's).
 design::Design paper_form(design::Design d);
 
 /// The design for a bench whose rotor 2 has `thrust_ratio` of rotor 1's thrust.
