@@ -169,7 +169,7 @@ class DesignReader {
         continue;
       }
       if (key != "curve") {
-        set(f, key, v, "[" + name + "]");
+        r_.set(f, key, v, "[" + name + "]", name + ".");  // places: "rotor1.rate_pct_per_deg_s"
         continue;
       }
       has_curve = true;

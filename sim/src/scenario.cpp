@@ -391,9 +391,10 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
       report_issues(d, tuning, s.places, s.file);
       d.throw_if_any();
     }
-    c = spec.kind == ControllerKind::AdaptiveTsk
-            ? AdaptiveTskController::create(model, spec.adaptive, issues)
-            : TskController::create(model, issues);
+    if (spec.kind == ControllerKind::AdaptiveTsk)
+      c = AdaptiveTskController::create(model, spec.adaptive, issues);
+    else
+      c = TskController::create(model, issues);
   }
   if (c == nullptr) {
     // A model's issues point into the model file; a tsk2 setting's into the scenario/profile.

@@ -20,6 +20,7 @@ set(SIM_UNIT_TESTS
   test_scenario_files.cpp
   test_fuzzy_model_errors.cpp
   test_determinism.cpp
+  test_randomise_bench.cpp
   test_loop_timing.cpp
   test_bench_stepper.cpp
   test_trial_pair.cpp
