@@ -1,5 +1,5 @@
 // The adaptive TSK in closed loop: bounded over the nominal Monte Carlo trials, and its figures
-// against the fixed TSK on the drifted benches (benches/drift_*.toml, docs/adaptive.md).
+// against the fixed TSK on the drifted benches (benches/drift/*.toml, docs/adaptive.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +29,7 @@ Scenario scenario(const std::string& name, const std::string& profile,
 // tracks within 20 % (+0.05°) of the fixed TSK on the same trial — no divergence, no drift.
 TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
   const Scenario adaptive = scenario("mc_track_10", "adaptive_tsk.toml");
-  const Scenario fixed = scenario("mc_track_10", "paper_tsk.toml");
+  const Scenario fixed = scenario("mc_track_10", "improved_tsk.toml");
   ASSERT_EQ(adaptive.config.controller.kind, ControllerKind::AdaptiveTsk);
   ASSERT_TRUE(adaptive.config.montecarlo.randomise);
   const std::unique_ptr<Controller> a = make_controller(adaptive);
@@ -76,9 +76,9 @@ TEST_P(DriftedBench, TheAdaptiveTskTracksLikeTheFixedOne) {
       out[2] = r.truth.rmse_deg;
       out[3] = r.truth.max_abs_error_deg;
     };
-    figures("paper_tsk.toml", GetParam(), fixed);
+    figures("improved_tsk.toml", GetParam(), fixed);
     figures("adaptive_tsk.toml", GetParam(), adaptive);
-    figures("paper_tsk.toml", "", nominal);
+    figures("improved_tsk.toml", "", nominal);
     EXPECT_GT(fixed[0], nominal[0]) << track << ": the bench does not drift";
     for (int m = 0; m < 4; ++m) {
       EXPECT_NEAR(adaptive[m], fixed[m], 0.03 * fixed[m] + 0.01) << track << ", figure " << m;
@@ -87,12 +87,12 @@ TEST_P(DriftedBench, TheAdaptiveTskTracksLikeTheFixedOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Benches, DriftedBench,
-                         ::testing::Values("benches/drift_payload.toml", "benches/drift_rotor.toml",
-                                           "benches/drift_damping.toml"),
+                         ::testing::Values("benches/drift/payload.toml", "benches/drift/rotor.toml",
+                                           "benches/drift/damping.toml"),
                          [](const ::testing::TestParamInfo<const char*>& i) {
                            const std::string p = i.param;
-                           return p.substr(p.find("drift_") + 6,
-                                           p.find(".toml") - p.find("drift_") - 6);
+                           const std::size_t name = p.rfind('/') + 1;
+                           return p.substr(name, p.find(".toml") - name);
                          });
 
 struct BadAdaptation {

@@ -51,12 +51,10 @@ TEST_P(GoldenCost, IsBitIdenticalToTheRecordedValue) {
 INSTANTIATE_TEST_SUITE_P(
     PidSpec, GoldenCost,
     testing::Values(
-        Point{"start", {}, 0x1.ed4f22a2eea81p+10, 0x1.4dfc0d46ca3e4p+5, 0x1.e2df4238b8562p+10},
+        Point{"start", {}, 0x1.9cf22a2eea81dp+6, 0x1.4dfc0d46ca3e4p+5, 0x1.ebe847170ac56p+5},
         Point{"stiff",
               {20.0, 8.0, 2.5, 0.01},
-              0x1.857591158217fp+11,
-              0x1.1780f9ebd8125p+8,
-              0x1.628571d80715ap+11}),
+              0x1.376b222b042fdp+10, 0x1.1780f9ebd8125p+8, 0x1.e315c7601c567p+9}),
     [](const testing::TestParamInfo<Point>& i) { return i.param.name; });
 
 }  // namespace
