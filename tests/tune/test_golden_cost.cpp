@@ -54,7 +54,9 @@ INSTANTIATE_TEST_SUITE_P(
         Point{"start", {}, 0x1.9cf22a2eea81dp+6, 0x1.4dfc0d46ca3e4p+5, 0x1.ebe847170ac56p+5},
         Point{"stiff",
               {20.0, 8.0, 2.5, 0.01},
-              0x1.376b222b042fdp+10, 0x1.1780f9ebd8125p+8, 0x1.e315c7601c567p+9}),
+              0x1.376b222b042fdp+10,
+              0x1.1780f9ebd8125p+8,
+              0x1.e315c7601c567p+9}),
     [](const testing::TestParamInfo<Point>& i) { return i.param.name; });
 
 }  // namespace
