@@ -17,6 +17,7 @@ add_library(bicopter_report STATIC
   src/forced_readings.cpp
   src/reproduction.cpp
   src/design_section.cpp
+  src/bench_model.cpp
   src/report_command.cpp
   src/exit_code.cpp)
 add_library(bicopter::report ALIAS bicopter_report)

@@ -17,11 +17,6 @@ namespace infer {
 
 namespace {
 
-double thrust_ratio_at(const Problem& p, const std::vector<double>& x) {
-  const sim::SimConfig c = bench_at(p, x);
-  return c.rotor[1].max_thrust_n / c.rotor[0].max_thrust_n;
-}
-
 // The scenario of experiment i on the candidate bench. The paper's 50 steps are repeats on its
 // one rig: the batch keeps the candidate's physics and varies only the trial seeds (noise, ESC
 // frame phase, calibration residuals); the Monte Carlo's randomisation would redraw the physics
@@ -77,8 +72,7 @@ std::vector<Figure> simulate(const Problem& p, const std::vector<double>& x,
     if (!needed) continue;
     (p.scenarios[i].config.montecarlo.trials > 0 ? batches : singles).push_back(i);
   }
-  const std::unique_ptr<sim::TskController> controller =
-      controller_for(p.design, thrust_ratio_at(p, x));
+  const std::unique_ptr<sim::TskController> controller = controller_for(p.design, bench_at(p, x));
   std::vector<bicopter::ExperimentResult> results(ids.size());
   sim::run_parallel(singles.size(), threads, [&] {
     return [&](std::size_t j) {

@@ -5,15 +5,10 @@
 #include <utility>
 
 #include "bicopter/diagnostic.hpp"
+#include "design/bench_design.hpp"
 #include "sim/fields.hpp"
 
-#include "sim/rotor.hpp"
-
 namespace infer {
-
-double design_thrust_ratio() {
-  return sim::default_rotor2().max_thrust_n / sim::RotorParams{}.max_thrust_n;
-}
 
 design::Design paper_form(design::Design d) {
   for (int j = 0; j < 2; ++j) {
@@ -34,18 +29,9 @@ design::Design paper_form(design::Design d) {
   return d;
 }
 
-design::Design design_for(const design::Design& paper, double thrust_ratio) {
-  design::Design d = paper;
-  const double scale = (2.0 - thrust_ratio) / (2.0 - design_thrust_ratio());
-  std::vector<design::CurvePoint> points = paper.rotor[1].curve.points();
-  for (design::CurvePoint& p : points) p.duty_pct = 50.0 + scale * (p.duty_pct - 50.0);
-  d.rotor[1].curve = design::ControlCurve(std::move(points));
-  return d;
-}
-
 std::unique_ptr<sim::TskController> controller_for(const design::Design& paper,
-                                                   double thrust_ratio) {
-  const design::DesignResult r = design::run_design(design_for(paper, thrust_ratio));
+                                                   const sim::SimConfig& bench) {
+  const design::DesignResult r = design::design_for_bench(paper, bench);
   sim::Issues issues;
   std::unique_ptr<sim::TskController> c = sim::TskController::create(r.model, issues);
   if (c == nullptr)

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "design/bench_design.hpp"
 #include "design/design.hpp"
 
 namespace bicopter {
@@ -55,14 +56,22 @@ std::string design_file_of(const std::string& model_file) {
   return fs::is_regular_file(d, ec) ? d.lexically_normal().string() : "";
 }
 
-bool add_design_section(Document& doc, const std::string& design_file, const std::string& label,
+bool add_design_section(Document& doc, const DesignSectionSpec& spec,
                         const std::string& scratch_dir, std::string& message) {
-  const design::Design d = design::load_design(design_file);
+  const std::string& label = spec.label;
+  const design::Design d =
+      design::for_thrust_ratio(design::load_design(spec.design_file), spec.thrust_ratio);
   const design::DesignResult r = design::run_design(d);
-  doc.heading(2, "The design of " + label + " (paper Figures 8–10)");
-  doc.paragraph("Designed by control curves with `bicopter design " + design_file +
-                "` (fit: " + design::to_string(d.fit) +
-                "; rationale in docs/design.md): " + std::to_string(d.header.rules.size()) +
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.4g", spec.thrust_ratio);
+  doc.heading(2, "The design of " + spec.title + " (paper Figures 8–10)");
+  doc.paragraph("Designed by control curves from `" + spec.design_file +
+                "` for this bench (fit: " + design::to_string(d.fit) +
+                "; rationale in docs/design.md), as `bicopter infer` designs its candidates: "
+                "rotor 2 has " +
+                ratio +
+                " of rotor 1's thrust here, and its curve and terms are scaled to compensate. " +
+                std::to_string(d.header.rules.size()) +
                 " membership functions on e, one rule per term and rotor with a linear "
                 "consequent, the consequents computed from each rotor's curve. " +
                 common_terms(d) +

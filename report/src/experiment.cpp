@@ -42,19 +42,21 @@ nlohmann::json metrics_json(const ExperimentResult& r) {
 
 nlohmann::json manifest_json(const sim::Scenario& s, const Provenance& p, int trials,
                              double seconds) {
-  return {{"program", "bicopter"},
-          {"version", BICOPTER_VERSION},
-          {"tsk_version", TSK_VERSION_STRING},
-          {"git_revision", BICOPTER_GIT_REVISION},
-          {"scenario_file", s.file},
-          {"bench", sim::bench_json(s.bench)},
-          {"controller_profiles", p.profiles},
-          {"overrides", p.overrides},
-          {"model_file", s.model_file},
-          {"seed", s.config.seed},
-          {"trials", trials},
-          {"wall_time_s", seconds},
-          {"config", sim::resolved_config(s.config)}};
+  nlohmann::json j = {{"program", "bicopter"},
+                      {"version", BICOPTER_VERSION},
+                      {"tsk_version", TSK_VERSION_STRING},
+                      {"git_revision", BICOPTER_GIT_REVISION},
+                      {"scenario_file", s.file},
+                      {"bench", sim::bench_json(s.bench)},
+                      {"controller_profiles", p.profiles},
+                      {"overrides", p.overrides},
+                      {"model_file", s.model_file},
+                      {"seed", s.config.seed},
+                      {"trials", trials},
+                      {"wall_time_s", seconds},
+                      {"config", sim::resolved_config(s.config)}};
+  if (!p.model_design.is_null()) j["model_design"] = p.model_design;
+  return j;
 }
 
 bool write_run_files(const std::string& dir, const sim::Scenario& s, const ExperimentResult& r,

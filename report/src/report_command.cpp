@@ -12,6 +12,7 @@
 #include "bicopter/output/interrupt.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/print_diagnostics.hpp"
+#include "bicopter/report/bench_model.hpp"
 #include "bicopter/report/design_section.hpp"
 #include "bicopter/report/estimator_section.hpp"
 #include "bicopter/report/exit_code.hpp"
@@ -137,11 +138,16 @@ Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles
 
 // One bench of `reproduce`: every controller on it, and each again on the tracking cases with the
 // kalman_bias estimator.
+// A TSK controller with a design file flies the model designed for the bench (`models`, by
+// controller; nullopt for one that flies its profile's model as it is).
 struct LoadedBench {
   std::string label;
   sim::BenchInfo info;
   std::vector<LoadedController> controllers, sensitivity;
+  std::vector<std::optional<BenchModel>> models;
 };
+
+std::string reproduce_out(const ReportOptions& o) { return o.out_dir.empty() ? "out" : o.out_dir; }
 
 struct LoadedReproduction {
   PaperResults paper;
@@ -172,6 +178,12 @@ LoadedReproduction load_reproduction(const ReportOptions& o) {
           load_controller(p, o.root, tracking, kalman_bias_overrides(), benches[i]));
     }
     make_labels_unique(b.controllers);
+    for (std::size_t j = 0; j < b.controllers.size(); ++j) {
+      b.models.push_back(design_for_bench(b.controllers[j], benches[i], b.label));
+      if (!b.models.back()) continue;
+      fly(b.controllers[j], *b.models.back(), reproduce_out(o));
+      fly(b.sensitivity[j], *b.models.back(), reproduce_out(o));
+    }
     b.info = b.controllers.front().scenarios.front().bench;
     l.benches.push_back(std::move(b));
   }
@@ -235,13 +247,14 @@ std::vector<BenchRun> run_reproduction(const LoadedReproduction& l, const Report
 
 // Writes each run's directory (trace, metrics, manifest, plots) under `dir`.
 void write_runs(const std::string& dir, const SuiteRun& run, const LoadedController& c,
-                const std::string& prefix, bool plots) {
+                const std::string& prefix, bool plots,
+                const nlohmann::json& model_design = nullptr) {
   for (std::size_t i = 0; i < run.outcomes.size(); ++i) {
     const fs::path d = fs::path(dir) / prefix / run.outcomes[i].spec.id;
     output::make_directories(d.string());
     std::string message;
-    if (!write_run_files(d.string(), c.scenarios[i], run.outcomes[i].result, {{c.profile}, {}},
-                         plots, message))
+    if (!write_run_files(d.string(), c.scenarios[i], run.outcomes[i].result,
+                         {{c.profile}, {}, model_design}, plots, message))
       std::fprintf(stderr, "warning: %s: %s\n", d.string().c_str(), message.c_str());
   }
 }
@@ -278,29 +291,38 @@ std::string provenance(const std::string& root) {
          (fs::path(root) / "scenarios").string() + "/.";
 }
 
-// The design sections: one per controller whose TSK model has its design file beside it.
-void add_design_sections(Document& doc, const LoadedBench& bench, const std::string& out_dir) {
-  for (const LoadedController& c : bench.controllers) {
-    if (c.scenarios.empty()) continue;
-    const std::string design = design_file_of(c.scenarios.front().model_file);
-    if (design.empty()) continue;
-    const fs::path scratch = fs::path(out_dir) / "design" / output::safe_component(c.label);
-    output::make_directories(scratch.string());
-    std::string message;
-    if (!add_design_section(doc, design, c.label, scratch.string(), message))
-      std::fprintf(stderr, "warning: design figures: %s\n", message.c_str());
+// The design sections: one per bench and controller that flies a model designed for the bench.
+void add_design_sections(Document& doc, const std::vector<LoadedBench>& benches,
+                         const std::string& out_dir) {
+  for (const LoadedBench& b : benches) {
+    for (std::size_t i = 0; i < b.controllers.size(); ++i) {
+      if (!b.models[i]) continue;
+      const BenchModel& m = *b.models[i];
+      const std::string label =
+          output::safe_component(b.label) + "_" + output::safe_component(b.controllers[i].label);
+      const fs::path scratch = fs::path(out_dir) / "design" / label;
+      output::make_directories(scratch.string());
+      std::string message;
+      const DesignSectionSpec spec{m.design_file,
+                                   b.controllers[i].label + " on the " + b.label + " bench", label,
+                                   m.thrust_ratio};
+      if (!add_design_section(doc, spec, scratch.string(), message))
+        std::fprintf(stderr, "warning: design figures: %s\n", message.c_str());
+    }
   }
 }
 
 nlohmann::json benches_json(const LoadedReproduction& l, const std::vector<BenchRun>& runs) {
   nlohmann::json out = nlohmann::json::array();
+  std::size_t k = 0;
   for (const LoadedBench& b : l.benches) {
     nlohmann::json suites = nlohmann::json::array();
-    for (const BenchRun& r : runs) {
-      if (r.bench_label != b.label) continue;
+    for (std::size_t i = 0; i < b.controllers.size(); ++i, ++k) {
+      const BenchRun& r = runs[k];
       suites.push_back({{"controller", r.run.label},
                         {"profile", r.run.profile},
                         {"kind", r.run.kind},
+                        {"model", bench_model_json(b.controllers[i], b.models[i])},
                         {"dir", r.place.dir},
                         {"experiments", experiments_json(r.run, l.paper)},
                         {"estimator_sensitivity",
@@ -325,15 +347,22 @@ int reproduce_command(const ReportOptions& o) {
     return 2;
   }
   return exit_code_of([&] {
-    const std::string out = o.out_dir.empty() ? "out" : o.out_dir;
+    const std::string out = reproduce_out(o);
     output::DirectoryOutput dir(out);
     const std::vector<BenchRun> runs = run_reproduction(l, o);
     std::size_t k = 0;
     for (const LoadedBench& b : l.benches) {
       for (std::size_t i = 0; i < b.controllers.size(); ++i, ++k) {
-        write_runs(dir.path(), runs[k].run, b.controllers[i], runs[k].place.dir, o.plots);
+        const nlohmann::json model = bench_model_json(b.controllers[i], b.models[i]);
+        if (b.models[i]) {
+          output::make_directories(dir.file("models"));
+          output::write_file(dir.file(b.models[i]->file), b.models[i]->text);
+        }
+        write_runs(dir.path(), runs[k].run, b.controllers[i], runs[k].place.dir, o.plots,
+                   b.models[i] ? model : nlohmann::json());
         write_runs(dir.path(), runs[k].kalman, b.sensitivity[i],
-                   runs[k].place.dir + "/sensitivity/kalman_bias", false);
+                   runs[k].place.dir + "/sensitivity/kalman_bias", false,
+                   b.models[i] ? model : nlohmann::json());
       }
     }
     const double seconds = seconds_since(start);
@@ -358,7 +387,7 @@ int reproduce_command(const ReportOptions& o) {
     std::vector<TitledRun> titled;
     for (const BenchRun& r : runs) titled.push_back({r.place.title, &r.run});
     add_forced_readings_section(doc, titled, l.paper.targets.robust_max_deviation_deg);
-    add_design_sections(doc, l.benches.front(), dir.path());
+    add_design_sections(doc, l.benches, dir.path());
     for (const BenchRun& r : runs) {
       add_reproduce_sections(doc, r.run, l.paper, r.place);
       add_estimator_section(doc, r.run, r.kalman, r.place.title);

@@ -1,5 +1,6 @@
 # control-curve design tests
-add_executable(design_tests test_fit.cpp test_design_file.cpp test_surface.cpp)
+add_executable(design_tests test_fit.cpp test_design_file.cpp test_surface.cpp
+                            test_bench_design.cpp)
 target_link_libraries(design_tests PRIVATE bicopter::design project_warnings GTest::gtest_main)
 target_compile_definitions(design_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(design_tests TEST_PREFIX "design." PROPERTIES LABELS unit)

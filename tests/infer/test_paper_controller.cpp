@@ -1,11 +1,12 @@
-// The paper's e-only controller per candidate: no rate or integral term, rotor 1 as drawn, and
-// rotor 2's curve compensating the candidate's mismatch (on the reference bench: the file's).
+// The paper's e-only controller per candidate: no rate or integral term, designed for the
+// candidate bench by the design path reproduce flies (design/bench_design.hpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "bicopter/diagnostic.hpp"
 
+#include "design/bench_design.hpp"
 #include "infer/paper_controller.hpp"
 #include "problem.hpp"
 
@@ -13,21 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(InferPaperController, IsTheDesignFileOnTheReferenceBenchWithoutRateOrIntegral) {
-  const design::Design file = design::load_design(repository_options().design);
-  const design::Design paper = infer::paper_form(file);
-  EXPECT_NEAR(infer::design_thrust_ratio(), 0.95, 1e-12);
+TEST(InferPaperController, IsTheDesignFileWithoutRateOrIntegral) {
+  const design::Design paper = infer::paper_form(design::load_design(repository_options().design));
   for (const design::RotorDesign& r : paper.rotor) {
     EXPECT_EQ(r.rate_pct_per_deg_s, 0.0);
     EXPECT_EQ(r.integral_pct_per_deg_s, 0.0);
-  }
-  const design::Design d = infer::design_for(paper, infer::design_thrust_ratio());
-  for (int j = 0; j < 2; ++j) {
-    const auto& got = d.rotor[j].curve.points();
-    const auto& want = file.rotor[j].curve.points();
-    ASSERT_EQ(got.size(), want.size());
-    for (std::size_t i = 0; i < got.size(); ++i)
-      EXPECT_NEAR(got[i].duty_pct, want[i].duty_pct, 1e-9);
   }
 }
 
@@ -51,18 +42,22 @@ TEST(InferPaperController, HasTheCurvesOfTheDesignWithRateAndIntegralTerms) {
   ASSERT_EQ(e_only.header.rules.size(), tsk.header.rules.size());
 }
 
-TEST(InferPaperController, SteepensRotorTwoForAWeakerRotorTwo) {
+TEST(InferPaperController, IsTheTskDesignedForTheCandidateBench) {
+  // The design for a bench is design::design_for_bench (tests/design/test_bench_design.cpp):
+  // the controller realises the curve designed for the candidate's rotor mismatch.
   const design::Design paper = infer::paper_form(design::load_design(repository_options().design));
-  const design::Design weak = infer::design_for(paper, 0.85);
-  const design::Design strong = infer::design_for(paper, 1.10);
-  // 10° of error: the file's rotor 2 is 70.0875 % below 50 at the 0.95 ratio.
-  EXPECT_NEAR(50.0 - weak.rotor[1].curve.value(10.0), 70.0875 * 1.15 / 1.05, 1e-9);
-  EXPECT_NEAR(50.0 - strong.rotor[1].curve.value(10.0), 70.0875 * 0.90 / 1.05, 1e-9);
-  EXPECT_NEAR(weak.rotor[0].curve.value(10.0), paper.rotor[0].curve.value(10.0), 1e-12);
-  // The designed controller is the TSK with the realised curve of the scaled design.
-  const auto c = infer::controller_for(paper, 0.85);
+  sim::SimConfig weak;
+  weak.rotor[1].max_thrust_n = 0.85 * weak.rotor[0].max_thrust_n;
+  const auto c = infer::controller_for(paper, weak);
   ASSERT_NE(c, nullptr);
   EXPECT_STREQ(c->name(), "tsk");
+  const sim::TskModel m = design::design_for_bench(paper, weak).model;
+  const sim::TskModel file = design::run_design(paper).model;
+  ASSERT_EQ(m.rules.size(), file.rules.size());
+  // Rotor 2 is steeper than the file's (1.15/1.05), rotor 1 is the file's.
+  const std::size_t vlp = m.rules.size() - 1;
+  EXPECT_NEAR(m.rules[vlp].consequent[0][0], file.rules[vlp].consequent[0][0], 1e-9);
+  EXPECT_LT(m.rules[vlp].consequent[1][0], file.rules[vlp].consequent[1][0]);
 }
 
 }  // namespace

@@ -13,10 +13,17 @@ namespace bicopter {
 /// The design file of a model file ("" when there is none).
 std::string design_file_of(const std::string& model_file);
 
-/// Adds the section on controller `label` (its heading and figure names carry the label),
-/// rendering the figures in `scratch_dir` (an existing directory); returns false with a message
-/// when gnuplot is missing (the section then has no figures).
-bool add_design_section(Document& doc, const std::string& design_file, const std::string& label,
+/// What a design section shows: the design file drawn for a bench whose rotor 2 has
+/// `thrust_ratio` of rotor 1's thrust (design/bench_design.hpp), titled `title`; the figures'
+/// names start with `label`.
+struct DesignSectionSpec {
+  std::string design_file, title, label;
+  double thrust_ratio = 0.95;
+};
+
+/// Adds the section, rendering the figures in `scratch_dir` (an existing directory); returns
+/// false with a message when gnuplot is missing (the section then has no figures).
+bool add_design_section(Document& doc, const DesignSectionSpec& spec,
                         const std::string& scratch_dir, std::string& message);
 
 }  // namespace bicopter

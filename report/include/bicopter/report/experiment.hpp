@@ -39,6 +39,9 @@ ExperimentResult run_experiment(const sim::Scenario& s, const sim::Controller& c
 struct Provenance {
   std::vector<std::string> profiles;
   std::vector<std::string> overrides;
+  /// How the model was made when it is not the profile's file (reproduce: designed for the
+  /// bench, bench_model_json); null otherwise.
+  nlohmann::json model_design = nullptr;
 };
 
 nlohmann::json manifest_json(const sim::Scenario& s, const Provenance& p, int trials,

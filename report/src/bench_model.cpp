@@ -1,0 +1,78 @@
+#include "bicopter/report/bench_model.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "bicopter/diagnostic.hpp"
+#include "bicopter/output/location.hpp"
+#include "bicopter/output/text.hpp"
+#include "bicopter/report/design_section.hpp"
+#include "design/bench_design.hpp"
+#include "design/model_text.hpp"
+#include "sim/fuzzy_model.hpp"
+
+namespace bicopter {
+
+namespace fs = std::filesystem;
+
+std::optional<BenchModel> design_for_bench(const LoadedController& c, const std::string& bench_file,
+                                           const std::string& bench_label) {
+  if (c.scenarios.empty()) return std::nullopt;
+  const sim::Scenario& s = c.scenarios.front();
+  const sim::ControllerKind kind = s.config.controller.kind;
+  if (kind != sim::ControllerKind::Tsk && kind != sim::ControllerKind::AdaptiveTsk)
+    return std::nullopt;
+  const std::string design_file = design_file_of(s.model_file);
+  if (design_file.empty()) return std::nullopt;
+  const design::Design d = design::load_design(design_file);
+  if (d.two_input()) return std::nullopt;
+
+  sim::SimConfig bench;
+  if (!bench_file.empty()) sim::load_bench(bench_file, bench);
+  const design::DesignResult r = design::design_for_bench(d, bench);
+  sim::Issues issues;
+  if (sim::TskController::create(r.model, issues) == nullptr || !issues.empty()) {
+    bicopter::DiagnosticList diags;
+    sim::report_issues(diags, issues, d.places, design_file);
+    diags.throw_if_any();
+  }
+  BenchModel m;
+  m.design_file = design_file;
+  m.bench = bench_label;
+  m.thrust_ratio = design::thrust_ratio(bench);
+  m.file = "models/" + output::safe_component(bench_label) + "_" + output::safe_component(c.label) +
+           ".toml";
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.4g", m.thrust_ratio);
+  m.text = design::model_text(
+      d, r,
+      "`bicopter reproduce` from " + output::one_line(design_file) + " for the " +
+          output::one_line(bench_label) + " bench (" +
+          (bench_file.empty() ? std::string("built in") : output::one_line(bench_file)) +
+          "; rotor 2 at " + ratio + " of rotor 1's thrust)");
+  m.model = sim::to_fuzzy_model(r.model);
+  return m;
+}
+
+void fly(LoadedController& c, const BenchModel& m, const std::string& out_dir) {
+  const std::string path = (fs::path(out_dir) / m.file).string();
+  for (std::size_t i = 0; i < c.scenarios.size(); ++i) {
+    c.scenarios[i].model = m.model;
+    c.scenarios[i].model_file = path;
+    c.controllers[i] = sim::make_controller(c.scenarios[i]);
+  }
+}
+
+nlohmann::json bench_model_json(const LoadedController& c, const std::optional<BenchModel>& m) {
+  const std::string file = c.scenarios.empty() ? "" : c.scenarios.front().model_file;
+  if (!m)
+    return {{"file", file.empty() ? nlohmann::json() : nlohmann::json(file)},
+            {"designed_for_bench", false}};
+  return {{"file", m->file},
+          {"designed_for_bench", true},
+          {"design_file", m->design_file},
+          {"bench", m->bench},
+          {"thrust_ratio", m->thrust_ratio}};
+}
+
+}  // namespace bicopter
