@@ -156,12 +156,14 @@ TEST_F(Reproduce, EveryBenchAndControllerHasEveryExperimentItsMetricsAndComputed
   for (const char* heading :
        {"## The paper's figures against ours, on the estimate", "## Checks of the reproduction",
         "## Monte Carlo statistics", "## The forced-rotor test, in both readings",
-        "## The design of paper_tsk (paper Figures 8–10)", "## improved_tsk on the damped bench"})
+        "## The design of paper_tsk on the damped bench (paper Figures 8–10)",
+        "## improved_tsk on the damped bench"})
     EXPECT_NE(text.find(heading), std::string::npos) << heading;
   EXPECT_NE(text.find("No rate or integral term: the paper's form."), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "report.html"));
   EXPECT_TRUE(fs::exists(out / "figures" / "damped_improved_tsk_track_10_lyapunov_v.svg"));
-  EXPECT_TRUE(fs::exists(out / "figures" / "paper_tsk_design_membership.svg"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "damped_paper_tsk_design_membership.svg"));
+  EXPECT_TRUE(fs::exists(out / "models" / "damped_improved_tsk.toml"));
   EXPECT_EQ(hidden_leftovers(), 0u);
 }
 
