@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "infer/infer.hpp"
 #include "infer/unknowns.hpp"
 #include "sim/bench_file.hpp"
 
@@ -33,6 +34,8 @@ TEST(PaperRig, SaysWhichCommandWroteIt) {
   const std::string text = in.str();
   EXPECT_NE(text.find("# command:  bicopter infer "), std::string::npos);
   EXPECT_NE(text.find("# inferred: "), std::string::npos);
+  // Made with today's default design, so the header's command reproduces it.
+  EXPECT_NE(text.find(" --design " + infer::Options{}.design + " "), std::string::npos);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_bicopter.hpp"
+#include "test_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -73,16 +74,7 @@ std::string write_mismatched_bench(const fs::path& dir) {
   return file;
 }
 
-class ReproduceBenchModels : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / "bicopter_reproduce_bench_models";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class ReproduceBenchModels : public TestDir {};
 
 TEST_F(ReproduceBenchModels, EachBenchFliesTheModelsDesignedForIt) {
   const fs::path out = dir_ / "out";
