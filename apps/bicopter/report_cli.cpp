@@ -33,7 +33,8 @@ Command register_reproduce(CLI::App& parent) {
       "reproduce",
       "Run every experiment of the paper in simulation (10-degree step, five tracking cases, "
       "the robustness runs in both readings, three Monte Carlo batches) under the paper's "
-      "controller and the project's improved TSK on every bench, and write report.md, "
+      "controller and the project's improved TSK on every bench, each designed for that bench "
+      "from its design file (written to models/<bench>_<controller>.toml), and write report.md, "
       "report.html (self-contained), summary.json and one run directory per bench, controller "
       "and experiment, atomically.");
   cmd->add_option("--out", o->out_dir, "output directory (default out)");

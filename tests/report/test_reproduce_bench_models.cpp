@@ -86,6 +86,7 @@ TEST_F(ReproduceBenchModels, EachBenchFliesTheModelsDesignedForIt) {
   nlohmann::json s;
   std::ifstream(out / "summary.json") >> s;
   ASSERT_EQ(s["benches"].size(), 2u);
+  const std::string report = read(out / "report.md");
   // rows: controller, its design file, the model the repository ships for the reference bench
   const struct {
     const char* controller;
@@ -118,6 +119,9 @@ TEST_F(ReproduceBenchModels, EachBenchFliesTheModelsDesignedForIt) {
       const std::string written = read(out / "models" / file);
       const std::string shipped = read(kSource + "/models/" + controllers[i].shipped);
       EXPECT_NE(written.find("for the " + label + " bench"), std::string::npos) << written;
+      EXPECT_NE(report.find("On the " + label + " bench, **" + controllers[i].controller +
+                            "** flies [models/" + file + "]"),
+                std::string::npos);
       EXPECT_EQ(same_model(body(written), body(shipped)), label == "reference") << written;
       // The written model is reusable, and it is what flew: `bicopter run` with it gives the
       // reproduction's figures exactly.
