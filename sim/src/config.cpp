@@ -55,7 +55,10 @@ Issues validate(const SimConfig& c) {
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);
   if (c.controller.kind == ControllerKind::Mamdani) validate(c.controller.mamdani, issues);
   if (c.controller.kind == ControllerKind::AdaptiveTsk) validate(c.controller.adaptive, issues);
-  if (c.controller.kind == ControllerKind::Tsk2) validate(c.controller.tsk2, issues);
+  if (c.controller.kind == ControllerKind::Tsk2) {
+    validate(c.controller.tsk2, issues);
+    validate(c.controller.tsk2_tuning, issues);
+  }
   if (c.controller.kind == ControllerKind::Lqr ||
       c.controller.kind == ControllerKind::StateFeedback)
     validate_linear_design(c, issues);

@@ -180,6 +180,9 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("controller.tsk2.rate_filter_s", k.tsk2.rate_filter_s));
   f.push_back(real_field("controller.tsk2.integral_limit_deg_s", k.tsk2.integral_limit_deg_s));
   f.push_back(real_field("controller.tsk2.integral_band_deg", k.tsk2.integral_band_deg));
+  f.push_back(real_field("controller.tsk2.error_gain", k.tsk2_tuning.error_gain));
+  f.push_back(real_field("controller.tsk2.rate_gain", k.tsk2_tuning.rate_gain));
+  f.push_back(real_field("controller.tsk2.integral_scale", k.tsk2_tuning.integral_scale));
   MamdaniParams& m = k.mamdani;
   f.push_back(real_field("controller.mamdani.error_range_deg", m.error_range_deg));
   f.push_back(real_field("controller.mamdani.rate_range_deg_s", m.rate_range_deg_s));

@@ -380,18 +380,20 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c = StateFeedbackController::create(spec.state_feedback, plant, cfg.mapping, ts, issues);
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
-  } else if (spec.kind == ControllerKind::Tsk2) {
-    c = Tsk2Controller::create(s.model, spec.tsk2, issues);
   } else {
-    // Both TSK kinds fly the model with its controller.tsk tuning applied.
+    // Every TSK kind flies the model with its tuning (controller.tsk or controller.tsk2) applied.
     Issues tuning;
-    const bicopter::interop::Model model = apply_tuning(s.model, spec.tsk, tuning);
+    const bicopter::interop::Model model = spec.kind == ControllerKind::Tsk2
+                                               ? apply_tuning(s.model, spec.tsk2_tuning, tuning)
+                                               : apply_tuning(s.model, spec.tsk, tuning);
     if (!tuning.empty()) {
       bicopter::DiagnosticList d;
       report_issues(d, tuning, s.places, s.file);
       d.throw_if_any();
     }
-    if (spec.kind == ControllerKind::AdaptiveTsk)
+    if (spec.kind == ControllerKind::Tsk2)
+      c = Tsk2Controller::create(model, spec.tsk2, issues);
+    else if (spec.kind == ControllerKind::AdaptiveTsk)
       c = AdaptiveTskController::create(model, spec.adaptive, issues);
     else
       c = TskController::create(model, issues);

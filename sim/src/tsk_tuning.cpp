@@ -135,6 +135,34 @@ void scale_coefficient(interop::Model& m, std::size_t input, double factor, Issu
   }
 }
 
+// Input `input` read through the gain g: u'(x) = u(g·x). Shapes given by points on the input
+// (triangles, trapezoids, rectangles) scale exactly; the others would need their own rule.
+void scale_input(interop::Model& m, std::size_t input, double gain, Issues& issues,
+                 const std::string& key) {
+  if (gain == 1.0) return;
+  if (m.inputs.size() <= input) {
+    issues.push_back({key, "needs a model with input " + std::to_string(input + 1) +
+                               " (e, de, ie); this one has " + std::to_string(m.inputs.size())});
+    return;
+  }
+  interop::InputVariable& in = m.inputs[input];
+  for (interop::Term& term : in.terms) {
+    const bool points = term.kind == interop::TermKind::Triangle ||
+                        term.kind == interop::TermKind::Trapezoid ||
+                        term.kind == interop::TermKind::Rectangle;
+    if (!points) {
+      issues.push_back({key, "scales the terms of input '" + in.name +
+                                 "', which needs triangles, trapezoids or rectangles; term '" +
+                                 term.name + "' is not one"});
+      return;
+    }
+    for (double& p : term.params) p /= gain;
+  }
+  in.min /= gain;
+  in.max /= gain;
+  scale_coefficient(m, input, gain, issues, key);
+}
+
 }  // namespace
 
 void validate(const TskTuning& t, Issues& issues, const std::string& prefix) {
@@ -149,6 +177,21 @@ void validate(const TskTuning& t, Issues& issues, const std::string& prefix) {
   check_range(issues, prefix + ".integral_scale", t.integral_scale, 0.0, 100.0, "");
   if (!std::isnan(t.rate_filter_s))
     check_range(issues, prefix + ".rate_filter_s", t.rate_filter_s, 0.0, 1.0, "s");
+}
+
+void validate(const Tsk2Tuning& t, Issues& issues, const std::string& prefix) {
+  check_range(issues, prefix + ".error_gain", t.error_gain, 1e-3, 1e3, "");
+  check_range(issues, prefix + ".rate_gain", t.rate_gain, 1e-3, 1e3, "");
+  check_range(issues, prefix + ".integral_scale", t.integral_scale, 0.0, 100.0, "");
+}
+
+interop::Model apply_tuning(const interop::Model& model, const Tsk2Tuning& t, Issues& issues,
+                            const std::string& prefix) {
+  interop::Model m = model;
+  scale_input(m, 0, t.error_gain, issues, prefix + ".error_gain");
+  scale_input(m, 1, t.rate_gain, issues, prefix + ".rate_gain");
+  scale_coefficient(m, 2, t.integral_scale, issues, prefix + ".integral_scale");
+  return m;
 }
 
 interop::Model apply_tuning(const interop::Model& model, const TskTuning& t, Issues& issues,

@@ -136,7 +136,7 @@ TEST(ProfileParity, EveryShippedProfileIsFlown) {
   const std::vector<std::string> expected = {
       "adaptive_tsk.toml", "improved_tsk.toml", "initial_tsk.toml", "lqr.toml",
       "mamdani.toml",      "paper_tsk.toml",    "pid.toml",         "state_feedback.toml",
-      "tsk2.toml",         "tsk_tuned.toml"};
+      "tsk2.toml",         "tsk2_tuned.toml",   "tsk_tuned.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 

@@ -44,6 +44,7 @@ struct ControllerSpec {
   TskTuning tsk;            ///< changes to the TSK model's design (tsk_tuning.hpp)
   AdaptiveParams adaptive;  ///< the adaptive TSK's adaptation (over the model's law)
   Tsk2Params tsk2;          ///< the two-input TSK's signals (its rules are the model's)
+  Tsk2Tuning tsk2_tuning;   ///< scaling gains of the two-input TSK's model (tsk_tuning.hpp)
   PidParams pid;
   MamdaniParams mamdani;
   LqrParams lqr;

@@ -15,6 +15,12 @@
 // its interval, and the term's own slope a_e by the scale at its peak. For a partition (the
 // degrees sum to 1, as in the control-curve designs) the curve between peaks is the line
 // between them, so the scaled curve is exactly the model's with its band slopes scaled.
+//
+// The two-input TSK (`controller.tsk2.*`) draws a surface over e and ė, so its keys are the
+// scaling gains of a fuzzy PD controller: error_gain k_e and rate_gain k_d make the model fly
+// u(k_e·e, k_d·ė, ∫e) (the premise terms and input ranges divided by the gain, each rule's
+// coefficient of that input multiplied by it, which is exact), and integral_scale multiplies
+// every rule's ∫e coefficient as above. Like the keys above they change the model, not the law.
 #ifndef SIM_TSK_TUNING_HPP
 #define SIM_TSK_TUNING_HPP
 
@@ -39,10 +45,22 @@ struct TskTuning {
 
 void validate(const TskTuning& t, Issues& issues, const std::string& prefix = "controller.tsk");
 
+struct Tsk2Tuning {
+  double error_gain = 1.0;
+  double rate_gain = 1.0;
+  double integral_scale = 1.0;
+};
+
+void validate(const Tsk2Tuning& t, Issues& issues, const std::string& prefix = "controller.tsk2");
+
 /// The model with `t` applied (a copy; the model itself when `t` changes nothing). Issues
 /// (keyed by the `prefix` key that needs what the model lacks) when the model cannot take them.
 bicopter::interop::Model apply_tuning(const bicopter::interop::Model& model, const TskTuning& t,
                                       Issues& issues, const std::string& prefix = "controller.tsk");
+/// The two-input model with `t` applied; issues when a premise term has no points to scale.
+bicopter::interop::Model apply_tuning(const bicopter::interop::Model& model, const Tsk2Tuning& t,
+                                      Issues& issues,
+                                      const std::string& prefix = "controller.tsk2");
 
 }  // namespace sim
 
