@@ -119,14 +119,17 @@ void scale_slopes(interop::Model& m, const TskTuning& t, Issues& issues, const s
   }
 }
 
+// False (and an issue) when the model has no input `input`.
+bool has_input(const interop::Model& m, std::size_t input, Issues& issues, const std::string& key) {
+  if (m.inputs.size() > input) return true;
+  issues.push_back({key, "needs a model with input " + std::to_string(input + 1) +
+                             " (e, de, ie); this one has " + std::to_string(m.inputs.size())});
+  return false;
+}
+
 void scale_coefficient(interop::Model& m, std::size_t input, double factor, Issues& issues,
                        const std::string& key) {
-  if (factor == 1.0) return;
-  if (m.inputs.size() <= input) {
-    issues.push_back({key, "needs a model with input " + std::to_string(input + 1) +
-                               " (e, de, ie); this one has " + std::to_string(m.inputs.size())});
-    return;
-  }
+  if (factor == 1.0 || !has_input(m, input, issues, key)) return;
   for (interop::OutputVariable& out : m.outputs) {
     for (interop::Term& term : out.terms) {
       if (term.kind == interop::TermKind::Linear && term.params.size() > input)
@@ -139,12 +142,7 @@ void scale_coefficient(interop::Model& m, std::size_t input, double factor, Issu
 // (triangles, trapezoids, rectangles) scale exactly; the others would need their own rule.
 void scale_input(interop::Model& m, std::size_t input, double gain, Issues& issues,
                  const std::string& key) {
-  if (gain == 1.0) return;
-  if (m.inputs.size() <= input) {
-    issues.push_back({key, "needs a model with input " + std::to_string(input + 1) +
-                               " (e, de, ie); this one has " + std::to_string(m.inputs.size())});
-    return;
-  }
+  if (gain == 1.0 || !has_input(m, input, issues, key)) return;
   interop::InputVariable& in = m.inputs[input];
   for (interop::Term& term : in.terms) {
     const bool points = term.kind == interop::TermKind::Triangle ||
