@@ -16,7 +16,9 @@ cmake --preset fuzz
 cmake --build --preset fuzz -j "$jobs"
 ctest --preset fuzz -j "$jobs"
 
-# The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
-cmake --preset asan
+# The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer: the preset builds
+# only their executables (target unit_tests); the header they compile from `fis codegen` comes
+# from the ci stage's program, which therefore is not built a second time.
+cmake --preset asan -DBICOPTER_CODEGEN_PROGRAM="$PWD/build/ci/apps/bicopter/bicopter"
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs" -L unit

@@ -12,7 +12,7 @@ set_source_files_properties(test_linear_design.cpp export_design.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-null-dereference)
 add_executable(baseline_unit_tests test_pid_discrete.cpp test_linear_design.cpp)
 target_link_libraries(baseline_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
-gtest_discover_tests(baseline_unit_tests TEST_PREFIX "baselines." PROPERTIES LABELS unit)
+bicopter_unit_tests(baseline_unit_tests TEST_PREFIX "baselines.")
 
 add_executable(baseline_export_design export_design.cpp)
 target_link_libraries(baseline_export_design PRIVATE bicopter::sim project_warnings)

@@ -28,7 +28,7 @@ target_link_libraries(firmware_unit_tests PRIVATE bicopter::fw_sim_hw project_wa
                                                   GTest::gtest_main)
 # tests/support: the paper-shaped system (a reference shape for the TSK law's tests).
 target_include_directories(firmware_unit_tests PRIVATE "${BICOPTER_FIRMWARE_DIR}/../tests/support")
-gtest_discover_tests(firmware_unit_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+bicopter_unit_tests(firmware_unit_tests TEST_PREFIX "firmware.")
 
 # Builds firmware/qemu for Cortex-M4F, checks the control core for heap, exception and
 # double-precision symbols, runs it under qemu-system-arm and checks the budgets; the last line
@@ -49,6 +49,7 @@ target_include_directories(firmware_esp32_host_build PRIVATE esp32_shim "${BICOP
 target_link_libraries(firmware_esp32_host_build PRIVATE bicopter::control project_warnings)
 add_test(NAME firmware.esp32_host_boot COMMAND firmware_esp32_host_build)
 set_tests_properties(firmware.esp32_host_boot PROPERTIES LABELS unit)
+add_dependencies(unit_tests firmware_esp32_host_build)
 
 # The firmware's TSKs against the simulator's, on the shipped model files, and the shipped
 # profiles through both (needs the simulator library, so only where it is part of the build).
@@ -62,7 +63,7 @@ if(TARGET bicopter::sim)
   target_compile_definitions(firmware_sim_parity_tests PRIVATE
     BICOPTER_MODELS_DIR="${BICOPTER_FIRMWARE_DIR}/../models"
     BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(firmware_sim_parity_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+  bicopter_unit_tests(firmware_sim_parity_tests TEST_PREFIX "firmware.")
 endif()
 
 # Software in the loop: the firmware against the simulator's plant through its own drivers,
@@ -73,7 +74,7 @@ if(TARGET bicopter::fw_sil)
                                                    GTest::gtest_main)
   target_compile_definitions(firmware_sil_tests PRIVATE
     BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios")
-  gtest_discover_tests(firmware_sil_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+  bicopter_unit_tests(firmware_sil_tests TEST_PREFIX "firmware.")
 endif()
 
 # A FIS written by Octave's fuzzy-logic-toolkit at build time (data/write_octave_tsk.m), turned
@@ -89,9 +90,9 @@ if(TARGET bicopter::fw_sil AND TARGET bicopter)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/write_octave_tsk.m
     COMMENT "Octave writefis -> octave_tsk.fis" VERBATIM)
   add_custom_command(OUTPUT ${_fw_gen}/octave_tsk_model.hpp
-    COMMAND bicopter fis codegen ${_fw_gen}/octave_tsk.fis --form firmware
+    COMMAND ${BICOPTER_CODEGEN} fis codegen ${_fw_gen}/octave_tsk.fis --form firmware
             --out ${_fw_gen}/octave_tsk_model.hpp
-    DEPENDS bicopter ${_fw_gen}/octave_tsk.fis
+    DEPENDS ${BICOPTER_CODEGEN} ${_fw_gen}/octave_tsk.fis
     COMMENT "fis codegen --form firmware octave_tsk.fis" VERBATIM)
   add_executable(firmware_sil_fis_tests test_sil_fis.cpp ${_fw_gen}/octave_tsk_model.hpp)
   # The generated header includes "../tsk_model.hpp", as the shipped models do.
@@ -102,7 +103,7 @@ if(TARGET bicopter::fw_sil AND TARGET bicopter)
   target_compile_definitions(firmware_sil_fis_tests PRIVATE
     BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios"
     BICOPTER_OCTAVE_FIS="${_fw_gen}/octave_tsk.fis")
-  gtest_discover_tests(firmware_sil_fis_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+  bicopter_unit_tests(firmware_sil_fis_tests TEST_PREFIX "firmware.")
 endif()
 
 # The chain over a pseudo-terminal: bicopter-sil and `bicopter rig` as separate processes.

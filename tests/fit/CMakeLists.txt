@@ -2,4 +2,4 @@
 # errors.
 add_executable(fit_unit_tests test_least_squares.cpp test_fit_errors.cpp test_marquardt.cpp)
 target_link_libraries(fit_unit_tests PRIVATE bicopter::fit project_warnings GTest::gtest_main)
-gtest_discover_tests(fit_unit_tests TEST_PREFIX "fit." PROPERTIES LABELS unit)
+bicopter_unit_tests(fit_unit_tests TEST_PREFIX "fit.")

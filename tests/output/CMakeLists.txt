@@ -2,7 +2,7 @@
 # against hostile destinations, names and signals.
 add_executable(output_unit_tests test_destinations.cpp test_tool.cpp test_text.cpp)
 target_link_libraries(output_unit_tests PRIVATE bicopter::output project_warnings GTest::gtest_main)
-gtest_discover_tests(output_unit_tests TEST_PREFIX "output." PROPERTIES LABELS unit)
+bicopter_unit_tests(output_unit_tests TEST_PREFIX "output.")
 
 add_executable(output_integration_tests test_command_destinations.cpp test_injection.cpp
                                         test_signals.cpp)

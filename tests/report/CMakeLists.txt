@@ -4,7 +4,7 @@ add_executable(report_unit_tests test_targets.cpp test_paper_results.cpp test_re
                                  test_estimator_section.cpp test_reproduction_checks.cpp)
 target_link_libraries(report_unit_tests PRIVATE bicopter::report project_warnings GTest::gtest_main)
 target_compile_definitions(report_unit_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(report_unit_tests TEST_PREFIX "report." PROPERTIES LABELS unit)
+bicopter_unit_tests(report_unit_tests TEST_PREFIX "report.")
 
 add_executable(report_integration_tests test_reproduce_cli.cpp)
 target_link_libraries(report_integration_tests PRIVATE nlohmann_json::nlohmann_json

@@ -38,7 +38,7 @@ set(SIM_UNIT_TESTS
 add_executable(sim_unit_tests ${SIM_UNIT_TESTS})
 target_link_libraries(sim_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
 target_compile_definitions(sim_unit_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(sim_unit_tests TEST_PREFIX "sim." PROPERTIES LABELS unit)
+bicopter_unit_tests(sim_unit_tests TEST_PREFIX "sim.")
 
 add_executable(sim_integration_tests test_closed_loop.cpp test_cli.cpp test_bench_cli.cpp)
 target_link_libraries(sim_integration_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)

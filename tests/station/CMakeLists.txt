@@ -7,7 +7,7 @@ endif()
 add_executable(station_tests test_request_guard.cpp test_event_stream.cpp
                              "${PROJECT_SOURCE_DIR}/apps/bicopter/serial_port.cpp")
 target_link_libraries(station_tests PRIVATE bicopter_station project_warnings GTest::gtest_main)
-gtest_discover_tests(station_tests TEST_PREFIX "station." PROPERTIES LABELS unit)
+bicopter_unit_tests(station_tests TEST_PREFIX "station.")
 
 # Bad input exits 2 with PATH:1:1: error: ..., an unusable port or SIL program exits 1.
 add_test(NAME station.bad_input

@@ -3,7 +3,7 @@ add_executable(tune_unit_tests test_tuner.cpp test_spec_errors.cpp test_golden_c
 target_link_libraries(tune_unit_tests PRIVATE bicopter::tune project_warnings GTest::gtest_main)
 target_compile_definitions(tune_unit_tests PRIVATE
   TUNE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(tune_unit_tests TEST_PREFIX "tune." PROPERTIES LABELS unit)
+bicopter_unit_tests(tune_unit_tests TEST_PREFIX "tune.")
 
 add_executable(tune_integration_tests test_cli.cpp)
 target_link_libraries(tune_integration_tests PRIVATE bicopter::tune project_warnings
