@@ -112,7 +112,7 @@ list(TRANSFORM _unit_targets REPLACE "^(.+)$" "$<TARGET_FILE:\\1>")
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/unit_test_executables.txt"
      CONTENT "$<JOIN:${_unit_targets},\n>\n")
 add_test(NAME unit_tests.complete
-  COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
           -DEXECUTABLES=${CMAKE_CURRENT_BINARY_DIR}/unit_test_executables.txt
           -DCMAKE=${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_unit_tests.cmake)
 set_tests_properties(unit_tests.complete PROPERTIES LABELS unit)
