@@ -196,7 +196,7 @@ SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model) {
   out.estimate = ::sim::compute_metrics(t, r, e, w);
   // The firmware's commands, every cycle (the SIL rig has no forced-rotor override).
   ::sim::compute_effort(u1, u2, {}, w.sample_period_s, out.truth);
-  ::sim::compute_effort(u1, u2, {}, w.sample_period_s, out.estimate);
+  ::sim::copy_effort(out.truth, out.estimate);
   return out;
 }
 

@@ -39,6 +39,7 @@ BenchStepper::BenchStepper(const SimConfig& c, const BenchStart& start)
   model_.bar = bar_constants(plant_, aero_);
   x_.theta_rad = start.theta_rad;
   for (int i = 0; i < 2; ++i) {
+    max_speed_[i] = max_speed_rad_s(c.rotor[i]);
     esc_[i].phase = start.esc_phase[i];
     esc_[i].latched_us = esc_[i].requested_us = start.pulse_us[i];
     hold_.steady_speed_rad_s[i] = steady_speed_rad_s(start.pulse_us[i], c.rotor[i]);
@@ -85,7 +86,7 @@ void BenchStepper::use_payload_of(double t_s) noexcept {
 void BenchStepper::latch(Esc& e, int i, double t_s) noexcept {
   if (e.frame_period_s == 0.0 || t_s + 1e-12 < e.next_frame_s) return;
   e.latched_us = e.requested_us;
-  hold_.steady_speed_rad_s[i] = steady_speed_rad_s(e.requested_us, c_.rotor[i]);
+  hold_.steady_speed_rad_s[i] = steady_speed_rad_s(e.requested_us, c_.rotor[i], max_speed_[i]);
   while (e.next_frame_s <= t_s + 1e-12) e.next_frame_s += e.frame_period_s;
 }
 
@@ -133,12 +134,15 @@ void BenchStepper::step_reference() noexcept {
   if (has_torque_) hold_.disturbance_torque_n_m = disturbance_torque_n_m(c_.disturbance, tj);
 }
 
-[[gnu::always_inline]] inline void BenchStepper::record_step(int j, const RigState& x) noexcept {
+[[gnu::always_inline]] inline bool BenchStepper::next_history_slot(int j) noexcept {
   if (++head_ == history_.size()) head_ = 0;  // every plant step: no division
   // The IMU reads the history at a period's start only, and the period's last n steps fill
   // all n entries of the ring: the steps before them need not be stored.
-  if (j >= substeps_ - static_cast<int>(history_.size()))
-    history_[head_] = truth_of(model_, x, hold_, need_accel_);
+  return j >= substeps_ - static_cast<int>(history_.size());
+}
+
+[[gnu::always_inline]] inline void BenchStepper::record_step(int j, const RigState& x) noexcept {
+  if (next_history_slot(j)) history_[head_] = truth_of(model_, x, hold_, need_accel_);
 }
 
 [[gnu::always_inline]] inline void BenchStepper::finish_period(const RigState& x) noexcept {
@@ -187,16 +191,23 @@ void BenchStepper::advance_periods(BenchStepper* const benches[2],
     x[l] = benches[l]->x_;
     sc[l] = bar_sine_cosine(x[l].theta_rad);
   }
+  // The lanes stay in registers through the period; a lane is unpacked only where the delay
+  // line stores it.
+  RigLanes lanes = RigLanes::of(x, sc);
   for (int j = 0; j < benches[0]->substeps_; ++j) {
     for (int l = 0; l < 2; ++l) {
       BenchStepper& b = *benches[l];
       b.prepare_step(j, t[l] + static_cast<double>(j) * b.plant_step_s_, requested_pulse_us[l]);
     }
     const RigHold holds[2] = {benches[0]->hold_, benches[1]->hold_};
-    pair.step(holds, x, sc);
-    for (int l = 0; l < 2; ++l) benches[l]->record_step(j, x[l]);
+    pair.step(holds, lanes);
+    for (int l = 0; l < 2; ++l) {
+      BenchStepper& b = *benches[l];
+      if (b.next_history_slot(j))
+        b.history_[b.head_] = truth_of(b.model_, lanes.state(l), b.hold_, b.need_accel_);
+    }
   }
-  for (int l = 0; l < 2; ++l) benches[l]->finish_period(x[l]);
+  for (int l = 0; l < 2; ++l) benches[l]->finish_period(lanes.state(l));
 }
 
 }  // namespace sim

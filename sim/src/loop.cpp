@@ -103,8 +103,9 @@ class TrialRun {
     const Trace& tr = result_.trace;
     result_.truth = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_deg, w);
     result_.estimate = compute_metrics(tr.t_s, tr.reference_deg, tr.theta_est_deg, w);
+    // The effort is the duties' alone, the same for truth and estimate: computed once.
     compute_effort(tr.duty_pct[0], tr.duty_pct[1], tr.forced, ts_, result_.truth);
-    compute_effort(tr.duty_pct[0], tr.duty_pct[1], tr.forced, ts_, result_.estimate);
+    copy_effort(result_.truth, result_.estimate);
   }
 
  private:

@@ -36,40 +36,60 @@ double first_reach(const std::vector<double>& t, const std::vector<double>& y, s
   return kNaN;
 }
 
-// In-place radix-2 FFT of n (a power of two) values.
-void fft(std::complex<double>* x, std::size_t n) {
+// Bartlett's estimate of a spectrum: the periodograms of consecutive segments of kSegment
+// samples (the last one zero-padded), summed. 256 samples resolve 0.2 Hz at 50 Hz, fine for a
+// split at 5 Hz, and keep the scratch on the stack: a trial allocates nothing for it.
+constexpr std::size_t kSegment = 256;
+
+// The twiddle factors of every pass of a kSegment-point transform, pass `len` at
+// [len/2 − 1, len − 1): w_k = w_(k−1)·e^(−2πi/len), the recurrence the transform ran in its
+// passes before, so the values are the same bit for bit; computed once, not per segment.
+using Twiddles = std::array<std::complex<double>, kSegment - 1>;
+const Twiddles& twiddles() {
+  static const Twiddles table = [] {
+    Twiddles t;
+    for (std::size_t len = 2; len <= kSegment; len <<= 1) {
+      const double angle = -2.0 * 3.14159265358979323846 / static_cast<double>(len);
+      const std::complex<double> step(std::cos(angle), std::sin(angle));
+      std::complex<double> w(1.0, 0.0);
+      for (std::size_t k = 0; k < len / 2; ++k) {
+        t[len / 2 - 1 + k] = w;
+        w *= step;
+      }
+    }
+    return t;
+  }();
+  return table;
+}
+
+// In-place radix-2 FFT of kSegment values.
+void fft(std::complex<double>* x) {
+  constexpr std::size_t n = kSegment;
   for (std::size_t i = 1, j = 0; i < n; ++i) {
     std::size_t bit = n >> 1;
     for (; (j & bit) != 0; bit >>= 1) j ^= bit;
     j ^= bit;
     if (i < j) std::swap(x[i], x[j]);
   }
+  const Twiddles& tw = twiddles();
   for (std::size_t len = 2; len <= n; len <<= 1) {
-    const double angle = -2.0 * 3.14159265358979323846 / static_cast<double>(len);
-    const std::complex<double> step(std::cos(angle), std::sin(angle));
+    const std::complex<double>* w = &tw[len / 2 - 1];
     for (std::size_t i = 0; i < n; i += len) {
-      std::complex<double> w(1.0, 0.0);
       for (std::size_t k = 0; k < len / 2; ++k) {
-        const std::complex<double> a = x[i + k], b = x[i + k + len / 2] * w;
+        const std::complex<double> a = x[i + k], b = x[i + k + len / 2] * w[k];
         x[i + k] = a + b;
         x[i + k + len / 2] = a - b;
-        w *= step;
       }
     }
   }
 }
-
-// Bartlett's estimate of a spectrum: the periodograms of consecutive segments of kSegment
-// samples (the last one zero-padded), summed. 256 samples resolve 0.2 Hz at 50 Hz, fine for a
-// split at 5 Hz, and keep the scratch on the stack: a trial allocates nothing for it.
-constexpr std::size_t kSegment = 256;
 
 struct BandPower {
   double total = 0.0, high = 0.0;
   void add_segment(std::array<std::complex<double>, kSegment>& x, std::size_t filled,
                    double sample_period_s, double split_hz) {
     for (std::size_t k = filled; k < kSegment; ++k) x[k] = 0.0;
-    fft(x.data(), kSegment);
+    fft(x.data());
     for (std::size_t k = 1; k <= kSegment / 2; ++k) {  // one side; the mirror bins are equal
       const double p = std::norm(x[k]);
       total += p;
@@ -121,6 +141,13 @@ void compute_effort(const std::vector<double>& u1, const std::vector<double>& u2
   if (filled > 0) power.add_segment(segment, filled, sample_period_s, kEffortSplitHz);
   const bool varies = spread > 1e-20 * sum_sq && power.total > 0.0;
   m.effort_hf_pct = varies ? 100.0 * power.high / power.total : 0.0;
+}
+
+void copy_effort(const Metrics& from, Metrics& to) noexcept {
+  to.effort_variation_pct = from.effort_variation_pct;
+  to.effort_rms_pct = from.effort_rms_pct;
+  to.effort_delta_rms_pct = from.effort_delta_rms_pct;
+  to.effort_hf_pct = from.effort_hf_pct;
 }
 
 Metrics compute_metrics(const std::vector<double>& t, const std::vector<double>& r,

@@ -4,11 +4,7 @@
 
 namespace sim {
 
-double Rng::normal() noexcept {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
-  }
+double Rng::normal_pair() noexcept {
   double u = 0.0, v = 0.0, s = 0.0;
   do {
     u = 2.0 * uniform() - 1.0;

@@ -23,9 +23,13 @@ double throttle_fraction(double pulse_us, const RotorParams& p) noexcept {
 }
 
 double steady_speed_rad_s(double pulse_us, const RotorParams& p) noexcept {
+  return steady_speed_rad_s(pulse_us, p, max_speed_rad_s(p));
+}
+
+double steady_speed_rad_s(double pulse_us, const RotorParams& p, double max_speed) noexcept {
   const double u = throttle_fraction(pulse_us, p);
   const double e = p.thrust_expo;
-  return max_speed_rad_s(p) * std::sqrt((1.0 - e) * u + e * u * u);
+  return max_speed * std::sqrt((1.0 - e) * u + e * u * u);
 }
 
 double static_thrust_n(double pulse_us, const RotorParams& p) noexcept {

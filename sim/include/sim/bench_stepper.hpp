@@ -96,6 +96,7 @@ class BenchStepper {
   // One period's plant step j at t_j: the ESCs and the disturbance before it, the IMU's delay
   // line after it; then the period's end state.
   void prepare_step(int j, double tj, const double requested_pulse_us[2]) noexcept;
+  bool next_history_slot(int j) noexcept;  // true: the delay line stores step j's state
   void record_step(int j, const RigState& x) noexcept;
   void finish_period(const RigState& x) noexcept;
   ImuTruth truth() const noexcept;
@@ -110,6 +111,7 @@ class BenchStepper {
   RigState x_;
   RigHold hold_;
   Esc esc_[2];
+  double max_speed_[2] = {0.0, 0.0};  // each rotor's, for latching pulses
   double next_latch_s_ = std::numeric_limits<double>::infinity();
   Imu imu_;
   double control_period_s_, plant_step_s_, imu_delay_s_, frame_anchor_s_;

@@ -77,6 +77,8 @@ Metrics compute_metrics(const std::vector<double>& t_s, const std::vector<double
 /// Sets m's effort metrics from the duties (equal length) and the forced flags (empty: none).
 void compute_effort(const std::vector<double>& u1_pct, const std::vector<double>& u2_pct,
                     const std::vector<int>& forced, double sample_period_s, Metrics& m);
+/// Sets to's effort metrics to from's (a trial's truth and estimate share the duties).
+void copy_effort(const Metrics& from, Metrics& to) noexcept;
 
 }  // namespace sim
 

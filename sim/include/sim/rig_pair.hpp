@@ -111,6 +111,24 @@ inline Lanes bar_torque(Lanes theta, const LaneSineCosine& sc, Lanes rate, Lanes
 
 }  // namespace pair_detail
 
+/// Two rigs' states in the lanes the pair step computes in (lane i: rig i). A period's loop
+/// carries them from step to step in registers and unpacks a lane only where it is read.
+struct RigLanes {
+  pair_detail::Lanes theta, rate, speed[2];
+  pair_detail::LaneSineCosine sc;
+
+  static RigLanes of(const RigState x[2], const SineCosine sc[2]) noexcept {
+    using pair_detail::lanes;
+    return {lanes(x[0].theta_rad, x[1].theta_rad),
+            lanes(x[0].rate_rad_s, x[1].rate_rad_s),
+            {lanes(x[0].speed_rad_s[0], x[1].speed_rad_s[0]),
+             lanes(x[0].speed_rad_s[1], x[1].speed_rad_s[1])},
+            {lanes(sc[0].sin, sc[1].sin), lanes(sc[0].cos, sc[1].cos)}};
+  }
+  RigState state(int l) const noexcept { return {theta[l], rate[l], {speed[0][l], speed[1][l]}}; }
+  SineCosine sine_cosine(int l) const noexcept { return {sc.sin[l], sc.cos[l]}; }
+};
+
 /// RigModel::step of two rigs at once: lane i is rig models[i] with steps[i]. Built per
 /// control period (it copies the constants, which a payload step changes between periods).
 class RigPair {
@@ -123,40 +141,56 @@ class RigPair {
                 models[1]->plant->model == PlantModel::Linear) {}
 
   /// x[i] and sc[i] become what models[i]->step(x[i], holds[i], *steps[i], sc[i]) makes them.
-  [[gnu::flatten]] void step(const RigHold holds[2], RigState x[2],
-                             SineCosine sc[2]) const noexcept {
+  void step(const RigHold holds[2], RigState x[2], SineCosine sc[2]) const noexcept {
+    RigLanes s = RigLanes::of(x, sc);
+    step(holds, s);
+    for (int l = 0; l < 2; ++l) {
+      x[l] = s.state(l);
+      sc[l] = s.sine_cosine(l);
+    }
+  }
+
+  /// The same on the lanes: inlined into the caller's loop, so they stay in registers.
+  [[gnu::always_inline, gnu::flatten]] void step(const RigHold holds[2],
+                                                 RigLanes& s) const noexcept {
     using namespace pair_detail;
     if (linear_) {
-      for (int l = 0; l < 2; ++l) x[l] = models_[l]->step(x[l], holds[l], *steps_[l], sc[l]);
+      for (int l = 0; l < 2; ++l) {
+        SineCosine sc = s.sine_cosine(l);
+        const RigState x = models_[l]->step(s.state(l), holds[l], *steps_[l], sc);
+        s.theta[l] = x.theta_rad;
+        s.rate[l] = x.rate_rad_s;
+        for (int i = 0; i < 2; ++i) s.speed[i][l] = x.speed_rad_s[i];
+        s.sc.sin[l] = sc.sin;
+        s.sc.cos[l] = sc.cos;
+      }
       return;
     }
     const LaneRig& r = r_;
     const Lanes h = r.step_s;
-    Lanes speed[2], half[2], full[2];
+    Lanes half[2], full[2];
     for (int i = 0; i < 2; ++i) {
-      speed[i] = lanes(x[0].speed_rad_s[i], x[1].speed_rad_s[i]);
       const Lanes steady = lanes(holds[0].steady_speed_rad_s[i], holds[1].steady_speed_rad_s[i]);
-      const Mask up = steady > speed[i];
-      const Lanes gap = speed[i] - steady;
+      const Mask up = steady > s.speed[i];
+      const Lanes gap = s.speed[i] - steady;
       half[i] = steady + gap * (up ? r.decay_half[i][0] : r.decay_half[i][1]);
       full[i] = steady + gap * (up ? r.decay_full[i][0] : r.decay_full[i][1]);
     }
     const Lanes disturbance =
         lanes(holds[0].disturbance_torque_n_m, holds[1].disturbance_torque_n_m);
-    auto drive = [&](const Lanes s[2]) {
-      return r.arm * (r.thrust_coeff[0] * s[0] * s[0] - r.thrust_coeff[1] * s[1] * s[1]) +
+    auto drive = [&](const Lanes v[2]) {
+      return r.arm * (r.thrust_coeff[0] * v[0] * v[0] - r.thrust_coeff[1] * v[1] * v[1]) +
              disturbance;
     };
-    auto damping = [&](const Lanes s[2]) {
-      const Lanes aero = r.aero_per_speed[0] * abs(s[0]) + r.aero_per_speed[1] * abs(s[1]);
+    auto damping = [&](const Lanes v[2]) {
+      const Lanes aero = r.aero_per_speed[0] * abs(v[0]) + r.aero_per_speed[1] * abs(v[1]);
       return r.bearing + (r.all_aero ? aero : (r.aero ? aero : lanes(0.0, 0.0)));
     };
-    const Lanes drive0 = drive(speed), drive_h = drive(half), drive_f = drive(full);
-    const Lanes damp0 = damping(speed), damp_h = damping(half), damp_f = damping(full);
+    const Lanes drive0 = drive(s.speed), drive_h = drive(half), drive_f = drive(full);
+    const Lanes damp0 = damping(s.speed), damp_h = damping(half), damp_f = damping(full);
 
-    const Lanes th = lanes(x[0].theta_rad, x[1].theta_rad),
-                w = lanes(x[0].rate_rad_s, x[1].rate_rad_s);
-    const LaneSineCosine s0{lanes(sc[0].sin, sc[1].sin), lanes(sc[0].cos, sc[1].cos)};
+    const Lanes th = s.theta, w = s.rate;
+    const LaneSineCosine s0 = s.sc;
     const Lanes half_h = 0.5 * h, half_hj = 0.5 * h * r.inv_inertia, hj = h * r.inv_inertia;
     const Lanes t1 = bar_torque(th, s0, w, drive0, damp0, r);
     const Lanes w2 = w + half_hj * t1;
@@ -168,12 +202,11 @@ class RigPair {
     const Lanes w4 = w + hj * t3;
     const Lanes t4 = bar_torque(th + h * w3, rotated(s0, th, h * w3), w4, drive_f, damp_f, r);
     const Lanes turn = (h / 6.0) * ((w + w4) + 2.0 * (w2 + w3));
-    const LaneSineCosine s1 = rotated(s0, th, turn);
-    const Lanes theta = th + turn, rate = w + (hj / 6.0) * ((t1 + t4) + 2.0 * (t2 + t3));
-    for (int l = 0; l < 2; ++l) {
-      x[l] = {theta[l], rate[l], {full[0][l], full[1][l]}};
-      sc[l] = {s1.sin[l], s1.cos[l]};
-    }
+    s.sc = rotated(s0, th, turn);
+    s.theta = th + turn;
+    s.rate = w + (hj / 6.0) * ((t1 + t4) + 2.0 * (t2 + t3));
+    s.speed[0] = full[0];
+    s.speed[1] = full[1];
   }
 
  private:

@@ -26,10 +26,19 @@ class Rng {
   double uniform() noexcept { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
 
-  /// Standard normal N(0, 1).
-  double normal() noexcept;
+  /// Standard normal N(0, 1). The polar method draws two at a time; every other call returns
+  /// the spare, inline (half of the sensor model's draws).
+  double normal() noexcept {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    return normal_pair();
+  }
 
  private:
+  double normal_pair() noexcept;  // draws a pair, keeps one as the spare, returns the other
+
   std::mt19937_64 engine_;
   double spare_ = 0.0;
   bool has_spare_ = false;

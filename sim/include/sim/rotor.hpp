@@ -32,6 +32,8 @@ double max_speed_rad_s(const RotorParams& p) noexcept;
 double throttle_fraction(double pulse_us, const RotorParams& p) noexcept;
 /// ω_ss for a held pulse.
 double steady_speed_rad_s(double pulse_us, const RotorParams& p) noexcept;
+/// The same with max_speed_rad_s(p) given: a bench latching pulses computes it once.
+double steady_speed_rad_s(double pulse_us, const RotorParams& p, double max_speed) noexcept;
 /// ω' for the current speed and the steady speed of the held pulse.
 inline double speed_derivative(double speed, double steady_speed, const RotorParams& p) noexcept {
   const double tau = steady_speed > speed ? p.tau_up_s : p.tau_down_s;
