@@ -144,7 +144,7 @@ void BM_PlantSteps(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantSteps)->Repetitions(5)->Unit(benchmark::kMicrosecond);
 
-// The same for two plants in RigPair's lanes.
+// The same for two plants in RigPair's lanes, carried through each period as batches do.
 void BM_PlantStepsPair(benchmark::State& state) {
   const PlantAlone p;
   const sim::RigModel* const models[2] = {&p.model, &p.model};
@@ -159,7 +159,9 @@ void BM_PlantStepsPair(benchmark::State& state) {
         p.hold_in(k, l, hold[l]);
         sc[l] = sim::bar_sine_cosine(x[l].theta_rad);
       }
-      for (int j = 0; j < p.substeps; ++j) pair.step(hold, x, sc);
+      sim::RigLanes lanes = sim::RigLanes::of(x, sc);  // in registers through the period
+      for (int j = 0; j < p.substeps; ++j) pair.step(hold, lanes);
+      for (int l = 0; l < 2; ++l) x[l] = lanes.state(l);
     }
     benchmark::DoNotOptimize(x[0].theta_rad);
     benchmark::DoNotOptimize(x[1].theta_rad);

@@ -83,7 +83,8 @@ void BenchStepper::use_payload_of(double t_s) noexcept {
   model_.bar = bar_constants(plant_, aero_);
 }
 
-void BenchStepper::latch(Esc& e, int i, double t_s) noexcept {
+// Inline in prepare_step(), like the rest of the per-step bookkeeping.
+[[gnu::always_inline]] inline void BenchStepper::latch(Esc& e, int i, double t_s) noexcept {
   if (e.frame_period_s == 0.0 || t_s + 1e-12 < e.next_frame_s) return;
   e.latched_us = e.requested_us;
   hold_.steady_speed_rad_s[i] = steady_speed_rad_s(e.requested_us, c_.rotor[i], max_speed_[i]);

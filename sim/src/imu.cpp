@@ -53,10 +53,12 @@ ImuSample Imu::sample(const ImuTruth& truth) noexcept {
 
   const double gyro = truth.rate_rad_s + bias_rad_s_ + gyro_sigma_rad_s_ * rng_.normal();
   const double seen = truth.theta_rad + deg_to_rad(p_.accel_offset_deg);
+  // Side by side, so the compiler makes them one sincos call (the draws between would not).
+  const double sin_seen = std::sin(seen), cos_seen = std::cos(seen);
   // Lever arm r along the sensor's z axis: tangential r·θ'' on x, centripetal −r·θ'² on z.
-  const double ax = kGravity_m_s2 * std::sin(seen) + p_.lever_arm_m * truth.accel_rad_s2 +
+  const double ax = kGravity_m_s2 * sin_seen + p_.lever_arm_m * truth.accel_rad_s2 +
                     accel_sigma_m_s2_ * rng_.normal() + vibration * rng_.normal();
-  const double az = kGravity_m_s2 * std::cos(seen) -
+  const double az = kGravity_m_s2 * cos_seen -
                     p_.lever_arm_m * truth.rate_rad_s * truth.rate_rad_s +
                     accel_sigma_m_s2_ * rng_.normal() + vibration * rng_.normal();
 
