@@ -26,6 +26,14 @@ add_library(bicopter_fw_core STATIC
   drivers/mpu6050.cpp)
 add_library(bicopter::fw_core ALIAS bicopter_fw_core)
 target_include_directories(bicopter_fw_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# A build for a controller profile: DIR as written by `bicopter firmware PROFILE.toml --out DIR`
+# (core/default_model.hpp then flies its firmware_profile.hpp). Empty: the paper's model.
+set(BICOPTER_FIRMWARE_PROFILE_DIR "" CACHE PATH
+    "directory written by `bicopter firmware`, flown by default (empty: the paper's model)")
+if(BICOPTER_FIRMWARE_PROFILE_DIR)
+  target_include_directories(bicopter_fw_core PUBLIC "${BICOPTER_FIRMWARE_PROFILE_DIR}")
+  target_compile_definitions(bicopter_fw_core PUBLIC BICOPTER_FIRMWARE_PROFILE)
+endif()
 target_link_libraries(bicopter_fw_core PUBLIC bicopter::link bicopter::control PRIVATE project_warnings)
 
 add_library(bicopter_fw_sim_hw STATIC sim_hw/mpu6050_model.cpp)

@@ -7,7 +7,11 @@ const STATES = ['disarmed', 'armed', 'failsafe', 'calibrating'];
 const FAULTS = ['none', 'angle limit', 'IMU read error', 'IMU implausible', 'loop overrun',
                 'link timeout', 'controller fault', 'estimate not finite', 'link lost (landed)'];
 const IMU = ['ok', 'read error', 'non-finite', '|a| out of band', 'saturated', 'stuck'];
-const CONTROLLERS = ['TSK', 'PID'];
+// The firmware's laws come from its own table (/api/info's controllers, fw::kControllerNames).
+function controllerLabel(ctrl) {
+  const known = ((station.info && station.info.controllers) || []).find((c) => c.ctrl === ctrl);
+  return known ? known.label : 'controller ' + ctrl;
+}
 const FLAGS = ['move', 'calibration loaded', 'ESC calibration', 'IMU ready', 'gyro cal',
                'level cal', 'landing', 'motor test'];
 const COMMANDS = ['(not understood)', 'arm', 'disarm', 'stop', 'ping', 'cal gyro', 'cal level',
@@ -240,7 +244,7 @@ function showStatus(e) {
   fault.textContent = FAULTS[e.fault] || 'fault ' + e.fault;
   fault.className = e.fault ? 'failsafe' : '';
   $('imu').textContent = IMU[e.imu] || e.imu;
-  $('ctrl').textContent = (CONTROLLERS[e.ctrl] || e.ctrl) + (e.law ? ' (status ' + e.law + ')' : '');
+  $('ctrl').textContent = controllerLabel(e.ctrl) + (e.law ? ' (status ' + e.law + ')' : '');
   $('flags').textContent = FLAGS.filter((_, i) => e.flags & (1 << i)).join(', ') || 'none';
   $('cycle').textContent = e.cycle_us + ' µs';
   $('ident_status').textContent = e.ident ? `${SIGNALS[e.ident_signal] || e.ident_signal} ` +

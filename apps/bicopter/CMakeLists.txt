@@ -16,7 +16,7 @@ target_link_libraries(bicopter_flight_log PUBLIC bicopter_telemetry_csv bicopter
                                           PRIVATE project_warnings)
 
 add_executable(bicopter main.cpp run_command.cpp report_cli.cpp keys_command.cpp
-                        design_command.cpp rig_command.cpp serial_port.cpp
+                        design_command.cpp firmware_command.cpp rig_command.cpp serial_port.cpp
                         mamdani_fll_command.cpp tune_command.cpp identify_command.cpp
                         infer_command.cpp
                         learn_command.cpp learn_data.cpp)
@@ -68,7 +68,7 @@ if(HTTPLIB_FOUND AND NPM_PROGRAM)
     COMMENT "Embedding the station's page" VERBATIM)
   add_library(bicopter_station STATIC
     station/station_command.cpp station/rig_link.cpp station/event_stream.cpp
-    station/request_guard.cpp station/sil_process.cpp
+    station/request_guard.cpp station/sil_process.cpp station/firmware_tables.cpp
     "${_generated}")  # SerialPort: serial_port.cpp, compiled into the program
   target_include_directories(bicopter_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(bicopter_station PUBLIC CLI11::CLI11 bicopter::link bicopter_telemetry_csv

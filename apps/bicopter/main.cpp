@@ -7,6 +7,7 @@
 //   bicopter keys        every scenario key with its type and default value
 //   bicopter fis eval|convert|surface|codegen   FLL/FIS/FLD models (interop/README.md)
 //   bicopter design DESIGN --out MODEL [--figures DIR]   control curves → TSK model
+//   bicopter firmware PROFILE --out DIR         a controller profile as firmware data
 //   bicopter rig --port DEVICE [...]            the rig firmware's ground station (rig_command.hpp)
 //   bicopter station [--port D | --sil] [RUN...] the ground station in the browser (station/)
 //   bicopter mamdani-fll SCENARIO [--set key=value]... [--out FILE]   the Mamdani controller as FLL
@@ -17,6 +18,7 @@
 
 #include "command.hpp"
 #include "design_command.hpp"
+#include "firmware_command.hpp"
 #include "fis_command.hpp"
 #include "identify_command.hpp"
 #include "infer_command.hpp"
@@ -47,6 +49,7 @@ constexpr RegisterCommand kCommands[] = {
     register_keys,
     register_fis,
     register_design,
+    register_firmware,
     bicopter::register_rig,
 #if BICOPTER_HAS_STATION
     bicopter::register_station,

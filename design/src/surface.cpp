@@ -2,6 +2,7 @@
 #include "design/surface.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "control/tsk2_law.hpp"
 
 #include "bicopter/diagnostic.hpp"
+#include "bicopter/interop/evaluate.hpp"
 #include "fit_detail.hpp"
 #include "sim/fuzzy_model.hpp"
 
@@ -236,6 +238,60 @@ interop::Model to_fuzzy_model(const SurfaceModel& m) {
   f.outputs = {std::move(rotor[0]), std::move(rotor[1])};
   f.blocks.push_back(std::move(block));
   return f;
+}
+
+SurfaceModel surface_model(const interop::Model& m, const std::string& file) {
+  auto fail = [&file](const std::string& why) {
+    throw bicopter::InputError({{{file, 1, 1}, "not a two-input TSK in its layout: " + why}});
+  };
+  if (m.inputs.size() < 2 || m.outputs.size() != 2) fail("needs inputs e, de [, ie], 2 outputs");
+  auto spec = interop::make_spec(m);
+  if (!spec) fail(spec.error.message);
+  SurfaceModel s;
+  sim::TskModel& h = s.header;
+  h.name = m.name;
+  h.description = m.description;
+  h.input_min_deg = m.inputs[0].min;
+  h.input_max_deg = m.inputs[0].max;
+  h.rate_filter_s = m.signals.rate_filter_s;
+  h.integral_limit_deg_s = m.inputs.size() > 2 ? m.inputs[2].max : m.signals.integral_limit_deg_s;
+  h.integral_band_deg = m.signals.integral_band_deg;
+  for (int j = 0; j < 2; ++j) {
+    const double d = m.outputs[static_cast<std::size_t>(j)].default_value;
+    h.fallback_duty_pct[j] = std::isfinite(d) ? d : sim::TskModel{}.fallback_duty_pct[j];
+  }
+  s.rate_min_deg_s = m.inputs[1].min;
+  s.rate_max_deg_s = m.inputs[1].max;
+  // The spec's terms are the model's, input by input, in order: term t of input i.
+  std::vector<std::size_t> index_of(spec.value->terms.size());
+  for (std::size_t t = 0; t < spec.value->terms.size(); ++t) {
+    const auto& term = spec.value->terms[t];
+    const std::size_t input = static_cast<std::size_t>(term.input);
+    if (input > 1 || t >= m.inputs[0].terms.size() + m.inputs[1].terms.size()) continue;
+    const bool error = input == 0;
+    std::vector<sim::TskRule>& list = error ? h.rules : s.rate_terms;
+    index_of[t] = list.size();
+    list.push_back({m.inputs[input].terms[list.size()].name, term.term, {}});
+  }
+  for (const auto& r : spec.value->rules) {
+    if (r.conditions.size() != 2 || r.consequents.size() != 2) fail("one e and one de per rule");
+    SurfaceRule rule;
+    rule.error_term = index_of[r.conditions[0].term];
+    rule.rate_term = index_of[r.conditions[1].term];
+    for (const auto& c : r.consequents) {
+      double* k = rule.consequent[c.output];
+      k[0] = c.constant;
+      for (std::size_t i = 0; i < 3; ++i)
+        k[i + 1] = i < c.coefficients.size() ? c.coefficients[i] : 0.0;
+    }
+    s.rules.push_back(rule);
+  }
+  std::sort(s.rules.begin(), s.rules.end(), [](const SurfaceRule& a, const SurfaceRule& b) {
+    return a.error_term != b.error_term ? a.error_term < b.error_term : a.rate_term < b.rate_term;
+  });
+  if (s.rules.size() != h.rules.size() * s.rate_terms.size())
+    fail("one rule per pair of an e term and a de term");
+  return s;
 }
 
 namespace {

@@ -27,20 +27,11 @@
 #include "control/trajectory.hpp"
 #include "control/tsk2_law.hpp"
 #include "control/tsk_law.hpp"
+#include "core/controller_kind.hpp"
 #include "core/tsk_model.hpp"
 #include "drivers/imu_sample.hpp"
 
 namespace fw {
-
-/// The laws the cycle can fly (the `ctrl` parameter and the telemetry's controller field).
-enum class ControllerKind : std::uint8_t {
-  Tsk = 0,            // control/tsk_law.hpp on the one-input partition engine
-  Pid = 1,            // control/pid.hpp
-  StateFeedback = 2,  // control/state_feedback.hpp (LQR, pole placement)
-  Mamdani = 3,        // control/mamdani_law.hpp
-  Tsk2 = 4,           // control/tsk2_law.hpp, the two-input TSK
-  AdaptiveTsk = 5     // control/adaptive_tsk_law.hpp: the TSK, its consequents adapted on line
-};
 
 template <typename T>
 struct BasicCycleOutput {

@@ -22,6 +22,10 @@ FlightComputer::FlightComputer(const Ports& ports) noexcept
     : ports_(ports), esc_calibration_(ports.esc1, ports.esc2) {}
 
 bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) noexcept {
+  return begin(config, FirmwareProfile{&model, &kTsk2Model, nullptr, 0});
+}
+
+bool FlightComputer::begin(const FlightConfig& config, const FirmwareProfile& profile) noexcept {
   config_ = config;
   timer_ = LoopTimer(config.period_us);
   bool ok = ports_.esc1.begin(config.esc);  // idle pulses before anything else
@@ -31,11 +35,15 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
   imu_ready_ = ports_.imu.begin(config.imu) == Mpu6050Error::Ok;
   ok = ok && imu_ready_;
   cycle_.set_mounting(config.mounting);
-  ok = cycle_.configure(model) == tsk::Status::Ok && ok;
-  // The two-input TSK, generated from models/tsk2.design.toml; its signals come with the
-  // parameters (apply_params). Should it not build, only that law is invalid.
-  cycle_.configure_tsk2(kTsk2Model, {});
+  ok = cycle_.configure(*profile.tsk) == tsk::Status::Ok && ok;
+  // The two-input TSK (by default generated from models/tsk2.design.toml); its signals come
+  // with the parameters (apply_params). Should it not build, only that law is invalid.
+  cycle_.configure_tsk2(*profile.tsk2, {});
   tsk2_applied_ = false;
+  for (std::size_t i = 0; i < profile.param_count; ++i) {
+    const ParamSetting& v = profile.params[i];
+    ok = set_param(params_, v.name, v.value, false) == Result::Ok && ok;
+  }
 
   last_command_us_ = ports_.clock.micros();  // link-loss timers count from boot
   watchdog_.start(last_command_us_, config.watchdog_timeout_us);

@@ -19,6 +19,7 @@
 #include "core/motor_test.hpp"
 #include "core/params.hpp"
 #include "core/ports.hpp"
+#include "core/profile.hpp"
 #include "core/supervisor.hpp"
 #include "core/watchdog.hpp"
 #include "drivers/calibration_store.hpp"
@@ -62,6 +63,10 @@ class FlightComputer {
   /// Starts the ESCs at idle, the IMU and the TSK law, loads the calibration. Returns false if
   /// a part failed; the loop still runs (disarmed, reporting the fault) so the link stays up.
   bool begin(const FlightConfig& config, const TskModel& model) noexcept;
+  /// The same with a whole controller profile: its models, then its parameter values (each
+  /// through set_param(); a refused one makes begin() return false and leaves that parameter
+  /// at its default).
+  bool begin(const FlightConfig& config, const FirmwareProfile& profile) noexcept;
 
   /// Runs a cycle if one is due (call as often as possible); true if it ran.
   bool poll() noexcept;

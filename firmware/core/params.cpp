@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "core/controller_kind.hpp"
+
 namespace fw {
 namespace {
 
@@ -11,7 +13,7 @@ constexpr ParamInfo kParams[] = {
     {"arm_level_deg", &Params::arm_level_deg, 0.5f, 15.0f, false},
     {"link_timeout_s", &Params::link_timeout_s, 0.1f, 5.0f, false},
     {"link_loss_s", &Params::link_loss_s, 0.5f, 30.0f, false},
-    {"ctrl", &Params::controller, 0.0f, 5.0f, true},
+    {"ctrl", &Params::controller, 0.0f, static_cast<float>(kControllerKinds - 1), true},
     // Positive, and at most 100 µs/° (2.5 windows per degree): the simulator accepts ±1e4, the
     // rig refuses a sign slip or a typo that would slam the rotors.
     {"kp", &Params::kp, 0.0f, 100.0f, false},

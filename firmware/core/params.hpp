@@ -23,8 +23,7 @@ struct Params {
   float arm_level_deg = 5.0f;     // arming needs |theta| below this
   float link_timeout_s = 0.5f;    // failsafe while a trajectory runs without valid commands
   float link_loss_s = 2.0f;       // armed and holding without valid commands: land, disarm
-  float controller = 0.0f;  // ControllerKind: 0 TSK, 1 PID, 2 state feedback, 3 Mamdani, 4 TSK2,
-                            // 5 adaptive TSK
+  float controller = 0.0f;        // ControllerKind (core/controller_kind.hpp)
   // The PID, in the simulator's units and with its defaults (control/pid.hpp; a tuned
   // controllers/pid.toml maps key for key, see pid_params()).
   float kp = 6.0f, ki = 3.0f, kd = 1.2f;                    // µs/°, µs/(°·s), µs·s/°
@@ -89,6 +88,52 @@ control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept;
 /// The two-input TSK's signal settings from the run-time ones, its fallback the engine's.
 control::TskSettings<float> tsk2_settings(const Params& p,
                                           const control::Tsk2Engine<float>& engine) noexcept;
+
+// The inverses of the four above: the run-time parameters that give a law these settings (in
+// any scalar; a build for a simulator profile starts from them, `bicopter firmware`). They set
+// the fields as they are: set_param() checks the ranges.
+template <typename T>
+void set_pid_params(Params& p, const control::PidParams<T>& q) noexcept {
+  p.kp = static_cast<float>(q.kp_us_per_deg);
+  p.ki = static_cast<float>(q.ki_us_per_deg_s);
+  p.kd = static_cast<float>(q.kd_us_s_per_deg);
+  p.pid_limit_us = static_cast<float>(q.limit_us);
+  p.pid_integral_limit = static_cast<float>(q.integral_limit_deg_s);
+  p.pid_filter_s = static_cast<float>(q.rate_filter_s);
+  p.pid_antiwindup = static_cast<float>(static_cast<int>(q.antiwindup));
+  p.pid_tracking_s = static_cast<float>(q.tracking_time_s);
+  p.pid_d_on = static_cast<float>(static_cast<int>(q.derivative_on));
+  p.pid_base1_pct = static_cast<float>(q.base_duty_pct[0]);
+  p.pid_base2_pct = static_cast<float>(q.base_duty_pct[1]);
+}
+template <typename T>
+void set_mamdani_params(Params& p, const control::MamdaniParams<T>& q) noexcept {
+  p.mam_error_range_deg = static_cast<float>(q.error_range_deg);
+  p.mam_rate_range_deg_s = static_cast<float>(q.rate_range_deg_s);
+  p.mam_output_range_us = static_cast<float>(q.output_range_us);
+  p.mam_ki = static_cast<float>(q.ki_us_per_deg_s);
+  p.mam_integral_limit = static_cast<float>(q.integral_limit_deg_s);
+  p.mam_filter_s = static_cast<float>(q.rate_filter_s);
+  p.mam_base1_pct = static_cast<float>(q.base_duty_pct[0]);
+  p.mam_base2_pct = static_cast<float>(q.base_duty_pct[1]);
+}
+template <typename T>
+void set_adaptive_settings(Params& p, const control::AdaptiveSettings<T>& a) noexcept {
+  p.ad_gain = static_cast<float>(a.gain_pct_per_deg);
+  p.ad_lambda = static_cast<float>(a.lambda_per_s);
+  p.ad_dead_zone = static_cast<float>(a.dead_zone_deg_s);
+  p.ad_leakage = static_cast<float>(a.leakage_per_s);
+  p.ad_lo_pct = static_cast<float>(a.lo_pct);
+  p.ad_hi_pct = static_cast<float>(a.hi_pct);
+}
+/// The two-input TSK's signals (its fallback is the engine's, not a parameter).
+template <typename T>
+void set_tsk2_signals(Params& p, T rate_filter_s, T integral_limit_deg_s,
+                      T integral_band_deg) noexcept {
+  p.t2_filter_s = static_cast<float>(rate_filter_s);
+  p.t2_integral_limit = static_cast<float>(integral_limit_deg_s);
+  p.t2_integral_band = static_cast<float>(integral_band_deg);
+}
 
 /// The identification manoeuvre with `signal` and the ident_* parameters (`ident start` takes
 /// the signal from ident_signal too).

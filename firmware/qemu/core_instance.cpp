@@ -2,7 +2,6 @@
 #include "core/control_cycle.hpp"
 #include "core/default_model.hpp"
 #include "core/ident_mode.hpp"
-#include "core/models/tsk2_model.hpp"
 #include "core_api.hpp"
 
 namespace {
@@ -26,8 +25,8 @@ void start_ident() {
 }  // namespace
 
 extern "C" int core_init() {
-  const bool tsk = g_cycle.configure(fw::kDefaultModel) == tsk::Status::Ok;
-  const bool tsk2 = g_cycle.configure_tsk2(fw::kTsk2Model, {}) == tsk::Status::Ok;
+  const bool tsk = g_cycle.configure(*fw::kDefaultProfile.tsk) == tsk::Status::Ok;
+  const bool tsk2 = g_cycle.configure_tsk2(*fw::kDefaultProfile.tsk2, {}) == tsk::Status::Ok;
   return tsk && tsk2 ? 0 : 1;
 }
 

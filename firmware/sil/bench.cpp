@@ -1,5 +1,6 @@
 #include "bench.hpp"
 
+#include "core/models/tsk2_model.hpp"
 #include "link/command.hpp"
 #include "sim/calibration.hpp"
 #include "sim/units.hpp"
@@ -21,7 +22,11 @@ Bench::Bench(const ::sim::SimConfig& config, const WorldStart& start, ByteSink& 
 void Bench::reset() noexcept {
   stalled_ = 0;  // a reset ends whatever hung the loop
   fc_.emplace(Ports{imu_, esc1_, esc2_, storage_, link_, world_.clock()});
-  if (model_ != nullptr) fc_->begin(firmware_, *model_);
+  if (profile_) fc_->begin(firmware_, *profile_);
+}
+
+bool Bench::begin(const TskModel& model) noexcept {
+  return begin(FirmwareProfile{&model, &kTsk2Model, nullptr, 0});
 }
 
 bool Bench::cycle() {

@@ -19,6 +19,7 @@
 
 #include "core/flight_computer.hpp"
 #include "core/ports.hpp"
+#include "core/profile.hpp"
 #include "core/tsk_model.hpp"
 #include "sil/world.hpp"
 
@@ -38,10 +39,13 @@ class Bench {
   Bench(const ::sim::SimConfig& config, const WorldStart& start, ByteSink& link,
         const FlightConfig& firmware = {});
 
-  /// The firmware's begin(); false if a part failed (the loop still runs, disarmed).
-  bool begin(const TskModel& model) noexcept {
-    model_ = &model;
-    return fc_->begin(firmware_, model);
+  /// The firmware's begin() with `model` and the default two-input TSK and parameters; false if
+  /// a part failed (the loop still runs, disarmed).
+  bool begin(const TskModel& model) noexcept;
+  /// The firmware's begin() with a whole controller profile (core/profile.hpp).
+  bool begin(const FirmwareProfile& profile) noexcept {
+    profile_ = profile;
+    return fc_->begin(firmware_, profile);
   }
   /// One control period; false if the firmware's scheduler did not run a cycle (a bug).
   bool cycle();
@@ -77,7 +81,7 @@ class Bench {
   FlightConfig firmware_;
   ByteSink& link_;
   std::optional<FlightComputer> fc_;
-  const TskModel* model_ = nullptr;
+  std::optional<FirmwareProfile> profile_;
   CycleRecord last_{};
   int stalled_ = 0;
   int watchdog_resets_ = 0;

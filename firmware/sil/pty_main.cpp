@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   fw::sil::WorldStart start;
   start.imu_seed = sim::trial_draws(config).imu_seed;
   fw::sil::Bench bench(config, start, link);
-  if (!bench.begin(fw::kDefaultModel)) {
+  if (!bench.begin(fw::kDefaultProfile)) {
     std::fprintf(stderr, "bicopter-sil: firmware begin() reported a failed part\n");
   }
   bench.cycle();  // the IMU is read and judged, then the calibrations

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/models/tsk2_model.hpp"
 #include "sil/decoding_sink.hpp"
 #include "sim/metrics.hpp"
 #include "sim/units.hpp"
@@ -67,9 +68,6 @@ namespace fw::sil {
 
 std::vector<std::string> sil_unsupported(const ::sim::SimConfig& c) {
   std::vector<std::string> why;
-  if (c.controller.kind != ::sim::ControllerKind::Tsk) {
-    why.push_back("controller.kind: SIL flies the firmware's TSK model");
-  }
   if (c.estimator.kind != ::sim::EstimatorKind::Complementary) {
     why.push_back("estimator.kind: the firmware has the complementary filter only");
   }
@@ -109,6 +107,15 @@ std::string format_traj(double from_deg, double to_deg, double tf_s) {
 }  // namespace
 
 SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model) {
+  if (config.controller.kind != ::sim::ControllerKind::Tsk) {
+    SilTrial out;
+    out.problems.push_back("controller.kind: SIL flies the firmware's TSK model");
+    return out;
+  }
+  return run_sil_trial(config, FirmwareProfile{&model, &kTsk2Model, nullptr, 0});
+}
+
+SilTrial run_sil_trial(const ::sim::SimConfig& config, const FirmwareProfile& profile) {
   SilTrial out;
   out.problems = sil_unsupported(config);
   if (!out.problems.empty()) return out;
@@ -130,7 +137,7 @@ SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model) {
   start.time_s = static_cast<double>(k_power_on) * ts;
   DecodingSink link;
   Bench bench(c, start, link);
-  if (!bench.begin(model)) out.problems.push_back("firmware begin() failed");
+  if (!bench.begin(profile)) out.problems.push_back("firmware begin() failed");
   // The calibrations see the pure simulation's calibration samples, one for one; then another
   // stream until the settle phase.
   bench.cycle();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "core/profile.hpp"
 #include "core/tsk_model.hpp"
 #include "sil/bench.hpp"
 #include "sim/loop.hpp"
@@ -32,9 +33,10 @@ namespace fw::sil {
 ::sim::SimConfig firmware_matched(::sim::SimConfig config, const Params& params = {},
                                   const FlightConfig& firmware = {});
 
-/// Reasons a scenario cannot be flown in SIL (empty when it can): a PID or Kalman setting the
-/// firmware does not take from the scenario, cubic moves, forced-rotor and dropout disturbances
-/// (they override the controller or the bus inside the simulator's loop).
+/// Reasons a scenario cannot be flown in SIL (empty when it can): a Kalman estimator (the
+/// firmware has the complementary filter), cubic moves, forced-rotor and dropout disturbances
+/// (they override the controller or the bus inside the simulator's loop). The controller is the
+/// firmware's, not the scenario's.
 std::vector<std::string> sil_unsupported(const ::sim::SimConfig& config);
 
 struct SilTrial {
@@ -47,8 +49,12 @@ struct SilTrial {
   std::size_t rejected_frames = 0;
 };
 
-/// Flies `config` (firmware_matched() is applied) with the firmware running `model`.
+/// Flies `config` (firmware_matched() is applied) with the firmware running `model` (a problem
+/// when the scenario's controller is not a TSK: the pure simulation would fly another).
 SilTrial run_sil_trial(const ::sim::SimConfig& config, const TskModel& model);
+/// The same with the firmware built for a controller profile (`bicopter firmware`): the law and
+/// its settings are the profile's, whatever config.controller says.
+SilTrial run_sil_trial(const ::sim::SimConfig& config, const FirmwareProfile& profile);
 
 /// The pure simulation of the same scenario: firmware_matched(config), sim::TskController on
 /// to_sim_model(model).

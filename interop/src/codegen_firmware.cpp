@@ -27,14 +27,6 @@ std::string q16(double x) {
   return "q16(" + std::to_string(v.raw()) + ")";
 }
 
-std::string f32(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  std::string s = buf;
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s + "f";
-}
-
 // One rule's consequent for one rotor: {offset, a_e, a_d, a_i}.
 struct Coefficients {
   double k[4] = {0, 0, 0, 0};
@@ -147,6 +139,14 @@ std::string read_layout(const Model& m, Layout& l) {
 
 }  // namespace
 
+std::string float_literal(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  std::string s = buf;
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s + "f";
+}
+
 void name_firmware_header(const std::string& header_path, CodegenOptions& options) {
   const std::string stem = std::filesystem::path(header_path).stem().string();
   options.symbol = "k";
@@ -189,12 +189,12 @@ Expected<std::string> generate_firmware_header(const Model& m, const CodegenOpti
     }
   }
   // The literal of one value in the header's scalar.
-  auto f = [fixed_point](double x) { return fixed_point ? q16(x) : f32(x); };
+  auto f = [fixed_point](double x) { return fixed_point ? q16(x) : float_literal(x); };
   const std::string& guard = options.guard;
   std::ostringstream out;
   out << "// " << options.source << "\n//\n// Generated from the model '"
       << output::one_line(m.name) << "'; edit the design file and regenerate, not this file.\n"
-      << "#ifndef " << guard << "\n#define " << guard << "\n\n#include \"../tsk_model.hpp\"\n\n"
+      << "#ifndef " << guard << "\n#define " << guard << "\n\n#include \"core/tsk_model.hpp\"\n\n"
       << "namespace fw {\n\n// {offset %, % per deg, % per deg/s, % per deg·s} for rotor 1, rotor "
          "2.\n"
       << "// clang-format off\n"

@@ -1,4 +1,5 @@
 #include "sim/scenario.hpp"
+#include "sim/tuned_model.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -383,14 +384,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   } else if (spec.kind == ControllerKind::Tsk2) {
     c = Tsk2Controller::create(s.model, spec.tsk2, issues);
   } else {
-    // Both TSK kinds fly the model with its controller.tsk tuning applied.
-    Issues tuning;
-    const bicopter::interop::Model model = apply_tuning(s.model, spec.tsk, tuning);
-    if (!tuning.empty()) {
-      bicopter::DiagnosticList d;
-      report_issues(d, tuning, s.places, s.file);
-      d.throw_if_any();
-    }
+    const bicopter::interop::Model model = tuned_model(s);
     if (spec.kind == ControllerKind::AdaptiveTsk)
       c = AdaptiveTskController::create(model, spec.adaptive, issues);
     else
@@ -406,6 +400,17 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     d.throw_if_any();
   }
   return c;
+}
+
+bicopter::interop::Model tuned_model(const Scenario& s) {
+  Issues tuning;
+  bicopter::interop::Model model = apply_tuning(s.model, s.config.controller.tsk, tuning);
+  if (!tuning.empty()) {
+    bicopter::DiagnosticList d;
+    report_issues(d, tuning, s.places, s.file);
+    d.throw_if_any();
+  }
+  return model;
 }
 
 nlohmann::json resolved_config(const SimConfig& config) {

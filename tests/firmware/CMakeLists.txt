@@ -76,9 +76,10 @@ if(TARGET bicopter::fw_sil)
   gtest_discover_tests(firmware_sil_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
 
-# A FIS written by Octave's fuzzy-logic-toolkit at build time (data/write_octave_tsk.m), turned
-# into the firmware's model form by the real `fis codegen --form firmware`, flown in SIL against
-# the simulator flying the same FIS file unconverted.
+# Firmware data written by the project's commands at build time, flown in SIL against the
+# simulator flying its source (test_sil_generated.cpp): a FIS written by Octave's
+# fuzzy-logic-toolkit (data/write_octave_tsk.m) through the real `fis codegen --form firmware`,
+# and shipped controller profiles through the real `bicopter firmware`.
 if(TARGET bicopter::fw_sil AND TARGET bicopter)
   find_program(BICOPTER_OCTAVE_EXE octave)
   set(_fw_gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -93,16 +94,34 @@ if(TARGET bicopter::fw_sil AND TARGET bicopter)
             --out ${_fw_gen}/octave_tsk_model.hpp
     DEPENDS bicopter ${_fw_gen}/octave_tsk.fis
     COMMENT "fis codegen --form firmware octave_tsk.fis" VERBATIM)
-  add_executable(firmware_sil_fis_tests test_sil_fis.cpp ${_fw_gen}/octave_tsk_model.hpp)
-  # The generated header includes "../tsk_model.hpp", as the shipped models do.
-  target_include_directories(firmware_sil_fis_tests PRIVATE ${_fw_gen}
-                             "${BICOPTER_FIRMWARE_DIR}/core/models")
-  target_link_libraries(firmware_sil_fis_tests PRIVATE bicopter::fw_sil project_warnings
-                                                       GTest::gtest_main)
-  target_compile_definitions(firmware_sil_fis_tests PRIVATE
+  set(_fw_profiles ${_fw_gen}/octave_tsk_model.hpp)
+  foreach(_profile tsk_tuned improved_tsk adaptive_tsk tsk2 pid mamdani)
+    set(_src ${PROJECT_SOURCE_DIR}/controllers/${_profile}.toml)
+    add_custom_command(OUTPUT ${_fw_gen}/profiles/${_profile}/${_profile}_profile.hpp
+      COMMAND bicopter firmware ${_src} --out ${_fw_gen}/profiles/${_profile} --quiet
+      DEPENDS bicopter ${_src}
+      COMMENT "bicopter firmware controllers/${_profile}.toml" VERBATIM)
+    list(APPEND _fw_profiles ${_fw_gen}/profiles/${_profile}/${_profile}_profile.hpp)
+  endforeach()
+  add_executable(firmware_sil_generated_tests test_sil_generated.cpp ${_fw_profiles})
+  target_include_directories(firmware_sil_generated_tests PRIVATE ${_fw_gen})
+  target_link_libraries(firmware_sil_generated_tests PRIVATE bicopter::fw_sil project_warnings
+                                                             GTest::gtest_main)
+  target_compile_definitions(firmware_sil_generated_tests PRIVATE
     BICOPTER_SCENARIOS_DIR="${BICOPTER_FIRMWARE_DIR}/../scenarios"
+    BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BICOPTER_OCTAVE_FIS="${_fw_gen}/octave_tsk.fis")
-  gtest_discover_tests(firmware_sil_fis_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+  gtest_discover_tests(firmware_sil_generated_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
+
+  # The include switch of core/default_model.hpp, as a build with BICOPTER_FIRMWARE_PROFILE_DIR
+  # sees it (test_profile_build.cpp).
+  add_executable(firmware_profile_build_tests test_profile_build.cpp
+                 ${_fw_gen}/profiles/adaptive_tsk/adaptive_tsk_profile.hpp)
+  target_include_directories(firmware_profile_build_tests PRIVATE ${_fw_gen}/profiles/adaptive_tsk)
+  target_compile_definitions(firmware_profile_build_tests PRIVATE BICOPTER_FIRMWARE_PROFILE)
+  target_link_libraries(firmware_profile_build_tests PRIVATE bicopter::fw_sim_hw project_warnings
+                                                             GTest::gtest_main)
+  gtest_discover_tests(firmware_profile_build_tests TEST_PREFIX "firmware." PROPERTIES LABELS unit)
 endif()
 
 # The chain over a pseudo-terminal: bicopter-sil and `bicopter rig` as separate processes.
@@ -135,4 +154,13 @@ if(TARGET bicopter)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bicopter>
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/rig_cannot_open_port.cmake")
   set_tests_properties(firmware.rig_cannot_open_port PROPERTIES LABELS integration)
+endif()
+
+# `bicopter firmware`: the data it writes, the profiles it refuses, the outputs it never replaces.
+if(TARGET bicopter)
+  add_test(NAME firmware.export_cli
+           COMMAND ${CMAKE_COMMAND} -DBICOPTER=$<TARGET_FILE:bicopter>
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/export_cli
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_firmware_cli.cmake")
+  set_tests_properties(firmware.export_cli PROPERTIES LABELS integration)
 endif()

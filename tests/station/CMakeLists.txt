@@ -4,9 +4,10 @@ if(NOT TARGET bicopter_station)
   return()
 endif()
 
-add_executable(station_tests test_request_guard.cpp test_event_stream.cpp
+add_executable(station_tests test_request_guard.cpp test_event_stream.cpp test_firmware_tables.cpp
                              "${PROJECT_SOURCE_DIR}/apps/bicopter/serial_port.cpp")
-target_link_libraries(station_tests PRIVATE bicopter_station project_warnings GTest::gtest_main)
+target_link_libraries(station_tests PRIVATE bicopter_station bicopter::fw_core bicopter::sim
+                                            project_warnings GTest::gtest_main)
 gtest_discover_tests(station_tests TEST_PREFIX "station." PROPERTIES LABELS unit)
 
 # Bad input exits 2 with PATH:1:1: error: ..., an unusable port or SIL program exits 1.

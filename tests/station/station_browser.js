@@ -105,6 +105,8 @@ const cases = {
     check(last.x >= last.n - 60, 'the plot holds the received frames (up to a display frame behind)');
     const status = await pageState(b.page);
     check(status === 'disarmed', `the page shows the arming state (${status})`);
+    const ctrl = await b.page.evaluate(() => document.getElementById('ctrl').textContent);
+    check(ctrl === 'TSK', `the page names the law from the firmware's table (${ctrl})`);
     await b.close();
     check(await stopStation(s) === 0, 'the station stops with exit code 0 on SIGTERM');
   },

@@ -16,8 +16,8 @@
 #include "baud_option.hpp"
 #include "bicopter/diagnostic.hpp"
 #include "bicopter/report/exit_code.hpp"
-#include "core/params.hpp"
 #include "station/event_stream.hpp"
+#include "station/firmware_tables.hpp"
 #include "station/request_guard.hpp"
 #include "station/rig_link.hpp"
 #include "station/sil_process.hpp"
@@ -73,23 +73,6 @@ std::vector<Run> find_runs(const std::vector<std::string>& args) {
   }
   if (!problems.empty()) throw bicopter::InputError(problems);
   return runs;
-}
-
-std::string params_json() {
-  std::size_t count = 0;
-  const fw::ParamInfo* table = fw::param_table(count);
-  const fw::Params defaults;
-  std::string out = "[";
-  for (std::size_t i = 0; i < count; ++i) {
-    char item[200];
-    std::snprintf(item, sizeof item,
-                  "%s{\"name\":\"%s\",\"default\":%g,\"min\":%g,\"max\":%g,\"disarmed_only\":%s}",
-                  i ? "," : "", table[i].name, static_cast<double>(defaults.*table[i].field),
-                  static_cast<double>(table[i].min), static_cast<double>(table[i].max),
-                  table[i].disarmed_only ? "true" : "false");
-    out += item;
-  }
-  return out + "]";
 }
 
 std::string recording_name(const std::string& dir) {
@@ -185,7 +168,8 @@ class Station {
     return "{\"live\":" + std::string(link_ ? "true" : "false") +
            ",\"writable\":" + (link_ && link_->writable() ? "true" : "false") +
            ",\"source\":" + json_string(source_) + ",\"runs\":" + runs +
-           ",\"params\":" + params_json() + "}";
+           ",\"params\":" + station::params_json() +
+           ",\"controllers\":" + station::controllers_json() + "}";
   }
 
   // The Host check of every request, the Origin check of every POST and the token check of

@@ -18,6 +18,7 @@
 #define DESIGN_SURFACE_HPP
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "bicopter/interop/model.hpp"
@@ -64,6 +65,11 @@ SurfaceResult run_surface_design(const Design& d);
 /// inputs e, de (ranges locked: the controller clamps both), ie; outputs rotor1, rotor2; one
 /// Linear term per rule, coefficients [a_e, a_d, a_i, offset]; conjunction AlgebraicProduct.
 bicopter::interop::Model to_fuzzy_model(const SurfaceModel& m);
+
+/// The inverse of to_fuzzy_model: a two-input model in its layout (a tsk2 controller's model,
+/// e.g. models/tsk2.fll) as a SurfaceModel, for firmware_header(). Throws bicopter::InputError
+/// (naming `file`) when the model has another layout.
+SurfaceModel surface_model(const bicopter::interop::Model& m, const std::string& file);
 
 /// The model as firmware data: a header defining `inline constexpr control::Tsk2Model<float>
 /// <symbol>` with float literals (core/models/tsk2_model.hpp), its first comment lines

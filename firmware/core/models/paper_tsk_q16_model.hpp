@@ -6,7 +6,7 @@
 #ifndef FW_CORE_MODELS_PAPER_TSK_Q16_MODEL_HPP
 #define FW_CORE_MODELS_PAPER_TSK_Q16_MODEL_HPP
 
-#include "../tsk_model.hpp"
+#include "core/tsk_model.hpp"
 
 namespace fw {
 

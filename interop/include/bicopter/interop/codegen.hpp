@@ -36,6 +36,9 @@ struct CodegenOptions {
 /// become the firmware's rate filter and integral settings.
 Expected<std::string> generate_header(const Model& m, const CodegenOptions& options);
 
+/// A float literal of the firmware form (9 significant digits, reads back as float(x)): "1.5f".
+std::string float_literal(double x);
+
 /// The firmware form's symbol and guard from the header's file name: "paper_tsk_model.hpp" →
 /// kPaperTskModel and FW_CORE_MODELS_PAPER_TSK_MODEL_HPP.
 void name_firmware_header(const std::string& header_path, CodegenOptions& options);

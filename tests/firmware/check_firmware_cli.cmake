@@ -1,0 +1,63 @@
+# `bicopter firmware PROFILE --out DIR` end to end: a profile the firmware flies is written as
+# its data; one it cannot fly exits 2 with file:line:col at the key that makes it so and
+# writes nothing; a directory the program did not write is never replaced.
+include("${CMAKE_CURRENT_LIST_DIR}/../cmake/expect_run.cmake")
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/tsk_tuned.toml"
+                          --out "${WORK_DIR}/tuned" --quiet)
+foreach(f tsk_tuned_model.hpp tsk_tuned_profile.hpp firmware_profile.hpp)
+  if(NOT EXISTS "${WORK_DIR}/tuned/${f}")
+    message(FATAL_ERROR "bicopter firmware wrote no ${f}")
+  endif()
+endforeach()
+file(READ "${WORK_DIR}/tuned/tsk_tuned_profile.hpp" profile)
+if(NOT profile MATCHES "\\{\"ctrl\", 0\\.0f\\}")
+  message(FATAL_ERROR "the tuned TSK's profile does not select the TSK law:\n${profile}")
+endif()
+# Its own output is replaced.
+expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/pid.toml"
+                          --out "${WORK_DIR}/tuned" --quiet)
+if(EXISTS "${WORK_DIR}/tuned/tsk_tuned_model.hpp" OR NOT EXISTS "${WORK_DIR}/tuned/pid_profile.hpp")
+  message(FATAL_ERROR "the second export did not replace the first")
+endif()
+
+# Profiles the firmware cannot fly: (file name, profile text, expected message).
+file(WRITE "${WORK_DIR}/three_terms.toml"
+     "[model]\nname = \"three\"\ninput_range_deg = [-30.0, 30.0]\n"
+     "[[rule]]\nname = \"N\"\nshape = \"left_shoulder\"\npoints_deg = [-1.0, 0.0]\n"
+     "rotor1 = { offset_pct = 40, error_pct_per_deg = 5 }\n"
+     "rotor2 = { offset_pct = 60, error_pct_per_deg = -5 }\n"
+     "[[rule]]\nname = \"Z\"\nshape = \"triangle\"\npoints_deg = [-1.0, 0.0, 1.0]\n"
+     "rotor1 = { offset_pct = 50, error_pct_per_deg = 5 }\n"
+     "rotor2 = { offset_pct = 50, error_pct_per_deg = -5 }\n"
+     "[[rule]]\nname = \"P\"\nshape = \"right_shoulder\"\npoints_deg = [0.0, 1.0]\n"
+     "rotor1 = { offset_pct = 60, error_pct_per_deg = 5 }\n"
+     "rotor2 = { offset_pct = 40, error_pct_per_deg = -5 }\n")
+set(cases
+    "lqr.toml|[controller]\nkind = \"lqr\"\n|lqr.toml:2:8: error: controller.kind = \"lqr\": the firmware's state-feedback law"
+    "few_terms.toml|[controller]\nkind = \"tsk\"\nmodel = \"three_terms.toml\"\n|few_terms.toml:3:9: error: controller.model is not in the firmware's layout"
+    "hot_pid.toml|[controller]\nkind = \"pid\"\n[controller.pid]\nkp_us_per_deg = 150.0\n|hot_pid.toml:2:8: error: controller.kind gives the firmware's parameter kp 150, outside its range [0, 100]")
+foreach(c IN LISTS cases)
+  string(REPLACE "|" ";" parts "${c}")
+  list(GET parts 0 name)
+  list(GET parts 1 text)
+  list(GET parts 2 message)
+  string(REPLACE "\\n" "\n" text "${text}")
+  file(WRITE "${WORK_DIR}/${name}" "${text}")
+  expect_run(EXIT 2 STDERR "${message}"
+             COMMAND "${BICOPTER}" firmware "${WORK_DIR}/${name}" --out "${WORK_DIR}/refused")
+  if(EXISTS "${WORK_DIR}/refused")
+    message(FATAL_ERROR "a refused profile (${name}) wrote ${WORK_DIR}/refused")
+  endif()
+endforeach()
+
+# A directory the program did not write is left as it is.
+file(WRITE "${WORK_DIR}/mine/notes.txt" "my notes\n")
+expect_run(EXIT 2 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/pid.toml"
+                          --out "${WORK_DIR}/mine")
+file(READ "${WORK_DIR}/mine/notes.txt" notes)
+if(NOT notes STREQUAL "my notes\n" OR EXISTS "${WORK_DIR}/mine/pid_profile.hpp")
+  message(FATAL_ERROR "bicopter firmware touched a directory it did not write")
+endif()
