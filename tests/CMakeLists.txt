@@ -11,11 +11,12 @@ function(bicopter_unit_tests target)
   add_dependencies(unit_tests ${target})
 endfunction()
 
-# The bicopter program that runs `fis codegen` at build time; empty: this build's own. The asan
-# stage of scripts/test.sh names the ci stage's program, so that its unit tests do not need the
-# whole program built under the sanitizers for one generated header.
+# The bicopter program that writes firmware data at build time (`fis codegen`, `bicopter
+# firmware`); empty: this build's own. The asan stage of scripts/test.sh names the ci stage's
+# program, so that its unit tests do not need the whole program built under the sanitizers for
+# a few generated headers.
 set(BICOPTER_CODEGEN_PROGRAM "" CACHE FILEPATH
-    "A built bicopter program for the build-time fis codegen (empty: this build's own)")
+    "A built bicopter program for the build-time code generation (empty: this build's own)")
 if(BICOPTER_CODEGEN_PROGRAM)
   set(BICOPTER_CODEGEN "${BICOPTER_CODEGEN_PROGRAM}")
 else()

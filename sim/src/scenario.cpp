@@ -1,4 +1,5 @@
 #include "sim/scenario.hpp"
+#include "sim/tuned_model.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -382,15 +383,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
   } else {
     // Every TSK kind flies the model with its tuning (controller.tsk or controller.tsk2) applied.
-    Issues tuning;
-    const bicopter::interop::Model model = spec.kind == ControllerKind::Tsk2
-                                               ? apply_tuning(s.model, spec.tsk2_tuning, tuning)
-                                               : apply_tuning(s.model, spec.tsk, tuning);
-    if (!tuning.empty()) {
-      bicopter::DiagnosticList d;
-      report_issues(d, tuning, s.places, s.file);
-      d.throw_if_any();
-    }
+    const bicopter::interop::Model model = tuned_model(s);
     if (spec.kind == ControllerKind::Tsk2)
       c = Tsk2Controller::create(model, spec.tsk2, issues);
     else if (spec.kind == ControllerKind::AdaptiveTsk)
@@ -408,6 +401,20 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     d.throw_if_any();
   }
   return c;
+}
+
+bicopter::interop::Model tuned_model(const Scenario& s) {
+  Issues tuning;
+  const ControllerSpec& spec = s.config.controller;
+  bicopter::interop::Model model = spec.kind == ControllerKind::Tsk2
+                                       ? apply_tuning(s.model, spec.tsk2_tuning, tuning)
+                                       : apply_tuning(s.model, spec.tsk, tuning);
+  if (!tuning.empty()) {
+    bicopter::DiagnosticList d;
+    report_issues(d, tuning, s.places, s.file);
+    d.throw_if_any();
+  }
+  return model;
 }
 
 nlohmann::json resolved_config(const SimConfig& config) {
