@@ -42,6 +42,7 @@ constexpr ParamInfo kParams[] = {
     {"ad_leakage", &Params::ad_leakage, 0.0f, 1e3f, false},
     {"ad_lo_pct", &Params::ad_lo_pct, -100.0f, 0.0f, false},
     {"ad_hi_pct", &Params::ad_hi_pct, 0.0f, 100.0f, false},
+    {"ad_filter_s", &Params::ad_filter_s, 0.0f, 100.0f, false},
     // The two-input TSK's signals (sim/src/tsk2_controller.cpp's ranges); its rules are the
     // generated engine's.
     {"t2_filter_s", &Params::t2_filter_s, 0.0f, 1.0f, true},
@@ -147,7 +148,8 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept {
 
 control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept {
   // In control::AdaptiveSettings' member order.
-  return {p.ad_gain, p.ad_lambda, p.ad_dead_zone, p.ad_leakage, p.ad_lo_pct, p.ad_hi_pct};
+  return {p.ad_gain,   p.ad_lambda, p.ad_dead_zone, p.ad_leakage,
+          p.ad_lo_pct, p.ad_hi_pct, p.ad_filter_s};
 }
 
 control::TskSettings<float> tsk2_settings(const Params& p,

@@ -120,22 +120,11 @@ class PartitionEngine {
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NonFiniteInput);
     if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
 
-    T total = 0;
     Sums acc = zero_sums(std::make_index_sequence<MaxOutputs>{});
-    for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
+    const T total = fired_rules(x, [&](std::size_t i, T mu) {
       const Row& p = rows_[i];
-      // Inside the support a trapezoid is its rising line left of b, its falling line right of
-      // c, and its plateau between (the lines' minimum with the plateau, one line computed).
-      T mu = p.scale;
-      if (x < p.b) {
-        mu = p.scale + (x - p.b) * p.rise;
-      } else if (p.c < x) {
-        mu = p.scale + (p.c - x) * p.fall;
-      }
-      if (!(mu >= fire_at_)) continue;
-      total += mu;
       for (std::size_t o = 0; o < MaxOutputs; ++o) acc.v[o] += mu * (p.slope[o] * x + p.offset[o]);
-    }
+    });
     if (!(total > T(0)))
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NoRuleFired);
 
@@ -154,6 +143,16 @@ class PartitionEngine {
       }
     }
     return status;
+  }
+
+  /// The rules that fire at x, as evaluate() weighs them: calls fired(rule, degree) for each,
+  /// left to right (with neighbours overlapping, at most two), and returns their total degree.
+  /// Calls nothing and returns 0 when the engine is not valid or x is not finite.
+  template <typename F>
+  constexpr T for_each_fired(T x, F&& fired) const noexcept {
+    if (!build_.valid || !detail::finite(x)) return T(0);
+    if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
+    return fired_rules(x, [&](std::size_t i, T mu) { fired(static_cast<Index>(i), mu); });
   }
 
   // ---- inspection -------------------------------------------------------------------------
@@ -214,6 +213,28 @@ class PartitionEngine {
     row.c = falls ? c : inf;
     row.rise = rises ? row.scale / (b - a) : T(0);
     row.fall = falls ? row.scale / (d - c) : T(0);
+  }
+
+  // Visits the terms whose support holds x (clamped, finite) with their degree, skipping those
+  // below the firing threshold; returns the total degree.
+  template <typename F>
+  constexpr T fired_rules(T x, F&& visit) const noexcept {
+    T total = 0;
+    for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
+      const Row& p = rows_[i];
+      // Inside the support a trapezoid is its rising line left of b, its falling line right of
+      // c, and its plateau between (the lines' minimum with the plateau, one line computed).
+      T mu = p.scale;
+      if (x < p.b) {
+        mu = p.scale + (x - p.b) * p.rise;
+      } else if (p.c < x) {
+        mu = p.scale + (p.c - x) * p.fall;
+      }
+      if (!(mu >= fire_at_)) continue;
+      total += mu;
+      visit(i, mu);
+    }
+    return total;
   }
 
   // Index of the first term whose support's right edge is >= x: a branch-free lower bound over

@@ -33,6 +33,7 @@ class AdaptiveTsk : public ::testing::Test {
     a.leakage_per_s = T(0);
     a.lo_pct = T(-5);
     a.hi_pct = T(5);
+    a.filter_s = T(0);  // s itself, so one step is the law's textbook value
     return a;
   }
   static void build(Law& law, const Settings& a) {
@@ -107,29 +108,61 @@ TYPED_TEST(AdaptiveTsk, InsideTheDeadZoneNothingMoves) {
   for (const T t : law.adaptation().consequents()) EXPECT_EQ(t, T(0));
 }
 
-TYPED_TEST(AdaptiveTsk, LeakagePullsTheConsequentsHomeAtItsRate) {
+// The leakage acts on the firing rules, at their degree: at e = 2° (ξ_11 = 2/3, ξ_12 = 1/3)
+// with no gain, θ_i,k+1 = (1 − dt·σ·ξ_i)·θ_i,k while s stays outside the dead zone, and a rule
+// that does not fire keeps what it learned.
+TYPED_TEST(AdaptiveTsk, LeakagePullsTheFiringConsequentsHomeAtTheirDegree) {
   using T = TypeParam;
   typename TestFixture::Law law;
   typename TestFixture::Settings a = TestFixture::settings();
   TestFixture::build(law, a);
-  const T r = deg_to_rad(T(1));  // s = 2 deg/s, outside the dead zone; no saturation
-  for (int k = 0; k < 20; ++k) law.update(r, T(0), T(0.02));
+  // e = −2° fires rules 2 and 3, then e = 2° rules 11 and 12 (and ∫e back to 0: no saturation).
+  for (int k = 0; k < 20; ++k) law.update(deg_to_rad(T(-2)), T(0), T(0.02));
+  for (int k = 0; k < 20; ++k) law.update(deg_to_rad(T(2)), T(0), T(0.02));
   T before[kTskTerms];
-  int moved = 0;
-  for (std::size_t i = 0; i < kTskTerms; ++i) {
-    before[i] = law.adaptation().consequents()[i];
-    moved += before[i] > T(0);
-  }
-  ASSERT_GE(moved, 1);
-  // No gain, leakage 1/s: θ_{k+1} = (1 − σ·dt)·θ_k while s stays outside the dead zone.
+  for (std::size_t i = 0; i < kTskTerms; ++i) before[i] = law.adaptation().consequents()[i];
+  ASSERT_NE(before[3], T(0));
+  ASSERT_NE(before[11], T(0));
+  ASSERT_NE(before[12], T(0));
   a.gain_pct_per_deg = T(0);
   a.leakage_per_s = T(1);
   law.set_adaptation(a);
+  const T r = deg_to_rad(T(2));
   for (int k = 0; k < 50; ++k) ASSERT_FALSE(law.update(r, T(0), T(0.02)).saturated) << k;
+  const T xi[kTskTerms] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, T(2) / T(3), T(1) / T(3), 0, 0};
   for (std::size_t i = 0; i < kTskTerms; ++i) {
-    const T want = before[i] * std::pow(T(1) - T(0.02), T(50));
+    const T want = before[i] * std::pow(T(1) - T(0.02) * xi[i], T(50));
     EXPECT_NEAR(law.adaptation().consequents()[i], want, std::abs(want) * T(1e-4)) << i;
   }
+  EXPECT_EQ(law.adaptation().consequents()[3], before[3]);  // not firing: kept
+}
+
+// With τ > 0 the dead zone sees s low-passed, s_f,k = s_f,k−1 + dt/(τ + dt)·(s − s_f,k−1): at
+// a constant e = 2° (s = 4 deg/s, s0 = 0.5) θ stays put until s_f leaves the dead zone, then
+// moves by dt·γ·(s_f − s0)·ξ a step.
+TYPED_TEST(AdaptiveTsk, TheDeadZoneSeesTheLowPassOfS) {
+  using T = TypeParam;
+  const T dt = T(0.02), r = deg_to_rad(T(2)), tau = T(0.5);
+  typename TestFixture::Settings a = TestFixture::settings();
+  a.filter_s = tau;
+  typename TestFixture::Law law;
+  TestFixture::build(law, a);
+  T s_f = T(0), want = T(0);
+  int quiet = 0;
+  for (int k = 0; k < 30; ++k) {  // 0.6 s: ∫e stays small enough that no rotor saturates
+    ASSERT_FALSE(law.update(r, T(0), dt).saturated) << k;
+    s_f += dt / (tau + dt) * (T(4) - s_f);  // s = λ·e: ė = 0 from the first sample on
+    if (s_f > T(0.5)) {
+      want += dt * (s_f - T(0.5)) * T(2) / T(3);
+    } else {
+      ++quiet;
+      ASSERT_EQ(law.adaptation().consequents()[11], T(0)) << k;
+    }
+  }
+  EXPECT_EQ(quiet, 3);  // 4·(1 − (0.5/0.52)^k) ≤ 0.5 for k ≤ 3
+  const T tol = std::is_same<T, float>::value ? T(1e-4) : T(1e-10);
+  EXPECT_NEAR(law.adaptation().consequents()[11], want, tol);
+  EXPECT_NEAR(law.adaptation().tracking_error_deg_s(), T(4), tol);
 }
 
 TYPED_TEST(AdaptiveTsk, NoiseAndHugeErrorsStayInsideTheBoxAndNeverNaN) {
@@ -233,6 +266,7 @@ TEST(AdaptiveTskCycle, TheParametersDefaultsAreTheLawsDefaults) {
   EXPECT_EQ(p.leakage_per_s, law.leakage_per_s);
   EXPECT_EQ(p.lo_pct, law.lo_pct);
   EXPECT_EQ(p.hi_pct, law.hi_pct);
+  EXPECT_EQ(p.filter_s, law.filter_s);
 }
 
 TEST(AdaptiveTskCycle, KindFiveFliesTheAdaptiveLawAndAnInvalidOneCannotArm) {

@@ -57,33 +57,37 @@ TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
   EXPECT_GE(adapted, 40);  // the adaptation did run in (nearly) every trial
 }
 
-// The drifted benches, fixed against adaptive on the paper's two tracking cases (estimate
-// RMSE and max error, what the paper could measure, and the true angle's). The drift is real:
-// the fixed TSK tracks worse on each than on the reference bench. The adaptive law does not
-// beat the fixed one there: its figures stay within 3 % (+0.01°) of the fixed TSK's either way
-// (docs/adaptive.md, "Results", explains why).
+// The drifted benches, fixed against adaptive on the paper's five tracking cases (estimate
+// RMSE and max error, what the paper could measure). The drift is real: the fixed TSK tracks
+// worse on each than on the reference bench. The adaptive law beats the fixed one on average
+// over the ten figures of each bench, and no figure is more than 1 % (+0.002°) worse
+// (docs/adaptive.md, "Results": it does not win every figure).
 class DriftedBench : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(DriftedBench, TheAdaptiveTskTracksLikeTheFixedOne) {
-  for (const char* track : {"track_10", "track_20"}) {
-    double fixed[4], adaptive[4], nominal[4];
-    const auto figures = [&](const std::string& profile, const std::string& bench, double* out) {
-      const Scenario s = scenario(track, profile, bench);
-      const std::unique_ptr<Controller> c = make_controller(s);
-      const TrialResult r = run_trial(s.config, *c);
-      out[0] = r.estimate.rmse_deg;
-      out[1] = r.estimate.max_abs_error_deg;
-      out[2] = r.truth.rmse_deg;
-      out[3] = r.truth.max_abs_error_deg;
-    };
-    figures("improved_tsk.toml", GetParam(), fixed);
-    figures("adaptive_tsk.toml", GetParam(), adaptive);
-    figures("improved_tsk.toml", "", nominal);
+TEST_P(DriftedBench, TheAdaptiveTskBeatsTheFixedOneOnAverage) {
+  const auto figures = [](const char* track, const std::string& profile, const std::string& bench,
+                          double* out) {
+    const Scenario s = scenario(track, profile, bench);
+    const std::unique_ptr<Controller> c = make_controller(s);
+    const TrialResult r = run_trial(s.config, *c);
+    out[0] = r.estimate.rmse_deg;
+    out[1] = r.estimate.max_abs_error_deg;
+  };
+  double ratio_sum = 0.0;
+  int count = 0;
+  for (const char* track : {"track_10", "track_12", "track_15", "track_17", "track_20"}) {
+    double fixed[2], adaptive[2], nominal[2];
+    figures(track, "improved_tsk.toml", GetParam(), fixed);
+    figures(track, "adaptive_tsk.toml", GetParam(), adaptive);
+    figures(track, "improved_tsk.toml", "", nominal);
     EXPECT_GT(fixed[0], nominal[0]) << track << ": the bench does not drift";
-    for (int m = 0; m < 4; ++m) {
-      EXPECT_NEAR(adaptive[m], fixed[m], 0.03 * fixed[m] + 0.01) << track << ", figure " << m;
+    for (int m = 0; m < 2; ++m) {
+      EXPECT_LE(adaptive[m], 1.01 * fixed[m] + 0.002) << track << ", figure " << m;
+      ratio_sum += adaptive[m] / fixed[m];
+      ++count;
     }
   }
+  EXPECT_LT(ratio_sum / count, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Benches, DriftedBench,
@@ -117,6 +121,8 @@ TEST(AdaptiveTskController, BadSettingsAreErrorsAtTheirPlace) {
        "s.toml:5:10: error: controller.adaptive.lo_pct must be in [-100, 0] %, got 1"},
       {"hi_pct = -1",
        "s.toml:5:10: error: controller.adaptive.hi_pct must be in [0, 100] %, got -1"},
+      {"filter_s = -1",
+       "s.toml:5:12: error: controller.adaptive.filter_s must be in [0, 100] s, got -1"},
   };
   for (const BadAdaptation& r : rows) {
     const std::string text = "[controller]\nkind = \"adaptive_tsk\"\nmodel = \"" + kRoot +

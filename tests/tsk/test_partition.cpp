@@ -43,6 +43,43 @@ TEST(Partition, HandComputedValue) {
   EXPECT_NEAR(y[0], 0.8 * z8 + 0.2 * z9, 1e-12);
 }
 
+// The fired rules are the terms evaluate() weighs, with its degrees: at most two on the paper's
+// partition, and none for a non-finite input.
+TEST(Partition, ForEachFiredVisitsTheFiringTermsWithTheirDegrees) {
+  Fast<double> e;
+  ASSERT_EQ(paper_shaped::build(e), tsk::Status::Ok);
+  struct Row {
+    double x;
+    int count;
+    tsk::Index first;
+    double first_degree;
+  };
+  const Row rows[] = {
+      {0.3, 2, 8, 0.8},   // VSP 0.8, SP 0.2 (as in HandComputedValue)
+      {0.25, 1, 8, 1.0},  // VSP's peak: Z and SP are 0 there
+      {-1e6, 1, 0, 1.0},  // beyond the range only the left shoulder fires
+      {2.0, 2, 11, 2.0 / 3.0},
+  };
+  for (const Row& r : rows) {
+    int count = 0;
+    tsk::Index first = tsk::kNoIndex;
+    double first_degree = 0.0;
+    const double total = e.for_each_fired(r.x, [&](tsk::Index i, double w) {
+      if (count++ == 0) {
+        first = i;
+        first_degree = w;
+      }
+    });
+    EXPECT_EQ(count, r.count) << r.x;
+    EXPECT_EQ(first, r.first) << r.x;
+    EXPECT_NEAR(first_degree, r.first_degree, 1e-12) << r.x;
+    EXPECT_NEAR(total, 1.0, 1e-12) << r.x;  // a partition of unity
+  }
+  int calls = 0;
+  EXPECT_EQ(e.for_each_fired(std::nan(""), [&](tsk::Index, double) { ++calls; }), 0.0);
+  EXPECT_EQ(calls, 0);
+}
+
 TEST(Partition, ShouldersHoldBeyondTheRange) {
   Fast<double> e;
   ASSERT_EQ(paper_shaped::build(e), tsk::Status::Ok);

@@ -29,15 +29,16 @@
 
 namespace control {
 
-/// The adaptation's settings. Defaults: the best of a 20-setting sweep on the drifted benches
-/// (docs/adaptive.md, "Choosing the settings"), not tuned further.
+/// The adaptation's settings. Defaults: from a sweep on the drifted benches and the nominal Monte
+/// Carlo (docs/adaptive.md, "Choosing the settings").
 template <typename T>
 struct AdaptiveSettings {
-  T gain_pct_per_deg = T(1);          ///< γ: θ̇ [%/s] per deg/s of s_Δ at ξ = 1
+  T gain_pct_per_deg = T(0.5);        ///< γ: θ̇ [%/s] per deg/s of s_Δ at ξ = 1
   T lambda_per_s = T(2);              ///< λ of s = ė + λ·e
-  T dead_zone_deg_s = T(5);           ///< s0 [deg/s]
+  T dead_zone_deg_s = T(0.5);         ///< s0 [deg/s], on the filtered s
   T leakage_per_s = T(1);             ///< σ
   T lo_pct = T(-15), hi_pct = T(15);  ///< the box of every θ_i
+  T filter_s = T(0.5);                ///< τ of the low-pass of s that the dead zone sees
 };
 
 /// True when the settings make a law that cannot run away: finite, non-negative rates, and a
@@ -46,21 +47,23 @@ template <typename T>
 constexpr bool valid(const AdaptiveSettings<T>& a) noexcept {
   return a.gain_pct_per_deg >= T(0) && a.gain_pct_per_deg <= T(1e3) && a.lambda_per_s >= T(0) &&
          a.lambda_per_s <= T(1e3) && a.dead_zone_deg_s >= T(0) && a.dead_zone_deg_s <= T(1e4) &&
-         a.leakage_per_s >= T(0) && a.leakage_per_s <= T(1e3) && a.lo_pct <= T(0) &&
-         a.hi_pct >= T(0) && a.lo_pct >= T(-100) && a.hi_pct <= T(100);
+         a.leakage_per_s >= T(0) && a.leakage_per_s <= T(1e3) && a.filter_s >= T(0) &&
+         a.filter_s <= T(100) && a.lo_pct <= T(0) && a.hi_pct >= T(0) && a.lo_pct >= T(-100) &&
+         a.hi_pct <= T(100);
 }
 
-/// Firing degrees of the fixed law's engine at its current signals (the inputs it evaluates).
-template <typename T, typename S, std::size_t N, std::size_t O>
-std::size_t law_degrees(const tsk::PartitionEngine<S, N, O>& engine, const ErrorSignals<T>& s,
-                        S* degrees) noexcept {
-  return rule_degrees(engine, static_cast<S>(s.error), degrees);
+/// The firing rules of the fixed law's engine at its current signals (the inputs it evaluates).
+template <typename T, typename S, std::size_t M, std::size_t O, std::size_t N>
+bool law_fired(const tsk::PartitionEngine<S, M, O>& engine, const ErrorSignals<T>& s,
+               FiredRules<T, N>& f) noexcept {
+  return fired_rules(engine, static_cast<S>(s.error), f);
 }
-template <typename T, typename S, std::size_t I, std::size_t O, std::size_t N, std::size_t R>
-std::size_t law_degrees(const tsk::Engine<S, I, O, N, R>& engine, const ErrorSignals<T>& s,
-                        S* degrees) noexcept {
+template <typename T, typename S, std::size_t I, std::size_t O, std::size_t M, std::size_t R,
+          std::size_t N>
+bool law_fired(const tsk::Engine<S, I, O, M, R>& engine, const ErrorSignals<T>& s,
+               FiredRules<T, N>& f) noexcept {
   const S inputs[3] = {static_cast<S>(s.error), static_cast<S>(s.rate), static_cast<S>(s.integral)};
-  return rule_degrees(engine, inputs, degrees);
+  return fired_rules(engine, inputs, f);
 }
 
 /// The adapted consequents θ of at most N rules, and the law that moves them.
@@ -82,7 +85,7 @@ class Adaptation {
   bool valid() const noexcept { return valid_; }
   void reset() noexcept {
     for (T& t : theta_) t = T(0);
-    correction_ = s_ = T(0);
+    correction_ = s_ = s_filtered_ = T(0);
   }
   const T (&consequents() const noexcept)[N] { return theta_; }
   /// Σ ξ_i θ_i of the last update [duty-%], and the filtered tracking error s [deg/s].
@@ -96,19 +99,10 @@ class Adaptation {
     LawOutput<T> c = law.update(reference_rad, measurement_rad, dt_s);
     correction_ = T(0);
     if (c.fallback || !valid_) return c;  // the fixed law's fallback, untouched
-    using S = typename Law::engine_type::value_type;
-    S w[N] = {};
-    const std::size_t rules = law_degrees(law.engine(), law.signals(), w);
-    T xi[N] = {}, total = T(0);
-    for (std::size_t i = 0; i < rules; ++i) {
-      xi[i] = static_cast<T>(w[i]);
-      total += xi[i];
-    }
-    if (!(total > T(0))) return c;  // cannot happen without a fallback; keeps the division safe
-    for (std::size_t i = 0; i < rules; ++i) {
-      xi[i] /= total;
-      correction_ += xi[i] * theta_[i];
-    }
+    FiredRules<T, N> fired;
+    if (!law_fired(law.engine(), law.signals(), fired)) return c;  // no rule: a fallback
+    for (std::size_t k = 0; k < fired.count; ++k)
+      correction_ += fired.xi[k] * theta_[fired.rule[k]];
     // +1: a larger correction would push further into saturation (rotor 1 above 100 % or
     // rotor 2 below 0 %), −1: a smaller one would; 0: neither rotor saturates.
     int pushes = 0;
@@ -125,19 +119,27 @@ class Adaptation {
 
     const ErrorSignals<T>& e = law.signals();
     s_ = e.rate + settings_.lambda_per_s * e.error;
+    // The low-pass of s (time constant τ, backward Euler): the noise of ė averages out, the
+    // drift's bias stays, so the dead zone can sit below the bias instead of above the noise.
+    const T tau = settings_.filter_s;
+    const T filtered = tau > T(0) ? s_filtered_ + dt_s / (tau + dt_s) * (s_ - s_filtered_) : s_;
+    if (finite(filtered)) s_filtered_ = filtered;
     const T s0 = settings_.dead_zone_deg_s;
-    const T s_delta = s_ - clamp(s_, -s0, s0);
+    const T s_delta = s_filtered_ - clamp(s_filtered_, -s0, s0);
     // Conditional adaptation (the PID's clamping anti-windup): θ moves unless the move would
     // drive the output further into saturation, so noise at the limit leaves no bias in θ.
     if (s_delta == T(0) || !finite(s_delta) || (pushes > 0 && s_delta > T(0)) ||
         (pushes < 0 && s_delta < T(0)))
       return c;
-    for (std::size_t i = 0; i < rules; ++i) {
-      const T step = dt_s * (settings_.gain_pct_per_deg * s_delta * xi[i] -
-                             settings_.leakage_per_s * theta_[i]);
-      const T next = theta_[i] + step;
+    // Only the firing rules move: the gradient is ξ_i·s_Δ, and the leakage acts where the
+    // regressor excites, so a rule that does not fire keeps what it learned.
+    for (std::size_t k = 0; k < fired.count; ++k) {
+      T& theta = theta_[fired.rule[k]];
+      const T step = dt_s * fired.xi[k] *
+                     (settings_.gain_pct_per_deg * s_delta - settings_.leakage_per_s * theta);
+      const T next = theta + step;
       // Projection; a non-finite step (an absurd dt) leaves θ_i where it was.
-      if (finite(next)) theta_[i] = clamp(next, settings_.lo_pct, settings_.hi_pct);
+      if (finite(next)) theta = clamp(next, settings_.lo_pct, settings_.hi_pct);
     }
     return c;
   }
@@ -145,7 +147,7 @@ class Adaptation {
  private:
   AdaptiveSettings<T> settings_{};
   T theta_[N] = {};
-  T correction_ = T(0), s_ = T(0);
+  T correction_ = T(0), s_ = T(0), s_filtered_ = T(0);
   bool valid_ = true;
 };
 

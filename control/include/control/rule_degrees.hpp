@@ -13,16 +13,12 @@
 namespace control {
 
 /// The one-input partition engine: degrees[i] for term (= rule) i at x; returns the rule count.
+/// The degrees are the engine's own (tsk::PartitionEngine::for_each_fired); only the terms whose
+/// support holds x are evaluated.
 template <typename S, std::size_t N, std::size_t O>
 std::size_t rule_degrees(const tsk::PartitionEngine<S, N, O>& engine, S x, S* degrees) noexcept {
-  const tsk::InputOptions<S>& in = engine.input();
-  const bool usable = finite(x);
-  if (usable && in.clamp) x = clamp(x, in.min, in.max);
-  for (std::size_t i = 0; i < engine.num_terms(); ++i) {
-    const auto t = static_cast<tsk::Index>(i);
-    const S w = usable ? tsk::membership(engine.term(t), x) * engine.weight(t) : S(0);
-    degrees[i] = tsk::detail::fires(w, engine.firing_threshold()) ? w : S(0);
-  }
+  for (std::size_t i = 0; i < engine.num_terms(); ++i) degrees[i] = S(0);
+  engine.for_each_fired(x, [degrees](tsk::Index i, S w) { degrees[i] = w; });
   return engine.num_terms();
 }
 
@@ -49,6 +45,61 @@ std::size_t rule_degrees(const tsk::Engine<S, I, O, N, R>& engine, const S* inpu
     degrees[r] = tsk::detail::fires(w, engine.firing_threshold()) ? w : S(0);
   }
   return engine.num_rules();
+}
+
+/// The rules that fire, with their normalised degrees ξ = w / Σw (the fuzzy basis functions):
+/// rule[k] and xi[k] for k < count.
+template <typename T, std::size_t N>
+struct FiredRules {
+  std::size_t count = 0;
+  tsk::Index rule[N] = {};
+  T xi[N] = {};
+};
+
+namespace detail {
+/// Divides the collected degrees by their total; false (and count 0) when nothing fired.
+template <typename T, std::size_t N>
+bool normalise(FiredRules<T, N>& f) noexcept {
+  T total = T(0);
+  for (std::size_t k = 0; k < f.count; ++k) total += f.xi[k];
+  if (!(total > T(0))) {
+    f.count = 0;
+    return false;
+  }
+  for (std::size_t k = 0; k < f.count; ++k) f.xi[k] /= total;
+  return true;
+}
+}  // namespace detail
+
+/// The firing rules of the partition engine at x: only the terms whose support holds x are
+/// evaluated (two where neighbours overlap). False when none fires.
+template <typename T, typename S, std::size_t M, std::size_t O, std::size_t N>
+bool fired_rules(const tsk::PartitionEngine<S, M, O>& engine, S x, FiredRules<T, N>& f) noexcept {
+  f.count = 0;
+  engine.for_each_fired(x, [&f](tsk::Index i, S w) {
+    if (f.count < N) {
+      f.rule[f.count] = i;
+      f.xi[f.count++] = static_cast<T>(w);
+    }
+  });
+  return detail::normalise(f);
+}
+
+/// The firing rules of the general engine at inputs[0 .. num_inputs()). False when none fires.
+template <typename T, typename S, std::size_t I, std::size_t O, std::size_t M, std::size_t R,
+          std::size_t N>
+bool fired_rules(const tsk::Engine<S, I, O, M, R>& engine, const S* inputs,
+                 FiredRules<T, N>& f) noexcept {
+  S w[R] = {};
+  const std::size_t rules = rule_degrees(engine, inputs, w);
+  f.count = 0;
+  for (std::size_t r = 0; r < rules && f.count < N; ++r) {
+    if (w[r] > S(0)) {
+      f.rule[f.count] = static_cast<tsk::Index>(r);
+      f.xi[f.count++] = static_cast<T>(w[r]);
+    }
+  }
+  return detail::normalise(f);
 }
 
 /// The rule capacity of an engine layout (the size a caller's degrees array needs).

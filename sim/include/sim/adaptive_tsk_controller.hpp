@@ -56,6 +56,7 @@ inline constexpr AdaptiveKey kAdaptiveKeys[] = {
     {"leakage_per_s", &AdaptiveParams::leakage_per_s, 0.0, 1e3, "1/s"},
     {"lo_pct", &AdaptiveParams::lo_pct, -100.0, 0.0, "%"},
     {"hi_pct", &AdaptiveParams::hi_pct, 0.0, 100.0, "%"},
+    {"filter_s", &AdaptiveParams::filter_s, 0.0, 100.0, "s"},
 };
 
 void validate(const AdaptiveParams& p, Issues& issues,
