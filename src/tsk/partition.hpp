@@ -120,11 +120,17 @@ class PartitionEngine {
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NonFiniteInput);
     if (input_.clamp) x = detail::clamp(x, input_.min, input_.max);
 
+    // The loop of fired_rules(), written out: through a lambda, Cortex-M0 spills the q16_16
+    // sums (tests/cross measures it).
+    T total = 0;
     Sums acc = zero_sums(std::make_index_sequence<MaxOutputs>{});
-    const T total = fired_rules(x, [&](std::size_t i, T mu) {
+    for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
       const Row& p = rows_[i];
+      const T mu = degree(p, x);
+      if (!(mu >= fire_at_)) continue;
+      total += mu;
       for (std::size_t o = 0; o < MaxOutputs; ++o) acc.v[o] += mu * (p.slope[o] * x + p.offset[o]);
-    });
+    }
     if (!(total > T(0)))
       return detail::fall_back(outputs, outputs_, num_outputs_, Status::NoRuleFired);
 
@@ -221,20 +227,20 @@ class PartitionEngine {
   constexpr T fired_rules(T x, F&& visit) const noexcept {
     T total = 0;
     for (std::size_t i = first_candidate(x); i < num_terms_ && rows_[i].lo <= x; ++i) {
-      const Row& p = rows_[i];
-      // Inside the support a trapezoid is its rising line left of b, its falling line right of
-      // c, and its plateau between (the lines' minimum with the plateau, one line computed).
-      T mu = p.scale;
-      if (x < p.b) {
-        mu = p.scale + (x - p.b) * p.rise;
-      } else if (p.c < x) {
-        mu = p.scale + (p.c - x) * p.fall;
-      }
+      const T mu = degree(rows_[i], x);
       if (!(mu >= fire_at_)) continue;
       total += mu;
       visit(i, mu);
     }
     return total;
+  }
+
+  // Term p's degree at x inside its support: a trapezoid is its rising line left of b, its
+  // falling line right of c, and its plateau between (one line computed).
+  static constexpr T degree(const Row& p, T x) noexcept {
+    if (x < p.b) return p.scale + (x - p.b) * p.rise;
+    if (p.c < x) return p.scale + (p.c - x) * p.fall;
+    return p.scale;
   }
 
   // Index of the first term whose support's right edge is >= x: a branch-free lower bound over
