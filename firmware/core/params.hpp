@@ -125,6 +125,7 @@ void set_adaptive_settings(Params& p, const control::AdaptiveSettings<T>& a) noe
   p.ad_leakage = static_cast<float>(a.leakage_per_s);
   p.ad_lo_pct = static_cast<float>(a.lo_pct);
   p.ad_hi_pct = static_cast<float>(a.hi_pct);
+  p.ad_filter_s = static_cast<float>(a.filter_s);
 }
 /// The two-input TSK's signals (its fallback is the engine's, not a parameter).
 template <typename T>
