@@ -8,9 +8,9 @@
 namespace sim {
 
 /// The model the TSK-family controllers of `s` fly: s.model with the scenario's tuning applied
-/// (controller.tsk, or controller.tsk2 for the two-input TSK; sim/tsk_tuning.hpp). Throws InputError at the tuning keys
-/// when the model cannot take them. make_controller() builds them from it, and `bicopter
-/// firmware` writes it as the firmware's model.
+/// (controller.tsk, or controller.tsk2 for the two-input TSK; sim/tsk_tuning.hpp). Throws
+/// InputError at the tuning keys when the model cannot take them. make_controller() builds them
+/// from it, and `bicopter firmware` writes it as the firmware's model.
 bicopter::interop::Model tuned_model(const Scenario& s);
 
 }  // namespace sim
