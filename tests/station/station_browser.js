@@ -40,15 +40,21 @@ async function until(what, fn, timeoutMs = 15000) {
 // Starts `bicopter station ARGS --http-port 0` and reads its address and token.
 async function startStation(args) {
   const proc = spawn(EXE, ['station', '--http-port', '0', '--sil-program', SIL, ...args],
-                     { stdio: ['ignore', 'pipe', 'inherit'] });
+                     { stdio: ['ignore', 'pipe', 'pipe'] });
   let out = '';
+  const s = { proc, err: '' };
   proc.stdout.on('data', (d) => { out += d; });
+  // Passed through, and kept: bicopter-sil's last line counts the frames its link dropped.
+  proc.stderr.on('data', (d) => { s.err += d; process.stderr.write(d); });
   await until('the station to start', () => /token (\w+)/.test(out) && /http:\/\/\S+\//.test(out));
-  return { proc, url: out.match(/(http:\/\/\S+\/)/)[1], token: out.match(/token (\w+)/)[1] };
+  s.url = out.match(/(http:\/\/\S+\/)/)[1];
+  s.token = out.match(/token (\w+)/)[1];
+  return s;
 }
 
 async function stopStation(s) {
-  const exited = new Promise((r) => s.proc.on('exit', (code) => r(code)));
+  // 'close': the station has exited and its output (the SIL's last line too) has been read.
+  const exited = new Promise((r) => s.proc.on('close', (code) => r(code)));
   s.proc.kill('SIGTERM');
   return exited;
 }
@@ -212,9 +218,13 @@ const cases = {
     const ink = got.ink.map((v, r) => Math.abs(v - Math.round(255 * got.last[r])) <= 3);
     check(ink.every(Boolean), `the newest column of the strip is the degrees (ink ${got.ink.join(' ')})`);
     const c = await counters(s);
-    check(c.lost_degrees === 0, 'no degree frame was lost');
     await b.close();
     await stopStation(s);
+    // A loaded host can fall behind the SIL link, which then drops whole frames as a full UART
+    // would; every degree frame the station misses must be one the link dropped.
+    const dropped = +((s.err.match(/dropped (\d+)/) || [])[1]);
+    check(Number.isInteger(dropped) && c.lost_degrees <= dropped && (dropped > 0 || c.lost_degrees === 0),
+          `no degree frame was lost beyond the ${dropped} frames the link dropped (${c.lost_degrees} missing)`);
   },
 
   // The motor test spins one motor only with the token and the confirmation, and stops by
