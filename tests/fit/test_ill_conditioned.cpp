@@ -1,0 +1,110 @@
+// The one linear least squares on ill-conditioned problems with known solutions, directly and as
+// the Levenberg–Marquardt step. Each problem's condition number is near or beyond 1/√ε of
+// double, so a solve through the normal equations (AᵀA squares it) misses the reference by far
+// more than the tolerance asserted here.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "fit/levenberg_marquardt.hpp"
+#include "fit/linear_least_squares.hpp"
+
+namespace {
+
+struct Problem {
+  std::string name;
+  fit::Matrix a;
+  std::vector<double> x;  ///< the reference solution; b = A·x exactly representable or close
+  double tolerance;       ///< on every unknown, relative to the largest
+};
+
+std::vector<double> times(const fit::Matrix& a, const std::vector<double>& x) {
+  std::vector<double> b(a.rows, 0.0);
+  for (std::size_t r = 0; r < a.rows; ++r)
+    for (std::size_t c = 0; c < a.cols; ++c) b[r] += a(r, c) * x[c];
+  return b;
+}
+
+// Läuchli's matrix [1 1 1; ε 0 0; 0 ε 0; 0 0 ε]: in double, AᵀA = 1 + ε² on the diagonal rounds
+// to the all-ones matrix for ε = 1e-8, singular; the matrix itself has condition √3/ε.
+fit::Matrix lauchli(double eps) {
+  fit::Matrix a(4, 3);
+  for (std::size_t c = 0; c < 3; ++c) {
+    a(0, c) = 1.0;
+    a(c + 1, c) = eps;
+  }
+  return a;
+}
+
+// A degree-7 polynomial on 40 points of [0, 1] in the monomial basis: condition ≈ 1e6.
+fit::Matrix vandermonde(std::size_t points, std::size_t degree) {
+  fit::Matrix a(points, degree + 1);
+  for (std::size_t r = 0; r < points; ++r) {
+    const double t = static_cast<double>(r) / static_cast<double>(points - 1);
+    double p = 1.0;
+    for (std::size_t c = 0; c <= degree; ++c, p *= t) a(r, c) = p;
+  }
+  return a;
+}
+
+// Columns of magnitudes 1 … 1e8 (units that differ): the solver's column scaling makes this
+// as easy as the unscaled problem, the normal equations see a condition of 1e16.
+fit::Matrix badly_scaled() {
+  fit::Matrix a = vandermonde(12, 2);
+  for (std::size_t r = 0; r < a.rows; ++r) {
+    a(r, 1) *= 1e4;
+    a(r, 2) *= 1e8;
+  }
+  return a;
+}
+
+std::vector<Problem> problems() {
+  return {{"lauchli_1e-8", lauchli(1e-8), {1.0, -2.0, 3.0}, 1e-7},
+          {"vandermonde_7", vandermonde(40, 7), {1.0, -3.0, 2.0, 5.0, -4.0, 0.5, 2.0, -1.0}, 1e-8},
+          {"badly_scaled", badly_scaled(), {2.0, -1e-4, 3e-8}, 1e-10}};
+}
+
+double largest(const std::vector<double>& x) {
+  double m = 0.0;
+  for (double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+class IllConditioned : public ::testing::TestWithParam<Problem> {};
+
+TEST_P(IllConditioned, TheLinearSolveMatchesTheReference) {
+  const Problem& p = GetParam();
+  const fit::LinearSolution s = fit::linear_least_squares(p.a, {times(p.a, p.x)});
+  EXPECT_EQ(s.rank, p.a.cols);
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    EXPECT_NEAR(s.x[0][i], p.x[i], p.tolerance * largest(p.x)) << "unknown " << i;
+}
+
+// The same problem as residuals r(x) = A·x − b, unknowns searched within ±10 of the reference:
+// the damped steps are solves of the augmented system [J; √(λD)], so LM lands on the reference.
+TEST_P(IllConditioned, TheMarquardtStepsMatchTheReference) {
+  const Problem& p = GetParam();
+  std::vector<fit::Parameter> priors;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double half = 10.0 * std::max(std::abs(p.x[i]), largest(p.x) * 1e-12);
+    priors.push_back({"x" + std::to_string(i), p.x[i] - half, p.x[i] + half, false,
+                      p.x[i] + 0.3 * half, "test prior"});
+  }
+  const std::vector<double> b = times(p.a, p.x);
+  const fit::MarquardtResult r =
+      fit::levenberg_marquardt(priors, [&](const std::vector<double>& x) {
+        std::vector<double> res = times(p.a, x);
+        for (std::size_t k = 0; k < res.size(); ++k) res[k] -= b[k];
+        return res;
+      });
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    EXPECT_NEAR(r.best[i], p.x[i], 1e3 * p.tolerance * std::abs(p.x[i]) + 1e-12 * largest(p.x))
+        << "unknown " << i << ", stopped by " << r.stop_reason;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fit, IllConditioned, ::testing::ValuesIn(problems()),
+                         [](const ::testing::TestParamInfo<Problem>& i) { return i.param.name; });
+
+}  // namespace
