@@ -1,7 +1,9 @@
 // The one linear least squares on ill-conditioned problems with known solutions, directly and as
-// the Levenberg–Marquardt step. Each problem's condition number is near or beyond 1/√ε of
-// double, so a solve through the normal equations (AᵀA squares it) misses the reference by far
-// more than the tolerance asserted here.
+// the Levenberg–Marquardt step. Läuchli's and the Vandermonde matrix have conditions near or
+// beyond 1/√ε of double: solved through the normal equations (AᵀA squares it; Eigen's LDLT)
+// they miss the reference by 1.2e-4 and 9.3e-8 of the largest unknown, beyond the tolerances
+// asserted here. LM iterates, so its steps' errors shrink; it is checked against the same
+// references.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,8 +29,8 @@ std::vector<double> times(const fit::Matrix& a, const std::vector<double>& x) {
   return b;
 }
 
-// Läuchli's matrix [1 1 1; ε 0 0; 0 ε 0; 0 0 ε]: in double, AᵀA = 1 + ε² on the diagonal rounds
-// to the all-ones matrix for ε = 1e-8, singular; the matrix itself has condition √3/ε.
+// Läuchli's matrix [1 1 1; ε 0 0; 0 ε 0; 0 0 ε], condition √3/ε: AᵀA (1 + ε² on the diagonal,
+// 1 elsewhere) has condition 3/ε², so for ε = 1e-6 the normal equations keep about 4 digits.
 fit::Matrix lauchli(double eps) {
   fit::Matrix a(4, 3);
   for (std::size_t c = 0; c < 3; ++c) {
@@ -49,8 +51,8 @@ fit::Matrix vandermonde(std::size_t points, std::size_t degree) {
   return a;
 }
 
-// Columns of magnitudes 1 … 1e8 (units that differ): the solver's column scaling makes this
-// as easy as the unscaled problem, the normal equations see a condition of 1e16.
+// Columns of magnitudes 1 … 1e8 (units that differ): without the solver's unit-norm columns
+// the rank decision (1e-10 of the strongest direction) would drop the small columns.
 fit::Matrix badly_scaled() {
   fit::Matrix a = vandermonde(12, 2);
   for (std::size_t r = 0; r < a.rows; ++r) {
@@ -61,7 +63,7 @@ fit::Matrix badly_scaled() {
 }
 
 std::vector<Problem> problems() {
-  return {{"lauchli_1e-8", lauchli(1e-8), {1.0, -2.0, 3.0}, 1e-7},
+  return {{"lauchli_eps_1e6", lauchli(1e-6), {1.0, -2.0, 3.0}, 1e-8},
           {"vandermonde_7", vandermonde(40, 7), {1.0, -3.0, 2.0, 5.0, -4.0, 0.5, 2.0, -1.0}, 1e-8},
           {"badly_scaled", badly_scaled(), {2.0, -1e-4, 3e-8}, 1e-10}};
 }
