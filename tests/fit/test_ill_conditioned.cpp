@@ -51,8 +51,7 @@ fit::Matrix vandermonde(std::size_t points, std::size_t degree) {
   return a;
 }
 
-// Columns of magnitudes 1 … 1e8 (units that differ): without the solver's unit-norm columns
-// the rank decision (1e-10 of the strongest direction) would drop the small columns.
+// A quadratic whose columns have magnitudes 1 … 1e8 (unknowns in units that differ).
 fit::Matrix badly_scaled() {
   fit::Matrix a = vandermonde(12, 2);
   for (std::size_t r = 0; r < a.rows; ++r) {
