@@ -18,6 +18,7 @@ add_library(bicopter_report STATIC
   src/reproduction.cpp
   src/design_section.cpp
   src/bench_model.cpp
+  src/bench_tuning.cpp
   src/report_command.cpp
   src/exit_code.cpp)
 add_library(bicopter::report ALIAS bicopter_report)

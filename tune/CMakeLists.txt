@@ -7,4 +7,5 @@ add_library(bicopter_tune STATIC
   src/profile.cpp)
 add_library(bicopter::tune ALIAS bicopter_tune)
 target_include_directories(bicopter_tune PUBLIC include)
-target_link_libraries(bicopter_tune PUBLIC bicopter::sim bicopter::fit PRIVATE project_warnings)
+target_link_libraries(bicopter_tune PUBLIC bicopter::sim bicopter::fit PRIVATE bicopter::design
+                                                                          project_warnings)

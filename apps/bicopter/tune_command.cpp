@@ -88,6 +88,10 @@ std::vector<std::string> header(const tune::Spec& spec, const TuneOptions& o,
       "spec:      " + spec.file + ", start profile " + spec.start_profile,
       "bench:     " + (spec.bench.empty() ? std::string("reference (built in)") : spec.bench),
       "revision:  bicopter " BICOPTER_VERSION " (" BICOPTER_GIT_REVISION ")"};
+  if (spec.design_for_bench)
+    h.insert(h.begin() + 5,
+             "model:     " + fs::path(spec.designed_model_file).lexically_normal().string() +
+                 " as designed for the bench from " + spec.design_file);
   std::string algorithm = spec.algorithm + " (max_evals " + std::to_string(spec.max_evals) + ")";
   if (!spec.global_algorithm.empty())
     algorithm = spec.global_algorithm + " (max_evals " + std::to_string(spec.global_evals) +

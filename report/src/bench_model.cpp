@@ -6,9 +6,8 @@
 #include "bicopter/diagnostic.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/output/text.hpp"
-#include "bicopter/report/design_section.hpp"
-#include "design/bench_design.hpp"
 #include "design/model_text.hpp"
+#include "design/profile_model.hpp"
 #include "sim/fuzzy_model.hpp"
 
 namespace bicopter {
@@ -18,28 +17,16 @@ namespace fs = std::filesystem;
 std::optional<BenchModel> design_for_bench(const LoadedController& c, const std::string& bench_file,
                                            const std::string& bench_label) {
   if (c.scenarios.empty()) return std::nullopt;
-  const sim::Scenario& s = c.scenarios.front();
-  const sim::ControllerKind kind = s.config.controller.kind;
-  if (kind != sim::ControllerKind::Tsk && kind != sim::ControllerKind::AdaptiveTsk)
-    return std::nullopt;
-  const std::string design_file = design_file_of(s.model_file);
-  if (design_file.empty()) return std::nullopt;
-  const design::Design d = design::load_design(design_file);
-  if (d.two_input()) return std::nullopt;
-
-  sim::SimConfig bench;
-  if (!bench_file.empty()) sim::load_bench(bench_file, bench);
-  const design::DesignResult r = design::design_for_bench(d, bench);
-  sim::Issues issues;
-  if (sim::TskController::create(r.model, issues) == nullptr || !issues.empty()) {
-    bicopter::DiagnosticList diags;
-    sim::report_issues(diags, issues, d.places, design_file);
-    diags.throw_if_any();
-  }
+  const std::optional<design::BenchDesign> b =
+      design::design_for_bench(c.scenarios.front(), bench_file);
+  if (!b) return std::nullopt;
+  const design::Design& d = b->design;
+  const design::DesignResult& r = b->result;
+  const std::string& design_file = b->design_file;
   BenchModel m;
   m.design_file = design_file;
   m.bench = bench_label;
-  m.thrust_ratio = design::thrust_ratio(bench);
+  m.thrust_ratio = b->thrust_ratio;
   m.file = "models/" + output::safe_component(bench_label) + "_" + output::safe_component(c.label) +
            ".toml";
   char ratio[32];

@@ -48,14 +48,6 @@ std::string common_terms(const design::Design& d) {
 
 }  // namespace
 
-std::string design_file_of(const std::string& model_file) {
-  const fs::path m(model_file);
-  if (m.extension() != ".toml") return "";
-  const fs::path d = m.parent_path() / (m.stem().string() + ".design.toml");
-  std::error_code ec;
-  return fs::is_regular_file(d, ec) ? d.lexically_normal().string() : "";
-}
-
 bool add_design_section(Document& doc, const DesignSectionSpec& spec,
                         const std::string& scratch_dir, std::string& message) {
   const std::string& label = spec.label;

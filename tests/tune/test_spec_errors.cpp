@@ -192,6 +192,12 @@ INSTANTIATE_TEST_SUITE_P(
                            "lowr = 0.5",
                            {{4, 1, "[[parameter]] needs lower and upper bounds"},
                             {6, 8, "unknown key 'lowr' in [[parameter]] (did you mean 'lower'?)"}}},
+                      Case{"design_for_bench_without_a_design",
+                           3,
+                           "algorithm = \"LN_SBPLX\"\ndesign_for_bench = true",
+                           {{4, 20,
+                             "design_for_bench needs a start profile whose one-input TSK model "
+                             "<name>.toml has its design file <name>.design.toml beside it"}}},
                       Case{"wrong_types_at_once",
                            3,
                            "algorithm = 3\nmax_evals = \"many\"\nxtol_rel = true",

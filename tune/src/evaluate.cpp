@@ -5,7 +5,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include "sim/loop.hpp"
 #include "sim/metric_fields.hpp"
@@ -45,6 +47,11 @@ double term_value(double m, double weight, double above, double if_nan) {
 bool applies(const Constraint& c, const std::string& scenario) {
   return c.scenarios.empty() ||
          std::find(c.scenarios.begin(), c.scenarios.end(), scenario) != c.scenarios.end();
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return a == b || std::filesystem::equivalent(a, b, ec);
 }
 
 std::string number(double v) {
@@ -95,8 +102,13 @@ Evaluator::Evaluator(const Spec& spec, int threads) : spec_(spec), threads_(thre
 
 sim::Scenario Evaluator::load(std::size_t s, const std::string& profile,
                               const std::vector<std::string>& overrides) const {
-  if (profile == spec_.start_profile && start_files_[s]) return start_files_[s]->load(overrides);
-  return sim::load_scenario(spec_.scenarios[s].path, overrides, {profile}, spec_.bench);
+  sim::Scenario sc =
+      profile == spec_.start_profile && start_files_[s]
+          ? start_files_[s]->load(overrides)
+          : sim::load_scenario(spec_.scenarios[s].path, overrides, {profile}, spec_.bench);
+  if (spec_.designed_model && same_file(sc.model_file, spec_.designed_model_file))
+    sc.model = *spec_.designed_model;
+  return sc;
 }
 
 Evaluation Evaluator::evaluate(const std::vector<double>& x) const {

@@ -11,6 +11,8 @@
 
 #include <toml++/toml.h>
 
+#include "design/profile_model.hpp"
+#include "sim/fuzzy_model.hpp"
 #include "sim/metric_fields.hpp"
 #include "sim/scenario.hpp"
 #include "sim/toml_file.hpp"
@@ -145,7 +147,9 @@ void read_tune_table(Reader& r, const toml::table& root, Spec& s,
   }
   r.keys(*t, "[tune]",
          {"start", "output", "algorithm", "max_evals", "global_algorithm", "global_evals",
-          "initial_step", "xtol_rel", "seed", "signal"});
+          "initial_step", "xtol_rel", "seed", "signal", "design_for_bench"});
+  if (r.boolean(*t, "design_for_bench", s.design_for_bench, "tune"))
+    s.design_for_bench_place = r.place_of(*t, "design_for_bench");
   if (r.string(*t, "start", s.start_profile_as_written, "tune")) {
     s.start_profile = relative_to(s.file, s.start_profile_as_written);
     if (start_override.empty() && !fs::is_regular_file(s.start_profile))
@@ -342,6 +346,27 @@ void read_constraints(Reader& r, const toml::table& root, Spec& s) {
   });
 }
 
+// The start profile's model drawn for the spec's bench from its design file, as `reproduce`
+// flies it (design/profile_model.hpp).
+void design_start_model(Reader& r, Spec& s, const sim::Scenario& first) {
+  std::optional<design::BenchDesign> d;
+  try {
+    d = design::design_for_bench(first, s.bench);
+  } catch (const bicopter::InputError& e) {
+    for (const bicopter::Diagnostic& diag : e.diagnostics()) r.error(diag.place, diag.message);
+    return;
+  }
+  if (!d) {
+    r.error(s.design_for_bench_place,
+            "design_for_bench needs a start profile whose one-input TSK model <name>.toml has "
+            "its design file <name>.design.toml beside it");
+    return;
+  }
+  s.design_file = d->design_file;
+  s.designed_model_file = first.model_file;
+  s.designed_model = sim::to_fuzzy_model(d->result.model);
+}
+
 // Loads every scenario under the start profile (names, start values), then each bound alone,
 // so a bound the simulator rejects is reported at the bound.
 void check_against_scenarios(Reader& r, Spec& s) {
@@ -354,6 +379,7 @@ void check_against_scenarios(Reader& r, Spec& s) {
   }
   const sim::Scenario first =
       sim::load_scenario(s.scenarios.front().path, {}, {s.start_profile}, s.bench);
+  if (s.design_for_bench) design_start_model(r, s, first);
   const nlohmann::json config = sim::resolved_config(first.config);
   for (Parameter& p : s.parameters) {
     p.start = number_at(config, p.key);

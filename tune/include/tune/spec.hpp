@@ -10,10 +10,12 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bicopter/diagnostic.hpp"
+#include "bicopter/interop/model.hpp"
 
 namespace tune {
 
@@ -71,6 +73,14 @@ struct Spec {
   double xtol_rel = 1e-4;        ///< stop when a step changes the normalised point less than this
   std::uint64_t seed = 1;        ///< nlopt::srand (stochastic algorithms)
   Signal signal = Signal::Truth;
+  /// The start profile's model is redesigned for the bench from its design file, as `bicopter
+  /// reproduce` flies it (design/profile_model.hpp): every scenario flying that model file flies
+  /// `designed_model` instead.
+  bool design_for_bench = false;
+  bicopter::SourcePlace design_for_bench_place;
+  std::string design_file;          ///< the design file (design_for_bench)
+  std::string designed_model_file;  ///< the model file it replaces, as the scenarios resolve it
+  std::optional<bicopter::interop::Model> designed_model;
   std::vector<Parameter> parameters;
   std::vector<ScenarioRef> scenarios;
   std::vector<CostTerm> cost;

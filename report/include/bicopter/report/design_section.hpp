@@ -10,9 +10,6 @@
 
 namespace bicopter {
 
-/// The design file of a model file ("" when there is none).
-std::string design_file_of(const std::string& model_file);
-
 /// What a design section shows: the design file drawn for a bench whose rotor 2 has
 /// `thrust_ratio` of rotor 1's thrust (design/bench_design.hpp), titled `title`; the figures'
 /// names start with `label`.

@@ -11,6 +11,7 @@ namespace bicopter {
 
 struct TuningRecord {
   bool tuned = false;     ///< the profile carries a `bicopter tune` header
+  std::string command;    ///< "bicopter tune tuning/pid.toml --out controllers/pid.toml"
   std::string spec;       ///< "tuning/pid.toml, start profile tuning/pid_start.toml"
   std::string bench;      ///< "reference (built in)" or the bench file
   std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"

@@ -1,0 +1,33 @@
+// bicopter/report/bench_tuning.hpp — a controller profile's tuning for one bench. `reproduce` flies
+// the profile `<dir>/<name>.toml` on the bench labelled B with `<dir>/<name>/B.toml` when there is
+// one: the profile `bicopter tune SPEC --bench benches/B.toml` wrote for that bench (its header
+// records the command), so the controller's tuned terms are that bench's, not another's.
+#ifndef BICOPTER_REPORT_BENCH_TUNING_HPP
+#define BICOPTER_REPORT_BENCH_TUNING_HPP
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bicopter/report/suite_run.hpp"
+#include "bicopter/report/tuning_record.hpp"
+
+namespace bicopter {
+
+struct BenchTuning {
+  std::string profile;  ///< the tuned profile, `<dir>/<name>/<bench>.toml`
+  TuningRecord record;  ///< what its `bicopter tune` header says
+};
+
+/// The tuning of `profile` for the bench labelled `bench_label`; nullopt when there is none.
+std::optional<BenchTuning> bench_tuning_of(const std::string& profile,
+                                           const std::string& bench_label);
+
+/// {"profile", "command", "spec", "bench", "cost", "keys"}: keys is the controller's own table
+/// (`controller.<kind>`, e.g. controller.tsk) as `c` flies it; null when `t` is empty.
+nlohmann::json bench_tuning_json(const std::optional<BenchTuning>& t, const LoadedController& c);
+
+}  // namespace bicopter
+
+#endif  // BICOPTER_REPORT_BENCH_TUNING_HPP
