@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"
 

@@ -25,6 +25,7 @@
 #include "design/surface.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 
 namespace {
 

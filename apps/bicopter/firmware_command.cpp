@@ -35,6 +35,7 @@
 #include "core/profile.hpp"
 #include "design/surface.hpp"
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 #include "sim/tuned_model.hpp"
 
 namespace {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "sim/config_fields.hpp"
 #include "sim/scenario.hpp"
 
 namespace {

@@ -10,6 +10,7 @@
 #include "design/bench_design.hpp"
 #include "design/model_text.hpp"
 #include "sim/fuzzy_model.hpp"
+#include "sim/toml_file.hpp"
 
 namespace bicopter {
 

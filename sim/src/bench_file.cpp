@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "bicopter/output/text.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 
 namespace sim {
 

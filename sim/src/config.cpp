@@ -2,6 +2,10 @@
 
 #include <cmath>
 
+#include "sim/linear_design.hpp"
+#include "sim/lqr_controller.hpp"
+#include "sim/state_feedback_controller.hpp"
+
 namespace sim {
 
 namespace {

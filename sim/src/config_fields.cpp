@@ -2,7 +2,7 @@
 #include <string>
 #include <utility>
 
-#include "sim/scenario.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/units.hpp"
 
 namespace sim {

@@ -1,4 +1,5 @@
 #include "sim/scenario.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/tuned_model.hpp"
 
 #include <filesystem>
@@ -10,6 +11,8 @@
 
 #include "bicopter/diagnostic.hpp"
 #include "sim/fuzzy_model.hpp"
+#include "sim/lqr_controller.hpp"
+#include "sim/state_feedback_controller.hpp"
 #include "sim/toml_file.hpp"
 #include "sim/units.hpp"
 

@@ -11,6 +11,7 @@
 #include "design/design.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/scenario.hpp"
+#include "sim/toml_file.hpp"
 
 namespace {
 

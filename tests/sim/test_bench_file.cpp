@@ -13,6 +13,7 @@
 
 #include "bicopter/diagnostic.hpp"
 #include "sim/bench_file.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/scenario.hpp"
 
 namespace {

@@ -1,6 +1,7 @@
 // Bad scenario input → file:line:col diagnostics (unknown key, wrong type, out of range,
 // malformed TOML), and --set overrides.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bicopter/diagnostic.hpp"
 #include "sim/scenario.hpp"

@@ -1,6 +1,7 @@
 // ScenarioFiles: a scenario's files read once, loaded again with other overrides, gives what
 // load_scenario() gives, errors included; later loads read no file of it again.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>

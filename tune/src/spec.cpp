@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "sim/config_fields.hpp"
 #include "sim/metric_fields.hpp"
 #include "sim/scenario.hpp"
 #include "sim/toml_file.hpp"

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "design/control_curve.hpp"
-#include "sim/toml_file.hpp"
+#include "sim/key_places.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace design {

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "sim/config.hpp"
-#include "sim/toml_file.hpp"
+#include "sim/key_places.hpp"
 
 namespace sim {
 

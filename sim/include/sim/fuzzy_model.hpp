@@ -18,7 +18,7 @@
 #include <string>
 
 #include "bicopter/interop/model.hpp"
-#include "sim/toml_file.hpp"
+#include "sim/key_places.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace sim {

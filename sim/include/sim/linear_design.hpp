@@ -27,20 +27,11 @@
 
 #include "sim/esc.hpp"
 #include "sim/issue.hpp"
+#include "sim/linear_params.hpp"
 #include "sim/plant.hpp"
 #include "sim/rotor.hpp"
 
 namespace sim {
-
-/// controller.design.*: NaN means "take it from the scenario's nominal plant".
-struct DesignPlantParams {
-  double inertia_kg_m2 = std::numeric_limits<double>::quiet_NaN();
-  double restoring_n_m_per_rad = std::numeric_limits<double>::quiet_NaN();
-  double damping_n_m_s_per_rad = std::numeric_limits<double>::quiet_NaN();
-  double torque_gain_n_m_per_us = std::numeric_limits<double>::quiet_NaN();
-  double rotor_lag_s = std::numeric_limits<double>::quiet_NaN();
-  bool model_rotor_lag = true;
-};
 
 /// The resolved linear model (SI, per µs of differential pulse).
 struct DesignPlant {
@@ -56,8 +47,6 @@ struct DesignPlant {
 DesignPlant resolve_design_plant(const DesignPlantParams& d, const PlantParams& plant,
                                  const RotorParams rotors[2], const CommandMapping& mapping,
                                  const double base_duty_pct[2]);
-void validate(const DesignPlantParams& d, Issues& issues,
-              const std::string& prefix = "controller.design");
 
 struct StateSpace {
   Eigen::MatrixXd a;

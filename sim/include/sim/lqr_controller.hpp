@@ -12,19 +12,10 @@
 #include <memory>
 #include <string>
 
+#include "sim/linear_params.hpp"
 #include "sim/observer_feedback.hpp"
 
 namespace sim {
-
-struct LqrParams {
-  double q_angle_per_deg2 = 1.0;
-  double q_rate_s2_per_deg2 = 0.0;
-  double q_lag_per_us2 = 0.0;
-  double q_integral_per_deg2_s2 = 1.0;
-  double r_per_us2 = 0.0025;  ///< Bryson: 1/(20 µs)², the half-width of the simulator's first ±20
-                              ///< µs command window
-  ObserverLawParams law;
-};
 
 struct LqrDesign {
   StateSpace augmented;  ///< A, B the Riccati equation was solved for
@@ -35,7 +26,6 @@ struct LqrDesign {
 
 /// Designs on the given (nominal) plant at period ts_s; fills issues when the design fails.
 LqrDesign design_lqr(const LqrParams& p, const DesignPlant& plant, double ts_s, Issues& issues);
-void validate(const LqrParams& p, Issues& issues, const std::string& prefix = "controller.lqr");
 
 class LqrController final : public Controller {
  public:

@@ -13,18 +13,6 @@
 
 namespace sim {
 
-/// Keys shared by the LQR and pole-placement controllers (under their own prefix).
-struct ObserverLawParams {
-  double observer_natural_freq_rad_s = 30.0;  ///< observer pole pair (and real pole −ω_o)
-  double observer_damping = 0.7;
-  double limit_us = 300.0;             ///< bound on the differential pulse
-  double integral_limit_deg_s = 30.0;  ///< bound on |z|
-  double base_duty_pct[2] = {50.0, 50.0};
-  bool reference_rate_feedforward = true;  ///< track ṙ as well as r
-};
-
-void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix);
-
 /// Observer poles in s: the pair (ω_o, ζ_o), plus −ω_o when the lag state is modelled.
 std::vector<std::complex<double>> observer_poles(const ObserverLawParams& p, int states);
 

@@ -16,25 +16,15 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "sim/bench_file.hpp"
 #include "sim/config.hpp"
 #include "sim/controller.hpp"
-#include "sim/fields.hpp"
-#include "sim/toml_file.hpp"
+#include "sim/key_places.hpp"
 #include "sim/tsk_controller.hpp"
 
 namespace sim {
-
-/// The scalar keys of a config, bound to its members.
-Fields config_fields(SimConfig& c);
-/// For a key an earlier version read: what replaced it (empty for any other key).
-std::string retired_key_hint(const std::string& key);
-/// The bench's tables ("plant", "rotor1", …, "estimator"): the rig, not the experiment.
-const std::vector<std::string>& bench_tables();
-/// Whether `key` ("imu.accel_offset_deg", or a table name) is in one of the bench's tables.
-bool is_bench_key(const std::string& key);
 
 struct Scenario {
   SimConfig config;

@@ -11,17 +11,10 @@
 #include <memory>
 #include <string>
 
+#include "sim/linear_params.hpp"
 #include "sim/observer_feedback.hpp"
 
 namespace sim {
-
-struct StateFeedbackParams {
-  double natural_freq_rad_s = 10.0;
-  double damping = 0.8;
-  double lag_pole_rad_s = 15.0;
-  double integral_pole_rad_s = 3.0;
-  ObserverLawParams law;
-};
 
 struct StateFeedbackDesign {
   StateSpace augmented;
@@ -32,8 +25,6 @@ struct StateFeedbackDesign {
 std::vector<std::complex<double>> requested_poles(const StateFeedbackParams& p, int plant_states);
 StateFeedbackDesign design_state_feedback(const StateFeedbackParams& p, const DesignPlant& plant,
                                           double ts_s, Issues& issues);
-void validate(const StateFeedbackParams& p, Issues& issues,
-              const std::string& prefix = "controller.state_feedback");
 
 class StateFeedbackController final : public Controller {
  public:

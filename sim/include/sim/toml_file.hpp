@@ -18,6 +18,7 @@
 #include "bicopter/diagnostic.hpp"
 #include "sim/fields.hpp"
 #include "sim/issue.hpp"
+#include "sim/key_places.hpp"
 
 namespace sim {
 
@@ -30,9 +31,6 @@ toml::table parse_toml_file(const std::string& path, const std::string& what,
 
 /// Parses `text` named `name` in messages; throws InputError for malformed TOML.
 toml::table parse_toml_text(const std::string& text, const std::string& name);
-
-/// Where each key path ("controller.pid.kp_us_per_deg", "model.rate_filter_s") was set.
-using KeyPlaces = std::map<std::string, bicopter::SourcePlace>;
 
 /// " (did you mean 'plant.inertia_kg_m2'?)" for the known key that `key` most likely means: one
 /// with the same last name in another table, else one at most two edits away; else "".

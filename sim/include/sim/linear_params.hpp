@@ -1,0 +1,64 @@
+// sim/linear_params.hpp — the scenario keys of the linear baselines (LQR, pole placement):
+// plain parameters, so the config holds them without the matrix algebra that designs with them
+// (linear_design.hpp, lqr_controller.hpp, state_feedback_controller.hpp).
+#ifndef SIM_LINEAR_PARAMS_HPP
+#define SIM_LINEAR_PARAMS_HPP
+
+#include <limits>
+#include <string>
+
+#include "sim/issue.hpp"
+
+namespace sim {
+
+/// controller.design.*: NaN means "take it from the scenario's nominal plant".
+struct DesignPlantParams {
+  double inertia_kg_m2 = std::numeric_limits<double>::quiet_NaN();
+  double restoring_n_m_per_rad = std::numeric_limits<double>::quiet_NaN();
+  double damping_n_m_s_per_rad = std::numeric_limits<double>::quiet_NaN();
+  double torque_gain_n_m_per_us = std::numeric_limits<double>::quiet_NaN();
+  double rotor_lag_s = std::numeric_limits<double>::quiet_NaN();
+  bool model_rotor_lag = true;
+};
+
+void validate(const DesignPlantParams& d, Issues& issues,
+              const std::string& prefix = "controller.design");
+
+/// Keys shared by the LQR and pole-placement controllers (under their own prefix).
+struct ObserverLawParams {
+  double observer_natural_freq_rad_s = 30.0;  ///< observer pole pair (and real pole −ω_o)
+  double observer_damping = 0.7;
+  double limit_us = 300.0;             ///< bound on the differential pulse
+  double integral_limit_deg_s = 30.0;  ///< bound on |z|
+  double base_duty_pct[2] = {50.0, 50.0};
+  bool reference_rate_feedforward = true;  ///< track ṙ as well as r
+};
+
+void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix);
+
+struct LqrParams {
+  double q_angle_per_deg2 = 1.0;
+  double q_rate_s2_per_deg2 = 0.0;
+  double q_lag_per_us2 = 0.0;
+  double q_integral_per_deg2_s2 = 1.0;
+  double r_per_us2 = 0.0025;  ///< Bryson: 1/(20 µs)², the half-width of the simulator's first ±20
+                              ///< µs command window
+  ObserverLawParams law;
+};
+
+void validate(const LqrParams& p, Issues& issues, const std::string& prefix = "controller.lqr");
+
+struct StateFeedbackParams {
+  double natural_freq_rad_s = 10.0;
+  double damping = 0.8;
+  double lag_pole_rad_s = 15.0;
+  double integral_pole_rad_s = 3.0;
+  ObserverLawParams law;
+};
+
+void validate(const StateFeedbackParams& p, Issues& issues,
+              const std::string& prefix = "controller.state_feedback");
+
+}  // namespace sim
+
+#endif  // SIM_LINEAR_PARAMS_HPP
