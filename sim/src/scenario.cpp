@@ -1,5 +1,4 @@
 #include "sim/scenario.hpp"
-#include "sim/config_fields.hpp"
 #include "sim/tuned_model.hpp"
 
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <utility>
 
 #include "bicopter/diagnostic.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/lqr_controller.hpp"
 #include "sim/state_feedback_controller.hpp"
