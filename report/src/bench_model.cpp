@@ -9,6 +9,7 @@
 #include "design/model_text.hpp"
 #include "design/profile_model.hpp"
 #include "sim/fuzzy_model.hpp"
+#include "sim/toml_file.hpp"
 
 namespace bicopter {
 

@@ -9,7 +9,10 @@
 #include <utility>
 
 #include "bicopter/diagnostic.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/fuzzy_model.hpp"
+#include "sim/lqr_controller.hpp"
+#include "sim/state_feedback_controller.hpp"
 #include "sim/toml_file.hpp"
 #include "sim/units.hpp"
 

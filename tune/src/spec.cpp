@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "design/profile_model.hpp"
+#include "sim/config_fields.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/metric_fields.hpp"
 #include "sim/scenario.hpp"
