@@ -5,7 +5,8 @@
 # the project's improved TSK on every bench in benches/, writing OUT/report.md, OUT/report.html,
 # OUT/summary.json and one run directory per bench, controller and experiment (default
 # OUT = out/); then `bicopter compare`, every controller profile on the same experiments, into
-# OUT/compare/. docs/reproduce.md explains what is run and how to read the reports.
+# OUT/compare/, and the profiles tuned on paper_rig (controllers/paper_rig/) on that bench into
+# OUT/compare_paper_rig/. docs/reproduce.md explains what is run and how to read the reports.
 #
 # These are simulations on a reconstructed plant, not measurements on hardware.
 set -euo pipefail
@@ -17,3 +18,4 @@ cmake --preset ci >/dev/null
 cmake --build --preset ci --target bicopter -j "$(nproc)"
 build/ci/apps/bicopter/bicopter reproduce --out "$out"
 build/ci/apps/bicopter/bicopter compare --out "$out/compare"
+build/ci/apps/bicopter/bicopter compare --bench benches/paper_rig.toml --out "$out/compare_paper_rig"

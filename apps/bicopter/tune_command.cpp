@@ -26,8 +26,9 @@ namespace fs = std::filesystem;
 
 struct TuneOptions {
   std::string spec, out, start, bench;
-  int max_evals = -1;   ///< −1: the spec's
-  long long seed = -1;  ///< −1: the spec's
+  std::vector<std::string> dropped;  ///< METRIC@SCENARIO: constraints not checked there
+  int max_evals = -1;                ///< −1: the spec's
+  long long seed = -1;               ///< −1: the spec's
   int threads = 0;
   bool quiet = false;
   bool evaluate = false;
@@ -71,6 +72,7 @@ std::string command_line(const TuneOptions& o, const std::string& out) {
   std::string s = "bicopter tune " + o.spec;
   if (!o.start.empty()) s += " --start " + o.start;
   if (!o.bench.empty()) s += " --bench " + o.bench;
+  for (const std::string& d : o.dropped) s += " --drop-constraint " + d;
   s += " --out " + out;
   if (o.max_evals >= 0) s += " --max-evals " + std::to_string(o.max_evals);
   if (o.seed >= 0) s += " --seed " + std::to_string(o.seed);
@@ -117,6 +119,13 @@ void tune_command(const TuneOptions& o) {
   tune::Spec spec;
   try {
     spec = tune::load_spec(o.spec, o.start, o.bench);
+    for (const std::string& d : o.dropped) {
+      const std::size_t at = d.find('@');
+      const bicopter::SourcePlace place{"--drop-constraint", 1, 1};
+      if (at == std::string::npos || at == 0 || at + 1 == d.size())
+        throw bicopter::InputError({{place, "'" + d + "': expected METRIC@SCENARIO"}});
+      tune::drop_constraint(spec, d.substr(0, at), d.substr(at + 1), place);
+    }
   } catch (const bicopter::InputError& e) {
     fail(e);
   }
@@ -174,6 +183,10 @@ Command register_tune(CLI::App& parent) {
   cmd->add_option("--out", o->out, "tuned profile to write (default: the spec's [tune] output)");
   cmd->add_option("--start", o->start, "start from this controller profile instead of the spec's");
   bicopter::add_bench_option(cmd, o->bench);
+  cmd->add_option("--drop-constraint", o->dropped,
+                  "METRIC@SCENARIO: do not check the spec's constraint on METRIC in SCENARIO, for "
+                  "a bench on which no controller can meet it (repeatable; recorded in the "
+                  "profile's header)");
   cmd->add_option("--max-evals", o->max_evals,
                   "evaluations of the local stage (default: the spec's max_evals)")
       ->check(CLI::NonNegativeNumber);

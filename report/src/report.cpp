@@ -295,7 +295,8 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
 }
 
 void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
-                             std::size_t reference, const PaperResults& paper) {
+                             std::size_t reference, const PaperResults& paper,
+                             const std::string& bench_file) {
   doc.heading(2, "Comparison of controllers (simulation)");
   std::vector<std::string> names;
   for (const SuiteRun& r : runs) names.push_back(r.label + " (" + r.kind + ", " + r.profile + ")");
@@ -308,18 +309,23 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
         return s;
       }() +
       ". The sentences below are about " + runs[reference].label + ".");
-  // Tuned controllers first, by the cost their tuning reached (comparable between specs that
-  // share cost, scenarios and constraints, as tuning/*.toml do), then the untuned ones.
+  // Controllers tuned on this bench first, by the cost their tuning reached (comparable between
+  // specs that share cost, scenarios and constraints, as tuning/*.toml do), then the others: a
+  // cost reached on another bench says nothing about this one.
   std::vector<std::pair<TuningRecord, std::string>> records;
   for (const SuiteRun& r : runs) records.emplace_back(read_tuning_record(r.profile), r.label);
-  std::stable_sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
-    return worst_if_missing(a.first.tuned_cost) < worst_if_missing(b.first.tuned_cost);
+  auto ranked_cost = [&bench_file](const TuningRecord& r) {
+    return worst_if_missing(r.tuned_on(bench_file) ? r.tuned_cost : std::nan(""));
+  };
+  std::stable_sort(records.begin(), records.end(), [&](const auto& a, const auto& b) {
+    return ranked_cost(a.first) < ranked_cost(b.first);
   });
   std::vector<std::vector<std::string>> tuning;
   for (std::size_t i = 0; i < records.size(); ++i) {
-    const bool tuned = std::isfinite(records[i].first.tuned_cost);
-    tuning.push_back(
-        {tuned ? std::to_string(i + 1) : "—", records[i].second, records[i].first.summary()});
+    const TuningRecord& r = records[i].first;
+    const bool ranked = r.tuned_on(bench_file);
+    tuning.push_back({ranked ? std::to_string(i + 1) : "—", records[i].second,
+                      r.summary() + (r.tuned && !ranked ? " (not ranked: another bench)" : "")});
   }
   doc.paragraph(
       "How each controller's settings were chosen, from its profile's header, ranked by the "
@@ -501,7 +507,8 @@ nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) 
   return out;
 }
 
-nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference) {
+nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference,
+                               const std::string& bench_file) {
   nlohmann::json j;
   j["reference"] = runs.empty() ? "" : runs[reference].label;
   j["effort_definition"] =
@@ -511,6 +518,7 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
       "median over 21 passes of the host wall-clock ns per controller update(), in-process";
   j["host"] = host_cpu();
   for (const SuiteRun& r : runs) {
+    const TuningRecord record = read_tuning_record(r.profile);
     nlohmann::json c = {
         {"label", r.label},
         {"profile", r.profile},
@@ -518,9 +526,10 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
         {"update_ns_median",
          std::isfinite(r.update_ns) ? nlohmann::json(r.update_ns) : nlohmann::json()},
         {"timed_on", r.timed_on},
-        {"tuning", read_tuning_record(r.profile).summary()}};
-    const double tuned_cost = read_tuning_record(r.profile).tuned_cost;
-    c["tuned_cost"] = std::isfinite(tuned_cost) ? nlohmann::json(tuned_cost) : nlohmann::json();
+        {"tuning", record.summary()}};
+    c["tuned_cost"] =
+        std::isfinite(record.tuned_cost) ? nlohmann::json(record.tuned_cost) : nlohmann::json();
+    c["tuned_on_this_bench"] = record.tuned_on(bench_file);
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
       for (const MetricRow& m : kPaperMetrics) {

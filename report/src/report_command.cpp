@@ -65,6 +65,17 @@ std::vector<std::string> all_profiles(const std::string& root) {
   return toml_files(root, "controllers", "controller profiles (*.toml)");
 }
 
+// compare's default profiles: those tuned for the bench, ROOT/controllers/<bench file's name>/,
+// when that directory exists (controllers/paper_rig/ for benches/paper_rig.toml), else every
+// ROOT/controllers/*.toml.
+std::vector<std::string> compare_profiles(const ReportOptions& o) {
+  if (o.bench.empty()) return all_profiles(o.root);
+  const std::string sub = "controllers/" + fs::path(o.bench).stem().string();
+  std::error_code ec;
+  if (!fs::is_directory(fs::path(o.root) / sub, ec)) return all_profiles(o.root);
+  return toml_files(o.root, sub.c_str(), "controller profiles (*.toml)");
+}
+
 // Drops profiles naming the same file twice, keeping the first; makes labels unique.
 std::vector<std::string> unique_files(const std::vector<std::string>& files) {
   std::vector<std::string> out;
@@ -436,7 +447,7 @@ int compare_command(const ReportOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   Loaded l;
   try {
-    l = load_all(o, unique_files(o.controllers.empty() ? all_profiles(o.root) : o.controllers));
+    l = load_all(o, unique_files(o.controllers.empty() ? compare_profiles(o) : o.controllers));
   } catch (const bicopter::InputError& e) {
     print_diagnostics(e);
     return 2;
@@ -456,9 +467,9 @@ int compare_command(const ReportOptions& o) {
     doc.paragraph(kDisclaimer);
     doc.paragraph(bench_sentence(l.bench) + " " + provenance(o.root) + " Runs took " +
                   fixed(seconds, "%.1f") + " s. Machine-readable: [compare.json](compare.json).");
-    add_comparison_sections(doc, runs, reference, l.paper);
+    add_comparison_sections(doc, runs, reference, l.paper, o.bench);
     write_document(dir.path(), doc, "compare", "bicopter-tsk: controllers compared in simulation");
-    nlohmann::json j = comparison_json(runs, reference);
+    nlohmann::json j = comparison_json(runs, reference, o.bench);
     j["note"] = "simulated on a reconstructed plant, not hardware measurements";
     j["bench"] = sim::bench_json(l.bench);
     j["wall_time_s"] = seconds;

@@ -2,11 +2,14 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 namespace bicopter {
 
 namespace {
+
+constexpr const char* kReferenceBench = "the reference bench";
 
 // "76.37152370738173 (start) -> 42.18117393473058 (tuned), all constraints met" → rounded.
 std::string short_cost(const std::string& line) {
@@ -19,7 +22,15 @@ std::string short_cost(const std::string& line) {
   return buf + line.substr(comma);
 }
 
+std::string bench_label(const std::string& bench_file) {
+  return bench_file.empty() ? "reference" : std::filesystem::path(bench_file).stem().string();
+}
+
 }  // namespace
+
+bool TuningRecord::tuned_on(const std::string& bench_file) const {
+  return tuned && bench_label(bench == kReferenceBench ? "" : bench) == bench_label(bench_file);
+}
 
 std::string TuningRecord::summary() const {
   if (!tuned) return "not tuned by `bicopter tune` (hand-designed settings)";
@@ -55,8 +66,8 @@ TuningRecord read_tuning_record(const std::string& profile) {
   const std::size_t arrow = r.cost.find("->");
   if (r.tuned && arrow != std::string::npos)
     r.tuned_cost = std::strtod(r.cost.c_str() + arrow + 2, nullptr);
-  if (r.bench.empty()) r.bench = "the reference bench";  // headers from before the bench line
-  if (r.bench == "reference (built in)") r.bench = "the reference bench";
+  if (r.bench.empty()) r.bench = kReferenceBench;  // headers from before the bench line
+  if (r.bench == "reference (built in)") r.bench = kReferenceBench;
   r.cost = short_cost(r.cost);
   return r;
 }

@@ -210,4 +210,38 @@ TEST(TuningRecord, ReadFromTheProfileHeader) {
   std::filesystem::remove_all(dir);
 }
 
+// Which bench a profile was tuned on, told apart by the bench file's name.
+TEST(TuningRecord, KnowsTheBenchItWasTunedOn) {
+  const struct {
+    const char* header_bench;  ///< the header's bench line; nullptr = a hand-written profile
+    const char* bench_file;    ///< the bench compared on ("" = the built-in reference bench)
+    bool tuned_on;
+  } cases[] = {
+      {"reference (built in)", "", true},
+      {"reference (built in)", "/elsewhere/benches/reference.toml", true},
+      {"reference (built in)", "benches/paper_rig.toml", false},
+      {"benches/paper_rig.toml", "/src/benches/paper_rig.toml", true},
+      {"benches/paper_rig.toml", "", false},
+      {"benches/paper_rig.toml", "benches/drift/paper_rig_heavy.toml", false},
+      {nullptr, "", false},
+  };
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "tuning_record_bench_test.toml";
+  for (const auto& c : cases) {
+    std::ofstream(file)
+        << (c.header_bench == nullptr
+                ? std::string("# hand-written\n")
+                : "# p.toml — a controller profile written by `bicopter tune`\n"
+                  "# spec:      tuning/pid.toml, start profile tuning/pid_start.toml\n"
+                  "# bench:     " +
+                      std::string(c.header_bench) +
+                      "\n# evals:     1 after the start point\n"
+                      "# cost:      2 (start) -> 1 (tuned), all constraints met\n")
+        << "[controller]\nkind = \"pid\"\n";
+    EXPECT_EQ(bicopter::read_tuning_record(file.string()).tuned_on(c.bench_file), c.tuned_on)
+        << (c.header_bench ? c.header_bench : "hand-written") << " on " << c.bench_file;
+  }
+  std::filesystem::remove(file);
+}
+
 }  // namespace

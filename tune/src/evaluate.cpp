@@ -42,11 +42,6 @@ double term_value(double m, double weight, double above, double if_nan) {
   return std::isnan(above) ? weight * m : weight * std::max(0.0, m - above);
 }
 
-bool applies(const Constraint& c, const std::string& scenario) {
-  return c.scenarios.empty() ||
-         std::find(c.scenarios.begin(), c.scenarios.end(), scenario) != c.scenarios.end();
-}
-
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);

@@ -397,4 +397,31 @@ Spec load_spec(const std::string& path, const std::string& start_override,
   return s;
 }
 
+bool applies(const Constraint& c, const std::string& scenario) {
+  return c.scenarios.empty() ||
+         std::find(c.scenarios.begin(), c.scenarios.end(), scenario) != c.scenarios.end();
+}
+
+void drop_constraint(Spec& spec, const std::string& metric, const std::string& scenario,
+                     const bicopter::SourcePlace& place) {
+  const bool known = std::any_of(spec.scenarios.begin(), spec.scenarios.end(),
+                                 [&](const ScenarioRef& sc) { return sc.name == scenario; });
+  bool dropped = false;
+  for (auto c = spec.constraints.begin(); c != spec.constraints.end();) {
+    if (c->metric != metric || !known || !applies(*c, scenario)) {
+      ++c;
+      continue;
+    }
+    if (c->scenarios.empty()) {
+      for (const ScenarioRef& sc : spec.scenarios) c->scenarios.push_back(sc.name);
+    }
+    c->scenarios.erase(std::find(c->scenarios.begin(), c->scenarios.end(), scenario));
+    dropped = true;
+    c = c->scenarios.empty() ? spec.constraints.erase(c) : c + 1;
+  }
+  if (!dropped)
+    throw bicopter::InputError(
+        {{place, "no constraint on " + metric + " in a scenario named '" + scenario + "'"}});
+}
+
 }  // namespace tune

@@ -57,6 +57,9 @@ struct Constraint {
   bicopter::SourcePlace place;
 };
 
+/// Whether `c` is checked in the scenario named `scenario`.
+bool applies(const Constraint& c, const std::string& scenario);
+
 struct Spec {
   std::string file;           ///< the spec file as given
   std::string start_profile;  ///< resolved path of the start controller profile
@@ -82,6 +85,13 @@ struct Spec {
 /// bicopter::InputError.
 Spec load_spec(const std::string& path, const std::string& start_override = "",
                const std::string& bench = "");
+
+/// Stops checking constraint `metric` in scenario `scenario` (a constraint with no scenario
+/// list keeps every other scenario; one left with none is removed). For a bench on which a
+/// constraint cannot be met by any controller (docs/tuning.md, "On paper_rig"). Throws
+/// bicopter::InputError at `place` when no constraint on `metric` covers `scenario`.
+void drop_constraint(Spec& spec, const std::string& metric, const std::string& scenario,
+                     const bicopter::SourcePlace& place);
 
 /// The local and global algorithms accepted in a spec (all derivative-free, bound-constrained).
 const std::vector<std::string>& local_algorithms();

@@ -58,14 +58,18 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
                             const RunPlace& place);
 
 /// The comparison sections (Table 9-style tables, overlays, stability, wins and losses, the
-/// literature table). `reference` indexes the TSK controller the sentences are about.
+/// literature table). `reference` indexes the TSK controller the sentences are about; the
+/// tuning ranking ranks only the profiles tuned on `bench_file` ("" = the reference bench).
 void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
-                             std::size_t reference, const PaperResults& paper);
+                             std::size_t reference, const PaperResults& paper,
+                             const std::string& bench_file);
 
 /// summary.json's "experiments" object for one controller's suite.
 nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper);
-/// The "comparison" object.
-nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference);
+/// The "comparison" object; `tuned_on_this_bench` says whether a profile was tuned on
+/// `bench_file`.
+nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference,
+                               const std::string& bench_file);
 
 /// Which run the win/lose sentences are about: the one whose profile is `preferred`, else the
 /// first TSK controller, else the first.

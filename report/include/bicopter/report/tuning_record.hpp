@@ -12,12 +12,15 @@ namespace bicopter {
 struct TuningRecord {
   bool tuned = false;     ///< the profile carries a `bicopter tune` header
   std::string spec;       ///< "tuning/pid.toml, start profile tuning/pid_start.toml"
-  std::string bench;      ///< "reference (built in)" or the bench file
+  std::string bench;      ///< "the reference bench" or the bench file
   std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"
   std::string evals;      ///< "844 after the start point (...)"
   std::string cost;       ///< "76.37 → 42.18, all constraints met"
   double tuned_cost = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not tuned
   std::string summary() const;                                   ///< one cell for a table
+  /// Whether the tuning ran on `bench_file` ("" = the built-in reference bench). Benches are
+  /// told apart by file name, as `reproduce` labels them; the built-in one is "reference".
+  bool tuned_on(const std::string& bench_file) const;
 };
 
 /// The record of `profile` (not tuned when the file is missing or has no such header).
