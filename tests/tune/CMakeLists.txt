@@ -1,7 +1,7 @@
 # tuner tests: improvement from a stated start, determinism, spec errors, the shipped
 # profiles, the CLI.
 add_executable(tune_unit_tests test_tuner.cpp test_spec_errors.cpp test_golden_cost.cpp
-                               test_drop_constraint.cpp)
+                               test_shipped_profiles.cpp test_drop_constraint.cpp)
 target_link_libraries(tune_unit_tests PRIVATE bicopter::tune project_warnings GTest::gtest_main)
 target_compile_definitions(tune_unit_tests PRIVATE
   TUNE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
