@@ -44,11 +44,6 @@ double term_value(double m, double weight, double above, double if_nan) {
   return std::isnan(above) ? weight * m : weight * std::max(0.0, m - above);
 }
 
-bool applies(const Constraint& c, const std::string& scenario) {
-  return c.scenarios.empty() ||
-         std::find(c.scenarios.begin(), c.scenarios.end(), scenario) != c.scenarios.end();
-}
-
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
   return a == b || std::filesystem::equivalent(a, b, ec);
