@@ -45,6 +45,9 @@ constexpr ParamInfo kParams[] = {
     {"ad_lo_pct", &Params::ad_lo_pct, -100.0f, 0.0f, false},
     {"ad_hi_pct", &Params::ad_hi_pct, 0.0f, 100.0f, false},
     {"ad_filter_s", &Params::ad_filter_s, 0.0f, 100.0f, false},
+    {"ad_ff_angle", &Params::ad_ff_angle, 0.0f, 1e3f, false},
+    {"ad_ff_rate", &Params::ad_ff_rate, 0.0f, 1e3f, false},
+    {"ad_ff_accel", &Params::ad_ff_accel, 0.0f, 1e3f, false},
     // The two-input TSK's signals (sim/src/tsk2_controller.cpp's ranges); its rules are the
     // generated engine's.
     {"t2_filter_s", &Params::t2_filter_s, 0.0f, 1.0f, true},
@@ -150,8 +153,8 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept {
 
 control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept {
   // In control::AdaptiveSettings' member order.
-  return {p.ad_gain,   p.ad_lambda, p.ad_dead_zone, p.ad_leakage,
-          p.ad_lo_pct, p.ad_hi_pct, p.ad_filter_s};
+  return {p.ad_gain,   p.ad_lambda,   p.ad_dead_zone, p.ad_leakage, p.ad_lo_pct,
+          p.ad_hi_pct, p.ad_filter_s, p.ad_ff_angle,  p.ad_ff_rate, p.ad_ff_accel};
 }
 
 control::TskSettings<float> tsk2_settings(const Params& p,

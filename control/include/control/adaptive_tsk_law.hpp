@@ -13,7 +13,11 @@
 //   θ̇_i = γ·s_Δ·ξ_i − σ·θ_i   while s_Δ ≠ 0       leakage σ pulls θ home against slow drift
 //   θ_i ← clamp(θ_i, lo, hi)                       projection onto the box [lo, hi]
 // discretised by forward Euler over the control period, after the output was formed (the
-// output at k uses θ_k). e and ė are the fixed law's own signals (ė through its rate filter).
+// output at k uses θ_k). A second regressor, on the reference rather than on e, adapts a
+// feedforward w·φ with φ = (r, ṙ, r̈) (Slotine & Li's adaptive tracking law, §9.2: trim over
+// the operating point, damping and inertia): ẇ_k = γ_k·φ_k·s_Δ, same dead zone, same
+// saturation rule, each term's share at its regressor's bound projected into [lo, hi]; off at
+// γ_k = 0 (the default). e and ė are the fixed law's own signals (ė through its rate filter).
 // Adaptation stops where it would drive a saturated output further into its limit (the plant
 // cannot follow) and when the fixed law falls back; a non-finite sample never reaches θ, so θ stays
 // finite and inside the box.
@@ -39,6 +43,18 @@ struct AdaptiveSettings {
   T leakage_per_s = T(1);             ///< σ
   T lo_pct = T(-15), hi_pct = T(15);  ///< the box of every θ_i
   T filter_s = T(0.5);                ///< τ of the low-pass of s that the dead zone sees
+  // The reference regressor's gains, ẇ_k per (φ_k·s_Δ); 0 = off (docs/adaptive.md).
+  T ff_angle_gain = T(0);  ///< γ_r: ẇ_r [%/deg per s] per deg·(deg/s)
+  T ff_rate_gain = T(0);   ///< γ_v: ẇ_v [%/(deg/s) per s] per (deg/s)²
+  T ff_accel_gain = T(0);  ///< γ_a: ẇ_a [%/(deg/s²) per s] per (deg/s²)·(deg/s)
+};
+
+/// The reference regressor φ = (r, ṙ, r̈): ṙ and r̈ are backward differences of r, clamped to
+/// these bounds so that a step of the reference is one bounded sample, not an impulse; each
+/// feedforward term's share at its bound stays inside the consequents' box [lo, hi].
+template <typename T>
+struct ReferenceBounds {
+  static constexpr T bound[3] = {T(30), T(60), T(100)};  ///< deg, deg/s, deg/s²
 };
 
 /// True when the settings make a law that cannot run away: finite, non-negative rates, and a
@@ -48,7 +64,9 @@ constexpr bool valid(const AdaptiveSettings<T>& a) noexcept {
   return a.gain_pct_per_deg >= T(0) && a.gain_pct_per_deg <= T(1e3) && a.lambda_per_s >= T(0) &&
          a.lambda_per_s <= T(1e3) && a.dead_zone_deg_s >= T(0) && a.dead_zone_deg_s <= T(1e4) &&
          a.leakage_per_s >= T(0) && a.leakage_per_s <= T(1e3) && a.filter_s >= T(0) &&
-         a.filter_s <= T(100) && a.lo_pct <= T(0) && a.hi_pct >= T(0) && a.lo_pct >= T(-100) &&
+         a.filter_s <= T(100) && a.ff_angle_gain >= T(0) && a.ff_angle_gain <= T(1e3) &&
+         a.ff_rate_gain >= T(0) && a.ff_rate_gain <= T(1e3) && a.ff_accel_gain >= T(0) &&
+         a.ff_accel_gain <= T(1e3) && a.lo_pct <= T(0) && a.hi_pct >= T(0) && a.lo_pct >= T(-100) &&
          a.hi_pct <= T(100);
 }
 
@@ -80,29 +98,37 @@ class Adaptation {
     settings_ = a;
     valid_ = control::valid(a);
     for (T& t : theta_) t = valid_ ? clamp(t, a.lo_pct, a.hi_pct) : T(0);
+    for (int k = 0; k < 3; ++k) w_[k] = valid_ ? project(k, w_[k]) : T(0);
   }
   const AdaptiveSettings<T>& settings() const noexcept { return settings_; }
   bool valid() const noexcept { return valid_; }
   void reset() noexcept {
     for (T& t : theta_) t = T(0);
     correction_ = s_ = s_filtered_ = T(0);
+    for (int k = 0; k < 3; ++k) w_[k] = phi_[k] = T(0);
+    has_reference_ = false;
   }
   const T (&consequents() const noexcept)[N] { return theta_; }
   /// Σ ξ_i θ_i of the last update [duty-%], and the filtered tracking error s [deg/s].
   T correction_pct() const noexcept { return correction_; }
   T tracking_error_deg_s() const noexcept { return s_; }
+  /// The reference feedforward's weights w = (w_r, w_v, w_a) and its regressor φ = (r, ṙ, r̈).
+  const T (&feedforward() const noexcept)[3] { return w_; }
+  const T (&regressor() const noexcept)[3] { return phi_; }
 
   /// One control period over the fixed law `law` (a control::TskLaw): its output with the
   /// adapted differential added, then θ one step on.
   template <typename Law>
   LawOutput<T> update(Law& law, T reference_rad, T measurement_rad, T dt_s) noexcept {
     LawOutput<T> c = law.update(reference_rad, measurement_rad, dt_s);
+    track_reference(rad_to_deg(reference_rad), dt_s);
     correction_ = T(0);
     if (c.fallback || !valid_) return c;  // the fixed law's fallback, untouched
     FiredRules<T, N> fired;
     if (!law_fired(law.engine(), law.signals(), fired)) return c;  // no rule: a fallback
     for (std::size_t k = 0; k < fired.count; ++k)
       correction_ += fired.xi[k] * theta_[fired.rule[k]];
+    for (int k = 0; k < 3; ++k) correction_ += w_[k] * phi_[k];
     // +1: a larger correction would push further into saturation (rotor 1 above 100 % or
     // rotor 2 below 0 %), −1: a smaller one would; 0: neither rotor saturates.
     int pushes = 0;
@@ -141,13 +167,42 @@ class Adaptation {
       // Projection; a non-finite step (an absurd dt) leaves θ_i where it was.
       if (finite(next)) theta = clamp(next, settings_.lo_pct, settings_.hi_pct);
     }
+    // The reference regressor: no leakage (φ is the reference's, bounded and noise-free); the
+    // dead zone, the saturation rule above and the projection bound it.
+    const T gain[3] = {settings_.ff_angle_gain, settings_.ff_rate_gain, settings_.ff_accel_gain};
+    for (int k = 0; k < 3; ++k) {
+      const T next = w_[k] + dt_s * gain[k] * phi_[k] * s_delta;
+      if (finite(next)) w_[k] = project(k, next);
+    }
     return c;
   }
 
  private:
   AdaptiveSettings<T> settings_{};
   T theta_[N] = {};
+  /// w_k projected so that its share at the regressor's bound stays inside [lo, hi].
+  T project(int k, T w) const noexcept {
+    const T b = ReferenceBounds<T>::bound[k];
+    return clamp(w, settings_.lo_pct / b, settings_.hi_pct / b);
+  }
+  /// φ one sample on; a non-finite reference or period leaves it where it was.
+  void track_reference(T r_deg, T dt_s) noexcept {
+    if (!finite(r_deg) || !(dt_s > T(0))) return;
+    const T* b = ReferenceBounds<T>::bound;
+    const T rate = has_reference_ ? clamp((r_deg - r_deg_) / dt_s, -b[1], b[1]) : T(0);
+    const T accel = has_reference_ ? clamp((rate - phi_[1]) / dt_s, -b[2], b[2]) : T(0);
+    if (!finite(rate) || !finite(accel)) return;
+    r_deg_ = r_deg;
+    phi_[0] = clamp(r_deg, -b[0], b[0]);
+    phi_[1] = rate;
+    phi_[2] = accel;
+    has_reference_ = true;
+  }
+
   T correction_ = T(0), s_ = T(0), s_filtered_ = T(0);
+  T w_[3] = {}, phi_[3] = {};
+  T r_deg_ = T(0);
+  bool has_reference_ = false;
   bool valid_ = true;
 };
 
