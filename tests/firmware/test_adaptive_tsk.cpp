@@ -1,5 +1,6 @@
 // The adaptive TSK law (control/adaptive_tsk_law.hpp) over the firmware's default model, in
 // float and in double: the direct adaptive law's values, its dead zone, leakage and projection,
+// the reference regressor's values and projection,
 // conditional adaptation at saturation, and no NaN whatever comes in. And the cycle's kind 5.
 #include <gtest/gtest.h>
 
@@ -230,6 +231,72 @@ TYPED_TEST(AdaptiveTsk, DoesNotWindUpIntoSaturation) {
   for (const T t : law.adaptation().consequents()) EXPECT_EQ(t, T(0));
 }
 
+// The reference regressor φ = (r, ṙ, r̈), with e = r (θ̂ = 0) and s itself (τ = 0). First
+// sample: φ = (2, 0, 0), s = λ·e = 4, s_Δ = 3.5, so only w_r moves, by dt·γ_r·2·3.5. Second,
+// r = 2.2°: ṙ = 10 deg/s, r̈ = 500 deg/s² clamped to its bound of 100, ė = 10 deg/s, s = 14.4,
+// s_Δ = 13.9; each weight moves by dt·γ_k·φ_k·s_Δ, and the next output carries w·φ.
+TYPED_TEST(AdaptiveTsk, TheReferenceRegressorMovesItsWeightsByTheLaw) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  typename TestFixture::Settings a = TestFixture::settings();
+  a.gain_pct_per_deg = T(0);  // θ stays 0: the correction is the feedforward alone
+  a.ff_angle_gain = T(0.01);
+  a.ff_rate_gain = T(0.001);
+  a.ff_accel_gain = T(0.0001);
+  TestFixture::build(law, a);
+  const T dt = T(0.02), tol = std::is_same<T, float>::value ? T(1e-6) : T(1e-12);
+  const auto& w = law.adaptation().feedforward();
+  law.update(deg_to_rad(T(2)), T(0), dt);
+  EXPECT_NEAR(w[0], dt * T(0.01) * T(2) * T(3.5), tol);
+  EXPECT_EQ(w[1], T(0));
+  EXPECT_EQ(w[2], T(0));
+  const T w0 = w[0];
+  law.update(deg_to_rad(T(2.2)), T(0), dt);
+  const auto& phi = law.adaptation().regressor();
+  EXPECT_NEAR(phi[1], T(10), T(1e3) * tol);
+  EXPECT_EQ(phi[2], T(100));
+  EXPECT_NEAR(w[0], w0 + dt * T(0.01) * T(2.2) * T(13.9), T(1e2) * tol);
+  EXPECT_NEAR(w[1], dt * T(0.001) * T(10) * T(13.9), T(1e2) * tol);
+  EXPECT_NEAR(w[2], dt * T(0.0001) * T(100) * T(13.9), T(1e2) * tol);
+  const T c = w[0] * phi[0] + w[1] * phi[1] + w[2] * phi[2];
+  const T kept[3] = {w[0], w[1], w[2]};      // the output at k uses w_k
+  law.update(deg_to_rad(T(2.2)), T(0), dt);  // ṙ = 0, r̈ = −100: φ moved, w·φ with it
+  const T c_next = kept[0] * T(2.2) + kept[1] * T(0) + kept[2] * T(-100);
+  EXPECT_GT(c, T(0));
+  EXPECT_LT(c_next, T(0));
+  EXPECT_NEAR(law.adaptation().correction_pct(), c_next, T(1e3) * tol);
+}
+
+// Reckless regressor gains on a reference that swings ±20° and jumps by 10°, and a noisy bar: every
+// weight stays inside its projection, box / φ's bound, the share w_k·φ_k inside the box, and
+// no output is NaN.
+TYPED_TEST(AdaptiveTsk, TheReferenceRegressorStaysInsideItsProjection) {
+  using T = TypeParam;
+  typename TestFixture::Law law;
+  typename TestFixture::Settings a = TestFixture::settings();
+  a.ff_angle_gain = a.ff_rate_gain = a.ff_accel_gain = T(1e3);
+  TestFixture::build(law, a);
+  const T bound[3] = {T(30), T(60), T(100)};
+  std::uint32_t lcg = 11;
+  auto noise = [&lcg] {
+    lcg = lcg * 1664525u + 1013904223u;
+    return static_cast<T>(lcg >> 8) / T(16777216) - T(0.5);
+  };
+  bool touched[3] = {false, false, false};
+  for (int k = 0; k < 20000; ++k) {
+    const T r = T(20) * std::sin(static_cast<T>(k) / T(50)) + ((k / 300) % 2 == 0 ? T(10) : T(0));
+    const auto u = law.update(deg_to_rad(r), deg_to_rad(T(5) * noise()), T(0.02));
+    for (int j = 0; j < 2; ++j) ASSERT_TRUE(std::isfinite(u.duty_pct[j])) << k;
+    for (int i = 0; i < 3; ++i) {
+      const T w = law.adaptation().feedforward()[i];
+      ASSERT_TRUE(w >= a.lo_pct / bound[i] && w <= a.hi_pct / bound[i]) << k << ": " << w;
+      ASSERT_LE(std::abs(w * law.adaptation().regressor()[i]), a.hi_pct * (T(1) + T(1e-6)));
+      touched[i] = touched[i] || std::abs(w) == a.hi_pct / bound[i];
+    }
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(touched[i]) << i;  // the projection held them
+}
+
 struct SettingsRow {
   const char* what;
   float gain, lambda, dead_zone, leakage, lo, hi;
@@ -255,6 +322,14 @@ TEST(AdaptiveSettings, RefusesWhatCouldRunAway) {
     const control::AdaptiveSettings<float> a{r.gain, r.lambda, r.dead_zone, r.leakage, r.lo, r.hi};
     EXPECT_EQ(control::valid(a), r.valid) << r.what;
   }
+  const float ff_rows[][3] = {{-1.0f, 0.0f, 0.0f}, {0.0f, nan, 0.0f}, {0.0f, 0.0f, 2e3f}};
+  for (const auto& g : ff_rows) {
+    control::AdaptiveSettings<float> a;
+    a.ff_angle_gain = g[0];
+    a.ff_rate_gain = g[1];
+    a.ff_accel_gain = g[2];
+    EXPECT_FALSE(control::valid(a)) << g[0] << " " << g[1] << " " << g[2];
+  }
 }
 
 TEST(AdaptiveTskCycle, TheParametersDefaultsAreTheLawsDefaults) {
@@ -267,6 +342,9 @@ TEST(AdaptiveTskCycle, TheParametersDefaultsAreTheLawsDefaults) {
   EXPECT_EQ(p.lo_pct, law.lo_pct);
   EXPECT_EQ(p.hi_pct, law.hi_pct);
   EXPECT_EQ(p.filter_s, law.filter_s);
+  EXPECT_EQ(p.ff_angle_gain, law.ff_angle_gain);
+  EXPECT_EQ(p.ff_rate_gain, law.ff_rate_gain);
+  EXPECT_EQ(p.ff_accel_gain, law.ff_accel_gain);
 }
 
 TEST(AdaptiveTskCycle, KindFiveFliesTheAdaptiveLawAndAnInvalidOneCannotArm) {

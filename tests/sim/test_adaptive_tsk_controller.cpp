@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bicopter/diagnostic.hpp"
 #include "sim/adaptive_tsk_controller.hpp"
@@ -17,18 +18,27 @@ namespace {
 
 const std::string kRoot = BICOPTER_SOURCE_DIR;
 
+// The reference regressor's gains of the sweep (docs/adaptive.md, "The reference regressor").
+const std::vector<std::string> kReferenceRegressor = {"controller.adaptive.ff_angle_gain=0.005",
+                                                      "controller.adaptive.ff_rate_gain=0.005",
+                                                      "controller.adaptive.ff_accel_gain=0.005"};
+
 Scenario scenario(const std::string& name, const std::string& profile,
-                  const std::string& bench = "") {
-  return load_scenario(kRoot + "/scenarios/" + name + ".toml", {},
+                  const std::string& bench = "", const std::vector<std::string>& overrides = {}) {
+  return load_scenario(kRoot + "/scenarios/" + name + ".toml", overrides,
                        {kRoot + "/controllers/" + profile},
                        bench.empty() ? "" : kRoot + "/" + bench);
 }
 
-// mc_track_10's 50 randomised trials (docs/plant.md §10 ranges): in
-// every trial each consequent ends inside its box, the errors stay finite and the adaptive law
-// tracks within 20 % (+0.05°) of the fixed TSK on the same trial — no divergence, no drift.
-TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
-  const Scenario adaptive = scenario("mc_track_10", "adaptive_tsk.toml");
+// mc_track_10's 50 randomised trials (docs/plant.md §10 ranges), with the shipped settings and
+// with the reference regressor on: in every trial each consequent and each feedforward weight
+// ends inside its box, the errors stay finite and the adaptive law tracks within 20 % (+0.05°)
+// of the fixed TSK on the same trial — no divergence, no drift.
+class NominalMonteCarlo : public ::testing::TestWithParam<bool> {};
+
+TEST_P(NominalMonteCarlo, TheAdaptiveTskStaysBounded) {
+  const Scenario adaptive = scenario("mc_track_10", "adaptive_tsk.toml", "",
+                                     GetParam() ? kReferenceRegressor : std::vector<std::string>{});
   const Scenario fixed = scenario("mc_track_10", "improved_tsk.toml");
   ASSERT_EQ(adaptive.config.controller.kind, ControllerKind::AdaptiveTsk);
   ASSERT_TRUE(adaptive.config.montecarlo.randomise);
@@ -48,6 +58,12 @@ TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
       ASSERT_TRUE(t >= box.lo_pct && t <= box.hi_pct) << "trial " << i << ": " << t;
       moved = moved || t != 0.0;
     }
+    const double bound[3] = {30.0, 60.0, 100.0};  // φ's bounds: the projection is box / bound
+    for (int k = 0; k < 3; ++k) {
+      const double w = law.adaptation().feedforward()[k];
+      ASSERT_TRUE(w >= box.lo_pct / bound[k] && w <= box.hi_pct / bound[k]) << i << ": " << w;
+      ASSERT_TRUE(GetParam() || w == 0.0) << "off unless its gains are set";
+    }
     adapted += moved;
     ASSERT_TRUE(std::isfinite(ra.estimate.rmse_deg)) << i;
     EXPECT_LE(ra.estimate.max_abs_error_deg, 1.2 * rf.estimate.max_abs_error_deg + 0.05) << i;
@@ -56,6 +72,12 @@ TEST(AdaptiveTskController, StaysBoundedOverTheNominalMonteCarloTrials) {
   }
   EXPECT_GE(adapted, 40);  // the adaptation did run in (nearly) every trial
 }
+
+INSTANTIATE_TEST_SUITE_P(Settings, NominalMonteCarlo, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                           return i.param ? std::string("WithTheReferenceRegressor")
+                                          : std::string("Shipped");
+                         });
 
 // The drifted benches, fixed against adaptive on the paper's five tracking cases (estimate
 // RMSE and max error, what the paper could measure). The drift is real: the fixed TSK tracks
@@ -99,6 +121,34 @@ INSTANTIATE_TEST_SUITE_P(Benches, DriftedBench,
                            return p.substr(name, p.find(".toml") - name);
                          });
 
+// The reference regressor in a session (five moves, the last one scored): the weights it
+// learned on the earlier moves stay, so the trim over the operating point, the damping and the
+// inertia are in the command when the scored move starts. On the weak rotor and the damped
+// bench it cuts the estimate RMSE by at least 10 % and the max error by at least 20 % against
+// the fixed TSK (measured: 19 % and 18 % RMSE, 39 % and 36 % max; docs/adaptive.md).
+class DriftedSession : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DriftedSession, TheReferenceRegressorBeatsTheFixedTskByAMargin) {
+  const auto run = [](const std::string& profile, const std::vector<std::string>& overrides) {
+    const Scenario s = scenario("session_track_10", profile, GetParam(), overrides);
+    const std::unique_ptr<Controller> c = make_controller(s);
+    return run_trial(s.config, *c).estimate;
+  };
+  const Metrics fixed = run("improved_tsk.toml", {});
+  const Metrics adaptive = run("adaptive_tsk.toml", kReferenceRegressor);
+  EXPECT_LE(adaptive.rmse_deg, 0.9 * fixed.rmse_deg);
+  EXPECT_LE(adaptive.max_abs_error_deg, 0.8 * fixed.max_abs_error_deg);
+}
+
+INSTANTIATE_TEST_SUITE_P(Benches, DriftedSession,
+                         ::testing::Values("benches/drift/rotor.toml",
+                                           "benches/drift/damping.toml"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                           const std::string p = i.param;
+                           const std::size_t name = p.rfind('/') + 1;
+                           return p.substr(name, p.find(".toml") - name);
+                         });
+
 struct BadAdaptation {
   const char* line;
   const char* error;
@@ -123,6 +173,9 @@ TEST(AdaptiveTskController, BadSettingsAreErrorsAtTheirPlace) {
        "s.toml:5:10: error: controller.adaptive.hi_pct must be in [0, 100] %, got -1"},
       {"filter_s = -1",
        "s.toml:5:12: error: controller.adaptive.filter_s must be in [0, 100] s, got -1"},
+      {"ff_rate_gain = -1",
+       "s.toml:5:16: error: controller.adaptive.ff_rate_gain must be in [0, 1000] %*s^2/deg^3, got "
+       "-1"},
   };
   for (const BadAdaptation& r : rows) {
     const std::string text = "[controller]\nkind = \"adaptive_tsk\"\nmodel = \"" + kRoot +

@@ -58,8 +58,8 @@ inline constexpr AdaptiveKey kAdaptiveKeys[] = {
     {"hi_pct", &AdaptiveParams::hi_pct, 0.0, 100.0, "%"},
     {"filter_s", &AdaptiveParams::filter_s, 0.0, 100.0, "s"},
     {"ff_angle_gain", &AdaptiveParams::ff_angle_gain, 0.0, 1e3, "%/deg^3"},
-    {"ff_rate_gain", &AdaptiveParams::ff_rate_gain, 0.0, 1e3, "%*s^4/deg^3"},
-    {"ff_accel_gain", &AdaptiveParams::ff_accel_gain, 0.0, 1e3, "%*s^2/deg^3"},
+    {"ff_rate_gain", &AdaptiveParams::ff_rate_gain, 0.0, 1e3, "%*s^2/deg^3"},
+    {"ff_accel_gain", &AdaptiveParams::ff_accel_gain, 0.0, 1e3, "%*s^4/deg^3"},
 };
 
 void validate(const AdaptiveParams& p, Issues& issues,
