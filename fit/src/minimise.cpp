@@ -1,6 +1,8 @@
 // minimise.cpp — the NLopt driver: normalised bounds, start, global and local stages.
 #include "fit/minimise.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include <nlopt.hpp>
@@ -82,6 +84,23 @@ class Driver {
     m_.stop_reasons.push_back(name + " " + algorithm + ": " + reason);
   }
 
+  // Each parameter with a resolution, in turn, at every point of its grid from the best point so
+  // far: a cost that changes in steps along it has no slope for a local stage to follow, and
+  // its best step may lie across the range from the current one.
+  void scan() {
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const Parameter& p = p_[i];
+      if (!(p.resolution > 0.0)) continue;
+      const auto levels = static_cast<long>(std::floor((p.upper - p.lower) / p.resolution + 1e-9));
+      for (long k = 0; k <= levels; ++k) {
+        std::vector<double> u = best_u_;
+        u[i] = to_unit(p, std::min(p.upper, p.lower + static_cast<double>(k) * p.resolution));
+        evaluate(u, "scan");
+      }
+    }
+    m_.stop_reasons.push_back("scan of the resolved parameters: done");
+  }
+
   void start() {
     std::vector<double> u;
     for (const Parameter& p : p_) {
@@ -117,6 +136,7 @@ Minimum minimise(const std::vector<Parameter>& parameters, const Stages& stages,
   d.start();
   if (!stages.global_algorithm.empty() && stages.global_evals > 0)
     d.stage(stages.global_algorithm, stages.global_evals, "global");
+  if (stages.scan_resolved) d.scan();
   if (stages.max_evals > 0) d.stage(stages.algorithm, stages.max_evals, "local");
   m.evals = d.evals() - 1;
   return m;

@@ -46,6 +46,10 @@ void select(std::vector<Unknown>& unknowns, const std::vector<std::string>& name
   }
 }
 
+// The log's resolution of each channel (the CSV's digits: 0.01°, 0.1 °/s): a floor for a
+// channel's weight, so that a channel fitted to its last digit does not take all of it.
+constexpr double kResolution[2] = {0.01, 0.1};
+
 }  // namespace
 
 fit::Stages Options::default_stages() {
@@ -54,6 +58,7 @@ fit::Stages Options::default_stages() {
   s.global_evals = 1200;
   s.algorithm = "LN_BOBYQA";
   s.max_evals = 1500;
+  s.scan_resolved = true;
   s.initial_step = 0.05;
   s.xtol_rel = 1e-6;
   return s;
@@ -103,19 +108,52 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
     for (std::size_t j = 0; j < out.free.size(); ++j) values[out.free[j]] = x[j];
     return apply(out.unknowns, start, values);
   };
-  const fit::ResidualFunction residuals = [&](const std::vector<double>& x) {
+  const auto predict = [&](const std::vector<double>& x) {
     const ModelBench b = bench_of(x);
-    const Prediction p =
-        simulate(model_config(b, log.period_s), b.transport_delay_s, log, out.split);
+    return simulate(model_config(b, log.period_s), b.transport_delay_s, log, out.split);
+  };
+  double scale[2] = {s_theta, s_rate};  // the first pass: each channel over its spread
+  const fit::ResidualFunction residuals = [&](const std::vector<double>& x) {
+    const Prediction p = predict(x);
     std::vector<double> r;
     r.reserve(2 * (out.split - out.burn_in));
     for (std::size_t k = out.burn_in; k < out.split; ++k) {
-      r.push_back((log.theta_deg[k] - p.theta_deg[k]) / s_theta);
-      r.push_back((log.rate_deg_s[k] - p.rate_deg_s[k]) / s_rate);
+      r.push_back((log.theta_deg[k] - p.theta_deg[k]) / scale[0]);
+      r.push_back((log.rate_deg_s[k] - p.rate_deg_s[k]) / scale[1]);
     }
     return r;
   };
-  out.fit = fit::least_squares(priors, o.stages, residuals, observer);
+  std::vector<double> x_start;
+  for (const fit::Parameter& p : priors) x_start.push_back(p.start);
+  fit::Stages stages = o.stages;
+  std::vector<std::string> stop_reasons;
+  int evals = 0;
+  for (int pass = 0;; ++pass) {
+    out.fit = fit::least_squares(priors, stages, residuals, observer);
+    evals += out.fit.minimum.evals;
+    for (const std::string& why : out.fit.minimum.stop_reasons)
+      stop_reasons.push_back(pass == 0 ? why : "refit " + std::to_string(pass) + " " + why);
+    if (pass == o.reweight_passes) break;
+    // Reweight each channel by its residual RMS at this optimum (the noise level's estimate)
+    // and refit locally from it.
+    const Prediction p = predict(out.fit.minimum.best);
+    double ss[2] = {0.0, 0.0};
+    for (std::size_t k = out.burn_in; k < out.split; ++k) {
+      ss[0] += (log.theta_deg[k] - p.theta_deg[k]) * (log.theta_deg[k] - p.theta_deg[k]);
+      ss[1] += (log.rate_deg_s[k] - p.rate_deg_s[k]) * (log.rate_deg_s[k] - p.rate_deg_s[k]);
+    }
+    const double m = static_cast<double>(out.split - out.burn_in);
+    for (int c = 0; c < 2; ++c) scale[c] = std::max(std::sqrt(ss[c] / m), kResolution[c]);
+    for (std::size_t j = 0; j < priors.size(); ++j) priors[j].start = out.fit.minimum.best[j];
+    stages.global_algorithm.clear();
+  }
+  out.channel_scale[0] = scale[0];
+  out.channel_scale[1] = scale[1];
+  out.fit.minimum.start = x_start;
+  out.fit.minimum.start_cost =
+      fit::sum_of_squares(residuals(x_start), 2 * (out.split - out.burn_in));
+  out.fit.minimum.evals = evals;
+  out.fit.minimum.stop_reasons = stop_reasons;
   out.fitted = bench_of(out.fit.minimum.best);
 
   out.prediction =

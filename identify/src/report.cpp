@@ -46,7 +46,10 @@ std::string report_markdown(const Identification& r, const FlightLog& log,
        std::to_string(log.size()) + ".\n\n";
   s += "The model is the simulator's bench (plant, rotors, ESC latch, IMU delay, complementary "
        "filter) driven by the logged pulses; the fit minimises the squared differences of the "
-       "logged estimate and gyro rate, each over its spread, with NLopt (";
+       "logged estimate and gyro rate, each over its spread in the first fit and over its "
+       "residuals' RMS at the previous optimum in each refit (final scales " +
+       format("%.3g", r.channel_scale[0]) + "° and " + format("%.3g", r.channel_scale[1]) +
+       " °/s), with NLopt (";
   for (std::size_t i = 0; i < r.fit.minimum.stop_reasons.size(); ++i)
     s += (i ? "; " : "") + r.fit.minimum.stop_reasons[i];
   s += ", " + std::to_string(r.fit.minimum.evals) + " evaluations). Cost " +

@@ -11,12 +11,9 @@
 
 namespace {
 
-// Tolerances (relative unless stated). Inertia and lag: the targets (5 %, 10 %). Stiffness and
-// viscous damping: 10 % and 30 %, what the identification reaches on these three rigs since
-// the command mapping and the calibration phase changed the flights (rig 2: stiffness 8.5 %
-// off, damping 25 % off), short of the 5 % target. Damping trades against the Coulomb friction
-// (correlation about −0.8). The figures of the full run are in docs/identify.md.
-constexpr double kInertiaTol = 0.05, kStiffnessTol = 0.10, kViscousTol = 0.30, kLagTol = 0.10;
+// Tolerances (relative): the targets, inertia, stiffness and viscous damping within 5 %, the
+// rotor lag within 10 %. The figures of the full run are in docs/identify.md.
+constexpr double kInertiaTol = 0.05, kStiffnessTol = 0.05, kViscousTol = 0.05, kLagTol = 0.10;
 constexpr double kMismatchTolPoints = 1.0;  // percentage points of thrust at the trim
 
 double rel(double fitted, double truth) { return (fitted - truth) / truth; }

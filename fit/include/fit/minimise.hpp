@@ -3,7 +3,8 @@
 // Each parameter is searched on [0, 1] (fit/parameter.hpp). Stages: the start point is evaluated
 // first, at the parameters' exact start values (its cost is the stated starting cost), then the
 // optional global stage (GN_*, from the start), then the local stage (LN_*, from the best point
-// so far, with the initial step and tolerance in units of each range). The best point is tracked
+// so far, with the initial step and tolerance in units of each range), optionally preceded by a
+// scan of the parameters that have a resolution over their grid. The best point is tracked
 // here, not taken from NLopt, so an early stop (roundoff, forced stop) still returns the best
 // cost seen. nlopt::srand(seed) makes the stochastic algorithms repeatable: with a
 // deterministic objective, the whole run is.
@@ -24,6 +25,8 @@ struct Stages {
   std::string global_algorithm;  ///< "" = no global stage
   int max_evals = 200;           ///< local stage (0: none)
   int global_evals = 0;          ///< global stage (when global_algorithm is set)
+  bool scan_resolved = false;    ///< before the local stage: every parameter with a resolution
+                                 ///< scanned over its grid, in turn, from the best point so far
   double initial_step = 0.1;     ///< local stage's first step, in units of each range
   double xtol_rel = 1e-4;        ///< stop when a step changes the normalised point less than this
   std::uint64_t seed = 1;        ///< nlopt::srand (stochastic algorithms)

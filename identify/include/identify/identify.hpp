@@ -3,8 +3,10 @@
 // The log is split in time: the first part estimates, the last part (validation_fraction of it)
 // is held out. The residuals are the logged estimate and gyro rate less the grey box's
 // (identify/bench_model.hpp) over the estimation part after a burn-in (the model starts from a
-// guessed state), each channel divided by its own spread so that both weigh alike. The free
-// unknowns (identify/unknowns.hpp) are fitted by fit::least_squares; the fitted bench then
+// guessed state). The first fit divides each channel by its spread; the refits divide it by
+// its residuals' RMS at the previous optimum, an estimate of its noise level (the logged gyro
+// rate is far less noisy than the estimate, whose accelerometer carries the rotors' vibration).
+// The free unknowns (identify/unknowns.hpp) are fitted by fit::least_squares; the fitted bench then
 // simulates the whole log, and the held-out part gives the fit percentages and the residuals'
 // whiteness.
 #ifndef IDENTIFY_IDENTIFY_HPP
@@ -26,8 +28,11 @@ struct Options {
   double validation_fraction = 0.3;  ///< the log's last part, held out
   double burn_in_s = 2.0;            ///< residuals start here (the estimator's time constant ×2)
   double min_estimation_s = 10.0;    ///< estimation data needed after the burn-in
-  std::vector<std::string> free;     ///< unknowns to fit that are fixed by default
-  std::vector<std::string> fix;      ///< unknowns to keep at the start bench's value
+  /// Local refits after the first fit, each weighting a channel by the RMS of its residuals at
+  /// the previous optimum (its noise level) instead of its spread.
+  int reweight_passes = 4;
+  std::vector<std::string> free;  ///< unknowns to fit that are fixed by default
+  std::vector<std::string> fix;   ///< unknowns to keep at the start bench's value
   fit::Stages stages = default_stages();
   static fit::Stages default_stages();
 };
@@ -49,6 +54,7 @@ struct Identification {
   Prediction prediction;               ///< the whole log on the fitted bench
   ChannelCheck theta, rate;            ///< on the held-out part
   ChannelCheck theta_estimation;       ///< the estimate's fit over the estimation part
+  double channel_scale[2] = {0, 0};    ///< the final weights' scales: estimate [°], rate [°/s]
   double trim_pulse_us = 0.0;          ///< the mean pulse over the log
   double viscous_damping = 0.0;        ///< bearing + heave at the trim [N·m·s/rad]
   double thrust_mismatch = 0.0;        ///< rotor 2 / rotor 1 − 1 at the trim pulse
