@@ -42,7 +42,7 @@ struct Params {
   // (control/adaptive_tsk_law.hpp; controllers/adaptive_tsk.toml maps key for key).
   float ad_gain = 0.5f, ad_lambda = 2.0f, ad_dead_zone = 0.5f, ad_leakage = 1.0f;
   float ad_lo_pct = -15.0f, ad_hi_pct = 15.0f, ad_filter_s = 0.5f;
-  float ad_ff_angle = 0.0f, ad_ff_rate = 0.0f, ad_ff_accel = 0.0f;  // the reference regressor
+  float ad_ff_angle = 0.005f, ad_ff_rate = 0.005f, ad_ff_accel = 0.005f;  // the reference regressor
   // The two-input TSK's signals, with controllers/tsk2.toml's values ([controller.tsk2]).
   float t2_filter_s = 0.0f, t2_integral_limit = 20.0f, t2_integral_band = 1e9f;
   // The command mapping (control::PulseMap, the simulator's [command_mapping]): 50 % is a

@@ -35,6 +35,7 @@ class AdaptiveTsk : public ::testing::Test {
     a.lo_pct = T(-5);
     a.hi_pct = T(5);
     a.filter_s = T(0);  // s itself, so one step is the law's textbook value
+    a.ff_angle_gain = a.ff_rate_gain = a.ff_accel_gain = T(0);  // its own tests switch it on
     return a;
   }
   static void build(Law& law, const Settings& a) {

@@ -17,7 +17,7 @@
 // feedforward w·φ with φ = (r, ṙ, r̈) (Slotine & Li's adaptive tracking law, §9.2: trim over
 // the operating point, damping and inertia): ẇ_k = γ_k·φ_k·s_Δ, same dead zone, same
 // saturation rule, each term's share at its regressor's bound projected into [lo, hi]; off at
-// γ_k = 0 (the default). e and ė are the fixed law's own signals (ė through its rate filter).
+// γ_k = 0. e and ė are the fixed law's own signals (ė through its rate filter).
 // Adaptation stops where it would drive a saturated output further into its limit (the plant
 // cannot follow) and when the fixed law falls back; a non-finite sample never reaches θ, so θ stays
 // finite and inside the box.
@@ -34,7 +34,8 @@
 namespace control {
 
 /// The adaptation's settings. Defaults: from a sweep on the drifted benches and the nominal Monte
-/// Carlo (docs/adaptive.md, "Choosing the settings").
+/// Carlo (docs/adaptive.md, "Choosing the settings"; the regressor's gains: "The reference
+/// regressor", 30/30 session and 26/30 single-trial figures won against 25/30 and 16/30 off).
 template <typename T>
 struct AdaptiveSettings {
   T gain_pct_per_deg = T(0.5);        ///< γ: θ̇ [%/s] per deg/s of s_Δ at ξ = 1
@@ -44,9 +45,9 @@ struct AdaptiveSettings {
   T lo_pct = T(-15), hi_pct = T(15);  ///< the box of every θ_i
   T filter_s = T(0.5);                ///< τ of the low-pass of s that the dead zone sees
   // The reference regressor's gains, ẇ_k per (φ_k·s_Δ); 0 = off (docs/adaptive.md).
-  T ff_angle_gain = T(0);  ///< γ_r: ẇ_r [%/deg per s] per deg·(deg/s)
-  T ff_rate_gain = T(0);   ///< γ_v: ẇ_v [%/(deg/s) per s] per (deg/s)²
-  T ff_accel_gain = T(0);  ///< γ_a: ẇ_a [%/(deg/s²) per s] per (deg/s²)·(deg/s)
+  T ff_angle_gain = T(0.005);  ///< γ_r: ẇ_r [%/deg per s] per deg·(deg/s)
+  T ff_rate_gain = T(0.005);   ///< γ_v: ẇ_v [%/(deg/s) per s] per (deg/s)²
+  T ff_accel_gain = T(0.005);  ///< γ_a: ẇ_a [%/(deg/s²) per s] per (deg/s²)·(deg/s)
 };
 
 /// The reference regressor φ = (r, ṙ, r̈): ṙ and r̈ are backward differences of r, clamped to
