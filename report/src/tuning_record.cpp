@@ -26,6 +26,20 @@ std::string bench_label(const std::string& bench_file) {
   return bench_file.empty() ? "reference" : std::filesystem::path(bench_file).stem().string();
 }
 
+// "; not checked: a@b, c@d" for the command's --drop-constraint options: "all constraints met"
+// must not hide the ones the tuning left out.
+std::string dropped_constraints(const std::string& command) {
+  static const std::string kOption = "--drop-constraint ";
+  std::string dropped;
+  for (std::size_t at = command.find(kOption); at != std::string::npos;
+       at = command.find(kOption, at + 1)) {
+    const std::size_t begin = at + kOption.size();
+    dropped +=
+        (dropped.empty() ? "" : ", ") + command.substr(begin, command.find(' ', begin) - begin);
+  }
+  return dropped.empty() ? "" : "; not checked: " + dropped;
+}
+
 }  // namespace
 
 bool TuningRecord::tuned_on(const std::string& bench_file) const {
@@ -37,7 +51,7 @@ std::string TuningRecord::summary() const {
   const std::size_t comma = spec.find(',');
   const std::size_t paren = evals.find(" after");
   return "`bicopter tune " + spec.substr(0, comma) + "` on " + bench + ": " + algorithm + "; " +
-         evals.substr(0, paren) + " evaluations; cost " + cost;
+         evals.substr(0, paren) + " evaluations; cost " + cost + dropped_constraints(command);
 }
 
 TuningRecord read_tuning_record(const std::string& profile) {

@@ -187,6 +187,19 @@ TEST(TuningRecord, ReadFromTheProfileHeader) {
        "`bicopter tune tuning/pid.toml` on the reference bench: GN_CRS2_LM (max_evals 800), then "
        "LN_BOBYQA (max_evals 300), seed 1; 844 evaluations; cost 76.37 → 42.18, all constraints "
        "met"},
+      {"constraints dropped",
+       "# pid.toml — a controller profile written by `bicopter tune`; do not edit it by hand\n"
+       "# command:   bicopter tune tuning/pid.toml --bench benches/b.toml --drop-constraint "
+       "max_abs_error_deg@robust --drop-constraint stop_contact_s@robust --out p.toml\n"
+       "# spec:      tuning/pid.toml, start profile tuning/pid_start.toml\n"
+       "# bench:     benches/b.toml\n"
+       "# algorithm: LN_BOBYQA (max_evals 300), seed 1\n"
+       "# evals:     300 after the start point (local LN_BOBYQA: SUCCESS)\n"
+       "# cost:      76.37152370738173 (start) -> 42.18117393473058 (tuned), all constraints met\n"
+       "\n[controller]\nkind = \"pid\"\n",
+       "`bicopter tune tuning/pid.toml` on benches/b.toml: LN_BOBYQA (max_evals 300), seed 1; 300 "
+       "evaluations; cost 76.37 → 42.18, all constraints met; not checked: "
+       "max_abs_error_deg@robust, stop_contact_s@robust"},
       {"hand-written", "# paper_tsk.toml — the project's design\n[controller]\nkind = \"tsk\"\n",
        "not tuned by `bicopter tune` (hand-designed settings)"},
       // A header that names the tuner but lost its record lines is not a tuning record.
