@@ -18,11 +18,11 @@ struct TermSpan {
 };
 TermSpan span_of(const tsk::Term<double>& t, double min, double max);
 
-/// X minimising ‖A·X − B‖² column by column, by the fitting layer's linear least squares
-/// (fit/linear_least_squares.hpp): along a direction the grid does not determine X keeps the
-/// prior P (the local rule's consequents), so the fit is never singular and never worse than P.
-Eigen::MatrixXd consequent_solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                                 const Eigen::MatrixXd& prior);
+/// X minimising ‖A·X − B‖² + λ‖X − P‖² column by column (Eigen QR), with λ = 1e-10·‖A‖²/cols:
+/// the prior P (the local rule's consequents) keeps the problem from ever being singular and
+/// costs nothing measurable on the gap.
+Eigen::MatrixXd regularised_solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                  const Eigen::MatrixXd& prior);
 
 }  // namespace design::detail
 

@@ -183,7 +183,7 @@ SurfaceResult run_surface_design(const Design& d) {
   r.local_model = local_fit(d);
   const Problem p = problem(d, r.local_model.rules.size());
   const Eigen::MatrixXd local = unknowns(r.local_model);
-  const Eigen::MatrixXd x = detail::consequent_solve(p.a, p.b, local);
+  const Eigen::MatrixXd x = detail::regularised_solve(p.a, p.b, local);
   r.least_squares_model = r.local_model;
   const auto n = static_cast<Eigen::Index>(r.local_model.rules.size());
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -6,7 +6,6 @@
 #include <Eigen/Dense>
 
 #include "fit/least_squares.hpp"
-#include "fit/linear_least_squares.hpp"
 
 namespace fit {
 
@@ -58,27 +57,6 @@ class Problem {
   std::size_t m_ = 0;
 };
 
-// The step minimising ‖J·δ + r‖² + λ·Σ dᵢ·δᵢ², dᵢ = ‖Jᵢ‖² (Marquardt's scaling, with a floor so
-// a parameter the residuals ignore still gets a step): the augmented system [J; √(λ·D)] solved
-// by the fitting layer's one linear least squares, never the normal equations (JᵀJ squares the
-// condition number).
-Eigen::VectorXd damped_step(const Eigen::MatrixXd& j, const Eigen::VectorXd& r, double lambda) {
-  const Eigen::Index m = j.rows(), n = j.cols();
-  const Eigen::VectorXd d = j.colwise().squaredNorm().transpose();
-  const double floor = 1e-12 * std::max(d.maxCoeff(), 1e-300);
-  Matrix a(static_cast<std::size_t>(m + n), static_cast<std::size_t>(n));
-  for (Eigen::Index row = 0; row < m; ++row)
-    for (Eigen::Index k = 0; k < n; ++k)
-      a(static_cast<std::size_t>(row), static_cast<std::size_t>(k)) = j(row, k);
-  for (Eigen::Index k = 0; k < n; ++k)
-    a(static_cast<std::size_t>(m + k), static_cast<std::size_t>(k)) =
-        std::sqrt(lambda * std::max(d(k), floor));
-  std::vector<double> b(static_cast<std::size_t>(m + n), 0.0);
-  for (Eigen::Index row = 0; row < m; ++row) b[static_cast<std::size_t>(row)] = -r(row);
-  const std::vector<double> delta = linear_least_squares(a, {b}).x.front();
-  return Eigen::Map<const Eigen::VectorXd>(delta.data(), n);
-}
-
 }  // namespace
 
 MarquardtResult levenberg_marquardt(const std::vector<Parameter>& parameters,
@@ -104,7 +82,13 @@ MarquardtResult levenberg_marquardt(const std::vector<Parameter>& parameters,
   while (out.iterations < o.max_iterations) {
     if (fresh) j = problem.jacobian(u, r, o.difference_step);
     fresh = false;
-    const Eigen::VectorXd delta = damped_step(j, r, lambda);
+    const Eigen::MatrixXd jtj = j.transpose() * j;
+    const Eigen::VectorXd g = j.transpose() * r;
+    Eigen::MatrixXd a = jtj;
+    // Marquardt's scaling, with a floor so a parameter the residuals ignore still gets a step.
+    const double floor = 1e-12 * std::max(jtj.diagonal().maxCoeff(), 1e-300);
+    for (Eigen::Index i = 0; i < n; ++i) a(i, i) += lambda * std::max(jtj(i, i), floor);
+    const Eigen::VectorXd delta = a.ldlt().solve(-g);
     const Eigen::VectorXd trial = (u + delta).cwiseMax(0.0).cwiseMin(1.0);
     const double step = (trial - u).norm();
     if (step < o.step_tolerance) {

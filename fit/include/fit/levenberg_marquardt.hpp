@@ -4,9 +4,8 @@
 // for residuals that are smooth in the parameters it converges in a few iterations, to the
 // data's precision. Like every fit here it works on u ∈ [0, 1] per parameter
 // (fit/parameter.hpp), so the damping and the steps compare parameters of any unit. Each
-// iteration: J = ∂r/∂u by central differences (one-sided at a bound), the step minimises
-// ‖J·δ + r‖² + λ·δᵀdiag(JᵀJ)δ (fit/linear_least_squares.hpp on the augmented system, never the
-// normal equations), the trial point is u + δ clamped into the box; an accepted step
+// iteration: J = ∂r/∂u by central differences (one-sided at a bound), the step solves
+// (JᵀJ + λ·diag(JᵀJ)) δ = −Jᵀr, the trial point is u + δ clamped into the box; an accepted step
 // (lower cost) divides λ by 3, a rejected one multiplies it by 4. It stops when a step lowers the
 // cost by less than `cost_tolerance` relative to it, when the step is shorter than
 // `step_tolerance`, after `max_iterations`, when λ exceeds 1e12, or when the observer asks.
