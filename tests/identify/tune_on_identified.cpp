@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "round_trip.hpp"
@@ -20,6 +21,17 @@ std::string write_bench(const sim::SimConfig& config, const std::string& path,
   sim::write_bench(config, {"tune_on_identified", description, {}, {}}, out);
   if (!out.flush()) throw std::runtime_error("cannot write " + path);
   return path;
+}
+
+// The check's spec on `bench`, with the check's dropped constraints (the same on every bench).
+tune::Spec load(const Check& check, const std::string& bench) {
+  tune::Spec spec = tune::load_spec(check.spec, "", bench);
+  for (const std::string& d : check.dropped) {
+    const std::size_t at = d.find('@');
+    tune::drop_constraint(spec, d.substr(0, at), at == std::string::npos ? "" : d.substr(at + 1),
+                          {"dropped", 1, 1});
+  }
+  return spec;
 }
 
 // The identified quantities, as the bench keys they set (identify/unknowns.hpp).
@@ -60,8 +72,7 @@ constexpr Quantity kQuantities[] = {
 
 Attribution attribute(const Check& check, const std::string& quantity, const sim::SimConfig& bench,
                       const std::string& path, const Outcome& o) {
-  const tune::Spec spec =
-      tune::load_spec(check.spec, "", write_bench(bench, path, quantity + " identified"));
+  const tune::Spec spec = load(check, write_bench(bench, path, quantity + " identified"));
   const tune::Evaluator cost(spec, 0);
   return {quantity, cost.evaluate(o.on_true.best), cost.evaluate(o.on_identified.best)};
 }
@@ -86,7 +97,24 @@ void print_values(const char* what, const tune::Spec& spec, const std::vector<do
   std::printf("\n");
 }
 
+void print_dropped(const char* what, const Check& check, const tune::Evaluation& e) {
+  if (check.dropped.empty()) return;
+  std::printf("  %s, not checked:", what);
+  for (const std::string& d : check.dropped) std::printf(" %s %.4g", d.c_str(), worst(e, d));
+  std::printf("\n");
+}
+
 }  // namespace
+
+double worst(const tune::Evaluation& e, const std::string& metric_at_scenario) {
+  const std::size_t at = metric_at_scenario.find('@');
+  if (at == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  for (const tune::ScenarioOutcome& sc : e.scenarios) {
+    const auto m = sc.worst_high.find(metric_at_scenario.substr(0, at));
+    if (sc.name == metric_at_scenario.substr(at + 1) && m != sc.worst_high.end()) return m->second;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 Outcome run(const Check& check, const std::string& dir) {
   Outcome o;
@@ -110,17 +138,20 @@ Outcome run(const Check& check, const std::string& dir) {
   const std::string true_bench = write_bench(truth, dir + "/true_bench.toml", "the drawn rig");
   const std::string identified_bench =
       write_bench(f, dir + "/identified_bench.toml", "identified from " + c.csv);
-  const tune::Spec on_true = tune::load_spec(check.spec, "", true_bench);
-  const tune::Spec on_identified = tune::load_spec(check.spec, "", identified_bench);
+  const tune::Spec on_true = load(check, true_bench);
+  const tune::Spec on_identified = load(check, identified_bench);
   const tune::Evaluator true_cost(on_true, 0), identified_cost(on_identified, 0);
   o.on_true = tune::optimise(on_true, true_cost);
   o.on_identified = tune::optimise(on_identified, identified_cost);
   o.true_tuned = o.on_true.final;
   o.identified_tuned = true_cost.evaluate(o.on_identified.best);
 
-  std::printf("tuning %s: %s %d evaluations, then %s up to %d, seed %llu\n", check.spec.c_str(),
-              on_true.global_algorithm.c_str(), on_true.global_evals, on_true.algorithm.c_str(),
-              on_true.max_evals, static_cast<unsigned long long>(on_true.seed));
+  std::printf(
+      "tuning %s: %s %d evaluations, then %s up to %d, seed %llu; not checked:", check.spec.c_str(),
+      on_true.global_algorithm.c_str(), on_true.global_evals, on_true.algorithm.c_str(),
+      on_true.max_evals, static_cast<unsigned long long>(on_true.seed));
+  for (const std::string& d : check.dropped) std::printf(" %s", d.c_str());
+  std::printf("%s\n", check.dropped.empty() ? " none" : "");
   print_values("tuned on the true bench", on_true, o.on_true.best);
   print_values("tuned on the identified bench", on_identified, o.on_identified.best);
   std::printf(
@@ -128,6 +159,11 @@ Outcome run(const Check& check, const std::string& dir) {
       "%s (%.4f there); ratio %.4f\n",
       o.on_true.initial.cost, breakdown(o.true_tuned).c_str(),
       breakdown(o.identified_tuned).c_str(), o.on_identified.final.cost, o.ratio());
+  print_dropped("start on the true bench", check, o.on_true.initial);
+  print_dropped("tuned on the true bench", check, o.true_tuned);
+  print_dropped("tuned on the identified bench, on the true bench", check, o.identified_tuned);
+  print_dropped("start on the identified bench", check, o.on_identified.initial);
+  print_dropped("tuned on the identified bench, there", check, o.on_identified.final);
 
   std::printf(
       "the true bench with one identified quantity: cost of the controller tuned on the true "

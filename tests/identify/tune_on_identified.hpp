@@ -24,6 +24,9 @@ struct Check {
   int rig_index = 0;
   double log_s = 60.0;  ///< the identification log's length
   identify::Options identification;
+  /// Constraints not checked, as "METRIC@SCENARIO" (tune::drop_constraint, `bicopter tune
+  /// --drop-constraint`): dropped alike on the true and the identified bench.
+  std::vector<std::string> dropped;
 };
 
 /// One identified quantity put into the true bench: what it does to each tuned controller.
@@ -40,6 +43,9 @@ struct Outcome {
   double ratio() const { return identified_tuned.cost / true_tuned.cost; }
   std::vector<Attribution> attribution;  ///< one quantity at a time, then all of them
 };
+
+/// The worst trial's value of METRIC in SCENARIO ("METRIC@SCENARIO"); NaN when `e` has none.
+double worst(const tune::Evaluation& e, const std::string& metric_at_scenario);
 
 /// Records, identifies, tunes twice and scores both; the benches and logs go to `dir`. Then
 /// scores both tuned controllers on the true bench with one identified quantity at a time put
