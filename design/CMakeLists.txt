@@ -7,4 +7,4 @@ add_library(bicopter_design STATIC src/control_curve.cpp src/design_file.cpp src
                                    src/surface.cpp src/profile_model.cpp)
 add_library(bicopter::design ALIAS bicopter_design)
 target_include_directories(bicopter_design PUBLIC include)
-target_link_libraries(bicopter_design PUBLIC bicopter::sim PRIVATE Eigen3::Eigen project_warnings)
+target_link_libraries(bicopter_design PUBLIC bicopter::sim PRIVATE bicopter::fit Eigen3::Eigen project_warnings)

@@ -5,6 +5,7 @@
 
 #include "bicopter/diagnostic.hpp"
 #include "design/design.hpp"
+#include "fit/linear_least_squares.hpp"
 #include "fit_detail.hpp"
 
 namespace design {
@@ -97,19 +98,21 @@ detail::TermSpan detail::span_of(const tsk::Term<double>& t, double min, double 
 
 Eigen::MatrixXd detail::regularised_solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                           const Eigen::MatrixXd& prior) {
-  const Eigen::Index rows = a.rows(), cols = a.cols();
-  const double lambda = 1e-10 * a.squaredNorm() / static_cast<double>(cols);
-  Eigen::MatrixXd stacked(rows + cols, cols);
-  stacked.topRows(rows) = a;
-  stacked.bottomRows(cols) = std::sqrt(lambda) * Eigen::MatrixXd::Identity(cols, cols);
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(stacked);
-  Eigen::MatrixXd x(cols, b.cols());
-  for (Eigen::Index j = 0; j < b.cols(); ++j) {  // one column at a time: a block solve rounds
-    Eigen::VectorXd rhs(rows + cols);            // differently in the last bits
-    rhs.head(rows) = b.col(j);
-    rhs.tail(cols) = std::sqrt(lambda) * prior.col(j);
-    x.col(j) = qr.solve(rhs);
+  fit::Matrix am(static_cast<std::size_t>(a.rows()), static_cast<std::size_t>(a.cols()));
+  for (Eigen::Index r = 0; r < a.rows(); ++r)
+    for (Eigen::Index c = 0; c < a.cols(); ++c)
+      am(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = a(r, c);
+  std::vector<std::vector<double>> rhs, priors;
+  for (Eigen::Index j = 0; j < b.cols(); ++j) {
+    rhs.emplace_back(b.col(j).data(), b.col(j).data() + b.rows());
+    priors.emplace_back(prior.col(j).data(), prior.col(j).data() + prior.rows());
   }
+  fit::LinearOptions ridge;
+  ridge.ridge = 1e-10;
+  const fit::LinearSolution s = fit::linear_least_squares(am, rhs, priors, ridge);
+  Eigen::MatrixXd x(a.cols(), b.cols());
+  for (Eigen::Index j = 0; j < b.cols(); ++j)
+    x.col(j) = Eigen::Map<const Eigen::VectorXd>(s.x[static_cast<std::size_t>(j)].data(), a.cols());
   return x;
 }
 

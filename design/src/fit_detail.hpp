@@ -18,9 +18,10 @@ struct TermSpan {
 };
 TermSpan span_of(const tsk::Term<double>& t, double min, double max);
 
-/// X minimising ‖A·X − B‖² + λ‖X − P‖² column by column (Eigen QR), with λ = 1e-10·‖A‖²/cols:
-/// the prior P (the local rule's consequents) keeps the problem from ever being singular and
-/// costs nothing measurable on the gap.
+/// X minimising ‖A·X − B‖² + λ‖X − P‖² column by column, λ = 1e-10·‖A‖²/cols: the fitting
+/// layer's linear least squares with its ridge (fit/linear_least_squares.hpp). The prior P (the
+/// local rule's consequents) keeps the problem from ever being singular and costs nothing
+/// measurable on the gap.
 Eigen::MatrixXd regularised_solve(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                                   const Eigen::MatrixXd& prior);
 

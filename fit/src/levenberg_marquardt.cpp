@@ -82,6 +82,9 @@ MarquardtResult levenberg_marquardt(const std::vector<Parameter>& parameters,
   while (out.iterations < o.max_iterations) {
     if (fresh) j = problem.jacobian(u, r, o.difference_step);
     fresh = false;
+    // The step solves the square n × n system (JᵀJ + λ·D)·δ = −Jᵀr by LDLT: a linear system, not
+    // a second least-squares fit (so not fit::linear_least_squares). Its rounding only shapes a
+    // trial point, which LM keeps only when it lowers the cost.
     const Eigen::MatrixXd jtj = j.transpose() * j;
     const Eigen::VectorXd g = j.transpose() * r;
     Eigen::MatrixXd a = jtj;

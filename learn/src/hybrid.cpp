@@ -94,7 +94,7 @@ std::vector<double> rule_weights(const Partition& p, const std::vector<double>& 
 Consequents fit_consequents(const Partition& p, const std::vector<double>& premises, const Data& d,
                             double rank_tolerance) {
   return fit::linear_least_squares(regressors(p, premises, d), d.y, global_law(p, d),
-                                   rank_tolerance)
+                                   {rank_tolerance})
       .x;
 }
 

@@ -8,9 +8,10 @@
 //                  triangle's line passes through the curve at its peak with the curve's mean
 //                  slope over its support; a plateau's line joins the curve at its two ends;
 //   least_squares  all consequents at once, minimising the RMS gap between the realised and the
-//                  designed curve over a uniform grid of the input range (Eigen QR), regularised
-//                  by 1e-10 towards the local solution so the problem is never singular; hence
-//                  its gap is never larger than the local rule's on that grid.
+//                  designed curve over a uniform grid of the input range (the fitting layer's
+//                  linear least squares, fit/linear_least_squares.hpp, with a ridge of 1e-10
+//                  towards the local solution so the problem is never singular); hence its gap
+//                  is never larger than the local rule's on that grid.
 // Rate and integral coefficients, when given, are the same in every rule: they factor out of
 // the weighted average as one linear term and do not change the curve.
 #ifndef DESIGN_DESIGN_HPP

@@ -11,8 +11,8 @@
 //   local          rule (i, k)'s plane passes through the surface at the two terms' cores with
 //                  the curves' mean slopes over the terms' supports;
 //   least_squares  all planes at once, minimising the RMS gap over the product of the e grid
-//                  (grid_step_deg) and the ė grid (grid_step_deg_s), regularised by 1e-10
-//                  towards the local solution as in one dimension.
+//                  (grid_step_deg) and the ė grid (grid_step_deg_s), with the fitting layer's
+//                  ridge of 1e-10 towards the local solution as in one dimension.
 // The integral coefficient is common to every rule, as in the one-input method.
 #ifndef DESIGN_SURFACE_HPP
 #define DESIGN_SURFACE_HPP

@@ -7,6 +7,11 @@
 // matter): a complete orthogonal decomposition (Eigen, column-pivoted QR then the minimum-norm
 // solve) treats a direction whose strength is below `rank_tolerance` of the strongest as
 // undetermined. Never the normal equations, so a well-posed problem keeps its data's accuracy.
+//
+// With a `ridge` ρ > 0 it minimises ‖A·x − b‖² + λ‖x − x₀‖² instead, λ = ρ·‖A‖²/n (‖A‖ the
+// Frobenius norm, so λ is ρ times the columns' mean square): every direction is then determined,
+// and a weak one is pulled towards the prior by λ. The same decomposition solves the stacked
+// system [A; √λ·I]·x = [b; √λ·x₀] in A's own units, a well-posed problem however singular A is.
 #ifndef FIT_LINEAR_LEAST_SQUARES_HPP
 #define FIT_LINEAR_LEAST_SQUARES_HPP
 
@@ -25,16 +30,21 @@ struct Matrix {
   double operator()(std::size_t r, std::size_t c) const { return values[r * cols + c]; }
 };
 
+struct LinearOptions {
+  double rank_tolerance = 1e-10;  ///< relative strength below which a direction is undetermined
+  double ridge = 0.0;  ///< ρ ≥ 0: 0 is the plain solve, > 0 the ridge towards the prior
+};
+
 struct LinearSolution {
   std::vector<std::vector<double>> x;  ///< one per right-hand side
   std::size_t rank = 0;                ///< directions the data determine (≤ cols)
 };
 
 /// `prior` is empty (zeros) or one vector of a.cols values per right-hand side. Throws FitError
-/// for mismatched sizes or non-finite entries.
+/// for mismatched sizes, non-finite entries or a negative or non-finite ridge.
 LinearSolution linear_least_squares(const Matrix& a, const std::vector<std::vector<double>>& b,
                                     const std::vector<std::vector<double>>& prior = {},
-                                    double rank_tolerance = 1e-10);
+                                    const LinearOptions& options = {});
 
 }  // namespace fit
 
