@@ -3,7 +3,9 @@
 // 1/√ε of double: solved through the normal equations (AᵀA squares it; Eigen's LDLT) they miss
 // the reference by 1.2e-4 and 9.3e-8 of the largest unknown, beyond the tolerances asserted here;
 // with the design's ridge (ρ = 1e-10) AᵀA + λI still has a condition near 3e10 on Läuchli's, and
-// its LDLT misses the ridge solutions below by 7e-7.
+// its LDLT misses the ridge solutions below by 7e-7. Levenberg–Marquardt solves its damped step
+// by that LDLT, but it iterates, so its steps' errors shrink: it is checked against the same
+// references.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -11,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fit/levenberg_marquardt.hpp"
 #include "fit/linear_least_squares.hpp"
 
 namespace {
@@ -97,6 +100,27 @@ TEST_P(IllConditioned, TheRidgeTowardsTheReferenceKeepsIt) {
       EXPECT_NEAR(s.x[0][i], p.x[i], p.tolerance * largest(p.x))
           << "unknown " << i << ", ρ = " << rho;
   }
+}
+
+// The same problem as residuals r(x) = A·x − b, unknowns searched within ±10 of the reference.
+TEST_P(IllConditioned, TheMarquardtStepsReachTheReference) {
+  const Problem& p = GetParam();
+  std::vector<fit::Parameter> priors;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double half = 10.0 * std::max(std::abs(p.x[i]), largest(p.x) * 1e-12);
+    priors.push_back({"x" + std::to_string(i), p.x[i] - half, p.x[i] + half, false,
+                      p.x[i] + 0.3 * half, "test prior"});
+  }
+  const std::vector<double> b = times(p.a, p.x);
+  const fit::MarquardtResult r =
+      fit::levenberg_marquardt(priors, [&](const std::vector<double>& x) {
+        std::vector<double> res = times(p.a, x);
+        for (std::size_t k = 0; k < res.size(); ++k) res[k] -= b[k];
+        return res;
+      });
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    EXPECT_NEAR(r.best[i], p.x[i], 1e3 * p.tolerance * std::abs(p.x[i]) + 1e-12 * largest(p.x))
+        << "unknown " << i << ", stopped by " << r.stop_reason;
 }
 
 INSTANTIATE_TEST_SUITE_P(Fit, IllConditioned, ::testing::ValuesIn(problems()),
