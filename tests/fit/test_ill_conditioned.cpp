@@ -8,6 +8,7 @@
 // references.
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct Problem {
   std::vector<double> x;  ///< the reference solution; b = A·x
   double tolerance;       ///< on every unknown, relative to the largest
 };
+
+// gtest names the parameter in a failure by this.
+void PrintTo(const Problem& p, std::ostream* os) { *os << p.name; }
 
 std::vector<double> times(const fit::Matrix& a, const std::vector<double>& x) {
   std::vector<double> b(a.rows, 0.0);

@@ -3,6 +3,7 @@
 // posed, and a ridge that is not a finite value ≥ 0 refused.
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,9 @@ struct BadRidge {
   const char* name;
   double ridge;
 };
+
+// gtest names the parameter in a failure by this.
+void PrintTo(const BadRidge& p, std::ostream* os) { *os << p.name; }
 
 class RidgeErrors : public ::testing::TestWithParam<BadRidge> {};
 
