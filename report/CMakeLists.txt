@@ -12,6 +12,7 @@ add_library(bicopter_report STATIC
   src/document.cpp
   src/suite_run.cpp
   src/tuning_record.cpp
+  src/tuning_ranking.cpp
   src/report.cpp
   src/estimator_section.cpp
   src/forced_readings.cpp
@@ -24,6 +25,6 @@ add_library(bicopter_report STATIC
 add_library(bicopter::report ALIAS bicopter_report)
 target_include_directories(bicopter_report PUBLIC include)
 target_link_libraries(bicopter_report PUBLIC bicopter::sim tomlplusplus::tomlplusplus
-                                      PRIVATE bicopter::design project_warnings)
+                                      PRIVATE bicopter::design bicopter::tune project_warnings)
 target_compile_definitions(bicopter_report PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")

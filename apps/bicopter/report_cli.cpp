@@ -39,9 +39,10 @@ Command register_reproduce(CLI::App& parent) {
       "and experiment, atomically.");
   cmd->add_option("--out", o->out_dir, "output directory (default out)");
   cmd->add_option("--controller", o->controllers,
-                  std::string("controller profile (repeatable; default ROOT/") +
+                  std::string("controller profile DIR/NAME.toml (repeatable; default ROOT/") +
                       bicopter::kReproduceControllers[0] + " and ROOT/" +
-                      bicopter::kReproduceControllers[1] + ")");
+                      bicopter::kReproduceControllers[1] +
+                      "); on the bench BENCH.toml it flies DIR/BENCH/NAME.toml when that exists");
   cmd->add_option("--bench", o->benches,
                   "bench file (repeatable; default: every ROOT/benches/*.toml, sorted; "
                   "docs/benches.md)");
@@ -57,7 +58,9 @@ Command register_compare(CLI::App& parent) {
       "comparison (compare.md, compare.html, compare.json), atomically.");
   cmd->add_option("--out", o->out_dir, "output directory (default runs/compare)");
   cmd->add_option("--controller", o->controllers,
-                  "controller profile (repeatable; default: every ROOT/controllers/*.toml)");
+                  "controller profile DIR/NAME.toml (repeatable; default: every "
+                  "ROOT/controllers/*.toml); on --bench BENCH.toml it flies DIR/BENCH/NAME.toml "
+                  "when that exists");
   bicopter::add_bench_option(cmd, o->bench);
   add_report_options(cmd, *o);
   return {cmd, [o] { return bicopter::compare_command(*o); }};

@@ -9,16 +9,19 @@ namespace bicopter {
 
 namespace fs = std::filesystem;
 
+std::string profile_for_bench(const std::string& profile, const std::string& bench_label) {
+  if (bench_label == kReferenceBenchLabel) return profile;
+  const fs::path p(profile);
+  const fs::path tuned = p.parent_path() / bench_label / p.filename();
+  std::error_code ec;
+  return fs::exists(tuned, ec) ? tuned.string() : profile;
+}
+
 std::optional<BenchTuning> bench_tuning_of(const std::string& profile,
                                            const std::string& bench_label) {
-  const fs::path p(profile);
-  const fs::path tuned = p.parent_path() / p.stem() / (bench_label + ".toml");
-  std::error_code ec;
-  if (!fs::is_regular_file(tuned, ec)) return std::nullopt;
-  BenchTuning t;
-  t.profile = tuned.lexically_normal().string();
-  t.record = read_tuning_record(t.profile);
-  return t;
+  const std::string flown = profile_for_bench(profile, bench_label);
+  if (flown == profile) return std::nullopt;
+  return BenchTuning{flown, read_tuning_record(flown)};
 }
 
 nlohmann::json bench_tuning_json(const std::optional<BenchTuning>& t, const LoadedController& c) {

@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "bicopter/report/svg_chart.hpp"
-#include "bicopter/report/tuning_record.hpp"
+#include "bicopter/report/tuning_ranking.hpp"
 #include "sim/metric_fields.hpp"
 
 namespace bicopter {
@@ -296,7 +296,7 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
 
 void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
                              std::size_t reference, const PaperResults& paper,
-                             const std::string& bench_file) {
+                             const std::vector<TuningRank>& tunings) {
   doc.heading(2, "Comparison of controllers (simulation)");
   std::vector<std::string> names;
   for (const SuiteRun& r : runs) names.push_back(r.label + " (" + r.kind + ", " + r.profile + ")");
@@ -309,28 +309,26 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
         return s;
       }() +
       ". The sentences below are about " + runs[reference].label + ".");
-  // Controllers tuned on this bench first, by the cost their tuning reached (comparable between
-  // specs that share cost, scenarios and constraints, as tuning/*.toml do), then the others: a
-  // cost reached on another bench says nothing about this one.
-  std::vector<std::pair<TuningRecord, std::string>> records;
-  for (const SuiteRun& r : runs) records.emplace_back(read_tuning_record(r.profile), r.label);
-  auto ranked_cost = [&bench_file](const TuningRecord& r) {
-    return worst_if_missing(r.tuned_on(bench_file) ? r.tuned_cost : std::nan(""));
-  };
-  std::stable_sort(records.begin(), records.end(), [&](const auto& a, const auto& b) {
-    return ranked_cost(a.first) < ranked_cost(b.first);
-  });
+  // The ranked first, by rank, then the others in the order given.
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto place = [&](std::size_t i) { return tunings[i].rank == 0 ? runs.size() : tunings[i].rank; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return place(a) < place(b); });
   std::vector<std::vector<std::string>> tuning;
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    const TuningRecord& r = records[i].first;
-    const bool ranked = r.tuned_on(bench_file);
-    tuning.push_back({ranked ? std::to_string(i + 1) : "—", records[i].second,
-                      r.summary() + (r.tuned && !ranked ? " (not ranked: another bench)" : "")});
+  for (std::size_t i : order) {
+    const TuningRank& t = tunings[i];
+    tuning.push_back(
+        {t.rank == 0 ? "—" : std::to_string(t.rank), runs[i].label,
+         t.record.summary() + (t.not_ranked.empty() ? "" : " (not ranked: " + t.not_ranked + ")")});
   }
   doc.paragraph(
-      "How each controller's settings were chosen, from its profile's header, ranked by the "
-      "cost its tuning reached (the ranking compares controllers tuned with the same cost, "
-      "scenarios, constraints and budget, as the specs in tuning/ are):");
+      "How each controller's settings were chosen, from its profile's header. The ranking is by "
+      "the cost the tuning reached, among the controllers tuned on this bench with the same cost "
+      "(signal, scenarios and weights, cost terms and constraints: the cost most of them share, "
+      "as the baselines' specs in tuning/ do); a cost reached on another bench or by another "
+      "cost does not compare with theirs, so those controllers follow, unranked, with the "
+      "reason:");
   doc.table({"rank", "controller", "tuning"}, tuning);
   doc.bullets(
       {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
@@ -508,7 +506,7 @@ nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) 
 }
 
 nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference,
-                               const std::string& bench_file) {
+                               const std::vector<TuningRank>& tunings) {
   nlohmann::json j;
   j["reference"] = runs.empty() ? "" : runs[reference].label;
   j["effort_definition"] =
@@ -517,8 +515,10 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
   j["cost_definition"] =
       "median over 21 passes of the host wall-clock ns per controller update(), in-process";
   j["host"] = host_cpu();
-  for (const SuiteRun& r : runs) {
-    const TuningRecord record = read_tuning_record(r.profile);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const SuiteRun& r = runs[i];
+    const TuningRank& t = tunings[i];
+    const TuningRecord& record = t.record;
     nlohmann::json c = {
         {"label", r.label},
         {"profile", r.profile},
@@ -529,7 +529,9 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
         {"tuning", record.summary()}};
     c["tuned_cost"] =
         std::isfinite(record.tuned_cost) ? nlohmann::json(record.tuned_cost) : nlohmann::json();
-    c["tuned_on_this_bench"] = record.tuned_on(bench_file);
+    c["tuned_on_this_bench"] = t.on_bench;
+    c["tuning_rank"] = t.rank == 0 ? nlohmann::json() : nlohmann::json(t.rank);
+    c["not_ranked"] = t.not_ranked.empty() ? nlohmann::json() : nlohmann::json(t.not_ranked);
     for (const ExperimentOutcome& o : r.outcomes) {
       nlohmann::json e;
       for (const MetricRow& m : kPaperMetrics) {

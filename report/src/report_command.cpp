@@ -20,6 +20,7 @@
 #include "bicopter/report/forced_readings.hpp"
 #include "bicopter/report/report.hpp"
 #include "bicopter/report/reproduction.hpp"
+#include "bicopter/report/tuning_ranking.hpp"
 #include "sim/bench_file.hpp"
 
 namespace bicopter {
@@ -62,19 +63,15 @@ std::vector<std::string> toml_files(const std::string& root, const char* sub, co
   return out;
 }
 
-std::vector<std::string> all_profiles(const std::string& root) {
-  return toml_files(root, "controllers", "controller profiles (*.toml)");
-}
-
-// compare's default profiles: those tuned for the bench, ROOT/controllers/<bench file's name>/,
-// when that directory exists (controllers/paper_rig/ for benches/paper_rig.toml), else every
-// ROOT/controllers/*.toml.
+// compare's profiles: those given, else every ROOT/controllers/*.toml, each as it flies on the
+// bench (profile_for_bench: controllers/paper_rig/pid.toml for controllers/pid.toml on
+// benches/paper_rig.toml).
 std::vector<std::string> compare_profiles(const ReportOptions& o) {
-  if (o.bench.empty()) return all_profiles(o.root);
-  const std::string sub = "controllers/" + fs::path(o.bench).stem().string();
-  std::error_code ec;
-  if (!fs::is_directory(fs::path(o.root) / sub, ec)) return all_profiles(o.root);
-  return toml_files(o.root, sub.c_str(), "controller profiles (*.toml)");
+  std::vector<std::string> profiles =
+      o.controllers.empty() ? toml_files(o.root, "controllers", "controller profiles (*.toml)")
+                            : o.controllers;
+  for (std::string& p : profiles) p = profile_for_bench(p, bench_label(o.bench));
+  return profiles;
 }
 
 // Drops profiles naming the same file twice, keeping the first; makes labels unique.
@@ -132,7 +129,8 @@ std::vector<ExperimentSpec> tracking_of(const std::vector<ExperimentSpec>& exper
 struct Loaded {
   PaperResults paper;
   std::vector<LoadedController> controllers;
-  sim::BenchInfo bench;  ///< the bench every run uses
+  std::vector<TuningRank> tunings;  ///< by controller
+  sim::BenchInfo bench;             ///< the bench every run uses
 };
 
 // All input is read and checked here, before any output exists.
@@ -143,6 +141,7 @@ Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles
   for (const std::string& p : profiles)
     l.controllers.push_back(load_controller(p, o.root, experiments, {}, o.bench));
   make_labels_unique(l.controllers);
+  l.tunings = rank_tunings(profiles, o.bench, o.root);
   if (!l.controllers.empty() && !l.controllers.front().scenarios.empty())
     l.bench = l.controllers.front().scenarios.front().bench;
   return l;
@@ -183,7 +182,7 @@ LoadedReproduction load_reproduction(const ReportOptions& o) {
   const std::vector<std::string> benches = unique_files(
       o.benches.empty() ? toml_files(o.root, "benches", "bench files (*.toml)") : o.benches);
   std::vector<std::string> labels;
-  for (const std::string& b : benches) labels.push_back(fs::path(b).stem().string());
+  for (const std::string& b : benches) labels.push_back(bench_label(b));
   make_unique(labels);
   for (std::size_t i = 0; i < benches.size(); ++i) {
     LoadedBench b;
@@ -477,7 +476,7 @@ int compare_command(const ReportOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   Loaded l;
   try {
-    l = load_all(o, unique_files(o.controllers.empty() ? compare_profiles(o) : o.controllers));
+    l = load_all(o, unique_files(compare_profiles(o)));
   } catch (const bicopter::InputError& e) {
     print_diagnostics(e);
     return 2;
@@ -489,17 +488,18 @@ int compare_command(const ReportOptions& o) {
     for (std::size_t i = 0; i < runs.size(); ++i)
       write_runs(dir.path(), runs[i], l.controllers[i],
                  "compare/" + output::safe_component(runs[i].label), false);
-    const std::size_t reference =
-        pick_reference(runs, (fs::path(o.root) / kDefaultReportController).string());
+    const std::size_t reference = pick_reference(
+        runs, profile_for_bench((fs::path(o.root) / kDefaultReportController).string(),
+                                bench_label(o.bench)));
     const double seconds = seconds_since(start);
     Document doc;
     doc.heading(1, "Controllers compared on the paper's experiments, in simulation");
     doc.paragraph(kDisclaimer);
     doc.paragraph(bench_sentence(l.bench) + " " + provenance(o.root) + " Runs took " +
                   fixed(seconds, "%.1f") + " s. Machine-readable: [compare.json](compare.json).");
-    add_comparison_sections(doc, runs, reference, l.paper, o.bench);
+    add_comparison_sections(doc, runs, reference, l.paper, l.tunings);
     write_document(dir.path(), doc, "compare", "bicopter-tsk: controllers compared in simulation");
-    nlohmann::json j = comparison_json(runs, reference, o.bench);
+    nlohmann::json j = comparison_json(runs, reference, l.tunings);
     j["note"] = "simulated on a reconstructed plant, not hardware measurements";
     j["bench"] = sim::bench_json(l.bench);
     j["wall_time_s"] = seconds;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace bicopter {
 
@@ -22,25 +23,24 @@ std::string short_cost(const std::string& line) {
   return buf + line.substr(comma);
 }
 
-std::string bench_label(const std::string& bench_file) {
-  return bench_file.empty() ? "reference" : std::filesystem::path(bench_file).stem().string();
-}
-
-// "; not checked: a@b, c@d" for the command's --drop-constraint options: "all constraints met"
-// must not hide the ones the tuning left out.
-std::string dropped_constraints(const std::string& command) {
-  static const std::string kOption = "--drop-constraint ";
-  std::string dropped;
-  for (std::size_t at = command.find(kOption); at != std::string::npos;
-       at = command.find(kOption, at + 1)) {
-    const std::size_t begin = at + kOption.size();
-    dropped +=
-        (dropped.empty() ? "" : ", ") + command.substr(begin, command.find(' ', begin) - begin);
+// The values of the command's --drop-constraint options, in order.
+std::vector<std::string> dropped_constraints(const std::string& command) {
+  std::istringstream in(command);
+  std::vector<std::string> dropped;
+  for (std::string word; in >> word;) {
+    if (word == "--drop-constraint" && in >> word) dropped.push_back(word);
   }
-  return dropped.empty() ? "" : "; not checked: " + dropped;
+  return dropped;
 }
 
 }  // namespace
+
+const char* const kReferenceBenchLabel = "reference";
+
+std::string bench_label(const std::string& bench_file) {
+  return bench_file.empty() ? kReferenceBenchLabel
+                            : std::filesystem::path(bench_file).stem().string();
+}
 
 bool TuningRecord::tuned_on(const std::string& bench_file) const {
   return tuned && bench_label(bench == kReferenceBench ? "" : bench) == bench_label(bench_file);
@@ -48,10 +48,13 @@ bool TuningRecord::tuned_on(const std::string& bench_file) const {
 
 std::string TuningRecord::summary() const {
   if (!tuned) return "not tuned by `bicopter tune` (hand-designed settings)";
-  const std::size_t comma = spec.find(',');
   const std::size_t paren = evals.find(" after");
-  return "`bicopter tune " + spec.substr(0, comma) + "` on " + bench + ": " + algorithm + "; " +
-         evals.substr(0, paren) + " evaluations; cost " + cost + dropped_constraints(command);
+  // "all constraints met" must not hide the ones the tuning left out.
+  std::string unchecked;
+  for (const std::string& d : dropped) unchecked += (unchecked.empty() ? "" : ", ") + d;
+  return "`bicopter tune " + spec_file + "` on " + bench + ": " + algorithm + "; " +
+         evals.substr(0, paren) + " evaluations; cost " + cost +
+         (unchecked.empty() ? "" : "; not checked: " + unchecked);
 }
 
 TuningRecord read_tuning_record(const std::string& profile) {
@@ -74,6 +77,8 @@ TuningRecord read_tuning_record(const std::string& profile) {
     }
   }
   r.tuned = written_by_tune && !r.spec.empty() && !r.evals.empty();
+  r.spec_file = r.spec.substr(0, r.spec.find(','));
+  r.dropped = dropped_constraints(r.command);
   const std::size_t arrow = r.cost.find("->");
   if (r.tuned && arrow != std::string::npos)
     r.tuned_cost = std::strtod(r.cost.c_str() + arrow + 2, nullptr);

@@ -1,7 +1,7 @@
 // `bicopter reproduce` flies a profile on a bench with the profile's tuning for that bench when
-// one ships (controllers/<name>/<bench>.toml, written by `bicopter tune --bench`), records it in
-// summary.json, every run's manifest and the report, and the shipped tuning is still what its
-// spec gives on its bench.
+// one ships (controllers/<bench>/<name>.toml, written by `bicopter tune --bench`), records it in
+// summary.json, every run's manifest and the report (tune.Profiles/ShippedProfile checks that
+// the shipped tuning still costs what its header records).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kSource = BICOPTER_SOURCE_DIR;
-const std::string kTuned = kSource + "/controllers/improved_tsk/paper_rig.toml";
+const std::string kTuned = kSource + "/controllers/paper_rig/improved_tsk.toml";
 const char* const kTunedKeys[] = {"inner_slope_scale", "quick_slope_scale", "outer_slope_scale",
                                   "rate_scale",        "integral_scale",    "rate_filter_s"};
 
@@ -91,7 +91,7 @@ TEST_F(ReproduceBenchTuning, TheImprovedTskFliesTheTuningOfEachBenchThatHasOne) 
       EXPECT_EQ(tuning["command"], header(tuned_text, "command"));
       EXPECT_EQ(tuning["command"],
                 "bicopter tune tuning/improved_tsk.toml --bench benches/paper_rig.toml --out "
-                "controllers/improved_tsk/paper_rig.toml");
+                "controllers/paper_rig/improved_tsk.toml");
       for (const char* key : kTunedKeys) {
         const double want = value_of(tuned_text, key);
         ASSERT_FALSE(std::isnan(want)) << key;
@@ -117,25 +117,6 @@ TEST_F(ReproduceBenchTuning, TheImprovedTskFliesTheTuningOfEachBenchThatHasOne) 
       EXPECT_EQ(metrics["max_abs_error_deg"], ours["max_abs_error_deg"]);
     }
   }
-}
-
-TEST_F(ReproduceBenchTuning, TheShippedTuningHasTheCostItsHeaderRecords) {
-  // Re-tuning takes minutes; scoring the shipped profile under its spec and bench takes a second
-  // and fails when the spec, the bench, the design or the simulator no longer give what the
-  // tuner found.
-  const std::string text = read(kTuned);
-  const std::string cost = header(text, "cost");
-  const std::size_t arrow = cost.find("->");
-  ASSERT_NE(arrow, std::string::npos) << cost;
-  const double recorded = std::strtod(cost.c_str() + arrow + 2, nullptr);
-  EXPECT_NE(cost.find("all constraints met"), std::string::npos) << cost;
-  const Result r = run("tune " + kSource + "/tuning/improved_tsk.toml --evaluate --bench " +
-                       kSource + "/benches/paper_rig.toml --start " + kTuned);
-  ASSERT_EQ(r.code, 0) << r.output;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(": cost ([0-9.eE+-]+) = "))) << r.output;
-  EXPECT_NEAR(std::stod(m[1].str()), recorded, 1e-5 * recorded) << r.output;
-  EXPECT_NE(r.output.find("(feasible)"), std::string::npos) << r.output;
 }
 
 }  // namespace

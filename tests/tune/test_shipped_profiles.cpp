@@ -85,7 +85,8 @@ INSTANTIATE_TEST_SUITE_P(
                     "controllers/paper_rig/pid.toml", "controllers/paper_rig/lqr.toml",
                     "controllers/paper_rig/state_feedback.toml",
                     "controllers/paper_rig/mamdani.toml", "controllers/paper_rig/tsk_tuned.toml",
-                    "controllers/paper_rig/tsk2_tuned.toml"),
+                    "controllers/paper_rig/tsk2_tuned.toml",
+                    "controllers/paper_rig/improved_tsk.toml"),
     [](const testing::TestParamInfo<const char*>& i) {
       std::string name = i.param;
       for (char& ch : name) {

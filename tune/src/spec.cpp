@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -422,6 +423,25 @@ Spec load_spec(const std::string& path, const std::string& start_override,
   read_constraints(late, root, s);
   late.throw_if_any();
   return s;
+}
+
+CostDefinition cost_definition(const Spec& spec) {
+  auto number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  CostDefinition d;
+  d.signal = spec.signal == Signal::Truth ? "true" : "estimate";
+  for (const ScenarioRef& s : spec.scenarios)
+    d.scenarios += fs::path(s.path).lexically_normal().string() + " " + number(s.weight) + "\n";
+  for (const CostTerm& c : spec.cost)
+    d.terms +=
+        c.metric + " " + number(c.weight) + " " + number(c.above) + " " + number(c.if_nan) + "\n";
+  for (const Constraint& c : spec.constraints)
+    d.constraints += c.metric + " [" + join(c.scenarios) + "] " + number(c.max) + " " +
+                     number(c.min) + " " + number(c.penalty) + " " + number(c.if_nan) + "\n";
+  return d;
 }
 
 bool applies(const Constraint& c, const std::string& scenario) {

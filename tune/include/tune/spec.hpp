@@ -96,6 +96,18 @@ struct Spec {
 Spec load_spec(const std::string& path, const std::string& start_override = "",
                const std::string& bench = "");
 
+/// What the cost a spec's tuning reaches means, each part as text: the signal scored, the
+/// scenario files with their weights, the cost terms and the constraints. Two tunings' costs
+/// compare only where every part is equal; the search, its budget and the start do not enter.
+struct CostDefinition {
+  std::string signal, scenarios, terms, constraints;
+  bool operator==(const CostDefinition& o) const {
+    return signal == o.signal && scenarios == o.scenarios && terms == o.terms &&
+           constraints == o.constraints;
+  }
+};
+CostDefinition cost_definition(const Spec& spec);
+
 /// Stops checking constraint `metric` in scenario `scenario` (a constraint with no scenario
 /// list keeps every other scenario; one left with none is removed). For a bench on which a
 /// constraint cannot be met by any controller (docs/tuning.md, "On paper_rig"). Throws

@@ -18,6 +18,8 @@
 
 namespace bicopter {
 
+struct TuningRank;  // bicopter/report/tuning_ranking.hpp
+
 /// The paper's metrics, in the order of its Table 9 plus the maximum error.
 struct MetricRow {
   const char* key;  ///< the metric's name in sim::kMetricFields
@@ -58,18 +60,18 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
                             const RunPlace& place);
 
 /// The comparison sections (Table 9-style tables, overlays, stability, wins and losses, the
-/// literature table). `reference` indexes the TSK controller the sentences are about; the
-/// tuning ranking ranks only the profiles tuned on `bench_file` ("" = the reference bench).
+/// literature table). `reference` indexes the TSK controller the sentences are about;
+/// `tunings[i]` is runs[i]'s place in the tuning ranking (rank_tunings).
 void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
                              std::size_t reference, const PaperResults& paper,
-                             const std::string& bench_file);
+                             const std::vector<TuningRank>& tunings);
 
 /// summary.json's "experiments" object for one controller's suite.
 nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper);
-/// The "comparison" object; `tuned_on_this_bench` says whether a profile was tuned on
-/// `bench_file`.
+/// The "comparison" object; each controller's `tuning_rank` (null when not ranked) and
+/// `not_ranked` (why) are from `tunings`.
 nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference,
-                               const std::string& bench_file);
+                               const std::vector<TuningRank>& tunings);
 
 /// Which run the win/lose sentences are about: the one whose profile is `preferred`, else the
 /// first TSK controller, else the first.

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace bicopter {
 
@@ -13,6 +14,9 @@ struct TuningRecord {
   bool tuned = false;     ///< the profile carries a `bicopter tune` header
   std::string command;    ///< "bicopter tune tuning/pid.toml --out controllers/pid.toml"
   std::string spec;       ///< "tuning/pid.toml, start profile tuning/pid_start.toml"
+  std::string spec_file;  ///< "tuning/pid.toml", as the command named it
+  std::vector<std::string>
+      dropped;            ///< the command's --drop-constraint options ("metric@scenario")
   std::string bench;      ///< "the reference bench" or the bench file
   std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"
   std::string evals;      ///< "844 after the start point (...)"
@@ -23,6 +27,13 @@ struct TuningRecord {
   /// told apart by file name, as `reproduce` labels them; the built-in one is "reference".
   bool tuned_on(const std::string& bench_file) const;
 };
+
+/// The label of the bench file `bench_file`: its name without extension, "reference" for the
+/// built-in bench ("").
+std::string bench_label(const std::string& bench_file);
+
+/// The label of the built-in reference bench, whose profiles are controllers/<name>.toml.
+extern const char* const kReferenceBenchLabel;
 
 /// The record of `profile` (not tuned when the file is missing or has no such header).
 TuningRecord read_tuning_record(const std::string& profile);
