@@ -5,8 +5,8 @@
 # the project's improved TSK on every bench in benches/, writing OUT/report.md, OUT/report.html,
 # OUT/summary.json and one run directory per bench, controller and experiment (default
 # OUT = out/); then `bicopter compare`, every controller profile on the same experiments, into
-# OUT/compare/, and the profiles tuned on paper_rig (controllers/paper_rig/) on that bench into
-# OUT/compare_paper_rig/. docs/reproduce.md explains what is run and how to read the reports.
+# OUT/compare/, and on paper_rig (each profile with its tuning for that bench,
+# controllers/paper_rig/<name>.toml, where one ships) into OUT/compare_paper_rig/. docs/reproduce.md explains what is run and how to read the reports.
 #
 # These are simulations on a reconstructed plant, not measurements on hardware.
 set -euo pipefail
