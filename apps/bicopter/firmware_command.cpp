@@ -36,6 +36,7 @@
 #include "design/surface.hpp"
 #include "sim/scenario.hpp"
 #include "sim/toml_file.hpp"
+#include "sim/tsk_feedforward.hpp"
 #include "sim/tuned_model.hpp"
 
 namespace {
@@ -112,6 +113,11 @@ std::vector<fw::ParamSetting> param_values(const sim::Scenario& s, const Law& la
   fw::Params p{};
   p.controller = static_cast<float>(law.row->kind);
   if (spec.kind == sim::ControllerKind::AdaptiveTsk) fw::set_adaptive_settings(p, spec.adaptive);
+  if (spec.kind == sim::ControllerKind::Tsk || spec.kind == sim::ControllerKind::AdaptiveTsk) {
+    double feedforward[3];
+    sim::tsk_feedforward(s.config, feedforward);  // what the simulator's controller flies
+    fw::set_tsk_feedforward(p, feedforward);
+  }
   if (spec.kind == sim::ControllerKind::Pid) fw::set_pid_params(p, spec.pid);
   if (spec.kind == sim::ControllerKind::Mamdani) fw::set_mamdani_params(p, spec.mamdani);
   if (spec.kind == sim::ControllerKind::Tsk2) {

@@ -82,6 +82,8 @@ class BasicControlCycle {
     tsk_.engine() = engine;
   }
   const control::TskLaw<T, Engine>& tsk_law() const noexcept { return tsk_; }
+  /// The TSK's reference feedforward weights (the adaptive TSK's too); its signals carry on.
+  void set_tsk_feedforward(const T (&w)[3]) noexcept { tsk_.set_feedforward(w); }
   /// The adaptive TSK's settings; its consequents carry on, projected into the new box.
   void set_adaptation(const control::AdaptiveSettings<T>& a) noexcept {
     adaptation_.set_settings(a);

@@ -66,6 +66,9 @@ void FlightComputer::apply_params() noexcept {
   cycle_.set_pulse_map(pulse_map_);
   cycle_.set_pid(pid_params(params_));
   cycle_.set_adaptation(adaptive_settings(params_));
+  float feedforward[3];
+  tsk_feedforward(params_, feedforward);
+  cycle_.set_tsk_feedforward(feedforward);
   const control::MamdaniParams<float> mamdani = mamdani_params(params_);
   if (!mamdani_built_ || std::memcmp(&mamdani, &mamdani_built_from_, sizeof mamdani) != 0) {
     cycle_.set_mamdani(mamdani);  // rebuilds the rule base and resets it: only on a change

@@ -48,6 +48,10 @@ constexpr ParamInfo kParams[] = {
     {"ad_ff_angle", &Params::ad_ff_angle, 0.0f, 1e3f, false},
     {"ad_ff_rate", &Params::ad_ff_rate, 0.0f, 1e3f, false},
     {"ad_ff_accel", &Params::ad_ff_accel, 0.0f, 1e3f, false},
+    // Weights, not gains: the stiffness term may be negative (a bar that tips away from level).
+    {"tsk_ff_angle", &Params::tsk_ff_angle, -100.0f, 100.0f, false},
+    {"tsk_ff_rate", &Params::tsk_ff_rate, -100.0f, 100.0f, false},
+    {"tsk_ff_accel", &Params::tsk_ff_accel, -100.0f, 100.0f, false},
     // The two-input TSK's signals (sim/src/tsk2_controller.cpp's ranges); its rules are the
     // generated engine's.
     {"t2_filter_s", &Params::t2_filter_s, 0.0f, 1.0f, true},
@@ -155,6 +159,12 @@ control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept {
   // In control::AdaptiveSettings' member order.
   return {p.ad_gain,   p.ad_lambda,   p.ad_dead_zone, p.ad_leakage, p.ad_lo_pct,
           p.ad_hi_pct, p.ad_filter_s, p.ad_ff_angle,  p.ad_ff_rate, p.ad_ff_accel};
+}
+
+void tsk_feedforward(const Params& p, float (&w)[3]) noexcept {
+  w[0] = p.tsk_ff_angle;
+  w[1] = p.tsk_ff_rate;
+  w[2] = p.tsk_ff_accel;
 }
 
 control::TskSettings<float> tsk2_settings(const Params& p,

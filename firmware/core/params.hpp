@@ -43,6 +43,9 @@ struct Params {
   float ad_gain = 0.5f, ad_lambda = 2.0f, ad_dead_zone = 0.5f, ad_leakage = 1.0f;
   float ad_lo_pct = -15.0f, ad_hi_pct = 15.0f, ad_filter_s = 0.5f;
   float ad_ff_angle = 0.005f, ad_ff_rate = 0.005f, ad_ff_accel = 0.005f;  // the reference regressor
+  // The TSK's reference feedforward weights (%/deg, %/(deg/s), %/(deg/s²); control/tsk_law.hpp),
+  // which `bicopter firmware` resolves from a profile's controller.tsk.feedforward_* scales.
+  float tsk_ff_angle = 0.0f, tsk_ff_rate = 0.0f, tsk_ff_accel = 0.0f;
   // The two-input TSK's signals, with controllers/tsk2.toml's values ([controller.tsk2]).
   float t2_filter_s = 0.0f, t2_integral_limit = 20.0f, t2_integral_band = 1e9f;
   // The command mapping (control::PulseMap, the simulator's [command_mapping]): 50 % is a
@@ -86,11 +89,14 @@ control::MamdaniParams<float> mamdani_params(const Params& p) noexcept;
 /// The adaptive TSK's adaptation settings from the run-time ones.
 control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept;
 
+/// The TSK's reference feedforward weights from the run-time ones.
+void tsk_feedforward(const Params& p, float (&w)[3]) noexcept;
+
 /// The two-input TSK's signal settings from the run-time ones, its fallback the engine's.
 control::TskSettings<float> tsk2_settings(const Params& p,
                                           const control::Tsk2Engine<float>& engine) noexcept;
 
-// The inverses of the four above: the run-time parameters that give a law these settings (in
+// The inverses of the five above: the run-time parameters that give a law these settings (in
 // any scalar; a build for a simulator profile starts from them, `bicopter firmware`). They set
 // the fields as they are: set_param() checks the ranges.
 template <typename T>
@@ -130,6 +136,12 @@ void set_adaptive_settings(Params& p, const control::AdaptiveSettings<T>& a) noe
   p.ad_ff_angle = static_cast<float>(a.ff_angle_gain);
   p.ad_ff_rate = static_cast<float>(a.ff_rate_gain);
   p.ad_ff_accel = static_cast<float>(a.ff_accel_gain);
+}
+template <typename T>
+void set_tsk_feedforward(Params& p, const T (&w)[3]) noexcept {
+  p.tsk_ff_angle = static_cast<float>(w[0]);
+  p.tsk_ff_rate = static_cast<float>(w[1]);
+  p.tsk_ff_accel = static_cast<float>(w[2]);
 }
 /// The two-input TSK's signals (its fallback is the engine's, not a parameter).
 template <typename T>

@@ -156,7 +156,10 @@ Fields config_fields(SimConfig& c) {
       {"outer_slope_scale", &TskTuning::outer_slope_scale},
       {"rate_scale", &TskTuning::rate_scale},
       {"integral_scale", &TskTuning::integral_scale},
-      {"rate_filter_s", &TskTuning::rate_filter_s}};
+      {"rate_filter_s", &TskTuning::rate_filter_s},
+      {"feedforward_stiffness_scale", &TskTuning::feedforward_stiffness_scale},
+      {"feedforward_damping_scale", &TskTuning::feedforward_damping_scale},
+      {"feedforward_inertia_scale", &TskTuning::feedforward_inertia_scale}};
   for (const auto& [name, member] : tsk_keys)
     f.push_back(real_field(std::string("controller.tsk.") + name, k.tsk.*member));
   f.push_back(real_field("controller.pid.kp_us_per_deg", k.pid.kp_us_per_deg));

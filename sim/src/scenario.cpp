@@ -14,6 +14,7 @@
 #include "sim/lqr_controller.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/toml_file.hpp"
+#include "sim/tsk_feedforward.hpp"
 #include "sim/units.hpp"
 
 #ifndef BICOPTER_SOURCE_DIR
@@ -387,12 +388,20 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   } else {
     // Every TSK kind flies the model with its tuning (controller.tsk or controller.tsk2) applied.
     const bicopter::interop::Model model = tuned_model(s);
-    if (spec.kind == ControllerKind::Tsk2)
+    // The one-input kinds add the reference feedforward drawn from the design model.
+    double feedforward[3];
+    tsk_feedforward(cfg, feedforward);
+    if (spec.kind == ControllerKind::Tsk2) {
       c = Tsk2Controller::create(model, spec.tsk2, issues);
-    else if (spec.kind == ControllerKind::AdaptiveTsk)
-      c = AdaptiveTskController::create(model, spec.adaptive, issues);
-    else
-      c = TskController::create(model, issues);
+    } else if (spec.kind == ControllerKind::AdaptiveTsk) {
+      auto a = AdaptiveTskController::create(model, spec.adaptive, issues);
+      if (a != nullptr) a->set_feedforward(feedforward);
+      c = std::move(a);
+    } else {
+      auto t = TskController::create(model, issues);
+      if (t != nullptr) t->set_feedforward(feedforward);
+      c = std::move(t);
+    }
   }
   if (c == nullptr) {
     // A model's issues point into the model file; a tsk2 setting's into the scenario/profile.

@@ -175,6 +175,12 @@ void validate(const TskTuning& t, Issues& issues, const std::string& prefix) {
   check_range(issues, prefix + ".integral_scale", t.integral_scale, 0.0, 100.0, "");
   if (!std::isnan(t.rate_filter_s))
     check_range(issues, prefix + ".rate_filter_s", t.rate_filter_s, 0.0, 1.0, "s");
+  check_range(issues, prefix + ".feedforward_stiffness_scale", t.feedforward_stiffness_scale, 0.0,
+              10.0, "");
+  check_range(issues, prefix + ".feedforward_damping_scale", t.feedforward_damping_scale, 0.0, 10.0,
+              "");
+  check_range(issues, prefix + ".feedforward_inertia_scale", t.feedforward_inertia_scale, 0.0, 10.0,
+              "");
 }
 
 void validate(const Tsk2Tuning& t, Issues& issues, const std::string& prefix) {

@@ -253,7 +253,7 @@ TYPED_TEST(AdaptiveTsk, TheReferenceRegressorMovesItsWeightsByTheLaw) {
   EXPECT_EQ(w[2], T(0));
   const T w0 = w[0];
   law.update(deg_to_rad(T(2.2)), T(0), dt);
-  const auto& phi = law.adaptation().regressor();
+  const auto& phi = law.fixed_law().reference().regressor();
   EXPECT_NEAR(phi[1], T(10), T(1e3) * tol);
   EXPECT_EQ(phi[2], T(100));
   EXPECT_NEAR(w[0], w0 + dt * T(0.01) * T(2.2) * T(13.9), T(1e2) * tol);
@@ -291,7 +291,8 @@ TYPED_TEST(AdaptiveTsk, TheReferenceRegressorStaysInsideItsProjection) {
     for (int i = 0; i < 3; ++i) {
       const T w = law.adaptation().feedforward()[i];
       ASSERT_TRUE(w >= a.lo_pct / bound[i] && w <= a.hi_pct / bound[i]) << k << ": " << w;
-      ASSERT_LE(std::abs(w * law.adaptation().regressor()[i]), a.hi_pct * (T(1) + T(1e-6)));
+      ASSERT_LE(std::abs(w * law.fixed_law().reference().regressor()[i]),
+                a.hi_pct * (T(1) + T(1e-6)));
       touched[i] = touched[i] || std::abs(w) == a.hi_pct / bound[i];
     }
   }

@@ -9,6 +9,7 @@ set(SIM_UNIT_TESTS
   test_metrics.cpp
   test_effort_metrics.cpp
   test_tsk_tuning.cpp
+  test_tsk_feedforward.cpp
   test_tsk2_tuning.cpp
   test_imu_estimator.cpp
   test_calibration.cpp

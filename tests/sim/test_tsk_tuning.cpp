@@ -123,9 +123,12 @@ TEST(TskTuning, ValidationNamesTheKey) {
   scale.rate_scale = -1.0;
   sim::TskTuning filter;
   filter.rate_filter_s = 2.0;
+  sim::TskTuning feedforward;
+  feedforward.feedforward_inertia_scale = -0.5;
   for (const Bad& b :
        {Bad{bands, "controller.tsk.quick_band_deg"}, Bad{scale, "controller.tsk.rate_scale"},
-        Bad{filter, "controller.tsk.rate_filter_s"}}) {
+        Bad{filter, "controller.tsk.rate_filter_s"},
+        Bad{feedforward, "controller.tsk.feedforward_inertia_scale"}}) {
     sim::Issues issues;
     sim::validate(b.t, issues);
     ASSERT_EQ(issues.size(), 1u) << b.key;

@@ -17,15 +17,17 @@
 // feedforward w·φ with φ = (r, ṙ, r̈) (Slotine & Li's adaptive tracking law, §9.2: trim over
 // the operating point, damping and inertia): ẇ_k = γ_k·φ_k·s_Δ, same dead zone, same
 // saturation rule, each term's share at its regressor's bound projected into [lo, hi]; off at
-// γ_k = 0. e and ė are the fixed law's own signals (ė through its rate filter).
-// Adaptation stops where it would drive a saturated output further into its limit (the plant
-// cannot follow) and when the fixed law falls back; a non-finite sample never reaches θ, so θ stays
-// finite and inside the box.
+// γ_k = 0. φ and w·φ are the fixed law's (control/reference_feedforward.hpp): w adapts on top
+// of the fixed law's own feedforward weights (0 unless its settings give them). e and ė are the
+// fixed law's own signals (ė through its rate filter). Adaptation stops where it would drive a
+// saturated output further into its limit (the plant cannot follow) and when the fixed law falls
+// back; a non-finite sample never reaches θ, so θ stays finite and inside the box.
 #ifndef CONTROL_ADAPTIVE_TSK_LAW_HPP
 #define CONTROL_ADAPTIVE_TSK_LAW_HPP
 
 #include <cstddef>
 
+#include "control/reference_feedforward.hpp"
 #include "control/rotor_command.hpp"
 #include "control/rule_degrees.hpp"
 #include "control/tsk_law.hpp"
@@ -48,14 +50,6 @@ struct AdaptiveSettings {
   T ff_angle_gain = T(0.005);  ///< γ_r: ẇ_r [%/deg per s] per deg·(deg/s)
   T ff_rate_gain = T(0.005);   ///< γ_v: ẇ_v [%/(deg/s) per s] per (deg/s)²
   T ff_accel_gain = T(0.005);  ///< γ_a: ẇ_a [%/(deg/s²) per s] per (deg/s²)·(deg/s)
-};
-
-/// The reference regressor φ = (r, ṙ, r̈): ṙ and r̈ are backward differences of r, clamped to
-/// these bounds so that a step of the reference is one bounded sample, not an impulse; each
-/// feedforward term's share at its bound stays inside the consequents' box [lo, hi].
-template <typename T>
-struct ReferenceBounds {
-  static constexpr T bound[3] = {T(30), T(60), T(100)};  ///< deg, deg/s, deg/s²
 };
 
 /// True when the settings make a law that cannot run away: finite, non-negative rates, and a
@@ -106,30 +100,28 @@ class Adaptation {
   void reset() noexcept {
     for (T& t : theta_) t = T(0);
     correction_ = s_ = s_filtered_ = T(0);
-    for (int k = 0; k < 3; ++k) w_[k] = phi_[k] = T(0);
-    has_reference_ = false;
+    for (T& w : w_) w = T(0);
   }
   const T (&consequents() const noexcept)[N] { return theta_; }
   /// Σ ξ_i θ_i of the last update [duty-%], and the filtered tracking error s [deg/s].
   T correction_pct() const noexcept { return correction_; }
   T tracking_error_deg_s() const noexcept { return s_; }
-  /// The reference feedforward's weights w = (w_r, w_v, w_a) and its regressor φ = (r, ṙ, r̈).
+  /// The adapted increments w = (w_r, w_v, w_a) of the reference feedforward's weights.
   const T (&feedforward() const noexcept)[3] { return w_; }
-  const T (&regressor() const noexcept)[3] { return phi_; }
 
   /// One control period over the fixed law `law` (a control::TskLaw): its output with the
   /// adapted differential added, then θ one step on.
   template <typename Law>
   LawOutput<T> update(Law& law, T reference_rad, T measurement_rad, T dt_s) noexcept {
     LawOutput<T> c = law.update(reference_rad, measurement_rad, dt_s);
-    track_reference(rad_to_deg(reference_rad), dt_s);
+    const T(&phi)[3] = law.reference().regressor();
     correction_ = T(0);
     if (c.fallback || !valid_) return c;  // the fixed law's fallback, untouched
     FiredRules<T, N> fired;
     if (!law_fired(law.engine(), law.signals(), fired)) return c;  // no rule: a fallback
     for (std::size_t k = 0; k < fired.count; ++k)
       correction_ += fired.xi[k] * theta_[fired.rule[k]];
-    for (int k = 0; k < 3; ++k) correction_ += w_[k] * phi_[k];
+    correction_ += control::feedforward(w_, phi);
     // +1: a larger correction would push further into saturation (rotor 1 above 100 % or
     // rotor 2 below 0 %), −1: a smaller one would; 0: neither rotor saturates.
     int pushes = 0;
@@ -172,7 +164,7 @@ class Adaptation {
     // dead zone, the saturation rule above and the projection bound it.
     const T gain[3] = {settings_.ff_angle_gain, settings_.ff_rate_gain, settings_.ff_accel_gain};
     for (int k = 0; k < 3; ++k) {
-      const T next = w_[k] + dt_s * gain[k] * phi_[k] * s_delta;
+      const T next = w_[k] + dt_s * gain[k] * phi[k] * s_delta;
       if (finite(next)) w_[k] = project(k, next);
     }
     return c;
@@ -186,24 +178,8 @@ class Adaptation {
     const T b = ReferenceBounds<T>::bound[k];
     return clamp(w, settings_.lo_pct / b, settings_.hi_pct / b);
   }
-  /// φ one sample on; a non-finite reference or period leaves it where it was.
-  void track_reference(T r_deg, T dt_s) noexcept {
-    if (!finite(r_deg) || !(dt_s > T(0))) return;
-    const T* b = ReferenceBounds<T>::bound;
-    const T rate = has_reference_ ? clamp((r_deg - r_deg_) / dt_s, -b[1], b[1]) : T(0);
-    const T accel = has_reference_ ? clamp((rate - phi_[1]) / dt_s, -b[2], b[2]) : T(0);
-    if (!finite(rate) || !finite(accel)) return;
-    r_deg_ = r_deg;
-    phi_[0] = clamp(r_deg, -b[0], b[0]);
-    phi_[1] = rate;
-    phi_[2] = accel;
-    has_reference_ = true;
-  }
-
   T correction_ = T(0), s_ = T(0), s_filtered_ = T(0);
-  T w_[3] = {}, phi_[3] = {};
-  T r_deg_ = T(0);
-  bool has_reference_ = false;
+  T w_[3] = {};
   bool valid_ = true;
 };
 
@@ -221,6 +197,8 @@ class AdaptiveTskLaw {
   }
   /// New adaptation settings; θ carries on, projected into the new box.
   void set_adaptation(const AdaptiveSettings<T>& a) noexcept { adaptation_.set_settings(a); }
+  /// The fixed law's feedforward weights (the adapted ones add to them).
+  void set_feedforward(const T (&w)[3]) noexcept { law_.set_feedforward(w); }
   Engine& engine() noexcept { return law_.engine(); }
   const Engine& engine() const noexcept { return law_.engine(); }
   const TskLaw<T, Engine>& fixed_law() const noexcept { return law_; }

@@ -14,12 +14,16 @@
 // in T; the engine may run in another scalar (tsk::q16_16 on targets without an FPU): e goes in
 // and the outputs come out through one conversion each. Building the engine from a model is the
 // caller's job (engine()); the law only evaluates it, so it can also show its firing degrees.
+// A reference feedforward w·φ (control/reference_feedforward.hpp) adds a differential duty from
+// the reference's r, ṙ, r̈ before the clamp (so the anti-windup sees it); w = 0, the default,
+// leaves the output bit for bit as without it.
 #ifndef CONTROL_TSK_LAW_HPP
 #define CONTROL_TSK_LAW_HPP
 
 #include <cstddef>
 
 #include "control/error_signals.hpp"
+#include "control/reference_feedforward.hpp"
 #include "control/rotor_command.hpp"
 #include "control/units.hpp"
 #include "tsk.hpp"
@@ -33,6 +37,8 @@ struct TskSettings {
   T integral_limit_deg_s = T(20);
   T integral_band_deg = T(1e9);  ///< ∫e accumulates only while |e| < band
   T fallback_pct[kRotors] = {T(50), T(50)};
+  /// The reference feedforward's weights (%/deg, %/(deg/s), %/(deg/s²)); 0 = off.
+  T feedforward[3] = {T(0), T(0), T(0)};
 };
 
 /// Full consequents: an engine of inputs (e, ė, ∫e) gives each rotor's duty (tsk::Engine, and
@@ -82,16 +88,24 @@ class TskLaw {
   Engine& engine() noexcept { return engine_; }
   const Engine& engine() const noexcept { return engine_; }
   const TskSettings<T>& settings() const noexcept { return settings_; }
+  /// New feedforward weights; the signals carry on.
+  void set_feedforward(const T (&w)[3]) noexcept {
+    for (int k = 0; k < 3; ++k) settings_.feedforward[k] = w[k];
+  }
   bool valid() const noexcept { return engine_.valid(); }
 
   void reset() noexcept {
     signals_.reset();
+    reference_.reset();
     saturated_ = false;
   }
   const ErrorSignals<T>& signals() const noexcept { return signals_; }
+  /// φ = (r, ṙ, r̈) of the last update (the adaptive TSK's regressor too).
+  const ReferenceRegressor<T>& reference() const noexcept { return reference_; }
 
   LawOutput<T> update(T reference_rad, T measurement_rad, T dt_s) noexcept {
     const T e = rad_to_deg(reference_rad - measurement_rad);
+    reference_.update(rad_to_deg(reference_rad), dt_s);
     LawOutput<T> c;
     if (!finite(e)) {  // keep the signals clean; the engine reports the fallback
       const tsk::Status s = evaluate_consequents(engine_, signals_, e, c.duty_pct);
@@ -105,6 +119,9 @@ class TskLaw {
     signals_.update(e, dt_s, settings_.rate_filter_s, settings_.integral_limit_deg_s, integrate);
     T u[kRotors];
     const tsk::Status s = evaluate_consequents(engine_, signals_, signals_.error, u);
+    const T ff = feedforward(settings_.feedforward, reference_.regressor());
+    u[0] += ff;
+    u[1] -= ff;
     c.status = static_cast<std::uint8_t>(s);
     saturated_ = false;
     for (int j = 0; j < kRotors; ++j) {
@@ -125,6 +142,7 @@ class TskLaw {
   Engine engine_{};
   TskSettings<T> settings_{};
   ErrorSignals<T> signals_{};
+  ReferenceRegressor<T> reference_{};
   bool saturated_ = false;
 };
 

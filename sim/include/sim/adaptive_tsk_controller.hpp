@@ -36,6 +36,8 @@ class AdaptiveTskController final : public LawController<AdaptiveTskController, 
     return law_.fixed_law().settings();
   }
   const AdaptiveTskLaw::Adaptation& adaptation() const noexcept { return law_.adaptation(); }
+  /// The fixed law's reference feedforward, which the adaptation's weights add to.
+  void set_feedforward(const double (&w)[3]) noexcept { law_.set_feedforward(w); }
 
  private:
   AdaptiveTskController() = default;

@@ -64,6 +64,8 @@ class TskController final
   /// The built engine and the law's settings (what a firmware cycle flying this model needs).
   const TskEngine& engine() const noexcept { return law_.engine(); }
   const control::TskSettings<double>& settings() const noexcept { return law_.settings(); }
+  /// The reference feedforward's weights (sim/tsk_feedforward.hpp); 0, the default, is off.
+  void set_feedforward(const double (&w)[3]) noexcept { law_.set_feedforward(w); }
 
  private:
   TskController() = default;

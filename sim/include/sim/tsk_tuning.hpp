@@ -7,7 +7,10 @@
 //             quick_band_deg (the paper's quicker-response band), outer_slope_scale beyond;
 //   rate      every rule's ė coefficient a_d times rate_scale;
 //   integral  every rule's ∫e coefficient a_i times integral_scale;
-//   filter    rate_filter_s replaces the model's first-order filter on ė (NaN: the model's).
+//   filter    rate_filter_s replaces the model's first-order filter on ė (NaN: the model's);
+//   feedforward  feedforward_{stiffness,damping,inertia}_scale scale the three weights of the
+//             reference feedforward drawn from the bench's design model (sim/tsk_feedforward.hpp);
+//             they set the law, not the model, and 0 (the default) leaves it off.
 // The defaults leave the model as it is. Slopes act on one-input rule bases ("if e is T then
 // rotor1 is R1 and rotor2 is R2", Linear consequents, one rule per consequent term, a term
 // peaking at e = 0): the curve's value at each term's peak is rebuilt outward from e = 0 from
@@ -41,6 +44,9 @@ struct TskTuning {
   double rate_scale = 1.0;
   double integral_scale = 1.0;
   double rate_filter_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the model's
+  double feedforward_stiffness_scale = 0.0;  ///< on k·r of the design model's inverse
+  double feedforward_damping_scale = 0.0;    ///< on (b + τk)·ṙ
+  double feedforward_inertia_scale = 0.0;    ///< on (J + τb)·r̈
 };
 
 void validate(const TskTuning& t, Issues& issues, const std::string& prefix = "controller.tsk");
