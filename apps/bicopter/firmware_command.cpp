@@ -1,10 +1,12 @@
-// `bicopter firmware PROFILE.toml --out DIR`: a controller profile as the firmware's data.
+// `bicopter firmware PROFILE.toml [--bench BENCH.toml] --out DIR`: a controller profile as the
+// firmware's data.
 //
 // The profile is read as the simulator reads it (a controller profile over the default
-// scenario), and the simulator's own code turns it into what it flies: the TSK kinds' model
-// with the profile's controller.tsk tuning applied (sim::tuned_model), the two-input TSK's
-// model, the adaptive TSK's, PID's, Mamdani's and the two-input TSK's settings as parsed. DIR
-// receives
+// scenario, on the bench given: the reference feedforward's weights are drawn from its design
+// model, sim/tsk_feedforward.hpp), and the simulator's own code turns it into what it flies: the
+// TSK kinds' model with the profile's controller.tsk tuning applied (sim::tuned_model), the
+// two-input TSK's model, the adaptive TSK's, PID's, Mamdani's and the two-input TSK's settings as
+// parsed. DIR receives
 //   <stem>_model.hpp       the one-input TSK as fw::TskModel (tsk and adaptive_tsk profiles)
 //   <stem>_tsk2_model.hpp  the two-input TSK as control::Tsk2Model (tsk2 profiles)
 //   <stem>_profile.hpp     fw::FirmwareProfile: those models (else the shipped ones) and the
@@ -47,6 +49,7 @@ namespace output = bicopter::output;
 
 struct FirmwareOptions {
   std::string profile;
+  std::string bench;
   std::string out;
   bool quiet = false;
 };
@@ -102,7 +105,9 @@ Names names_of(const std::string& profile_path) {
 }
 
 std::string command_line(const FirmwareOptions& o) {
-  return "bicopter firmware " + output::one_line(o.profile) + " --out " + output::one_line(o.out);
+  return "bicopter firmware " + output::one_line(o.profile) +
+         (o.bench.empty() ? std::string() : " --bench " + output::one_line(o.bench)) + " --out " +
+         output::one_line(o.out);
 }
 
 // The parameter values of the profile that differ from the firmware's defaults (`ctrl`
@@ -213,7 +218,7 @@ std::string default_header(const FirmwareOptions& o, const Names& n) {
 
 Files build_files(const FirmwareOptions& o) {
   const sim::Scenario s =
-      sim::load_scenario_text("name = \"firmware\"\n", o.profile, {}, {o.profile});
+      sim::load_scenario_text("name = \"firmware\"\n", o.profile, {}, {o.profile}, o.bench);
   const sim::ControllerSpec& spec = s.config.controller;
   const Law law = law_of(spec.kind);
   sim::Issues issues;
@@ -281,6 +286,9 @@ Command register_firmware(CLI::App& parent) {
       "flies it from power-up. Flies tsk, adaptive_tsk, tsk2, pid and mamdani profiles.");
   cmd->add_option("profile", o->profile, "controller profile, e.g. controllers/tsk_tuned.toml")
       ->required();
+  cmd->add_option("--bench", o->bench,
+                  "bench file whose design model gives the TSK's reference feedforward weights "
+                  "(default: the reference bench; docs/design.md)");
   cmd->add_option("--out", o->out,
                   "directory to write (replaced atomically; never one the program did not write)")
       ->required();

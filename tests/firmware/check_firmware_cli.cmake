@@ -16,6 +16,22 @@ file(READ "${WORK_DIR}/tuned/tsk_tuned_profile.hpp" profile)
 if(NOT profile MATCHES "\\{\"ctrl\", 0\\.0f\\}")
   message(FATAL_ERROR "the tuned TSK's profile does not select the TSK law:\n${profile}")
 endif()
+if(profile MATCHES "tsk_ff_")
+  message(FATAL_ERROR "a profile without a feedforward wrote its weights:\n${profile}")
+endif()
+# A profile with the reference feedforward: its weights, drawn on the bench given, as the
+# firmware's tsk_ff_* parameters (positive rate and acceleration weights on paper_rig).
+expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/improved_tsk/paper_rig.toml"
+                          --bench "${SOURCE_DIR}/benches/paper_rig.toml" --out "${WORK_DIR}/ff" --quiet)
+file(READ "${WORK_DIR}/ff/paper_rig_profile.hpp" ff)
+foreach(name tsk_ff_angle tsk_ff_rate tsk_ff_accel)
+  if(NOT ff MATCHES "\\{\"${name}\", 0\\.[0-9]+f\\}")
+    message(FATAL_ERROR "the feedforward profile has no positive ${name}:\n${ff}")
+  endif()
+endforeach()
+if(NOT ff MATCHES "--bench")
+  message(FATAL_ERROR "the profile's provenance does not name the bench:\n${ff}")
+endif()
 # Its own output is replaced.
 expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/pid.toml"
                           --out "${WORK_DIR}/tuned" --quiet)
