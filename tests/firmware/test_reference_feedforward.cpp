@@ -21,9 +21,8 @@ using control::deg_to_rad;
 template <typename T>
 class ReferenceFeedforward : public ::testing::Test {
  public:
-  using Engine = BasicTskEngine<T>;
-  using Fixed = control::TskLaw<T, Engine>;
-  using Adaptive = control::AdaptiveTskLaw<T, Engine>;
+  using Fixed = control::TskLaw<T, BasicTskEngine<T>>;
+  using Adaptive = control::AdaptiveTskLaw<T, BasicTskEngine<T>>;
 
   static void build(Fixed& law, const T (&w)[3]) {
     ASSERT_EQ(configure(law, convert_model<T>(kDefaultModel)), tsk::Status::Ok);
@@ -37,6 +36,19 @@ class ReferenceFeedforward : public ::testing::Test {
   static T measured_deg(int k, T dt) {
     const T t = static_cast<T>(k) * dt;
     return reference_deg(k, dt) - T(1.5) * std::sin(T(3) * t);
+  }
+  // Two laws flown on that move and bar give the same duties, bit for bit.
+  template <typename A, typename B>
+  static void expect_same_duties(A& a, B& b) {
+    const T dt = T(0.01);
+    for (int k = 0; k < 250; ++k) {
+      const T r = deg_to_rad(reference_deg(k, dt));
+      const T y = deg_to_rad(measured_deg(k, dt));
+      const auto u = a.update(r, y, dt);
+      const auto v = b.update(r, y, dt);
+      ASSERT_EQ(u.duty_pct[0], v.duty_pct[0]) << k;
+      ASSERT_EQ(u.duty_pct[1], v.duty_pct[1]) << k;
+    }
   }
 };
 using Scalars = ::testing::Types<float, double>;
@@ -113,15 +125,7 @@ TYPED_TEST(ReferenceFeedforward, AtZeroWeightsTheLawIsUntouchedBitForBit) {
   TestFixture::build(law, zero);
   typename TestFixture::Fixed plain;  // configured from the model alone
   ASSERT_EQ(configure(plain, convert_model<T>(kDefaultModel)), tsk::Status::Ok);
-  const T dt = T(0.01);
-  for (int k = 0; k < 250; ++k) {
-    const T r = deg_to_rad(TestFixture::reference_deg(k, dt));
-    const T y = deg_to_rad(TestFixture::measured_deg(k, dt));
-    const auto u = law.update(r, y, dt);
-    const auto v = plain.update(r, y, dt);
-    ASSERT_EQ(u.duty_pct[0], v.duty_pct[0]) << k;
-    ASSERT_EQ(u.duty_pct[1], v.duty_pct[1]) << k;
-  }
+  TestFixture::expect_same_duties(law, plain);
 }
 
 // The adaptive law's weights start where the fixed law's are: with every adaptation gain at 0
@@ -137,15 +141,8 @@ TYPED_TEST(ReferenceFeedforward, TheAdaptiveTskAdaptsOnTopOfTheFixedWeights) {
   a.gain_pct_per_deg = a.ff_angle_gain = a.ff_rate_gain = a.ff_accel_gain = T(0);
   adaptive.configure(fixed.settings(), a);
   adaptive.engine() = fixed.engine();
+  TestFixture::expect_same_duties(adaptive, fixed);
   const T dt = T(0.01);
-  for (int k = 0; k < 250; ++k) {
-    const T r = deg_to_rad(TestFixture::reference_deg(k, dt));
-    const T y = deg_to_rad(TestFixture::measured_deg(k, dt));
-    const auto u = adaptive.update(r, y, dt);
-    const auto v = fixed.update(r, y, dt);
-    ASSERT_EQ(u.duty_pct[0], v.duty_pct[0]) << k;
-    ASSERT_EQ(u.duty_pct[1], v.duty_pct[1]) << k;
-  }
   a.ff_rate_gain = T(0.005);
   adaptive.set_adaptation(a);
   for (int k = 250; k < 400; ++k) {

@@ -50,13 +50,7 @@ TEST(TskFeedforward, InvertsTheDesignModel) {
        {-0.0211094491, 0.273895102, 0.0174152955}},
   };
   for (const Case& c : cases) {
-    DesignPlant p;
-    p.inertia_kg_m2 = c.j;
-    p.restoring_n_m_per_rad = c.k;
-    p.damping_n_m_s_per_rad = c.b;
-    p.torque_gain_n_m_per_us = c.g;
-    p.rotor_lag_s = c.tau;
-    p.model_rotor_lag = c.lag;
+    const DesignPlant p{c.j, c.k, c.b, c.g, c.tau, c.lag};
     CommandMapping m;
     m.authority_us = c.authority_us;
     double w[3];
