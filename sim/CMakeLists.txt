@@ -25,6 +25,7 @@ add_library(bicopter_sim STATIC
   src/observer_feedback.cpp
   src/lqr_controller.cpp
   src/state_feedback_controller.cpp
+  src/pdc_controller.cpp
   src/tsk_controller.cpp
   src/tsk_tuning.cpp
   src/tsk2_controller.cpp
@@ -53,4 +54,4 @@ target_compile_definitions(bicopter_sim PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_S
 # GCC's -Wnull-dereference misfires inside inlined Eigen allocations (dynamic-size matrices that
 # are never empty here); only the files that do the matrix algebra opt out of that one warning.
 set_source_files_properties(src/linear_design.cpp src/observer_feedback.cpp src/lqr_controller.cpp
-  src/state_feedback_controller.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+  src/state_feedback_controller.cpp src/pdc_controller.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -58,11 +58,12 @@ struct Law {
 };
 
 Law law_of(sim::ControllerKind k) {
-  if (k == sim::ControllerKind::Lqr || k == sim::ControllerKind::StateFeedback) {
+  if (k == sim::ControllerKind::Lqr || k == sim::ControllerKind::StateFeedback ||
+      k == sim::ControllerKind::PdcTsk) {
     return {nullptr,
-            "the firmware's state-feedback law takes gains designed on the desktop, and "
-            "neither its link nor its build can load them yet; the firmware flies tsk, "
-            "adaptive_tsk, tsk2, pid and mamdani profiles"};
+            "the firmware's state-feedback laws (state feedback, and the TSK of state-feedback "
+            "laws) take gains designed on the desktop, and neither its link nor its build can "
+            "load them yet; the firmware flies tsk, adaptive_tsk, tsk2, pid and mamdani profiles"};
   }
   const fw::ControllerName* row = fw::find_controller(sim::to_string(k));
   return {row, row != nullptr ? nullptr : "the firmware has no such law"};

@@ -7,7 +7,8 @@
 // supervisor's decision, not this class's.
 //
 // Every piece is the control library's (control/): the complementary filter, the parabolic
-// move, the TSK (one and two inputs, fixed and adaptive), PID, state-feedback and Mamdani laws
+// move, the TSK (one and two inputs, fixed and adaptive), PID, state-feedback, the TSK of
+// state-feedback laws and Mamdani laws
 // and the pulse map, the same code the simulator's controllers run. S is the TSK engine's scalar
 // (float, or tsk::q16_16 without an FPU), T the loop's (float on the target; double when a test
 // flies the cycle against the simulator), and Engine the TSK engine (the firmware's 15-term
@@ -21,6 +22,7 @@
 #include "control/adaptive_tsk_law.hpp"
 #include "control/complementary_filter.hpp"
 #include "control/mamdani_law.hpp"
+#include "control/pdc_law.hpp"
 #include "control/pid.hpp"
 #include "control/rotor_command.hpp"
 #include "control/state_feedback.hpp"
@@ -120,6 +122,7 @@ class BasicControlCycle {
     map_ = map;
     pid_.set_params(pid_.params(), map_.pct_per_us());
     state_feedback_.set_params(state_feedback_params_, map_.pct_per_us());
+    pdc_.set_params(pdc_params_, map_.pct_per_us());
     mamdani_.set_pct_per_us(map_.pct_per_us());
   }
   void set_pid(const control::PidParams<T>& p) noexcept { pid_.set_params(p, map_.pct_per_us()); }
@@ -128,6 +131,15 @@ class BasicControlCycle {
     state_feedback_params_ = p;
     state_feedback_.set_params(p, map_.pct_per_us());
   }
+  /// The TSK of state-feedback laws: the observer (p, whose own gains are not read) and the
+  /// rules' gains, both designed on the desktop; anything but Ok leaves that law invalid.
+  tsk::Status set_pdc(const control::StateFeedbackParams<T>& p,
+                      const control::PdcRules<T>& rules) noexcept {
+    pdc_params_ = p;
+    pdc_.configure(p, map_.pct_per_us());
+    return control::build_pdc(rules, pdc_.engine());
+  }
+  const control::PdcLaw<T>& pdc_law() const noexcept { return pdc_; }
   /// Builds the Mamdani baseline's rule base; anything but Ok leaves that law invalid.
   tsk::Status set_mamdani(const control::MamdaniParams<T>& p) noexcept {
     return mamdani_.configure(p, map_.pct_per_us());
@@ -141,6 +153,7 @@ class BasicControlCycle {
       case ControllerKind::Mamdani: return mamdani_.valid();
       case ControllerKind::AdaptiveTsk: return tsk_.valid() && adaptation_.valid();
       case ControllerKind::Tsk2: return tsk2_.valid();
+      case ControllerKind::PdcTsk: return pdc_.valid();
       case ControllerKind::Tsk: return tsk_.valid();
     }
     return false;  // a kind this cycle does not fly (the `ctrl` range has a gap)
@@ -154,6 +167,7 @@ class BasicControlCycle {
     state_feedback_.reset();
     mamdani_.reset();
     tsk2_.reset();
+    pdc_.reset();
   }
   /// Forgets the estimate; the next sample restarts it from the accelerometer.
   void reset_estimator() noexcept { filter_.reset(); }
@@ -201,6 +215,7 @@ class BasicControlCycle {
       case ControllerKind::Mamdani: return mamdani_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::AdaptiveTsk: return adaptation_.update(tsk_, ref_rad, theta_rad, dt_s);
       case ControllerKind::Tsk2: return tsk2_.update(ref_rad, theta_rad, dt_s);
+      case ControllerKind::PdcTsk: return pdc_.update(ref_rad, theta_rad, dt_s);
       case ControllerKind::Tsk: break;
     }
     return tsk_.update(ref_rad, theta_rad, dt_s);
@@ -216,6 +231,8 @@ class BasicControlCycle {
   control::StateFeedback<T> state_feedback_{};
   control::MamdaniLaw<T> mamdani_{};  // invalid until set_mamdani()
   control::Tsk2Law<T, S> tsk2_{};     // invalid until configure_tsk2()
+  control::StateFeedbackParams<T> pdc_params_{};
+  control::PdcLaw<T> pdc_{};  // invalid until set_pdc(); the gains' blend runs in T
   ImuMounting mounting_{};
   ControllerKind kind_ = ControllerKind::Tsk;
   T level_offset_rad_ = T(0);

@@ -19,7 +19,8 @@ enum class ControllerKind : std::uint8_t {
   StateFeedback = 2,  // control/state_feedback.hpp (LQR, pole placement)
   Mamdani = 3,        // control/mamdani_law.hpp
   Tsk2 = 4,           // control/tsk2_law.hpp, the two-input TSK
-  AdaptiveTsk = 5     // control/adaptive_tsk_law.hpp: the TSK, its consequents adapted on line
+  AdaptiveTsk = 5,    // control/adaptive_tsk_law.hpp: the TSK, its consequents adapted on line
+  PdcTsk = 6          // control/pdc_law.hpp: a TSK of local state-feedback laws
 };
 
 struct ControllerName {
@@ -36,6 +37,7 @@ inline constexpr ControllerName kControllerNames[] = {
     {ControllerKind::Mamdani, "mamdani", "Mamdani"},
     {ControllerKind::Tsk2, "tsk2", "two-input TSK"},
     {ControllerKind::AdaptiveTsk, "adaptive_tsk", "adaptive TSK"},
+    {ControllerKind::PdcTsk, "pdc_tsk", "state-feedback TSK"},
 };
 inline constexpr std::size_t kControllerKinds =
     sizeof kControllerNames / sizeof kControllerNames[0];

@@ -4,6 +4,7 @@
 
 #include "sim/linear_design.hpp"
 #include "sim/lqr_controller.hpp"
+#include "sim/pdc_controller.hpp"
 #include "sim/state_feedback_controller.hpp"
 
 namespace sim {
@@ -17,8 +18,11 @@ void validate_linear_design(const SimConfig& c, Issues& issues) {
   const ControllerSpec& k = c.controller;
   validate(k.design, issues);
   const bool lqr = k.kind == ControllerKind::Lqr;
+  const bool pdc = k.kind == ControllerKind::PdcTsk;
   if (lqr) {
     validate(k.lqr, issues);
+  } else if (pdc) {
+    validate(k.pdc_tsk, issues);
   } else {
     validate(k.state_feedback, issues);
   }
@@ -29,11 +33,15 @@ void validate_linear_design(const SimConfig& c, Issues& issues) {
   validate(c.rotor[1], elsewhere, "rotor2");
   check_range(elsewhere, "loop.control_period_s", c.loop.control_period_s, 0.001, 0.1, "s");
   if (issues.size() != before || !elsewhere.empty()) return;
-  const double* base = lqr ? k.lqr.law.base_duty_pct : k.state_feedback.law.base_duty_pct;
+  const double* base = lqr   ? k.lqr.law.base_duty_pct
+                       : pdc ? k.pdc_tsk.near.law.base_duty_pct
+                             : k.state_feedback.law.base_duty_pct;
   const DesignPlant plant = resolve_design_plant(k.design, c.plant, c.rotor, c.mapping, base);
   Issues design;
   if (lqr) {
     design_lqr(k.lqr, plant, c.loop.control_period_s, design);
+  } else if (pdc) {
+    design_pdc(k.pdc_tsk, plant, c.loop.control_period_s, design);
   } else {
     design_state_feedback(k.state_feedback, plant, c.loop.control_period_s, design);
   }
@@ -64,7 +72,8 @@ Issues validate(const SimConfig& c) {
     validate(c.controller.tsk2_tuning, issues);
   }
   if (c.controller.kind == ControllerKind::Lqr ||
-      c.controller.kind == ControllerKind::StateFeedback)
+      c.controller.kind == ControllerKind::StateFeedback ||
+      c.controller.kind == ControllerKind::PdcTsk)
     validate_linear_design(c, issues);
 
   const LoopParams& l = c.loop;
@@ -102,6 +111,7 @@ const char* to_string(ControllerKind k) noexcept {
     case ControllerKind::StateFeedback: return "state_feedback";
     case ControllerKind::AdaptiveTsk: return "adaptive_tsk";
     case ControllerKind::Tsk2: return "tsk2";
+    case ControllerKind::PdcTsk: return "pdc_tsk";
   }
   return "unknown";
 }

@@ -30,6 +30,15 @@ void add_law(Fields& f, const std::string& p, ObserverLawParams& l) {
   f.push_back(real_field(p + ".base_duty2_pct", l.base_duty_pct[1]));
   f.push_back(boolean_field(p + ".reference_rate_feedforward", l.reference_rate_feedforward));
 }
+
+// A pole-placement design's poles and law (the state-feedback baseline, the PDC's near rule).
+void add_pole_placement(Fields& f, const std::string& p, StateFeedbackParams& s) {
+  f.push_back(real_field(p + ".natural_freq_rad_s", s.natural_freq_rad_s));
+  f.push_back(real_field(p + ".damping", s.damping));
+  f.push_back(real_field(p + ".lag_pole_rad_s", s.lag_pole_rad_s));
+  f.push_back(real_field(p + ".integral_pole_rad_s", s.integral_pole_rad_s));
+  add_law(f, p, s.law);
+}
 }  // namespace
 
 std::string retired_key_hint(const std::string& key) {
@@ -146,7 +155,8 @@ Fields config_fields(SimConfig& c) {
                                             {"lqr", ControllerKind::Lqr},
                                             {"state_feedback", ControllerKind::StateFeedback},
                                             {"adaptive_tsk", ControllerKind::AdaptiveTsk},
-                                            {"tsk2", ControllerKind::Tsk2}}));
+                                            {"tsk2", ControllerKind::Tsk2},
+                                            {"pdc_tsk", ControllerKind::PdcTsk}}));
   f.push_back(string_field("controller.model", k.model_path));
   const std::pair<const char*, double TskTuning::*> tsk_keys[] = {
       {"inner_band_deg", &TskTuning::inner_band_deg},
@@ -201,12 +211,14 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("controller.lqr.r_per_us2", q.r_per_us2));
   add_law(f, "controller.lqr", q.law);
 
-  StateFeedbackParams& s = k.state_feedback;
-  f.push_back(real_field("controller.state_feedback.natural_freq_rad_s", s.natural_freq_rad_s));
-  f.push_back(real_field("controller.state_feedback.damping", s.damping));
-  f.push_back(real_field("controller.state_feedback.lag_pole_rad_s", s.lag_pole_rad_s));
-  f.push_back(real_field("controller.state_feedback.integral_pole_rad_s", s.integral_pole_rad_s));
-  add_law(f, "controller.state_feedback", s.law);
+  add_pole_placement(f, "controller.state_feedback", k.state_feedback);
+  PdcParams& pdc = k.pdc_tsk;
+  add_pole_placement(f, "controller.pdc_tsk", pdc.near);
+  f.push_back(real_field("controller.pdc_tsk.far_natural_freq_rad_s", pdc.far_natural_freq_rad_s));
+  f.push_back(real_field("controller.pdc_tsk.far_damping", pdc.far_damping));
+  f.push_back(real_field("controller.pdc_tsk.near_band_deg", pdc.near_band_deg));
+  f.push_back(real_field("controller.pdc_tsk.blend_deg", pdc.blend_deg));
+  f.push_back(integer_field("controller.pdc_tsk.rules", pdc.rules));
 
   DesignPlantParams& d = k.design;
   f.push_back(real_field("controller.design.inertia_kg_m2", d.inertia_kg_m2));

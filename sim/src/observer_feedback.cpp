@@ -62,7 +62,7 @@ void ObserverFeedback::reset() noexcept {
 RotorCommand ObserverFeedback::update(double reference_rad, double measurement_rad,
                                       double dt_s) noexcept {
   const control::LawOutput<double> out = law_.update(reference_rad, measurement_rad, dt_s);
-  return report(out, {law_.error_deg(), -law_.estimate(1), -law_.integral_deg_s()}, status_);
+  return report(out, observer_signals(law_), status_);
 }
 
 }  // namespace sim

@@ -12,6 +12,7 @@
 #include "sim/config_fields.hpp"
 #include "sim/fuzzy_model.hpp"
 #include "sim/lqr_controller.hpp"
+#include "sim/pdc_controller.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/toml_file.hpp"
 #include "sim/units.hpp"
@@ -382,6 +383,10 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     const DesignPlant plant = resolve_design_plant(spec.design, cfg.plant, cfg.rotor, cfg.mapping,
                                                    spec.state_feedback.law.base_duty_pct);
     c = StateFeedbackController::create(spec.state_feedback, plant, cfg.mapping, ts, issues);
+  } else if (spec.kind == ControllerKind::PdcTsk) {
+    const DesignPlant plant = resolve_design_plant(spec.design, cfg.plant, cfg.rotor, cfg.mapping,
+                                                   spec.pdc_tsk.near.law.base_duty_pct);
+    c = PdcController::create(spec.pdc_tsk, plant, cfg.mapping, ts, issues);
   } else if (spec.kind == ControllerKind::Mamdani) {
     c = MamdaniController::create(spec.mamdani, cfg.mapping, issues);
   } else {

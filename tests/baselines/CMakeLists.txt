@@ -8,7 +8,7 @@ if(NOT BICOPTER_OCTAVE_CLI)
 endif()
 
 # GCC's -Wnull-dereference misfires in inlined Eigen code (see sim/CMakeLists.txt).
-set_source_files_properties(test_linear_design.cpp export_design.cpp PROPERTIES
+set_source_files_properties(test_linear_design.cpp export_design.cpp test_pdc_design.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-null-dereference)
 add_executable(baseline_unit_tests test_pid_discrete.cpp test_linear_design.cpp)
 target_link_libraries(baseline_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
@@ -21,7 +21,7 @@ add_test(NAME baselines.octave_design
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(baselines.octave_design PROPERTIES LABELS integration)
 
-add_executable(baseline_closed_loop_tests test_closed_loop_baselines.cpp)
+add_executable(baseline_closed_loop_tests test_closed_loop_baselines.cpp test_pdc_design.cpp)
 target_link_libraries(baseline_closed_loop_tests PRIVATE bicopter::sim project_warnings
   GTest::gtest_main)
 target_compile_definitions(baseline_closed_loop_tests PRIVATE

@@ -57,7 +57,7 @@ if(TARGET bicopter::sim)
   # test_profile_parity: every shipped profile the firmware can fly, through its cycle and
   # through the simulator's controller on one sensor stream, bit for bit.
   add_executable(firmware_sim_parity_tests test_sim_parity.cpp test_profile_parity.cpp
-                                           test_tsk2_engine.cpp)
+                                           test_tsk2_engine.cpp test_pdc_model_header.cpp)
   target_link_libraries(firmware_sim_parity_tests PRIVATE bicopter::fw_core bicopter::sim
                                                           project_warnings GTest::gtest_main)
   target_compile_definitions(firmware_sim_parity_tests PRIVATE

@@ -5,7 +5,8 @@
 // the accelerometer tilt, the simulator's calibration phase from every sample it hands on.
 //
 // The cycle gets what the firmware would be given: the profile's PID parameters, the
-// state-feedback gains the simulator designs on the desktop, or the TSK engine the simulator
+// state-feedback gains the simulator designs on the desktop (for the TSK of state-feedback laws,
+// the observer's and every rule's), or the TSK engine the simulator
 // builds from the profile's model with its controller.tsk tuning applied (the cycle takes its
 // engine from outside; the adaptive TSK's adaptation settings besides), or the Mamdani profile's
 // scalings, from which the cycle builds its rule base itself.
@@ -25,6 +26,7 @@
 #include "sim/estimator.hpp"
 #include "sim/lqr_controller.hpp"
 #include "sim/mamdani_controller.hpp"
+#include "sim/pdc_controller.hpp"
 #include "sim/pid_controller.hpp"
 #include "sim/scenario.hpp"
 #include "sim/state_feedback_controller.hpp"
@@ -95,6 +97,12 @@ void configure(Cycle& cycle, const sim::Scenario& s, const sim::Controller& c) {
           spec.state_feedback.law));
       cycle.select(fw::ControllerKind::StateFeedback);
       return;
+    case sim::ControllerKind::PdcTsk: {
+      const auto& pdc = dynamic_cast<const sim::PdcController&>(c);
+      ASSERT_EQ(cycle.set_pdc(pdc.law_params(), pdc.design().rules), tsk::Status::Ok);
+      cycle.select(fw::ControllerKind::PdcTsk);
+      return;
+    }
     case sim::ControllerKind::Mamdani:
       ASSERT_EQ(cycle.set_mamdani(spec.mamdani), tsk::Status::Ok);
       cycle.select(fw::ControllerKind::Mamdani);
@@ -134,9 +142,9 @@ std::vector<std::string> shipped_profiles() {
 TEST(ProfileParity, EveryShippedProfileIsFlown) {
   // The list is spelled out so that a profile cannot drop out of the parity test unnoticed.
   const std::vector<std::string> expected = {
-      "adaptive_tsk.toml", "improved_tsk.toml", "initial_tsk.toml", "lqr.toml",
-      "mamdani.toml",      "paper_tsk.toml",    "pid.toml",         "state_feedback.toml",
-      "tsk2.toml",         "tsk2_tuned.toml",   "tsk_tuned.toml"};
+      "adaptive_tsk.toml",   "improved_tsk.toml", "initial_tsk.toml", "lqr.toml",
+      "mamdani.toml",        "paper_tsk.toml",    "pdc_tsk.toml",     "pid.toml",
+      "state_feedback.toml", "tsk2.toml",         "tsk2_tuned.toml",  "tsk_tuned.toml"};
   EXPECT_EQ(shipped_profiles(), expected);
 }
 

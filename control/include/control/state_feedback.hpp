@@ -13,6 +13,8 @@
 //             push further into it (conditional integration), |z| ≤ integral_limit.
 // The observer is fed the saturated u_k (what the rotors were asked for). The integral acts on
 // the measurement, so the design model's nominal errors and the rotor asymmetry leave no offset.
+// step() runs one sample with gains K supplied by the caller: the fuzzy blend of local designs
+// (control/pdc_law.hpp) runs this observer and integral with K chosen per sample.
 #ifndef CONTROL_STATE_FEEDBACK_HPP
 #define CONTROL_STATE_FEEDBACK_HPP
 
@@ -66,6 +68,12 @@ class StateFeedback {
   }
 
   LawOutput<T> update(T reference_rad, T measurement_rad, T dt_s) noexcept {
+    return step(reference_rad, measurement_rad, dt_s, p_.gains.k);
+  }
+
+  /// One sample with the feedback gains k over [θ, θ', (u_f,) z] (gains().states + 1 entries)
+  /// in place of the params' own; the observer's model and gain L stay the params'.
+  LawOutput<T> step(T reference_rad, T measurement_rad, T dt_s, const T* k) noexcept {
     const T y = rad_to_deg(measurement_rad);
     const T r = rad_to_deg(reference_rad);
     if (!finite(y) || !finite(r) || !(dt_s > T(0))) {
@@ -93,16 +101,17 @@ class StateFeedback {
     }
 
     previous_r_ = r;
-    T v = -g.k[0] * (x_[0] - r) - g.k[1] * (x_[1] - reference_rate) - g.k[n] * z_;
-    for (int i = 2; i < n; ++i) v -= g.k[i] * x_[i];
+    T v = -k[0] * (x_[0] - r) - k[1] * (x_[1] - reference_rate) - k[n] * z_;
+    for (int i = 2; i < n; ++i) v -= k[i] * x_[i];
     u_ = clamp(v, range_.lo_us, range_.hi_us);
     T dz = dt_s * (y - r);
-    if (v != u_ && -g.k[n] * dz * (v - u_) > T(0)) dz = T(0);  // would deepen the saturation
+    if (v != u_ && -k[n] * dz * (v - u_) > T(0)) dz = T(0);  // would deepen the saturation
     z_ = clamp(z_ + dz, -p_.integral_limit_deg_s, p_.integral_limit_deg_s);
     error_deg_ = r - y;
     return differential_command(p_.base_duty_pct, v, u_, range_);
   }
 
+  const StateFeedbackGains<T>& gains() const noexcept { return p_.gains; }
   T error_deg() const noexcept { return error_deg_; }
   T integral_deg_s() const noexcept { return z_; }
   /// The observer's state estimate x̂ after the last update (deg, deg/s, µs).

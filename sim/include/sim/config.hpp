@@ -35,7 +35,7 @@ struct LoopParams {
   double base_duty_pct[2] = {50.0, 50.0};  ///< duties used for that initial spin
 };
 
-enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback, AdaptiveTsk, Tsk2 };
+enum class ControllerKind { Tsk, Pid, Mamdani, Lqr, StateFeedback, AdaptiveTsk, Tsk2, PdcTsk };
 
 struct ControllerSpec {
   ControllerKind kind = ControllerKind::Tsk;
@@ -48,7 +48,8 @@ struct ControllerSpec {
   MamdaniParams mamdani;
   LqrParams lqr;
   StateFeedbackParams state_feedback;
-  DesignPlantParams design;  ///< the nominal model lqr and state_feedback design on
+  PdcParams pdc_tsk;         ///< the TSK of local state-feedback laws
+  DesignPlantParams design;  ///< the nominal model lqr, state_feedback and pdc_tsk design on
 };
 
 struct MetricsParams {

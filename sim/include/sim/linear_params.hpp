@@ -59,6 +59,21 @@ struct StateFeedbackParams {
 void validate(const StateFeedbackParams& p, Issues& issues,
               const std::string& prefix = "controller.state_feedback");
 
+/// controller.pdc_tsk.*: the TSK of local state-feedback laws (pdc_controller.hpp). Its near
+/// rule is the pole-placement design of the state-feedback keys (same names, same defaults);
+/// the far rules, which take over as |e| grows past near_band_deg, place their own dominant
+/// pair and share the lag, integral and observer poles.
+struct PdcParams {
+  StateFeedbackParams near;
+  double far_natural_freq_rad_s = 10.0;
+  double far_damping = 0.8;
+  double near_band_deg = 1.0;  ///< |e| up to this: the near rule alone
+  double blend_deg = 4.0;      ///< over this width beyond the band, the far rules take over
+  int rules = 3;               ///< 3 (far, near, far), or 1: the near rule alone
+};
+
+void validate(const PdcParams& p, Issues& issues, const std::string& prefix = "controller.pdc_tsk");
+
 }  // namespace sim
 
 #endif  // SIM_LINEAR_PARAMS_HPP

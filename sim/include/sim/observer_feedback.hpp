@@ -30,6 +30,12 @@ Eigen::VectorXd observer_gain(const StateSpace& plant, const std::vector<std::co
 control::StateFeedbackParams<double> state_feedback_law(const LinearGains& g,
                                                         const ObserverLawParams& p);
 
+/// The error signals the observer-based laws report: r − θ̂, the estimated error rate −θ̂' (the
+/// reference rate is not in it) and −z.
+inline LawSignals observer_signals(const control::StateFeedback<double>& law) noexcept {
+  return {law.error_deg(), -law.estimate(1), -law.integral_deg_s()};
+}
+
 class ObserverFeedback {
  public:
   ObserverFeedback() = default;

@@ -1,0 +1,112 @@
+// control/pdc_law.hpp — a TSK of local state-feedback laws: parallel distributed compensation
+// (Tanaka & Wang, Fuzzy Control Systems Design and Analysis, 2001, ch. 2).
+//
+// Rule i reads "IF e is A_i THEN u = −K_i·x̂" with e = r − θ̂ [deg] (the measurement's error, an
+// ordered partition of up to kPdcMaxTerms terms) and x̂ = [θ̂ − r, θ̂' − ṙ, (û_f,) z] the state of
+// the linear baselines' observer and integral (control/state_feedback.hpp). The law is
+//   u = Σ μ_i(e)·(−K_i·x̂) / Σ μ_i(e) = −(Σ μ_i K_i / Σ μ_i)·x̂,
+// so the tsk::PartitionEngine evaluates it with one constant consequent per gain (output g of
+// rule i is K_i[g]) and the observer runs once with the blended gains: with one rule it is the
+// state-feedback law itself. Each K_i is designed on the desktop (pole placement at the rule's
+// band, sim/pdc_controller.hpp); this law only runs them. Saturation, conditional integration
+// and the hold on a non-finite input are the state-feedback law's. When the engine falls back
+// (no rule fired), the gains are its outputs' fallbacks, and the status says so.
+#ifndef CONTROL_PDC_LAW_HPP
+#define CONTROL_PDC_LAW_HPP
+
+#include <cstddef>
+
+#include "control/state_feedback.hpp"
+#include "tsk.hpp"
+
+namespace control {
+
+/// Capacities: up to 5 premise terms (rules) and a gain over each of [θ, θ', u_f, z].
+constexpr std::size_t kPdcMaxTerms = 5;
+constexpr std::size_t kPdcMaxGains = StateFeedbackGains<double>::kMaxStates + 1;
+
+template <typename S>
+using PdcEngine = tsk::PartitionEngine<S, kPdcMaxTerms, kPdcMaxGains>;
+
+/// A rule base as plain data (what the firmware stores): the terms of e left to right, rule
+/// i's gains at gain[i][0 .. gains), and the rule whose gains stand in when none fires.
+template <typename S>
+struct PdcRules {
+  std::size_t terms = 0;
+  std::size_t gains = 0;  ///< the design's states + 1
+  tsk::Term<S> term[kPdcMaxTerms] = {};
+  S gain[kPdcMaxTerms][kPdcMaxGains] = {};
+  std::size_t fallback_rule = 0;
+};
+
+/// The engine of a rule base: input e (unclamped: the partition's outer terms are shoulders),
+/// one weighted-average output per gain, constant consequents.
+template <typename S>
+constexpr tsk::Status build_pdc(const PdcRules<S>& m, PdcEngine<S>& e) noexcept {
+  e = PdcEngine<S>{};
+  if (m.terms == 0 || m.terms > kPdcMaxTerms || m.gains == 0 || m.gains > kPdcMaxGains ||
+      m.fallback_rule >= m.terms)
+    return tsk::Status::CapacityExceeded;
+  for (std::size_t g = 0; g < m.gains; ++g) {
+    tsk::OutputOptions<S> out;
+    out.fallback = m.gain[m.fallback_rule][g];
+    e.add_output(out);
+  }
+  for (std::size_t i = 0; i < m.terms; ++i) {
+    const tsk::Index t = e.add_term(m.term[i]);
+    for (std::size_t g = 0; g < m.gains; ++g)
+      e.set_constant(t, static_cast<tsk::Index>(g), m.gain[i][g]);
+  }
+  return e.validate();
+}
+
+/// The law; the engine may run in another scalar than the observer (S = float on the target).
+template <typename T, typename S = T>
+class PdcLaw {
+ public:
+  using engine_type = PdcEngine<S>;
+
+  /// The observer's model and gain L, the limits and base duties (p.gains.k is not read: the
+  /// rules' gains are the engine's). Resets the state.
+  void configure(const StateFeedbackParams<T>& p, T pct_per_us) noexcept {
+    set_params(p, pct_per_us);
+    core_.reset();
+  }
+  /// The same without the reset (a new command mapping's slope; the observer carries on).
+  void set_params(const StateFeedbackParams<T>& p, T pct_per_us) noexcept {
+    core_.set_params(p, pct_per_us);
+  }
+  engine_type& engine() noexcept { return engine_; }
+  const engine_type& engine() const noexcept { return engine_; }
+  /// True when the observer has a model and the engine gives one gain per state and z.
+  bool valid() const noexcept {
+    return core_.valid() && engine_.valid() &&
+           engine_.num_outputs() == static_cast<std::size_t>(core_.gains().states + 1);
+  }
+  void reset() noexcept { core_.reset(); }
+
+  LawOutput<T> update(T reference_rad, T measurement_rad, T dt_s) noexcept {
+    const T e = rad_to_deg(reference_rad - measurement_rad);
+    S blended[kPdcMaxGains] = {};
+    const tsk::Status s = engine_.evaluate(static_cast<S>(e), blended);
+    T k[kPdcMaxGains] = {};
+    for (std::size_t g = 0; g < kPdcMaxGains; ++g) k[g] = static_cast<T>(blended[g]);
+    LawOutput<T> out = core_.step(reference_rad, measurement_rad, dt_s, k);
+    if (!out.held && s != tsk::Status::Ok) {
+      out.status = static_cast<std::uint8_t>(s);
+      out.fallback = true;
+    }
+    return out;
+  }
+
+  /// The observer and integral the rules share (estimates, error, z, output).
+  const StateFeedback<T>& observer() const noexcept { return core_; }
+
+ private:
+  engine_type engine_{};
+  StateFeedback<T> core_{};
+};
+
+}  // namespace control
+
+#endif  // CONTROL_PDC_LAW_HPP
