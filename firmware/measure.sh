@@ -11,8 +11,9 @@
 #      minus the same loop with an empty step) and the stack depth of a cycle;
 #   3. takes the core's code (.core_text + .core_data initialisers) and static RAM (.core_data
 #      + .core_bss) from the linker's dedicated sections; RAM = static + measured stack;
-#   4. fails if a budget is exceeded: 2000 instructions per cycle (the TSK, with the chirp, and
-#      the adaptive TSK), 32 KiB code, 8 KiB RAM; the stack is the deeper of the two TSK kinds.
+#   4. fails if a budget is exceeded: 2000 instructions per cycle (the TSK, with the chirp, the
+#      adaptive TSK, the two-input TSK and the TSK of state-feedback laws), 32 KiB code, 8 KiB
+#      RAM; the stack is the deepest of the measured laws'.
 # The last line is   cycle_instructions=<n> code_bytes=<n> ram_bytes=<n>
 # A missing toolchain or qemu-system-arm is a failure, not a skip: CI installs them.
 set -euo pipefail
@@ -91,8 +92,10 @@ adaptive_ticks=$(value adaptive_ticks)
 stack=$(value stack_bytes)
 tsk2_ticks=$(value tsk2_ticks)
 tsk2_stack=$(value tsk2_stack_bytes)
+pdc_ticks=$(value pdc_ticks)
+pdc_stack=$(value pdc_stack_bytes)
 for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks adaptive_ticks stack \
-  tsk2_ticks tsk2_stack; do
+  tsk2_ticks tsk2_stack pdc_ticks pdc_stack; do
   [[ -n "${!v}" ]] || fail "no $v in the QEMU output"
 done
 [[ "$known_ticks" -gt 0 ]] || fail "SysTick did not count"
@@ -115,7 +118,12 @@ echo "with the adaptive TSK (ctrl 5): mean $adaptive_instructions instructions" 
 tsk2_instructions=$(( ( (tsk2_ticks - base_ticks) * known_instr + known_ticks * cycles / 2 )
                      / (known_ticks * cycles) ))
 echo "with the two-input TSK (ctrl 4): mean $tsk2_instructions instructions, stack $tsk2_stack bytes"
-(( tsk2_stack > stack )) && stack=$tsk2_stack  # RAM counts the deeper of the two laws
+(( tsk2_stack > stack )) && stack=$tsk2_stack  # RAM counts the deepest law
+pdc_instructions=$(( ( (pdc_ticks - base_ticks) * known_instr + known_ticks * cycles / 2 )
+                    / (known_ticks * cycles) ))
+echo "with the TSK of state-feedback laws (ctrl 6): mean $pdc_instructions instructions," \
+  "stack $pdc_stack bytes"
+(( pdc_stack > stack )) && stack=$pdc_stack
 
 # ---- 3. sizes --------------------------------------------------------------------------------
 section() { arm-none-eabi-size -A measure.elf | awk -v s="$1" '$1 == s { print $2 }'; }
@@ -135,6 +143,7 @@ status=0
 (( ident_instructions <= 2000 )) || { echo "over budget: $ident_instructions > 2000 instructions with the chirp" >&2; status=1; }
 (( adaptive_instructions <= 2000 )) || { echo "over budget: $adaptive_instructions > 2000 instructions with the adaptive TSK" >&2; status=1; }
 (( tsk2_instructions <= 2000 )) || { echo "over budget: $tsk2_instructions > 2000 instructions with the two-input TSK" >&2; status=1; }
+(( pdc_instructions <= 2000 )) || { echo "over budget: $pdc_instructions > 2000 instructions with the TSK of state-feedback laws" >&2; status=1; }
 (( code_bytes <= 32768 )) || { echo "over budget: $code_bytes > 32768 code bytes" >&2; status=1; }
 (( ram_bytes <= 8192 )) || { echo "over budget: $ram_bytes > 8192 RAM bytes" >&2; status=1; }
 echo "cycle_instructions=$cycle_instructions code_bytes=$code_bytes ram_bytes=$ram_bytes"

@@ -2,6 +2,7 @@
 #include "core/control_cycle.hpp"
 #include "core/default_model.hpp"
 #include "core/ident_mode.hpp"
+#include "core/models/pdc_tsk_model.hpp"
 #include "core_api.hpp"
 
 namespace {
@@ -27,7 +28,8 @@ void start_ident() {
 extern "C" int core_init() {
   const bool tsk = g_cycle.configure(*fw::kDefaultProfile.tsk) == tsk::Status::Ok;
   const bool tsk2 = g_cycle.configure_tsk2(*fw::kDefaultProfile.tsk2, {}) == tsk::Status::Ok;
-  return tsk && tsk2 ? 0 : 1;
+  const bool pdc = g_cycle.set_pdc(fw::kPdcTskObserver, fw::kPdcTskRules) == tsk::Status::Ok;
+  return tsk && tsk2 && pdc ? 0 : 1;
 }
 
 // The adaptive law starts with its default settings, the firmware's `ad_` defaults (tested).

@@ -140,6 +140,9 @@ int main() {
   core_select(4);  // the two-input TSK (core/models/tsk2_model.hpp)
   const Timing tsk2 = time_cycles(core_step);
   const std::uint32_t tsk2_stack = stack_bytes_of_one_cycle();
+  core_select(6);  // the TSK of state-feedback laws (core/models/pdc_tsk_model.hpp)
+  const Timing pdc = time_cycles(core_step);
+  const std::uint32_t pdc_stack = stack_bytes_of_one_cycle();
   core_select(0);
   const std::uint32_t stack = adaptive_stack > tsk_stack ? adaptive_stack : tsk_stack;
 
@@ -160,6 +163,9 @@ int main() {
   std::printf("tsk2_ticks=%lu tsk2_max_ticks=%lu tsk2_stack_bytes=%lu\n",
               static_cast<unsigned long>(tsk2.total_ticks),
               static_cast<unsigned long>(tsk2.max_ticks), static_cast<unsigned long>(tsk2_stack));
+  std::printf("pdc_ticks=%lu pdc_max_ticks=%lu pdc_stack_bytes=%lu\n",
+              static_cast<unsigned long>(pdc.total_ticks),
+              static_cast<unsigned long>(pdc.max_ticks), static_cast<unsigned long>(pdc_stack));
   std::printf("stack_bytes=%lu dwt_cyccnt=%s\n", static_cast<unsigned long>(stack),
               dwt_counts() ? "counts" : "absent");
   return 0;

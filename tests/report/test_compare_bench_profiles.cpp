@@ -47,7 +47,7 @@ TEST_F(CompareBench, FliesTheBenchsProfilesAndRanksThemByTheirTuningCost) {
     EXPECT_TRUE(c["tuned_on_this_bench"].get<bool>()) << c["label"];
     by_cost.emplace_back(c["tuned_cost"].get<double>(), c["label"]);
   }
-  EXPECT_EQ(labels, (std::vector<std::string>{"lqr", "mamdani", "pid", "state_feedback",
+  EXPECT_EQ(labels, (std::vector<std::string>{"lqr", "mamdani", "pdc_tsk", "pid", "state_feedback",
                                               "tsk2_tuned", "tsk_tuned"}));
   std::sort(by_cost.begin(), by_cost.end());
   const std::string md = read_text(out / "compare.md");

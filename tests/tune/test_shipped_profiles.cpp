@@ -82,10 +82,10 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values("controllers/pid.toml", "controllers/lqr.toml",
                     "controllers/state_feedback.toml", "controllers/mamdani.toml",
                     "controllers/tsk_tuned.toml", "controllers/tsk2_tuned.toml",
-                    "controllers/paper_rig/pid.toml", "controllers/paper_rig/lqr.toml",
-                    "controllers/paper_rig/state_feedback.toml",
+                    "controllers/pdc_tsk.toml", "controllers/paper_rig/pid.toml",
+                    "controllers/paper_rig/lqr.toml", "controllers/paper_rig/state_feedback.toml",
                     "controllers/paper_rig/mamdani.toml", "controllers/paper_rig/tsk_tuned.toml",
-                    "controllers/paper_rig/tsk2_tuned.toml"),
+                    "controllers/paper_rig/tsk2_tuned.toml", "controllers/paper_rig/pdc_tsk.toml"),
     [](const testing::TestParamInfo<const char*>& i) {
       std::string name = i.param;
       for (char& ch : name) {
