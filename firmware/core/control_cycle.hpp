@@ -122,7 +122,7 @@ class BasicControlCycle {
     map_ = map;
     pid_.set_params(pid_.params(), map_.pct_per_us());
     state_feedback_.set_params(state_feedback_params_, map_.pct_per_us());
-    pdc_.set_params(pdc_params_, map_.pct_per_us());
+    pdc_.set_pct_per_us(map_.pct_per_us());
     mamdani_.set_pct_per_us(map_.pct_per_us());
   }
   void set_pid(const control::PidParams<T>& p) noexcept { pid_.set_params(p, map_.pct_per_us()); }
@@ -135,7 +135,6 @@ class BasicControlCycle {
   /// rules' gains, both designed on the desktop; anything but Ok leaves that law invalid.
   tsk::Status set_pdc(const control::StateFeedbackParams<T>& p,
                       const control::PdcRules<T>& rules) noexcept {
-    pdc_params_ = p;
     pdc_.configure(p, map_.pct_per_us());
     return control::build_pdc(rules, pdc_.engine());
   }
@@ -231,8 +230,7 @@ class BasicControlCycle {
   control::StateFeedback<T> state_feedback_{};
   control::MamdaniLaw<T> mamdani_{};  // invalid until set_mamdani()
   control::Tsk2Law<T, S> tsk2_{};     // invalid until configure_tsk2()
-  control::StateFeedbackParams<T> pdc_params_{};
-  control::PdcLaw<T> pdc_{};  // invalid until set_pdc(); the gains' blend runs in T
+  control::PdcLaw<T> pdc_{};          // invalid until set_pdc(); the gains' blend runs in T
   ImuMounting mounting_{};
   ControllerKind kind_ = ControllerKind::Tsk;
   T level_offset_rad_ = T(0);

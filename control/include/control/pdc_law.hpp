@@ -21,8 +21,9 @@
 
 namespace control {
 
-/// Capacities: up to 5 premise terms (rules) and a gain over each of [θ, θ', u_f, z].
-constexpr std::size_t kPdcMaxTerms = 5;
+/// Capacities: the design's three premise terms (rules; the engine's tables are static RAM on
+/// the target, so there is no room for unused ones) and a gain over each of [θ, θ', u_f, z].
+constexpr std::size_t kPdcMaxTerms = 3;
 constexpr std::size_t kPdcMaxGains = StateFeedbackGains<double>::kMaxStates + 1;
 
 template <typename S>
@@ -69,13 +70,11 @@ class PdcLaw {
   /// The observer's model and gain L, the limits and base duties (p.gains.k is not read: the
   /// rules' gains are the engine's). Resets the state.
   void configure(const StateFeedbackParams<T>& p, T pct_per_us) noexcept {
-    set_params(p, pct_per_us);
+    core_.set_params(p, pct_per_us);
     core_.reset();
   }
-  /// The same without the reset (a new command mapping's slope; the observer carries on).
-  void set_params(const StateFeedbackParams<T>& p, T pct_per_us) noexcept {
-    core_.set_params(p, pct_per_us);
-  }
+  /// A new command mapping's slope; the observer carries on.
+  void set_pct_per_us(T pct_per_us) noexcept { core_.set_params(core_.params(), pct_per_us); }
   engine_type& engine() noexcept { return engine_; }
   const engine_type& engine() const noexcept { return engine_; }
   /// True when the observer has a model and the engine gives one gain per state and z.

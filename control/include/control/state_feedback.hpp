@@ -111,6 +111,7 @@ class StateFeedback {
     return differential_command(p_.base_duty_pct, v, u_, range_);
   }
 
+  const StateFeedbackParams<T>& params() const noexcept { return p_; }
   const StateFeedbackGains<T>& gains() const noexcept { return p_.gains; }
   T error_deg() const noexcept { return error_deg_; }
   T integral_deg_s() const noexcept { return z_; }
