@@ -1,5 +1,7 @@
 #include "sim/lqr_controller.hpp"
 
+#include "sim/linear_factory.hpp"
+
 #include <sstream>
 
 namespace sim {
@@ -59,12 +61,10 @@ LqrDesign design_lqr(const LqrParams& p, const DesignPlant& plant, double ts_s, 
 std::unique_ptr<LqrController> LqrController::create(const LqrParams& p, const DesignPlant& plant,
                                                      const CommandMapping& w, double ts_s,
                                                      Issues& issues) {
-  const std::size_t before = issues.size();
-  validate(p, issues);
-  validate(w, issues);
-  if (issues.size() != before) return nullptr;
-  LqrDesign d = design_lqr(p, plant, ts_s, issues);
-  if (issues.size() != before) return nullptr;
+  LqrDesign d;
+  if (!validate_and_design(
+          p, w, issues, [&] { return design_lqr(p, plant, ts_s, issues); }, d))
+    return nullptr;
   const ObserverFeedback law(d.gains, p.law, w);
   return std::unique_ptr<LqrController>(new LqrController(std::move(d), law));
 }

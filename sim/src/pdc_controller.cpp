@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "sim/linear_factory.hpp"
+
 namespace sim {
 
 void validate(const PdcParams& p, Issues& issues, const std::string& prefix) {
@@ -55,13 +57,9 @@ PdcDesign design_pdc(const PdcParams& p, const DesignPlant& plant, double ts_s, 
 std::unique_ptr<PdcController> PdcController::create(const PdcParams& p, const DesignPlant& plant,
                                                      const CommandMapping& w, double ts_s,
                                                      Issues& issues) {
-  const std::size_t before = issues.size();
-  validate(p, issues);
-  validate(w, issues);
-  if (issues.size() != before) return nullptr;
   auto c = std::unique_ptr<PdcController>(new PdcController());
-  c->design_ = design_pdc(p, plant, ts_s, issues);
-  if (issues.size() != before) return nullptr;
+  const auto design = [&] { return design_pdc(p, plant, ts_s, issues); };
+  if (!validate_and_design(p, w, issues, design, c->design_)) return nullptr;
   if (build_pdc(c->design_.rules, c->law_.engine()) != tsk::Status::Ok) {
     issues.push_back({"controller.pdc_tsk", "the rule base does not build (gains not finite)"});
     return nullptr;

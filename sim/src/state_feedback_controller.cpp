@@ -1,5 +1,7 @@
 #include "sim/state_feedback_controller.hpp"
 
+#include "sim/linear_factory.hpp"
+
 namespace sim {
 
 void validate(const StateFeedbackParams& p, Issues& issues, const std::string& prefix) {
@@ -42,12 +44,9 @@ StateFeedbackDesign design_state_feedback(const StateFeedbackParams& p, const De
 std::unique_ptr<StateFeedbackController> StateFeedbackController::create(
     const StateFeedbackParams& p, const DesignPlant& plant, const CommandMapping& w, double ts_s,
     Issues& issues) {
-  const std::size_t before = issues.size();
-  validate(p, issues);
-  validate(w, issues);
-  if (issues.size() != before) return nullptr;
-  StateFeedbackDesign d = design_state_feedback(p, plant, ts_s, issues);
-  if (issues.size() != before) return nullptr;
+  StateFeedbackDesign d;
+  const auto design = [&] { return design_state_feedback(p, plant, ts_s, issues); };
+  if (!validate_and_design(p, w, issues, design, d)) return nullptr;
   const ObserverFeedback law(d.gains, p.law, w);
   return std::unique_ptr<StateFeedbackController>(new StateFeedbackController(std::move(d), law));
 }
