@@ -29,8 +29,8 @@ TEST(FirmwareTables, ThePageGetsEveryLawTheCtrlParameterSelects) {
   }
   std::set<std::string> labels;
   for (const auto& c : list) labels.insert(c["label"].get<std::string>());
-  for (const char* expected :
-       {"TSK", "PID", "state feedback", "Mamdani", "two-input TSK", "adaptive TSK"})
+  for (const char* expected : {"TSK", "PID", "state feedback", "Mamdani", "two-input TSK",
+                               "adaptive TSK", "state-feedback TSK"})
     EXPECT_EQ(labels.count(expected), 1u) << expected;
 }
 
@@ -40,7 +40,7 @@ TEST(FirmwareTables, EverySimulatorKindTheFirmwareFliesIsInTheTable) {
       sim::ControllerKind::Tsk,           sim::ControllerKind::Pid,
       sim::ControllerKind::Mamdani,       sim::ControllerKind::Lqr,
       sim::ControllerKind::StateFeedback, sim::ControllerKind::AdaptiveTsk,
-      sim::ControllerKind::Tsk2};
+      sim::ControllerKind::Tsk2,          sim::ControllerKind::PdcTsk};
   std::set<std::string> sim_names;
   for (const sim::ControllerKind k : all) {
     const std::string name = sim::to_string(k);
