@@ -25,7 +25,7 @@ namespace {
 const std::string kSource = BICOPTER_SOURCE_DIR;
 const std::string kPaperRig = kSource + "/benches/paper_rig.toml";
 // The baselines tuned on paper_rig with their specs' shared cost.
-const char* const kBaselines[] = {"lqr",        "mamdani",  "pid", "state_feedback",
+const char* const kBaselines[] = {"lqr",        "mamdani",  "pdc_tsk", "pid", "state_feedback",
                                   "tsk2_tuned", "tsk_tuned"};
 
 std::string read_text(const fs::path& file) {
