@@ -190,8 +190,9 @@ Command register_identify(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "identify",
       "Fit the simulator's bench to a rig's telemetry log (bicopter rig --csv): inertia, "
-      "stiffness, damping, rotor 2's mismatch and dead zone, rotor lag, ESC delays, gyro bias, "
-      "with uncertainties and a held-out validation (docs/identify.md); write the bench file "
+      "stiffness, damping, rotor 2's mismatch and dead zone, rotor lag, ESC delays, gyro bias "
+      "and the flight's state at the log's first row, with uncertainties and a held-out validation "
+      "(docs/identify.md); write the bench file "
       "and a report directory.");
   cmd->add_option("log", o->log, "telemetry CSV of the flight")->required();
   cmd->add_option("--bench", o->bench,
@@ -203,7 +204,9 @@ Command register_identify(CLI::App& parent) {
   cmd->add_option("--free", o->free,
                   "also fit this unknown (fixed by default), e.g. "
                   "imu.accel_offset_deg; repeatable");
-  cmd->add_option("--fix", o->fix, "keep this unknown at the start bench's value; repeatable");
+  cmd->add_option("--fix", o->fix,
+                  "keep this unknown at the start bench's value (a start.* one at the log's "
+                  "first row); repeatable");
   cmd->add_option("--holdout", o->holdout, "fraction of the log held out for validation")
       ->check(CLI::Range(0.1, 0.6));
   cmd->add_flag(

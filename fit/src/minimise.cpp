@@ -17,6 +17,14 @@ nlopt::algorithm algorithm_of(const std::string& name) {
   return static_cast<nlopt::algorithm>(a);
 }
 
+long levels(const Parameter& p) {
+  return static_cast<long>(std::floor((p.upper - p.lower) / p.resolution + 1e-9));
+}
+
+double grid_point(const Parameter& p, long k) {
+  return to_unit(p, std::min(p.upper, p.lower + static_cast<double>(k) * p.resolution));
+}
+
 class Driver {
  public:
   Driver(const std::vector<Parameter>& parameters, const Stages& stages, const Objective& objective,
@@ -89,16 +97,34 @@ class Driver {
   // its best step may lie across the range from the current one.
   void scan() {
     for (std::size_t i = 0; i < p_.size(); ++i) {
-      const Parameter& p = p_[i];
-      if (!(p.resolution > 0.0)) continue;
-      const auto levels = static_cast<long>(std::floor((p.upper - p.lower) / p.resolution + 1e-9));
-      for (long k = 0; k <= levels; ++k) {
+      if (!(p_[i].resolution > 0.0)) continue;
+      for (long k = 0; k <= levels(p_[i]); ++k) {
         std::vector<double> u = best_u_;
-        u[i] = to_unit(p, std::min(p.upper, p.lower + static_cast<double>(k) * p.resolution));
+        u[i] = grid_point(p_[i], k);
         evaluate(u, "scan");
       }
     }
     m_.stop_reasons.push_back("scan of the resolved parameters: done");
+  }
+
+  // Every point of the resolved parameters' joint grid, the others at the best point so far.
+  void scan_jointly() {
+    std::vector<std::size_t> resolved;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_[i].resolution > 0.0) resolved.push_back(i);
+    const std::vector<double> from = best_u_;
+    std::vector<long> k(resolved.size(), 0);
+    for (std::size_t carry = 0; carry < resolved.size();) {
+      std::vector<double> u = from;
+      for (std::size_t j = 0; j < resolved.size(); ++j)
+        u[resolved[j]] = grid_point(p_[resolved[j]], k[j]);
+      evaluate(u, "scan");
+      for (carry = 0; carry < resolved.size(); ++carry) {  // the next point, odometer-wise
+        if (++k[carry] <= levels(p_[resolved[carry]])) break;
+        k[carry] = 0;
+      }
+    }
+    m_.stop_reasons.push_back("joint scan of the resolved parameters: done");
   }
 
   void start() {
@@ -136,7 +162,7 @@ Minimum minimise(const std::vector<Parameter>& parameters, const Stages& stages,
   d.start();
   if (!stages.global_algorithm.empty() && stages.global_evals > 0)
     d.stage(stages.global_algorithm, stages.global_evals, "global");
-  if (stages.scan_resolved) d.scan();
+  if (stages.scan_resolved) stages.scan_jointly ? d.scan_jointly() : d.scan();
   if (stages.max_evals > 0) d.stage(stages.algorithm, stages.max_evals, "local");
   m.evals = d.evals() - 1;
   return m;

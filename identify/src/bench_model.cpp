@@ -28,8 +28,17 @@ sim::SimConfig model_config(const ModelBench& bench, double period_s) {
   return c;
 }
 
-Prediction simulate(const sim::SimConfig& c, const double transport_delay_s[2],
-                    const FlightLog& log, std::size_t count) {
+FlightStart flight_start_of(const FlightLog& log, double gyro_bias_dps) {
+  FlightStart s;
+  if (log.size() == 0) return s;
+  s.theta_deg = log.theta_deg[0];
+  s.rate_deg_s = log.rate_deg_s[0] - gyro_bias_dps;
+  for (std::size_t i = 0; i < 2; ++i) s.held_pulse_us[i] = log.pulse_us[i][0];
+  return s;
+}
+
+Prediction simulate(const sim::SimConfig& c, const ModelBench& model, const FlightLog& log,
+                    std::size_t count) {
   count = std::min(count, log.size());
   Prediction p;
   p.theta_deg.reserve(count);
@@ -38,10 +47,11 @@ Prediction simulate(const sim::SimConfig& c, const double transport_delay_s[2],
   if (count == 0) return p;
   const double frame_s = 1.0 / c.esc.frame_rate_hz;
   sim::BenchStart start;
-  start.theta_rad = sim::deg_to_rad(log.theta_deg[0] - c.imu.accel_offset_deg);
+  start.theta_rad = sim::deg_to_rad(model.start.theta_deg - c.imu.accel_offset_deg);
+  start.rate_rad_s = sim::deg_to_rad(model.start.rate_deg_s);
   for (int i = 0; i < 2; ++i) {
-    start.esc_phase[i] = std::clamp(transport_delay_s[i] / frame_s, 0.0, 1.0 - 1e-9);
-    start.pulse_us[i] = log.pulse_us[static_cast<std::size_t>(i)][0];
+    start.esc_phase[i] = std::clamp(model.transport_delay_s[i] / frame_s, 0.0, 1.0 - 1e-9);
+    start.pulse_us[i] = model.start.held_pulse_us[i];
   }
   sim::BenchStepper bench(c, start);
   for (int i = 0; i < 2; ++i) bench.set_frame_rate_hz(i, c.esc.frame_rate_hz);

@@ -59,13 +59,14 @@ fit::Stages Options::default_stages() {
   s.algorithm = "LN_BOBYQA";
   s.max_evals = 1500;
   s.scan_resolved = true;
+  s.scan_jointly = true;  // the two ESC delays trade against each other (correlated −0.9)
   s.initial_step = 0.05;
   s.xtol_rel = 1e-6;
   return s;
 }
 
 std::size_t minimum_samples(const Options& o, double period_s) {
-  const double estimation_s = o.burn_in_s + o.min_estimation_s;
+  const double estimation_s = std::max(o.burn_in_s, o.first_burn_in_s) + o.min_estimation_s;
   return static_cast<std::size_t>(
       std::ceil(estimation_s / (1.0 - o.validation_fraction) / period_s));
 }
@@ -74,11 +75,12 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
                         const fit::Observer& observer) {
   Identification out;
   out.start = start;
+  out.start.start = flight_start_of(log, start.config.imu.gyro_bias_dps);
   double pulses = 0.0;
   for (std::size_t k = 0; k < log.size(); ++k)
     pulses += 0.5 * (log.pulse_us[0][k] + log.pulse_us[1][k]);
   out.trim_pulse_us = log.size() > 0 ? pulses / static_cast<double>(log.size()) : 0.0;
-  out.unknowns = unknowns(start, out.trim_pulse_us);
+  out.unknowns = unknowns(out.start, out.trim_pulse_us);
   select(out.unknowns, o.free, true);
   select(out.unknowns, o.fix, false);
   std::vector<fit::Parameter> priors;
@@ -106,18 +108,19 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
   const auto bench_of = [&](const std::vector<double>& x) {
     std::vector<double> values = all_start;
     for (std::size_t j = 0; j < out.free.size(); ++j) values[out.free[j]] = x[j];
-    return apply(out.unknowns, start, values);
+    return apply(out.unknowns, out.start, values);
   };
   const auto predict = [&](const std::vector<double>& x) {
     const ModelBench b = bench_of(x);
-    return simulate(model_config(b, log.period_s), b.transport_delay_s, log, out.split);
+    return simulate(model_config(b, log.period_s), b, log, out.split);
   };
   double scale[2] = {s_theta, s_rate};  // the first pass: each channel over its spread
+  std::size_t from = out.burn_in;       // the pass's first residual sample
   const fit::ResidualFunction residuals = [&](const std::vector<double>& x) {
     const Prediction p = predict(x);
     std::vector<double> r;
-    r.reserve(2 * (out.split - out.burn_in));
-    for (std::size_t k = out.burn_in; k < out.split; ++k) {
+    r.reserve(2 * (out.split - from));
+    for (std::size_t k = from; k < out.split; ++k) {
       r.push_back((log.theta_deg[k] - p.theta_deg[k]) / scale[0]);
       r.push_back((log.rate_deg_s[k] - p.rate_deg_s[k]) / scale[1]);
     }
@@ -125,11 +128,35 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
   };
   std::vector<double> x_start;
   for (const fit::Parameter& p : priors) x_start.push_back(p.start);
+  // The first fit keeps the flight's start at the log's first row and its residuals begin
+  // after the longer burn-in, by which a wrong start has died out; with the bench near its
+  // optimum, the refits fit the start too (over the short burn-in, nearly a quadratic in it).
+  std::vector<std::size_t> first_free;  // indices into priors
+  for (std::size_t j = 0; j < priors.size(); ++j)
+    if (o.reweight_passes == 0 || !is_flight_start(out.unknowns[out.free[j]]))
+      first_free.push_back(j);
+  const std::size_t first_from =
+      std::max(out.burn_in, static_cast<std::size_t>(std::ceil(o.first_burn_in_s / log.period_s)));
   fit::Stages stages = o.stages;
   std::vector<std::string> stop_reasons;
   int evals = 0;
   for (int pass = 0;; ++pass) {
-    out.fit = fit::least_squares(priors, stages, residuals, observer);
+    if (pass == 0 && first_free.size() < priors.size()) {
+      from = first_from;
+      std::vector<fit::Parameter> some;
+      for (std::size_t j : first_free) some.push_back(priors[j]);
+      const auto full = [&](const std::vector<double>& x) {
+        std::vector<double> all = x_start;
+        for (std::size_t j = 0; j < first_free.size(); ++j) all[first_free[j]] = x[j];
+        return all;
+      };
+      out.fit = fit::least_squares(
+          some, stages, [&](const std::vector<double>& x) { return residuals(full(x)); }, observer);
+      out.fit.minimum.best = full(out.fit.minimum.best);
+    } else {
+      from = out.burn_in;
+      out.fit = fit::least_squares(priors, stages, residuals, observer);
+    }
     evals += out.fit.minimum.evals;
     for (const std::string& why : out.fit.minimum.stop_reasons)
       stop_reasons.push_back(pass == 0 ? why : "refit " + std::to_string(pass) + " " + why);
@@ -138,17 +165,18 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
     // and refit locally from it.
     const Prediction p = predict(out.fit.minimum.best);
     double ss[2] = {0.0, 0.0};
-    for (std::size_t k = out.burn_in; k < out.split; ++k) {
+    for (std::size_t k = from; k < out.split; ++k) {
       ss[0] += (log.theta_deg[k] - p.theta_deg[k]) * (log.theta_deg[k] - p.theta_deg[k]);
       ss[1] += (log.rate_deg_s[k] - p.rate_deg_s[k]) * (log.rate_deg_s[k] - p.rate_deg_s[k]);
     }
-    const double m = static_cast<double>(out.split - out.burn_in);
+    const double m = static_cast<double>(out.split - from);
     for (int c = 0; c < 2; ++c) scale[c] = std::max(std::sqrt(ss[c] / m), kResolution[c]);
     for (std::size_t j = 0; j < priors.size(); ++j) priors[j].start = out.fit.minimum.best[j];
     stages.global_algorithm.clear();
   }
   out.channel_scale[0] = scale[0];
   out.channel_scale[1] = scale[1];
+  from = out.burn_in;
   out.fit.minimum.start = x_start;
   out.fit.minimum.start_cost =
       fit::sum_of_squares(residuals(x_start), 2 * (out.split - out.burn_in));
@@ -156,8 +184,7 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
   out.fit.minimum.stop_reasons = stop_reasons;
   out.fitted = bench_of(out.fit.minimum.best);
 
-  out.prediction =
-      simulate(model_config(out.fitted, log.period_s), out.fitted.transport_delay_s, log, n);
+  out.prediction = simulate(model_config(out.fitted, log.period_s), out.fitted, log, n);
   out.theta = check_channel(log.theta_deg, out.prediction.theta_deg, out.split, n);
   out.rate = check_channel(log.rate_deg_s, out.prediction.rate_deg_s, out.split, n);
   out.theta_estimation =

@@ -15,11 +15,13 @@ std::string format(const char* fmt, double a) {
 }
 
 // The bench keys an unknown sets (the damping scale sets two).
-std::vector<std::string> keys_of(const std::string& name) {
+std::vector<std::string> keys_of(const Unknown& u) {
+  const std::string& name = u.prior.name;
+  if (is_flight_start(u)) return {};  // the flight's state, not the bench's
   if (name == "damping.viscous_scale")
     return {"plant.bearing_damping_n_m_s_per_rad", "plant.aero_damping_scale"};
   if (name == "rotor2.trim_mismatch") return {"rotor2.max_thrust_n"};
-  if (name == "rotor.tau_up_s")
+  if (name == "rotor.lag_plus_delay_s")
     return {"rotor1.tau_up_s", "rotor1.tau_down_s", "rotor2.tau_up_s", "rotor2.tau_down_s"};
   if (name.rfind("esc", 0) == 0) return {};  // not a bench key: the ESC's frame phase
   return {name};
@@ -139,7 +141,7 @@ std::map<std::string, std::string> bench_sources(const Identification& r, const 
                                        format("%.6g", e->value) + " ± " + format("%.3g", e->sigma) +
                                        " (1σ); prior: " + u.prior.source
                                  : "kept from the start bench: " + u.fixed_because;
-    for (const std::string& key : keys_of(u.prior.name)) m[key] = text;
+    for (const std::string& key : keys_of(u)) m[key] = text;
   }
   return m;
 }

@@ -85,16 +85,6 @@ std::vector<Unknown> unknowns(const ModelBench& s, double trim_pulse_us) {
         if (per_newton > 0.0)
           rotor.max_thrust_n = std::clamp((1.0 + v) * f1 / per_newton, 1.0, 30.0);
       }));
-  u.push_back(make("rotor.tau_up_s", "s", 0.01, 0.3, true, 0.5 * (r1.tau_up_s + r2.tau_up_s),
-                   "spin-up lags of 10–300 ms (small to large hobby motors); both rotors, each "
-                   "keeping its spin-down/spin-up ratio",
-                   [s](ModelBench& b, double v) {
-                     for (int i = 0; i < 2; ++i) {
-                       const sim::RotorParams& r = s.config.rotor[i];
-                       b.config.rotor[i].tau_up_s = v;
-                       b.config.rotor[i].tau_down_s = v * r.tau_down_s / r.tau_up_s;
-                     }
-                   }));
   for (int i = 0; i < 2; ++i) {
     Unknown delay = make("esc" + std::to_string(i + 1) + ".transport_delay_s", "s", 0.0,
                          frame_s - s.config.loop.plant_step_s, false, s.transport_delay_s[i],
@@ -103,6 +93,23 @@ std::vector<Unknown> unknowns(const ModelBench& s, double trim_pulse_us) {
     delay.prior.resolution = s.config.loop.plant_step_s;  // the latch happens on plant steps
     u.push_back(delay);
   }
+  // A delay before the rotors' lag and the lag itself add up at the flight's frequencies: the
+  // fit searches their sum, so that the scan moves the delays (on their grid) along the valley
+  // of equal response; the lag is what is left. After the delays.
+  const double mean_delay = 0.5 * (s.transport_delay_s[0] + s.transport_delay_s[1]);
+  u.push_back(make("rotor.lag_plus_delay_s", "s", 0.01, 0.3, true,
+                   0.5 * (r1.tau_up_s + r2.tau_up_s) + mean_delay,
+                   "spin-up lags of 10–300 ms (small to large hobby motors) plus the ESCs' mean "
+                   "delay; both rotors' lags, each keeping its spin-down/spin-up ratio",
+                   [s](ModelBench& b, double v) {
+                     const double lag = std::clamp(
+                         v - 0.5 * (b.transport_delay_s[0] + b.transport_delay_s[1]), 0.005, 0.5);
+                     for (int i = 0; i < 2; ++i) {
+                       const sim::RotorParams& r = s.config.rotor[i];
+                       b.config.rotor[i].tau_up_s = lag;
+                       b.config.rotor[i].tau_down_s = lag * r.tau_down_s / r.tau_up_s;
+                     }
+                   }));
   u.push_back(make("imu.gyro_bias_dps", "°/s", -3.0, 3.0, false, s.config.imu.gyro_bias_dps,
                    "what a gyro calibration at rest leaves, well inside ±3 °/s",
                    [](ModelBench& b, double v) { b.config.imu.gyro_bias_dps = v; }));
@@ -112,8 +119,31 @@ std::vector<Unknown> unknowns(const ModelBench& s, double trim_pulse_us) {
                  [](ModelBench& b, double v) { b.config.imu.accel_offset_deg = v; }),
             "a constant in the estimate, like rotor 2's thrust offset: the level "
             "calibration's value in the start bench"));
+  // The flight's state at the first row: the log begins in flight, where the closed loop keeps
+  // the rotors off their pulses' steady speeds, and a lightly damped bar replays a wrong start
+  // for seconds.
+  const FlightStart& f = s.start;
+  u.push_back(make("start.theta_deg", "°", f.theta_deg - 5.0, f.theta_deg + 5.0, false, f.theta_deg,
+                   "within 5° of the first logged estimate (its vibration noise and filter lag)",
+                   [](ModelBench& b, double v) { b.start.theta_deg = v; }));
+  u.push_back(make("start.rate_deg_s", "°/s", f.rate_deg_s - 30.0, f.rate_deg_s + 30.0, false,
+                   f.rate_deg_s, "within 30 °/s of the first logged gyro rate (its filter delay)",
+                   [](ModelBench& b, double v) { b.start.rate_deg_s = v; }));
+  for (int i = 0; i < 2; ++i) {
+    const sim::CommandMapping& m = s.config.mapping;
+    u.push_back(
+        make("start.rotor" + std::to_string(i + 1) + "_pulse_us", "µs",
+             std::min(std::max(m.min_us, m.base_us[i] - m.authority_us), f.held_pulse_us[i]),
+             std::max(std::min(m.max_us, m.base_us[i] + m.authority_us), f.held_pulse_us[i]), false,
+             f.held_pulse_us[i],
+             "the rotor at the steady speed of a pulse the firmware can write (its "
+             "base ± authority)",
+             [i](ModelBench& b, double v) { b.start.held_pulse_us[i] = v; }));
+  }
   return u;
 }
+
+bool is_flight_start(const Unknown& u) { return u.prior.name.rfind("start.", 0) == 0; }
 
 ModelBench apply(const std::vector<Unknown>& unknowns, const ModelBench& start,
                  const std::vector<double>& values) {

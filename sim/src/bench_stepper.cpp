@@ -38,6 +38,7 @@ BenchStepper::BenchStepper(const SimConfig& c, const BenchStart& start)
       period_(start.period) {
   model_.bar = bar_constants(plant_, aero_);
   x_.theta_rad = start.theta_rad;
+  x_.rate_rad_s = start.rate_rad_s;
   for (int i = 0; i < 2; ++i) {
     max_speed_[i] = max_speed_rad_s(c.rotor[i]);
     esc_[i].phase = start.esc_phase[i];

@@ -27,9 +27,13 @@ struct Stages {
   int global_evals = 0;          ///< global stage (when global_algorithm is set)
   bool scan_resolved = false;    ///< before the local stage: every parameter with a resolution
                                  ///< scanned over its grid, in turn, from the best point so far
-  double initial_step = 0.1;     ///< local stage's first step, in units of each range
-  double xtol_rel = 1e-4;        ///< stop when a step changes the normalised point less than this
-  std::uint64_t seed = 1;        ///< nlopt::srand (stochastic algorithms)
+  /// The scan over the product of the resolved parameters' grids from the best point so far,
+  /// instead of one at a time: for resolved parameters that trade against each other, where
+  /// moving one alone only raises the cost.
+  bool scan_jointly = false;
+  double initial_step = 0.1;  ///< local stage's first step, in units of each range
+  double xtol_rel = 1e-4;     ///< stop when a step changes the normalised point less than this
+  std::uint64_t seed = 1;     ///< nlopt::srand (stochastic algorithms)
 };
 
 /// One evaluation, as the observer sees it.

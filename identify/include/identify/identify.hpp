@@ -2,10 +2,13 @@
 //
 // The log is split in time: the first part estimates, the last part (validation_fraction of it)
 // is held out. The residuals are the logged estimate and gyro rate less the grey box's
-// (identify/bench_model.hpp) over the estimation part after a burn-in (the model starts from a
-// guessed state). The first fit divides each channel by its spread; the refits divide it by
-// its residuals' RMS at the previous optimum, an estimate of its noise level (the logged gyro
-// rate is far less noisy than the estimate, whose accelerometer carries the rotors' vibration).
+// (identify/bench_model.hpp) over the estimation part after a burn-in. The log begins in
+// flight: the first fit keeps the model's start at the log's first row and begins its residuals
+// after a longer burn-in, by which a wrong start has died out; the refits fit the start (the
+// bar's angle and rate, the rotors' speeds) with the bench. The first fit divides each channel
+// by its spread; the refits divide it by its residuals' RMS at the previous optimum, an
+// estimate of its noise level (the logged gyro rate is far less noisy than the estimate, whose
+// accelerometer carries the rotors' vibration).
 // The free unknowns (identify/unknowns.hpp) are fitted by fit::least_squares; the fitted bench then
 // simulates the whole log, and the held-out part gives the fit percentages and the residuals'
 // whiteness.
@@ -27,7 +30,10 @@ namespace identify {
 struct Options {
   double validation_fraction = 0.3;  ///< the log's last part, held out
   double burn_in_s = 2.0;            ///< residuals start here (the estimator's time constant ×2)
-  double min_estimation_s = 10.0;    ///< estimation data needed after the burn-in
+  /// The first fit's residuals start here instead: it keeps the flight's start (the log's first
+  /// row), whose error lasts about 7 s on the most lightly damped rigs of the round trip.
+  double first_burn_in_s = 8.0;
+  double min_estimation_s = 10.0;  ///< estimation data needed after the burn-in
   /// Local refits after the first fit, each weighting a channel by the RMS of its residuals at
   /// the previous optimum (its noise level) instead of its spread.
   int reweight_passes = 4;
@@ -61,7 +67,8 @@ struct Identification {
 };
 
 /// Throws fit::FitError for an unknown name in free/fix, a log shorter than minimum_samples()
-/// or one that does not move.
+/// or one that does not move. The observer sees every evaluation; in the first fit, x holds
+/// the free unknowns other than the start's.
 Identification identify(const ModelBench& start, const FlightLog& log, const Options& options,
                         const fit::Observer& observer = {});
 

@@ -41,6 +41,9 @@ struct Unknown {
 /// from the mismatch and its dead zone.
 std::vector<Unknown> unknowns(const ModelBench& start, double trim_pulse_us);
 
+/// Whether the unknown is the flight's start (FlightStart) rather than the bench's.
+bool is_flight_start(const Unknown& unknown);
+
 /// `start` with the values set (one per unknown, in order).
 ModelBench apply(const std::vector<Unknown>& unknowns, const ModelBench& start,
                  const std::vector<double>& values);

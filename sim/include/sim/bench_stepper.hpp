@@ -43,7 +43,8 @@ struct BenchStart {
   std::int64_t period = 0;           ///< index k of the first period (t = k·Ts)
   double frame_anchor_s = 0.0;       ///< the ESC frame grids' origin
   double esc_phase[2] = {0.0, 0.0};  ///< fraction of a frame, [0, 1)
-  double theta_rad = 0.0;            ///< the bar at rest here
+  double theta_rad = 0.0;            ///< the bar's angle here
+  double rate_rad_s = 0.0;           ///< and its rate (0: at rest)
   double pulse_us[2] = {0.0, 0.0};   ///< the pulse each ESC holds at the start
   bool rotors_at_speed = true;       ///< rotors at their pulse's steady speed (false: stopped)
   std::uint64_t imu_seed = 1;        ///< the sensor model's noise stream
