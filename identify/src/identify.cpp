@@ -135,14 +135,17 @@ Identification identify(const ModelBench& start, const FlightLog& log, const Opt
   for (std::size_t j = 0; j < priors.size(); ++j)
     if (o.reweight_passes == 0 || !is_flight_start(out.unknowns[out.free[j]]))
       first_free.push_back(j);
-  const std::size_t first_from =
-      std::max(out.burn_in, static_cast<std::size_t>(std::ceil(o.first_burn_in_s / log.period_s)));
+  out.first_burn_in =
+      first_free.size() < priors.size()
+          ? std::max(out.burn_in,
+                     static_cast<std::size_t>(std::ceil(o.first_burn_in_s / log.period_s)))
+          : out.burn_in;
   fit::Stages stages = o.stages;
   std::vector<std::string> stop_reasons;
   int evals = 0;
   for (int pass = 0;; ++pass) {
     if (pass == 0 && first_free.size() < priors.size()) {
-      from = first_from;
+      from = out.first_burn_in;
       std::vector<fit::Parameter> some;
       for (std::size_t j : first_free) some.push_back(priors[j]);
       const auto full = [&](const std::vector<double>& x) {

@@ -44,8 +44,10 @@ std::string report_markdown(const Identification& r, const FlightLog& log,
        format("%.1f", static_cast<double>(log.size()) * log.period_s) +
        " s). Estimation: samples " + std::to_string(r.burn_in) + "–" + std::to_string(r.split) +
        " (the first " + std::to_string(r.burn_in) +
-       " are the model's burn-in); held out for validation: " + std::to_string(r.split) + "–" +
-       std::to_string(log.size()) + ".\n\n";
+       " are the model's burn-in; the first fit, which keeps the flight's start at the first "
+       "row, begins at " +
+       std::to_string(r.first_burn_in) + "); held out for validation: " + std::to_string(r.split) +
+       "–" + std::to_string(log.size()) + ".\n\n";
   s += "The model is the simulator's bench (plant, rotors, ESC latch, IMU delay, complementary "
        "filter) driven by the logged pulses; the fit minimises the squared differences of the "
        "logged estimate and gyro rate, each over its spread in the first fit and over its "

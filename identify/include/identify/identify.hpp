@@ -57,6 +57,7 @@ struct Identification {
   fit::LeastSquares fit;          ///< over the free unknowns
   ModelBench start, fitted;
   std::size_t burn_in = 0, split = 0;  ///< residuals over [burn_in, split); held out [split, n)
+  std::size_t first_burn_in = 0;       ///< the first fit's residuals start here
   Prediction prediction;               ///< the whole log on the fitted bench
   ChannelCheck theta, rate;            ///< on the held-out part
   ChannelCheck theta_estimation;       ///< the estimate's fit over the estimation part
