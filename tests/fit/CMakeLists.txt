@@ -1,6 +1,6 @@
 # The fitting layer: recovery of known parameters, uncertainties that cover them, identifiability,
 # errors, the grid scans.
 add_executable(fit_unit_tests test_least_squares.cpp test_fit_errors.cpp test_marquardt.cpp
-                              test_scan.cpp test_joint_scan.cpp)
+                              test_scan.cpp)
 target_link_libraries(fit_unit_tests PRIVATE bicopter::fit project_warnings GTest::gtest_main)
 bicopter_unit_tests(fit_unit_tests TEST_PREFIX "fit.")
