@@ -11,14 +11,20 @@
 
 namespace {
 
-// Tolerances (relative): the targets, inertia, stiffness and viscous damping within 5 %, the
-// rotor lag within 10 %. The figures of the full run are in docs/identify.md.
-constexpr double kInertiaTol = 0.05, kStiffnessTol = 0.05, kViscousTol = 0.05, kLagTol = 0.10;
-constexpr double kMismatchTolPoints = 1.0;  // percentage points of thrust at the trim
+// Tolerances (relative). The full run checks the targets: inertia, stiffness and viscous
+// damping within 5 %, the rotor lag within 10 %. The short run's three rigs come out within
+// 1.4 % (damping) and 2.0 % (lag), so it checks tighter bounds, with half again as much room.
+// The figures of both runs are in docs/identify.md.
+struct Tolerances {
+  double inertia, stiffness, viscous, lag;
+  double mismatch_points;  // percentage points of thrust at the trim
+};
+constexpr Tolerances kTargets{0.05, 0.05, 0.05, 0.10, 1.0};
+constexpr Tolerances kShortRun{0.03, 0.03, 0.03, 0.05, 0.2};
 
 double rel(double fitted, double truth) { return (fitted - truth) / truth; }
 
-void identify_rigs(int rigs, double duration_s) {
+void identify_rigs(int rigs, double duration_s, const Tolerances& tol) {
   int failures = 0;
   std::printf(
       "rig  J_err%%  k_err%%  b_err%%  tau_err%%  mismatch(fit/true)%%  delay(fit/true)ms  "
@@ -41,11 +47,12 @@ void identify_rigs(int rigs, double duration_s) {
         r.rate.fit_percent);
     const int before =
         ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
-    EXPECT_LT(std::fabs(e_j), kInertiaTol) << "rig " << i;
-    EXPECT_LT(std::fabs(e_k), kStiffnessTol) << "rig " << i;
-    EXPECT_LT(std::fabs(e_b), kViscousTol) << "rig " << i;
-    EXPECT_LT(std::fabs(e_tau), kLagTol) << "rig " << i;
-    EXPECT_LT(std::fabs(100 * (r.thrust_mismatch - t.mismatch)), kMismatchTolPoints) << "rig " << i;
+    EXPECT_LT(std::fabs(e_j), tol.inertia) << "rig " << i;
+    EXPECT_LT(std::fabs(e_k), tol.stiffness) << "rig " << i;
+    EXPECT_LT(std::fabs(e_b), tol.viscous) << "rig " << i;
+    EXPECT_LT(std::fabs(e_tau), tol.lag) << "rig " << i;
+    EXPECT_LT(std::fabs(100 * (r.thrust_mismatch - t.mismatch)), tol.mismatch_points)
+        << "rig " << i;
     if (::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count() >
         before)
       ++failures;
@@ -53,8 +60,8 @@ void identify_rigs(int rigs, double duration_s) {
   std::printf("%d of %d rigs outside a tolerance\n", failures, rigs);
 }
 
-TEST(RoundTrip, ThreeRigsFromShortLogs) { identify_rigs(3, 40.0); }
+TEST(RoundTrip, ThreeRigsFromShortLogs) { identify_rigs(3, 40.0, kShortRun); }
 
-TEST(RoundTrip, DISABLED_TwentyRigs) { identify_rigs(20, 60.0); }
+TEST(RoundTrip, DISABLED_TwentyRigs) { identify_rigs(20, 60.0, kTargets); }
 
 }  // namespace
