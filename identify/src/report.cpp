@@ -15,11 +15,13 @@ std::string format(const char* fmt, double a) {
 }
 
 // The bench keys an unknown sets (the damping scale sets two).
-std::vector<std::string> keys_of(const std::string& name) {
+std::vector<std::string> keys_of(const Unknown& u) {
+  const std::string& name = u.prior.name;
+  if (is_flight_start(u)) return {};  // the flight's state, not the bench's
   if (name == "damping.viscous_scale")
     return {"plant.bearing_damping_n_m_s_per_rad", "plant.aero_damping_scale"};
   if (name == "rotor2.trim_mismatch") return {"rotor2.max_thrust_n"};
-  if (name == "rotor.tau_up_s")
+  if (name == "rotor.lag_plus_delay_s")
     return {"rotor1.tau_up_s", "rotor1.tau_down_s", "rotor2.tau_up_s", "rotor2.tau_down_s"};
   if (name.rfind("esc", 0) == 0) return {};  // not a bench key: the ESC's frame phase
   return {name};
@@ -42,8 +44,10 @@ std::string report_markdown(const Identification& r, const FlightLog& log,
        format("%.1f", static_cast<double>(log.size()) * log.period_s) +
        " s). Estimation: samples " + std::to_string(r.burn_in) + "–" + std::to_string(r.split) +
        " (the first " + std::to_string(r.burn_in) +
-       " are the model's burn-in); held out for validation: " + std::to_string(r.split) + "–" +
-       std::to_string(log.size()) + ".\n\n";
+       " are the model's burn-in; the first fit, which keeps the flight's start at the first "
+       "row, begins at " +
+       std::to_string(r.first_burn_in) + "); held out for validation: " + std::to_string(r.split) +
+       "–" + std::to_string(log.size()) + ".\n\n";
   s += "The model is the simulator's bench (plant, rotors, ESC latch, IMU delay, complementary "
        "filter) driven by the logged pulses; the fit minimises the squared differences of the "
        "logged estimate and gyro rate, each over its spread in the first fit and over its "
@@ -139,7 +143,7 @@ std::map<std::string, std::string> bench_sources(const Identification& r, const 
                                        format("%.6g", e->value) + " ± " + format("%.3g", e->sigma) +
                                        " (1σ); prior: " + u.prior.source
                                  : "kept from the start bench: " + u.fixed_because;
-    for (const std::string& key : keys_of(u.prior.name)) m[key] = text;
+    for (const std::string& key : keys_of(u)) m[key] = text;
   }
   return m;
 }
