@@ -6,6 +6,7 @@
 #include "bicopter/diagnostic.hpp"
 #include "bicopter/output/location.hpp"
 #include "bicopter/output/text.hpp"
+#include "bicopter/report/tuning_record.hpp"
 #include "design/model_text.hpp"
 #include "design/profile_model.hpp"
 #include "sim/fuzzy_model.hpp"
@@ -16,8 +17,12 @@ namespace bicopter {
 namespace fs = std::filesystem;
 
 std::optional<BenchModel> design_for_bench(const LoadedController& c, const std::string& bench_file,
-                                           const std::string& bench_label) {
+                                           const std::string& bench_label,
+                                           const std::string& command) {
   if (c.scenarios.empty()) return std::nullopt;
+  // Tuned terms belong to the model they were tuned on.
+  const TuningRecord tuning = read_tuning_record(c.profile);
+  if (tuning.tuned_on(bench_file) && tuning.model.empty()) return std::nullopt;
   const std::optional<design::BenchDesign> b =
       design::design_for_bench(c.scenarios.front(), bench_file);
   if (!b) return std::nullopt;
@@ -34,7 +39,7 @@ std::optional<BenchModel> design_for_bench(const LoadedController& c, const std:
   std::snprintf(ratio, sizeof ratio, "%.4g", m.thrust_ratio);
   m.text = design::model_text(
       d, r,
-      "`bicopter reproduce` from " + output::one_line(design_file) + " for the " +
+      "`" + command + "` from " + output::one_line(design_file) + " for the " +
           output::one_line(bench_label) + " bench (" +
           (bench_file.empty() ? std::string("built in") : output::one_line(bench_file)) +
           "; rotor 2 at " + ratio + " of rotor 1's thrust)");

@@ -126,12 +126,19 @@ std::vector<ExperimentSpec> tracking_of(const std::vector<ExperimentSpec>& exper
   return tracking;
 }
 
+// A TSK controller with a design file flies the model designed for the bench (`models`, by
+// controller; nullopt for one that flies its profile's model as it is), as in `reproduce`.
 struct Loaded {
   PaperResults paper;
   std::vector<LoadedController> controllers;
   std::vector<TuningRank> tunings;  ///< by controller
-  sim::BenchInfo bench;             ///< the bench every run uses
+  std::vector<std::optional<BenchModel>> models;
+  sim::BenchInfo bench;  ///< the bench every run uses
 };
+
+std::string compare_out(const ReportOptions& o) {
+  return o.out_dir.empty() ? "runs/compare" : o.out_dir;
+}
 
 // All input is read and checked here, before any output exists.
 Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles) {
@@ -141,6 +148,10 @@ Loaded load_all(const ReportOptions& o, const std::vector<std::string>& profiles
   for (const std::string& p : profiles)
     l.controllers.push_back(load_controller(p, o.root, experiments, {}, o.bench));
   make_labels_unique(l.controllers);
+  for (LoadedController& c : l.controllers) {
+    l.models.push_back(design_for_bench(c, o.bench, bench_label(o.bench), "bicopter compare"));
+    if (l.models.back()) fly(c, *l.models.back(), compare_out(o));
+  }
   l.tunings = rank_tunings(profiles, o.bench, o.root);
   if (!l.controllers.empty() && !l.controllers.front().scenarios.empty())
     l.bench = l.controllers.front().scenarios.front().bench;
@@ -197,7 +208,8 @@ LoadedReproduction load_reproduction(const ReportOptions& o) {
     }
     make_labels_unique(b.controllers);
     for (std::size_t j = 0; j < b.controllers.size(); ++j) {
-      b.models.push_back(design_for_bench(b.controllers[j], benches[i], b.label));
+      b.models.push_back(
+          design_for_bench(b.controllers[j], benches[i], b.label, "bicopter reproduce"));
       if (!b.models.back()) continue;
       fly(b.controllers[j], *b.models.back(), reproduce_out(o));
       fly(b.sensitivity[j], *b.models.back(), reproduce_out(o));
@@ -275,6 +287,13 @@ void write_runs(const std::string& dir, const SuiteRun& run, const LoadedControl
                          {{c.profile}, {}, model_design}, plots, message))
       std::fprintf(stderr, "warning: %s: %s\n", d.string().c_str(), message.c_str());
   }
+}
+
+// Writes the model a controller flew, designed for the bench, when it flew one.
+void write_model(output::DirectoryOutput& dir, const std::optional<BenchModel>& m) {
+  if (!m) return;
+  output::make_directories(dir.file("models"));
+  output::write_file(dir.file(m->file), m->text);
 }
 
 void write_document(const std::string& dir, const Document& doc, const std::string& base,
@@ -395,10 +414,7 @@ int reproduce_command(const ReportOptions& o) {
     for (const LoadedBench& b : l.benches) {
       for (std::size_t i = 0; i < b.controllers.size(); ++i, ++k) {
         const nlohmann::json model = bench_model_json(b.controllers[i], b.models[i]);
-        if (b.models[i]) {
-          output::make_directories(dir.file("models"));
-          output::write_file(dir.file(b.models[i]->file), b.models[i]->text);
-        }
+        write_model(dir, b.models[i]);
         write_runs(dir.path(), runs[k].run, b.controllers[i], runs[k].place.dir, o.plots,
                    b.models[i] ? model : nlohmann::json());
         write_runs(dir.path(), runs[k].kalman, b.sensitivity[i],
@@ -482,12 +498,17 @@ int compare_command(const ReportOptions& o) {
     return 2;
   }
   return exit_code_of([&] {
-    const std::string out = o.out_dir.empty() ? "runs/compare" : o.out_dir;
+    const std::string out = compare_out(o);
     output::DirectoryOutput dir(out);
     const std::vector<SuiteRun> runs = run_all(l, o);
-    for (std::size_t i = 0; i < runs.size(); ++i)
+    std::vector<std::string> models;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      write_model(dir, l.models[i]);
       write_runs(dir.path(), runs[i], l.controllers[i],
-                 "compare/" + output::safe_component(runs[i].label), false);
+                 "compare/" + output::safe_component(runs[i].label), false,
+                 l.models[i] ? bench_model_json(l.controllers[i], l.models[i]) : nlohmann::json());
+      if (l.models[i]) models.push_back(model_sentence(*l.models[i], l.controllers[i].label));
+    }
     const std::size_t reference = pick_reference(
         runs, profile_for_bench((fs::path(o.root) / kDefaultReportController).string(),
                                 bench_label(o.bench)));
@@ -497,9 +518,12 @@ int compare_command(const ReportOptions& o) {
     doc.paragraph(kDisclaimer);
     doc.paragraph(bench_sentence(l.bench) + " " + provenance(o.root) + " Runs took " +
                   fixed(seconds, "%.1f") + " s. Machine-readable: [compare.json](compare.json).");
+    if (!models.empty()) doc.bullets(models);
     add_comparison_sections(doc, runs, reference, l.paper, l.tunings);
     write_document(dir.path(), doc, "compare", "bicopter-tsk: controllers compared in simulation");
     nlohmann::json j = comparison_json(runs, reference, l.tunings);
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      j["controllers"][i]["model"] = bench_model_json(l.controllers[i], l.models[i]);
     j["note"] = "simulated on a reconstructed plant, not hardware measurements";
     j["bench"] = sim::bench_json(l.bench);
     j["wall_time_s"] = seconds;

@@ -67,8 +67,10 @@ TuningRecord read_tuning_record(const std::string& profile) {
     const struct {
       const char* label;
       std::string* field;
-    } fields[] = {{"# command:", &r.command},     {"# spec:", &r.spec},   {"# bench:", &r.bench},
-                  {"# algorithm:", &r.algorithm}, {"# evals:", &r.evals}, {"# cost:", &r.cost}};
+    } fields[] = {
+        {"# command:", &r.command}, {"# spec:", &r.spec},           {"# bench:", &r.bench},
+        {"# model:", &r.model},     {"# algorithm:", &r.algorithm}, {"# evals:", &r.evals},
+        {"# cost:", &r.cost}};
     for (const auto& f : fields) {
       const std::string label = f.label;
       if (line.rfind(label, 0) != 0) continue;

@@ -1,6 +1,7 @@
-// bicopter/report/bench_model.hpp — the model a TSK controller flies on a bench in `reproduce`:
-// designed for that bench from its design file by the path `infer` designs its candidates with
-// (design/bench_design.hpp), as the paper designed its controller on its own rig.
+// bicopter/report/bench_model.hpp — the model a TSK controller flies on a bench in `reproduce`
+// and `compare` alike: designed for that bench from its design file by the path `infer` designs
+// its candidates with (design/bench_design.hpp), as the paper designed its controller on its own
+// rig, unless the profile was tuned on that bench over its model as written.
 #ifndef BICOPTER_REPORT_BENCH_MODEL_HPP
 #define BICOPTER_REPORT_BENCH_MODEL_HPP
 
@@ -26,10 +27,14 @@ struct BenchModel {
 
 /// The model file of `c` (a TSK profile whose one-input model has its design file beside it,
 /// design_file_of) designed for the bench file `bench_file` ("" = the reference bench), labelled
-/// `bench_label`; nullopt for any other controller. Throws bicopter::InputError for a bad
-/// design file or a designed model the controller refuses (at the design file's lines).
+/// `bench_label`, by `command` ("bicopter reproduce"); nullopt for any other controller and for
+/// a profile `bicopter tune` tuned on that bench over its model as written (a spec without
+/// design_for_bench: its header records no designed model), which flies the model it was tuned
+/// on. Throws bicopter::InputError for a bad design file or a designed model the controller
+/// refuses (at the design file's lines).
 std::optional<BenchModel> design_for_bench(const LoadedController& c, const std::string& bench_file,
-                                           const std::string& bench_label);
+                                           const std::string& bench_label,
+                                           const std::string& command);
 
 /// Makes every scenario and controller of `c` fly `m`; the scenarios' model_file becomes the
 /// model's path under the output `out_dir`.

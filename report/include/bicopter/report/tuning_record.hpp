@@ -18,6 +18,8 @@ struct TuningRecord {
   std::vector<std::string>
       dropped;            ///< the command's --drop-constraint options ("metric@scenario")
   std::string bench;      ///< "the reference bench" or the bench file
+  std::string model;      ///< "models/paper_tsk.toml as designed for the bench from ..." when the
+                          ///< spec tuned over the model designed for the bench (design_for_bench)
   std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"
   std::string evals;      ///< "844 after the start point (...)"
   std::string cost;       ///< "76.37 → 42.18, all constraints met"
