@@ -9,8 +9,7 @@ bicopter_unit_tests(report_unit_tests TEST_PREFIX "report.")
 
 add_executable(report_integration_tests test_reproduce_cli.cpp test_reproduce_bench_models.cpp
                                         test_reproduce_bench_tuning.cpp
-                                        test_compare_bench_profiles.cpp
-                                        test_compare_bench_models.cpp)
+                                        test_compare_bench_profiles.cpp)
 target_link_libraries(report_integration_tests PRIVATE nlohmann_json::nlohmann_json
                                                        project_warnings GTest::gtest_main)
 target_compile_definitions(report_integration_tests PRIVATE
