@@ -11,10 +11,14 @@ namespace fit {
 
 namespace {
 
+// By name over NLopt's own list: nlopt_algorithm_from_string answers −1 for an unknown name,
+// which is not a value of the enum in C++ (undefined behaviour to load).
 nlopt::algorithm algorithm_of(const std::string& name) {
-  const nlopt_algorithm a = nlopt_algorithm_from_string(name.c_str());
-  if (static_cast<int>(a) < 0) throw FitError("unknown NLopt algorithm " + name);
-  return static_cast<nlopt::algorithm>(a);
+  for (int i = 0; i < NLOPT_NUM_ALGORITHMS; ++i) {
+    const auto a = static_cast<nlopt_algorithm>(i);
+    if (name == nlopt_algorithm_to_string(a)) return static_cast<nlopt::algorithm>(a);
+  }
+  throw FitError("unknown NLopt algorithm " + name);
 }
 
 long levels(const Parameter& p) {
