@@ -107,6 +107,8 @@ add_test(NAME find_package.tsk
           -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package/run.cmake)
 set_tests_properties(find_package.tsk PROPERTIES LABELS integration)
 
+bicopter_precompile_gtest(${CMAKE_CURRENT_SOURCE_DIR})  # cmake/PrecompiledHeaders.cmake
+
 # unit_tests holds every executable a unit-labelled test runs (see bicopter_unit_tests above).
 get_property(_unit_targets TARGET unit_tests PROPERTY MANUALLY_ADDED_DEPENDENCIES)
 list(TRANSFORM _unit_targets REPLACE "^(.+)$" "$<TARGET_FILE:\\1>")

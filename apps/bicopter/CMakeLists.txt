@@ -28,6 +28,7 @@ target_link_libraries(bicopter PRIVATE bicopter::report bicopter::sim bicopter::
                                        project_warnings)
 target_compile_definitions(bicopter PRIVATE
   BICOPTER_GIT_REVISION="${BICOPTER_GIT_REVISION}" BICOPTER_VERSION="${PROJECT_VERSION}")
+bicopter_precompile(bicopter <CLI/CLI.hpp>)  # every subcommand's file includes it
 
 # `bicopter station` (station/): cpp-httplib from Debian, and the page with uPlot from the npm
 # registry, fetched by `npm ci` at build time from web/package-lock.json and compiled into the
