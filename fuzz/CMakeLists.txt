@@ -19,6 +19,9 @@ set(BICOPTER_FUZZ_SECONDS 15 CACHE STRING "Length of each CTest fuzz run, in sec
 # sanitizers are on for the whole build): one compilation serves their unit tests and the fuzzers.
 target_compile_options(bicopter_interop PRIVATE -fsanitize=fuzzer-no-link)
 target_compile_options(bicopter_sim PRIVATE -fsanitize=fuzzer-no-link)  # the scenario loader
+# What the fuzz targets compile keeps clang's signedness check (cmake/ProjectWarnings.cmake).
+set_target_properties(bicopter_interop bicopter_sim bicopter_output bicopter_diagnostic
+                      PROPERTIES BICOPTER_SIGN_CONVERSION ON)
 set(_fuzz_lib_fll bicopter_interop)
 set(_fuzz_lib_fis bicopter_interop)
 set(_fuzz_lib_fld bicopter_interop)
@@ -29,6 +32,7 @@ foreach(_t fll fis fld scenario)
   target_link_libraries(fuzz_${_t} PRIVATE ${_fuzz_lib_${_t}} project_warnings)
   target_compile_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${_t} PROPERTIES BICOPTER_SIGN_CONVERSION ON)
   add_dependencies(fuzz_targets fuzz_${_t})
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${_t})
   add_test(NAME fuzz.${_t}
