@@ -139,7 +139,7 @@ void FlightComputer::check_faults(const CycleOutput& out, bool late,
     supervisor_.trip(Fault::Estimate);
   } else {
     const float theta_deg = control::rad_to_deg(out.theta_rad);
-    if (!finite(theta_deg)) {
+    if (!control::finite(theta_deg)) {
       supervisor_.trip(Fault::Estimate);
     } else if (theta_deg > params_.angle_limit_deg || theta_deg < -params_.angle_limit_deg) {
       supervisor_.trip(Fault::AngleLimit);

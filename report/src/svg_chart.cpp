@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace bicopter {
@@ -27,7 +28,8 @@ double tick_step(double span, int target) {
 }
 
 struct Range {
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = std::numeric_limits<double>::infinity(),
+         hi = -std::numeric_limits<double>::infinity();
   void add(double v) {
     if (std::isfinite(v)) {
       lo = std::min(lo, v);

@@ -175,7 +175,9 @@ Evaluation Evaluator::run(const std::string& profile,
   for (const Job& j : jobs) {
     ScenarioOutcome& out = e.scenarios[j.scenario];
     const int n = ++counts[j.scenario];
-    for (const auto& [k, v] : j.metrics) {
+    for (const auto& metric : j.metrics) {
+      const auto& k = metric.first;  // not a structured binding: the lambda below captures it
+      const double v = metric.second;
       double& mean = out.metrics[k];
       mean += (v - mean) / n;  // a running mean; a NaN trial makes the mean NaN (undefined)
       // The worst trial per metric; NaN (undefined in some trial) wins, it is the worst.
