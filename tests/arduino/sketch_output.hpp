@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <istream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,7 +28,8 @@ inline Curve read_curve(std::istream& lines, int rows) {
   std::string line;
   for (int k = 0; k < rows && std::getline(lines, line); ++k) {
     std::istringstream row(line);
-    double a = NAN, b = NAN, d = NAN;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double a = nan, b = nan, d = nan;
     row >> a >> b >> d;
     c.e.push_back(a);
     c.u1.push_back(b);

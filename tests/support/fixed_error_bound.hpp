@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "tsk.hpp"
 
@@ -59,7 +60,8 @@ double partition(const tsk::PartitionEngine<double, N, M>& exact, double x, tsk:
   }
   const bool average = exact.output(output).defuzzifier == tsk::Defuzzifier::WeightedAverage;
   if (!average) return spread + consequent + cross;
-  if (total - eps_total <= 0.0) return INFINITY;  // too weakly fired to bound
+  if (total - eps_total <= 0.0)
+    return std::numeric_limits<double>::infinity();  // too weakly fired to bound
   return (spread + consequent + cross) / (total - eps_total) + 0.5 * lsb;
 }
 

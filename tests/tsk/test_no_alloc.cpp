@@ -20,8 +20,14 @@ void note() {
 }
 }  // namespace
 
-// The C allocator too (glibc lets a program interpose it); sanitizers own it in their builds.
-#if defined(__SANITIZE_ADDRESS__)
+// The C allocator too (glibc lets a program interpose it); sanitizers own it in their builds
+// (gcc defines __SANITIZE_ADDRESS__, clang 14 answers __has_feature).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TSK_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(TSK_ADDRESS_SANITIZER)
 #define TSK_COUNTS_MALLOC 0
 static void* raw_malloc(std::size_t n) { return std::malloc(n); }
 #else
