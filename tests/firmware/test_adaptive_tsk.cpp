@@ -48,7 +48,7 @@ class AdaptiveTsk : public ::testing::Test {
   }
 };
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AdaptiveTsk, Scalars);
+TYPED_TEST_SUITE(AdaptiveTsk, Scalars, );  // the empty name generator: clang -Wpedantic
 
 TYPED_TEST(AdaptiveTsk, WithoutGainItIsTheFixedLawBitForBit) {
   using T = TypeParam;

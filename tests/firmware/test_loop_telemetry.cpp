@@ -32,7 +32,7 @@ TEST(LoopTelemetry, ReportsReferenceEstimateAndPulsesWhileFlying) {
   for (int k = 0; k < 250; ++k) {
     // A bar that follows the reference exactly (angle, not rate: the estimate catches up
     // through the accelerometer path, hence the long run).
-    r.theta_deg = r.telemetry.back().ref_deg;
+    r.theta_deg = static_cast<double>(r.telemetry.back().ref_deg);
     r.cycle();
     if (k % 10 == 0) r.send("ping");
   }

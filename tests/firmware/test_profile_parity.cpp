@@ -70,8 +70,8 @@ std::vector<fw::ImuSample> recorded_stream(int n, double ts) {
 sim::ImuSample sim_sample(const fw::ImuSample& s) {
   sim::ImuSample r;
   r.gyro_rad_s = -static_cast<double>(s.gyro_rad_s[1]);
-  r.accel_x_m_s2 = s.accel_m_s2[0];
-  r.accel_z_m_s2 = s.accel_m_s2[2];
+  r.accel_x_m_s2 = static_cast<double>(s.accel_m_s2[0]);
+  r.accel_z_m_s2 = static_cast<double>(s.accel_m_s2[2]);
   r.accel_angle_rad = std::atan2(r.accel_x_m_s2, r.accel_z_m_s2);
   return r;
 }

@@ -123,8 +123,8 @@ TEST(Uncertainty, AProductOfTwoParametersIsNotIdentified) {
 TEST(Uncertainty, StraightLineCorrelationMatchesTheAnalyticValue) {
   const std::vector<fit::Parameter> p = {{"m", -5.0, 5.0, false, 1.0, "test"},
                                          {"q", -5.0, 5.0, false, 0.0, "test"}};
-  const int n = 1001;
-  const auto r = [n](const std::vector<double>& x) {
+  constexpr int n = 1001;  // a constant: the lambda reads it without capturing it
+  const auto r = [](const std::vector<double>& x) {
     std::vector<double> out;
     for (int k = 0; k < n; ++k) {
       const double t = static_cast<double>(k) / (n - 1);
