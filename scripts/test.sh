@@ -11,11 +11,14 @@ cmake --preset ci
 cmake --build --preset ci -j "$jobs"
 ctest --preset ci -j "$jobs"
 
-# One clang build under AddressSanitizer + UndefinedBehaviorSanitizer for the unit tests (again)
-# and the libFuzzer targets' short runs of the file readers. The preset builds only what it runs:
-# the unit tests' executables (target unit_tests) and the fuzz targets; the header they compile
-# from `fis codegen` comes from the ci stage's program, which therefore is not built a second time.
+# Short libFuzzer runs of the file readers (clang, sanitizers on).
+cmake --preset fuzz
+cmake --build --preset fuzz -j "$jobs"
+ctest --preset fuzz -j "$jobs"
+
+# The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer: the preset builds
+# only their executables (target unit_tests); the header they compile from `fis codegen` comes
+# from the ci stage's program, which therefore is not built a second time.
 cmake --preset asan -DBICOPTER_CODEGEN_PROGRAM="$PWD/build/ci/apps/bicopter/bicopter"
 cmake --build --preset asan -j "$jobs"
-ctest --preset fuzz -j "$jobs"
-ctest --preset asan -j "$jobs"
+ctest --preset asan -j "$jobs" -L unit
