@@ -20,11 +20,18 @@ std::optional<BenchModel> design_for_bench(const LoadedController& c, const std:
                                            const std::string& bench_label,
                                            const std::string& command) {
   if (c.scenarios.empty()) return std::nullopt;
+  return design_for_bench(c.scenarios.front(), c.profile, c.label, bench_file, bench_label,
+                          command);
+}
+
+std::optional<BenchModel> design_for_bench(const sim::Scenario& s, const std::string& profile,
+                                           const std::string& label, const std::string& bench_file,
+                                           const std::string& bench_label,
+                                           const std::string& command) {
   // Tuned terms belong to the model they were tuned on.
-  const TuningRecord tuning = read_tuning_record(c.profile);
+  const TuningRecord tuning = read_tuning_record(profile);
   if (tuning.tuned_on(bench_file) && tuning.model.empty()) return std::nullopt;
-  const std::optional<design::BenchDesign> b =
-      design::design_for_bench(c.scenarios.front(), bench_file);
+  const std::optional<design::BenchDesign> b = design::design_for_bench(s, bench_file);
   if (!b) return std::nullopt;
   const design::Design& d = b->design;
   const design::DesignResult& r = b->result;
@@ -33,7 +40,7 @@ std::optional<BenchModel> design_for_bench(const LoadedController& c, const std:
   m.design_file = design_file;
   m.bench = bench_label;
   m.thrust_ratio = b->thrust_ratio;
-  m.file = "models/" + output::safe_component(bench_label) + "_" + output::safe_component(c.label) +
+  m.file = "models/" + output::safe_component(bench_label) + "_" + output::safe_component(label) +
            ".toml";
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.4g", m.thrust_ratio);
@@ -45,6 +52,26 @@ std::optional<BenchModel> design_for_bench(const LoadedController& c, const std:
           "; rotor 2 at " + ratio + " of rotor 1's thrust)");
   m.model = sim::to_fuzzy_model(r.model);
   return m;
+}
+
+std::string tuned_bench_file(const std::string& profile) {
+  const TuningRecord tuning = read_tuning_record(profile);
+  if (!tuning.tuned || tuning.tuned_on("")) return "";
+  std::error_code ec;
+  if (fs::is_regular_file(tuning.bench, ec)) return tuning.bench;
+  for (fs::path dir = fs::absolute(profile, ec).parent_path(); !dir.empty();
+       dir = dir.parent_path()) {
+    const fs::path candidate = dir / tuning.bench;
+    if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
+    if (dir == dir.parent_path()) break;
+  }
+  bicopter::DiagnosticList d;
+  d.add({profile, tuning.bench_line, 1},
+        "the profile was tuned on the bench " + output::one_line(tuning.bench) +
+            ", which is neither in the working directory nor above the profile; name it "
+            "with --bench");
+  d.throw_if_any();
+  return "";
 }
 
 void fly(LoadedController& c, const BenchModel& m, const std::string& out_dir) {

@@ -62,7 +62,8 @@ TuningRecord read_tuning_record(const std::string& profile) {
   std::ifstream in(profile);
   std::string line;
   bool written_by_tune = false;
-  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+  for (long number = 1; std::getline(in, line) && line.rfind('#', 0) == 0; ++number) {
+    if (line.rfind("# bench:", 0) == 0) r.bench_line = number;
     if (line.find("written by `bicopter tune`") != std::string::npos) written_by_tune = true;
     const struct {
       const char* label;

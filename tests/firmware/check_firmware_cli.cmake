@@ -32,6 +32,68 @@ endforeach()
 if(NOT ff MATCHES "--bench")
   message(FATAL_ERROR "the profile's provenance does not name the bench:\n${ff}")
 endif()
+# The bench defaults to the one the profile's `bicopter tune` header records: without --bench,
+# the paper_rig profile is written as with it (the same data; only the command lines differ).
+expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/paper_rig/improved_tsk.toml"
+                          --out "${WORK_DIR}/ff_default" --quiet)
+foreach(f improved_tsk_model.hpp improved_tsk_profile.hpp)
+  file(STRINGS "${WORK_DIR}/ff/${f}" given REGEX "^[^/]")
+  file(STRINGS "${WORK_DIR}/ff_default/${f}" defaulted REGEX "^[^/]")
+  if(NOT given STREQUAL defaulted)
+    message(FATAL_ERROR "without --bench, ${f} is not the one for the bench the profile was tuned on")
+  endif()
+endforeach()
+file(READ "${WORK_DIR}/ff_default/improved_tsk_profile.hpp" ff_default)
+if(NOT ff_default MATCHES "on the paper_rig bench \\([^)]*benches/paper_rig\\.toml\\)"
+   OR NOT ff_default MATCHES "as designed for the paper_rig bench [^\n]* from [^\n]*models/paper_tsk\\.design\\.toml")
+  message(FATAL_ERROR "the profile's provenance does not name its bench and model design:\n${ff_default}")
+endif()
+
+# What the firmware flies is what `reproduce` flies: a profile tuned over the model designed
+# for its bench (`[tune] design_for_bench`) is written over that model. The same profile over
+# the model file `reproduce` writes for the bench must give the same consequents, bit for bit.
+expect_run(EXIT 0 COMMAND "${BICOPTER}" reproduce --root "${SOURCE_DIR}"
+                          --controller "${SOURCE_DIR}/controllers/improved_tsk.toml"
+                          --bench "${SOURCE_DIR}/benches/paper_rig.toml" --experiments step_10
+                          --out "${WORK_DIR}/reproduced" --quiet)
+file(READ "${SOURCE_DIR}/controllers/paper_rig/improved_tsk.toml" body)
+string(REGEX REPLACE "#[^\n]*" "" body "${body}")  # its header: a profile no tuning wrote
+string(REPLACE "../../models/paper_tsk.toml" "${WORK_DIR}/reproduced/models/paper_rig_improved_tsk.toml"
+       over_reproduced "${body}")
+if(over_reproduced STREQUAL body)
+  message(FATAL_ERROR "the paper_rig profile no longer names models/paper_tsk.toml")
+endif()
+file(WRITE "${WORK_DIR}/over_reproduced/improved_tsk.toml" "${over_reproduced}")
+expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${WORK_DIR}/over_reproduced/improved_tsk.toml"
+                          --bench "${SOURCE_DIR}/benches/paper_rig.toml"
+                          --out "${WORK_DIR}/ff_reproduced" --quiet)
+file(STRINGS "${WORK_DIR}/ff_default/improved_tsk_model.hpp" exported REGEX "\\{\\{")
+file(STRINGS "${WORK_DIR}/ff_reproduced/improved_tsk_model.hpp" reproduced REGEX "\\{\\{")
+list(LENGTH exported rules)
+if(NOT rules EQUAL 15 OR NOT exported STREQUAL reproduced)
+  message(FATAL_ERROR "the exported consequents are not those of the model `reproduce` flies on "
+                      "paper_rig:\n${exported}\nreproduce:\n${reproduced}")
+endif()
+
+# A bench given that is not the one the profile was tuned on is flown as told, with a note.
+expect_run(EXIT 0 STDERR "improved_tsk.toml was tuned on benches/paper_rig.toml; its tuned terms are that bench's, flown on the reference bench"
+           COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/paper_rig/improved_tsk.toml"
+                   --bench "${SOURCE_DIR}/benches/reference.toml" --out "${WORK_DIR}/ff_elsewhere" --quiet)
+file(STRINGS "${WORK_DIR}/ff_elsewhere/improved_tsk_model.hpp" elsewhere REGEX "\\{\\{")
+if(elsewhere STREQUAL exported)
+  message(FATAL_ERROR "on the reference bench the profile flies paper_rig's model design")
+endif()
+
+# A tuned bench that cannot be found is an error at the header's bench line; nothing is written.
+file(READ "${SOURCE_DIR}/controllers/paper_rig/improved_tsk.toml" lost)
+string(REPLACE "# bench:     benches/paper_rig.toml" "# bench:     benches/lost_rig.toml" lost "${lost}")
+file(WRITE "${WORK_DIR}/lost_bench.toml" "${lost}")
+expect_run(EXIT 2 STDERR "lost_bench.toml:5:1: error: the profile was tuned on the bench benches/lost_rig.toml, which is neither in the working directory nor above the profile; name it with --bench"
+           COMMAND "${BICOPTER}" firmware "${WORK_DIR}/lost_bench.toml" --out "${WORK_DIR}/lost")
+if(EXISTS "${WORK_DIR}/lost")
+  message(FATAL_ERROR "a profile whose tuned bench is lost wrote ${WORK_DIR}/lost")
+endif()
+
 # Its own output is replaced.
 expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/pid.toml"
                           --out "${WORK_DIR}/tuned" --quiet)

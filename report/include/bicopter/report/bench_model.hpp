@@ -36,6 +36,20 @@ std::optional<BenchModel> design_for_bench(const LoadedController& c, const std:
                                            const std::string& bench_label,
                                            const std::string& command);
 
+/// The same for the scenario `s` of the profile `profile`, the controller labelled `label`
+/// (`bicopter firmware`, which flies one scenario and no suite).
+std::optional<BenchModel> design_for_bench(const sim::Scenario& s, const std::string& profile,
+                                           const std::string& label, const std::string& bench_file,
+                                           const std::string& bench_label,
+                                           const std::string& command);
+
+/// The bench file `profile` was tuned on, as its `bicopter tune` header records it: "" for the
+/// reference bench and for a profile without such a header. The header names the file as the
+/// tune command did, relative to where it ran, so it is looked up from the working directory
+/// and then from each directory above the profile (a repository's controllers/<bench>/).
+/// Throws bicopter::InputError at the header's bench line when it is in none of them.
+std::string tuned_bench_file(const std::string& profile);
+
 /// Makes every scenario and controller of `c` fly `m`; the scenarios' model_file becomes the
 /// model's path under the output `out_dir`.
 void fly(LoadedController& c, const BenchModel& m, const std::string& out_dir);

@@ -18,6 +18,7 @@ struct TuningRecord {
   std::vector<std::string>
       dropped;            ///< the command's --drop-constraint options ("metric@scenario")
   std::string bench;      ///< "the reference bench" or the bench file
+  long bench_line = 1;    ///< the header's bench line (1 when it has none)
   std::string model;      ///< "models/paper_tsk.toml as designed for the bench from ..." when the
                           ///< spec tuned over the model designed for the bench (design_for_bench)
   std::string algorithm;  ///< "GN_CRS2_LM (max_evals 800), then LN_BOBYQA (max_evals 300), seed 1"
