@@ -1,6 +1,7 @@
 # `bicopter firmware PROFILE --out DIR` end to end: a profile the firmware flies is written as
-# its data; one it cannot fly exits 2 with file:line:col at the key that makes it so and
-# writes nothing; a directory the program did not write is never replaced.
+# its data, on its tuned bench and over the model `reproduce` flies there; one it cannot fly
+# exits 2 with file:line:col at the key that makes it so and writes nothing; a directory the
+# program did not write is never replaced.
 include("${CMAKE_CURRENT_LIST_DIR}/../cmake/expect_run.cmake")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
