@@ -85,22 +85,21 @@ if(elsewhere STREQUAL exported)
   message(FATAL_ERROR "on the reference bench the profile flies paper_rig's model design")
 endif()
 
-# A tuned bench that cannot be found is an error at the header's bench line; nothing is written.
-file(READ "${SOURCE_DIR}/controllers/paper_rig/improved_tsk.toml" lost)
-string(REPLACE "# bench:     benches/paper_rig.toml" "# bench:     benches/lost_rig.toml" lost "${lost}")
-file(WRITE "${WORK_DIR}/lost_bench.toml" "${lost}")
-expect_run(EXIT 2 STDERR "lost_bench.toml:5:1: error: the profile was tuned on the bench benches/lost_rig.toml, which is neither in the working directory nor above the profile; name it with --bench"
-           COMMAND "${BICOPTER}" firmware "${WORK_DIR}/lost_bench.toml" --out "${WORK_DIR}/lost")
-if(EXISTS "${WORK_DIR}/lost")
-  message(FATAL_ERROR "a profile whose tuned bench is lost wrote ${WORK_DIR}/lost")
-endif()
-
 # Its own output is replaced.
 expect_run(EXIT 0 COMMAND "${BICOPTER}" firmware "${SOURCE_DIR}/controllers/pid.toml"
                           --out "${WORK_DIR}/tuned" --quiet)
 if(EXISTS "${WORK_DIR}/tuned/tsk_tuned_model.hpp" OR NOT EXISTS "${WORK_DIR}/tuned/pid_profile.hpp")
   message(FATAL_ERROR "the second export did not replace the first")
 endif()
+
+# WORK_DIR/NAME is refused with MESSAGE on stderr, exit code 2, and nothing is written.
+function(expect_refused name message)
+  expect_run(EXIT 2 STDERR "${message}"
+             COMMAND "${BICOPTER}" firmware "${WORK_DIR}/${name}" --out "${WORK_DIR}/refused")
+  if(EXISTS "${WORK_DIR}/refused")
+    message(FATAL_ERROR "a refused profile (${name}) wrote ${WORK_DIR}/refused")
+  endif()
+endfunction()
 
 # Profiles the firmware cannot fly: (file name, profile text, expected message).
 file(WRITE "${WORK_DIR}/three_terms.toml"
@@ -125,12 +124,13 @@ foreach(c IN LISTS cases)
   list(GET parts 2 message)
   string(REPLACE "\\n" "\n" text "${text}")
   file(WRITE "${WORK_DIR}/${name}" "${text}")
-  expect_run(EXIT 2 STDERR "${message}"
-             COMMAND "${BICOPTER}" firmware "${WORK_DIR}/${name}" --out "${WORK_DIR}/refused")
-  if(EXISTS "${WORK_DIR}/refused")
-    message(FATAL_ERROR "a refused profile (${name}) wrote ${WORK_DIR}/refused")
-  endif()
+  expect_refused("${name}" "${message}")
 endforeach()
+# A tuned bench that cannot be found: an error at the header's bench line.
+file(READ "${SOURCE_DIR}/controllers/paper_rig/improved_tsk.toml" lost)
+string(REPLACE "# bench:     benches/paper_rig.toml" "# bench:     benches/lost_rig.toml" lost "${lost}")
+file(WRITE "${WORK_DIR}/lost_bench.toml" "${lost}")
+expect_refused(lost_bench.toml "lost_bench.toml:5:1: error: the profile was tuned on the bench benches/lost_rig.toml, which is neither in the working directory nor above the profile; name it with --bench")
 
 # A directory the program did not write is left as it is.
 file(WRITE "${WORK_DIR}/mine/notes.txt" "my notes\n")
