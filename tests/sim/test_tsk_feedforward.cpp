@@ -69,39 +69,45 @@ const std::vector<std::string> kScales = {"controller.tsk.feedforward_stiffness_
                                           "controller.tsk.feedforward_inertia_scale=2"};
 
 // The bench's nominal design model at the mapping's base pulses, scaled term by term, in the
-// law the scenario flies; the adaptive TSK's fixed law carries the same weights. Without the
-// keys every weight is 0.
+// law the scenario flies; the adaptive TSK's fixed law carries the same weights. Both shipped
+// profiles fly the inverse itself (scales 1); with the keys at 0 every weight is 0.
 TEST(TskFeedforward, TheScenarioFliesTheScaledInverse) {
+  const std::vector<std::string> kOff = {"controller.tsk.feedforward_stiffness_scale=0",
+                                         "controller.tsk.feedforward_damping_scale=0",
+                                         "controller.tsk.feedforward_inertia_scale=0"};
+  struct Case {
+    const std::vector<std::string>* overrides;
+    double scale[3];
+  };
+  const std::vector<std::string> kShipped;
+  const Case cases[] = {
+      {&kScales, {0.5, 1.0, 2.0}}, {&kShipped, {1.0, 1.0, 1.0}}, {&kOff, {0, 0, 0}}};
   for (const char* profile : {"improved_tsk.toml", "adaptive_tsk.toml"}) {
-    const Scenario s = scenario(profile, kScales);
-    const double hover[2] = {50.0, 50.0};
-    const SimConfig& c = s.config;
-    double inverse[3];
-    inverse_feedforward(
-        resolve_design_plant(c.controller.design, c.plant, c.rotor, c.mapping, hover), c.mapping,
-        inverse);
-    const std::unique_ptr<Controller> controller = make_controller(s);
-    const auto* tsk = dynamic_cast<const TskController*>(controller.get());
-    const auto* adaptive = dynamic_cast<const AdaptiveTskController*>(controller.get());
-    ASSERT_TRUE(tsk != nullptr || adaptive != nullptr) << profile;
-    const double* w =
-        tsk != nullptr ? tsk->settings().feedforward : adaptive->settings().feedforward;
-    const double scale[3] = {0.5, 1.0, 2.0};
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_DOUBLE_EQ(w[i], scale[i] * inverse[i]) << profile << ", weight " << i;
-      EXPECT_NE(w[i], 0.0) << profile << ", weight " << i;
+    for (const Case& k : cases) {
+      const Scenario s = scenario(profile, *k.overrides);
+      const double hover[2] = {50.0, 50.0};
+      const SimConfig& c = s.config;
+      double inverse[3];
+      inverse_feedforward(
+          resolve_design_plant(c.controller.design, c.plant, c.rotor, c.mapping, hover), c.mapping,
+          inverse);
+      const std::unique_ptr<Controller> controller = make_controller(s);
+      const auto* tsk = dynamic_cast<const TskController*>(controller.get());
+      const auto* adaptive = dynamic_cast<const AdaptiveTskController*>(controller.get());
+      ASSERT_TRUE(tsk != nullptr || adaptive != nullptr) << profile;
+      const double* w =
+          tsk != nullptr ? tsk->settings().feedforward : adaptive->settings().feedforward;
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_DOUBLE_EQ(w[i], k.scale[i] * inverse[i]) << profile << ", weight " << i;
+        EXPECT_EQ(w[i] != 0.0, k.scale[i] != 0.0) << profile << ", weight " << i;
+      }
     }
-    const std::unique_ptr<Controller> off = make_controller(scenario(profile, {}));
-    const auto* t0 = dynamic_cast<const TskController*>(off.get());
-    const auto* a0 = dynamic_cast<const AdaptiveTskController*>(off.get());
-    const double* w0 = t0 != nullptr ? t0->settings().feedforward : a0->settings().feedforward;
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(w0[i], 0.0) << profile << ", weight " << i;
   }
 }
 
 // -20 → 20° in 1.7 s on the reference bench with the improved TSK's designed terms: the
-// feedback alone lags the move by 1.6°; with the design model's inverse the lag is gone to
-// under half of that (0.64° on this build), and the error stays finite.
+// feedback alone (the feedforward's keys at 0) lags the move by 1.6°; with the design model's
+// inverse, as the profile ships, the lag is gone to under half of that (0.64° on this build).
 TEST(TskFeedforward, TheInverseRemovesTheLagDuringTheMove) {
   auto max_error = [](const std::vector<std::string>& overrides) {
     const Scenario s = load_scenario(kRoot + "/scenarios/track_20.toml", overrides,
@@ -111,10 +117,10 @@ TEST(TskFeedforward, TheInverseRemovesTheLagDuringTheMove) {
     run_trial(s.config, *c, Recording::MetricsOnly, r);
     return r.estimate.max_abs_error_deg;
   };
-  const double without = max_error({});
-  const double with = max_error({"controller.tsk.feedforward_stiffness_scale=1",
-                                 "controller.tsk.feedforward_damping_scale=1",
-                                 "controller.tsk.feedforward_inertia_scale=1"});
+  const double without = max_error({"controller.tsk.feedforward_stiffness_scale=0",
+                                    "controller.tsk.feedforward_damping_scale=0",
+                                    "controller.tsk.feedforward_inertia_scale=0"});
+  const double with = max_error({});
   EXPECT_GT(without, 1.2);
   EXPECT_LT(with, 0.5 * without);
 }
