@@ -123,12 +123,14 @@ TEST_F(ReproduceBenchModels, EachBenchFliesTheModelsDesignedForIt) {
                             "** flies [models/" + file + "]"),
                 std::string::npos);
       EXPECT_EQ(same_model(body(written), body(shipped)), label == "reference") << written;
-      // The written model is reusable, and it is what flew: `bicopter run` with it gives the
+      // The written model is reusable, and it is what flew: `bicopter run` with it under the
+      // controller's profile (its other keys, such as the reference feedforward) gives the
       // reproduction's figures exactly.
       const fs::path again = dir_ / ("run_" + file);
       const Result rerun =
           run("run " + kSource + "/scenarios/track_10.toml --quiet --no-plots --bench " +
               (label == "reference" ? kSource + "/benches/reference.toml" : mismatched) +
+              " --controller " + kSource + "/controllers/" + controllers[i].controller + ".toml" +
               " --set 'controller.model=\"" + (out / "models" / file).string() + "\"' --out " +
               again.string());
       ASSERT_EQ(rerun.code, 0) << rerun.output;
