@@ -239,7 +239,8 @@ class BasicControlCycle {
   T last_ref_rad_ = T(0);
 };
 
-// Compiled once, in control_cycle.cpp, for the firmware's two engine scalars.
+// Compiled once for each of the firmware's two engine scalars: control_cycle.cpp (float) and
+// control_cycle_q16.cpp.
 extern template class BasicControlCycle<float>;
 extern template class BasicControlCycle<tsk::q16_16>;
 

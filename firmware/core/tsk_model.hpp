@@ -94,7 +94,8 @@ constexpr bool valid_signal_settings(const BasicTskModel<S>& m) noexcept {
 }
 
 template <typename S>
-constexpr tsk::Status build_engine(const BasicTskModel<S>& m, BasicTskEngine<S>& e) noexcept {
+TSK_COLD constexpr tsk::Status build_engine(const BasicTskModel<S>& m,
+                                            BasicTskEngine<S>& e) noexcept {
   e = BasicTskEngine<S>{};
   if (!valid_signal_settings(m)) return tsk::Status::InvalidParameter;
   e.set_input({-m.range_deg, m.range_deg, true});

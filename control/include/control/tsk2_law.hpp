@@ -55,7 +55,7 @@ struct Tsk2Model {
 /// positive degree fires. The same builder calls, in the same order, as the desktop's from the
 /// model's FLL file, so the two engines are the same.
 template <typename S>
-constexpr tsk::Status build_tsk2(const Tsk2Model<S>& m, Tsk2RuleBase<S>& e) noexcept {
+TSK_COLD constexpr tsk::Status build_tsk2(const Tsk2Model<S>& m, Tsk2RuleBase<S>& e) noexcept {
   e = Tsk2RuleBase<S>{};
   if (m.error_terms > kTsk2MaxErrorTerms || m.rate_terms > kTsk2MaxRateTerms)
     return tsk::Status::CapacityExceeded;
