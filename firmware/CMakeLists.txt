@@ -16,7 +16,6 @@ target_link_libraries(bicopter_link PRIVATE project_warnings)
 
 add_library(bicopter_fw_core STATIC
   core/control_cycle.cpp
-  core/control_cycle_q16.cpp
   core/flight_computer.cpp
   core/imu_monitor.cpp
   core/params.cpp

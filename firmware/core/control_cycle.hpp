@@ -104,10 +104,7 @@ class BasicControlCycle {
   tsk::Status configure_tsk2(const control::Tsk2Model<S>& model,
                              const control::TskSettings<T>& settings) noexcept {
     tsk2_.configure(settings);
-    control::Tsk2RuleBase<S> rules{};
-    const tsk::Status s = control::build_tsk2(model, rules);
-    const tsk::Status compiled = tsk2_.engine().compile(rules);  // invalid unless s is Ok
-    return s != tsk::Status::Ok ? s : compiled;
+    return control::compile_tsk2(model, tsk2_.engine());
   }
   /// New signal settings for the two-input TSK (its memory restarts).
   void set_tsk2_settings(const control::TskSettings<T>& settings) noexcept {
@@ -139,6 +136,12 @@ class BasicControlCycle {
                       const control::PdcRules<T>& rules) noexcept {
     pdc_.configure(p, map_.pct_per_us());
     return control::build_pdc(rules, pdc_.engine());
+  }
+  /// The same with the rules' engine built elsewhere (control::build_pdc, e.g. by the compiler).
+  void set_pdc(const control::StateFeedbackParams<T>& p,
+               const control::PdcEngine<T>& engine) noexcept {
+    pdc_.configure(p, map_.pct_per_us());
+    pdc_.engine() = engine;
   }
   const control::PdcLaw<T>& pdc_law() const noexcept { return pdc_; }
   /// Builds the Mamdani baseline's rule base; anything but Ok leaves that law invalid.
@@ -239,8 +242,7 @@ class BasicControlCycle {
   T last_ref_rad_ = T(0);
 };
 
-// Compiled once for each of the firmware's two engine scalars: control_cycle.cpp (float) and
-// control_cycle_q16.cpp.
+// Compiled once, in control_cycle.cpp, for the firmware's two engine scalars.
 extern template class BasicControlCycle<float>;
 extern template class BasicControlCycle<tsk::q16_16>;
 

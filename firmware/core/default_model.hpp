@@ -6,7 +6,8 @@
 // for another profile defines BICOPTER_FIRMWARE_PROFILE and puts the directory written by
 // `bicopter firmware PROFILE.toml --out DIR` on the include path (CMake:
 // -DBICOPTER_FIRMWARE_PROFILE_DIR=DIR; PlatformIO: docs/firmware.md), whose
-// firmware_profile.hpp defines the same two names.
+// firmware_profile.hpp defines the same two names. kDefaultEngines are the profile's engines,
+// built by the compiler.
 #ifndef FW_CORE_DEFAULT_MODEL_HPP
 #define FW_CORE_DEFAULT_MODEL_HPP
 
@@ -24,5 +25,12 @@ inline constexpr FirmwareProfile kDefaultProfile = {&kPaperTskModel, &kTsk2Model
 
 }  // namespace fw
 #endif
+
+namespace fw {
+
+/// The default profile's engines, built by the compiler (core/profile.hpp).
+inline constexpr ProfileEngines kDefaultEngines = build_engines(kDefaultProfile);
+
+}  // namespace fw
 
 #endif  // FW_CORE_DEFAULT_MODEL_HPP

@@ -26,6 +26,11 @@ bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) no
 }
 
 bool FlightComputer::begin(const FlightConfig& config, const FirmwareProfile& profile) noexcept {
+  return begin(config, profile, build_engines(profile));
+}
+
+bool FlightComputer::begin(const FlightConfig& config, const FirmwareProfile& profile,
+                           const ProfileEngines& engines) noexcept {
   config_ = config;
   timer_ = LoopTimer(config.period_us);
   bool ok = ports_.esc1.begin(config.esc);  // idle pulses before anything else
@@ -35,10 +40,11 @@ bool FlightComputer::begin(const FlightConfig& config, const FirmwareProfile& pr
   imu_ready_ = ports_.imu.begin(config.imu) == Mpu6050Error::Ok;
   ok = ok && imu_ready_;
   cycle_.set_mounting(config.mounting);
-  ok = cycle_.configure(*profile.tsk) == tsk::Status::Ok && ok;
+  cycle_.configure(engines.tsk, tsk_settings<float>(*profile.tsk));
+  ok = engines.tsk_status == tsk::Status::Ok && ok;
   // The two-input TSK (by default generated from models/tsk2.design.toml); its signals come
   // with the parameters (apply_params). Should it not build, only that law is invalid.
-  cycle_.configure_tsk2(*profile.tsk2, {});
+  cycle_.configure_tsk2(engines.tsk2, {});
   tsk2_applied_ = false;
   for (std::size_t i = 0; i < profile.param_count; ++i) {
     const ParamSetting& v = profile.params[i];

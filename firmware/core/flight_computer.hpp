@@ -67,6 +67,10 @@ class FlightComputer {
   /// through set_param(); a refused one makes begin() return false and leaves that parameter
   /// at its default).
   bool begin(const FlightConfig& config, const FirmwareProfile& profile) noexcept;
+  /// The same with the profile's engines already built (kDefaultEngines: by the compiler, so
+  /// the target carries no builder); `engines` must be build_engines(profile).
+  bool begin(const FlightConfig& config, const FirmwareProfile& profile,
+             const ProfileEngines& engines) noexcept;
 
   /// Runs a cycle if one is due (call as often as possible); true if it ran.
   bool poll() noexcept;

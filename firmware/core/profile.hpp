@@ -28,6 +28,25 @@ struct FirmwareProfile {
   std::size_t param_count;
 };
 
+/// A profile's engines, built from its models with their build statuses. For the profile a
+/// build flies, the compiler builds them (kDefaultEngines, core/default_model.hpp): the
+/// target's image then holds the built engines but not the builders and their validation. A
+/// profile given at run time (the host's software in the loop) is built by the same functions
+/// at run time.
+struct ProfileEngines {
+  TskEngine tsk{};
+  tsk::Status tsk_status = tsk::Status::NotValidated;
+  control::Tsk2Engine<float> tsk2{};
+  tsk::Status tsk2_status = tsk::Status::NotValidated;
+};
+
+constexpr ProfileEngines build_engines(const FirmwareProfile& p) noexcept {
+  ProfileEngines e{};
+  e.tsk_status = build_engine(*p.tsk, e.tsk);
+  e.tsk2_status = control::compile_tsk2(*p.tsk2, e.tsk2);
+  return e;
+}
+
 }  // namespace fw
 
 #endif  // FW_CORE_PROFILE_HPP

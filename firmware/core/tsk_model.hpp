@@ -94,8 +94,7 @@ constexpr bool valid_signal_settings(const BasicTskModel<S>& m) noexcept {
 }
 
 template <typename S>
-TSK_COLD constexpr tsk::Status build_engine(const BasicTskModel<S>& m,
-                                            BasicTskEngine<S>& e) noexcept {
+constexpr tsk::Status build_engine(const BasicTskModel<S>& m, BasicTskEngine<S>& e) noexcept {
   e = BasicTskEngine<S>{};
   if (!valid_signal_settings(m)) return tsk::Status::InvalidParameter;
   e.set_input({-m.range_deg, m.range_deg, true});

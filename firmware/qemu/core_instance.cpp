@@ -23,13 +23,24 @@ void start_ident() {
   r.rate_limit_dps = 1000.0f;
   g_ident.start(r, 0.0f, kTs);
 }
+
+// The TSK of state-feedback laws' engine, built by the compiler as the profile's are.
+constexpr control::PdcEngine<float> pdc_engine() {
+  control::PdcEngine<float> e{};
+  control::build_pdc(fw::kPdcTskRules, e);
+  return e;
+}
+constexpr control::PdcEngine<float> kPdcEngine = pdc_engine();
 }  // namespace
 
+// As the firmware's begin() with the default profile: the engines the compiler built.
 extern "C" int core_init() {
-  const bool tsk = g_cycle.configure(*fw::kDefaultProfile.tsk) == tsk::Status::Ok;
-  const bool tsk2 = g_cycle.configure_tsk2(*fw::kDefaultProfile.tsk2, {}) == tsk::Status::Ok;
-  const bool pdc = g_cycle.set_pdc(fw::kPdcTskObserver, fw::kPdcTskRules) == tsk::Status::Ok;
-  return tsk && tsk2 && pdc ? 0 : 1;
+  const fw::ProfileEngines& e = fw::kDefaultEngines;
+  g_cycle.configure(e.tsk, fw::tsk_settings<float>(*fw::kDefaultProfile.tsk));
+  g_cycle.configure_tsk2(e.tsk2, {});
+  g_cycle.set_pdc(fw::kPdcTskObserver, kPdcEngine);
+  const bool ok = e.tsk_status == tsk::Status::Ok && e.tsk2_status == tsk::Status::Ok;
+  return ok && g_cycle.pdc_law().valid() ? 0 : 1;
 }
 
 // The adaptive law starts with its default settings, the firmware's `ad_` defaults (tested).

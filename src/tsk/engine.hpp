@@ -145,7 +145,7 @@ class Engine : public detail::RuleEngineCapacities<T, MaxInputs, MaxOutputs, Max
   }
 
   /// Checks the whole definition; evaluation is possible only after it returned Ok.
-  TSK_COLD constexpr Status validate() noexcept {
+  constexpr Status validate() noexcept {
     if (const Status s = build_.begin_validation(); s != Status::Ok) return s;
     if (const Status s =
             premises_.validate_rule_base(num_outputs_, num_rules_, firing_threshold_, conjunction_);

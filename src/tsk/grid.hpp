@@ -36,7 +36,7 @@ class GridEngine {
   /// ordered partitions, CapacityExceeded when they do not fit, NotValidated for an engine
   /// that is not valid. Anything but Ok leaves this engine invalid.
   template <std::size_t N, std::size_t R>
-  TSK_COLD constexpr Status compile(const Engine<T, MaxInputs, MaxOutputs, N, R>& g) noexcept {
+  constexpr Status compile(const Engine<T, MaxInputs, MaxOutputs, N, R>& g) noexcept {
     *this = GridEngine{};
     if (!g.valid()) return Status::NotValidated;
     if (g.num_inputs() < 2) return Status::InvalidParameter;

@@ -146,7 +146,7 @@ class MamdaniEngine : public detail::RuleEngineCapacities<T, MaxInputs, MaxOutpu
   void set_firing_threshold(T threshold) noexcept { build_.set(firing_threshold_, threshold); }
 
   /// Checks the whole definition; evaluation is possible only after it returned Ok.
-  TSK_COLD Status validate() noexcept {
+  Status validate() noexcept {
     if (const Status s = build_.begin_validation(); s != Status::Ok) return s;
     if (const Status s =
             premises_.validate_rule_base(num_outputs_, num_rules_, firing_threshold_, conjunction_);

@@ -28,7 +28,6 @@
 #include <cstdint>
 #include <limits>
 
-#include "tsk/attributes.hpp"
 #include "tsk/scalar.hpp"
 #include "tsk/status.hpp"
 
@@ -221,7 +220,7 @@ constexpr T membership(const Term<T>& t, T x) noexcept {
 /// Checks a term's parameters: no NaN, breakpoints ascending where the shape needs it, widths
 /// non-negative, height in [0, 1]. Infinite parameters are allowed only as open shoulders.
 template <typename T>
-TSK_COLD constexpr Status validate_term(const Term<T>& t) noexcept {
+constexpr Status validate_term(const Term<T>& t) noexcept {
   using detail::finite;
   using detail::nan;
   if (!finite(t.height) || t.height < T(0) || t.height > T(1)) return Status::InvalidParameter;

@@ -76,7 +76,7 @@ class PartitionEngine {
   }
 
   /// Checks the definition and precomputes the evaluation tables.
-  TSK_COLD constexpr Status validate() noexcept {
+  constexpr Status validate() noexcept {
     if (const Status s = build_.begin_validation(); s != Status::Ok) return s;
     if (num_terms_ == 0 || num_outputs_ == 0) return Status::EmptyDefinition;
     if (!(firing_threshold_ >= T(0) && firing_threshold_ <= T(1))) return Status::InvalidParameter;

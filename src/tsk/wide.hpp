@@ -12,7 +12,15 @@
 
 #include <cstdint>
 
-#include "tsk/attributes.hpp"
+// Paths kept out of line so that the inlined common case stays small (code size matters on
+// the targets this is for): TSK_COLD for the rare ones, TSK_NOINLINE for the large ones.
+#if defined(__GNUC__)
+#define TSK_COLD __attribute__((cold, noinline))
+#define TSK_NOINLINE __attribute__((noinline))
+#else
+#define TSK_COLD
+#define TSK_NOINLINE
+#endif
 
 namespace tsk::detail {
 

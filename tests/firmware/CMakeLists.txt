@@ -24,7 +24,8 @@ add_executable(firmware_unit_tests
   test_param_read.cpp
   test_motor_test.cpp
   test_excitation.cpp
-  test_ident_mode.cpp)
+  test_ident_mode.cpp
+  test_profile_engines.cpp)
 target_link_libraries(firmware_unit_tests PRIVATE bicopter::fw_sim_hw project_warnings
                                                   GTest::gtest_main)
 # tests/support: the paper-shaped system (a reference shape for the TSK law's tests).

@@ -43,7 +43,7 @@ struct PdcRules {
 /// The engine of a rule base: input e (unclamped: the partition's outer terms are shoulders),
 /// one weighted-average output per gain, constant consequents.
 template <typename S>
-TSK_COLD constexpr tsk::Status build_pdc(const PdcRules<S>& m, PdcEngine<S>& e) noexcept {
+constexpr tsk::Status build_pdc(const PdcRules<S>& m, PdcEngine<S>& e) noexcept {
   e = PdcEngine<S>{};
   if (m.terms == 0 || m.terms > kPdcMaxTerms || m.gains == 0 || m.gains > kPdcMaxGains ||
       m.fallback_rule >= m.terms)

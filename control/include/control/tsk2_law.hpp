@@ -55,7 +55,7 @@ struct Tsk2Model {
 /// positive degree fires. The same builder calls, in the same order, as the desktop's from the
 /// model's FLL file, so the two engines are the same.
 template <typename S>
-TSK_COLD constexpr tsk::Status build_tsk2(const Tsk2Model<S>& m, Tsk2RuleBase<S>& e) noexcept {
+constexpr tsk::Status build_tsk2(const Tsk2Model<S>& m, Tsk2RuleBase<S>& e) noexcept {
   e = Tsk2RuleBase<S>{};
   if (m.error_terms > kTsk2MaxErrorTerms || m.rate_terms > kTsk2MaxRateTerms)
     return tsk::Status::CapacityExceeded;
@@ -86,6 +86,17 @@ TSK_COLD constexpr tsk::Status build_tsk2(const Tsk2Model<S>& m, Tsk2RuleBase<S>
     }
   }
   return e.validate();
+}
+
+/// Builds the rule base from a model (a temporary) and compiles it into the grid engine `g`;
+/// anything but Ok leaves `g` invalid. Usable in a constant expression: a firmware build
+/// compiles its profile's engine this way, so the target carries no builder.
+template <typename S>
+constexpr tsk::Status compile_tsk2(const Tsk2Model<S>& m, Tsk2Engine<S>& g) noexcept {
+  Tsk2RuleBase<S> rules{};
+  const tsk::Status s = build_tsk2(m, rules);
+  const tsk::Status compiled = g.compile(rules);  // invalid unless s is Ok
+  return s != tsk::Status::Ok ? s : compiled;
 }
 
 template <typename T, typename S, std::size_t I, std::size_t O, std::size_t A, std::size_t B>

@@ -38,7 +38,7 @@ void setup() {
   Wire.setTimeOut(rig::kI2cTimeoutMs);
   // Starts the ESCs at idle before touching the IMU; a failed part leaves the loop running
   // disarmed so telemetry reports what is wrong.
-  g_fc.begin(rig::flight_config(), fw::kDefaultProfile);
+  g_fc.begin(rig::flight_config(), fw::kDefaultProfile, fw::kDefaultEngines);
   // Watch the loop task from here on: panic = true resets the chip when it stalls.
   esp_task_wdt_init(rig::kWatchdogTimeoutS, true);
   esp_task_wdt_add(nullptr);
