@@ -116,4 +116,29 @@ TEST(ProfileEngines, FailedBuildsKeepTheirStatus) {
   }
 }
 
+// The same in a constant expression: a profile that does not build still compiles, and the
+// firmware starts with its status, as it did when it built the engines at start-up.
+constexpr fw::TskModel without_range() {
+  fw::TskModel m = *fw::kDefaultProfile.tsk;
+  m.range_deg = 0.0f;
+  return m;
+}
+constexpr control::Tsk2Model<float> unordered_tsk2() {
+  control::Tsk2Model<float> m = *fw::kDefaultProfile.tsk2;
+  m.error[1].c = m.error[1].a - 1.0f;
+  return m;
+}
+constexpr fw::TskModel kWithoutRange = without_range();
+constexpr control::Tsk2Model<float> kUnorderedTsk2 = unordered_tsk2();
+constexpr fw::ProfileEngines kFailed =
+    fw::build_engines({&kWithoutRange, &kUnorderedTsk2, nullptr, 0});
+static_assert(kFailed.tsk_status == tsk::Status::InvalidParameter && !kFailed.tsk.valid());
+static_assert(kFailed.tsk2_status != tsk::Status::Ok && !kFailed.tsk2.valid());
+
+TEST(ProfileEngines, FailedCompilerBuildsAreTheRunTimeOnes) {
+  const fw::ProfileEngines e = built_at_run_time({&kWithoutRange, &kUnorderedTsk2, nullptr, 0});
+  EXPECT_EQ(e.tsk_status, kFailed.tsk_status);
+  EXPECT_EQ(e.tsk2_status, kFailed.tsk2_status);
+}
+
 }  // namespace
