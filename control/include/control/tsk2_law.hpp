@@ -88,6 +88,17 @@ constexpr tsk::Status build_tsk2(const Tsk2Model<S>& m, Tsk2RuleBase<S>& e) noex
   return e.validate();
 }
 
+/// Builds the rule base from a model (a temporary) and compiles it into the grid engine `g`;
+/// anything but Ok leaves `g` invalid. Usable in a constant expression: a firmware build
+/// compiles its profile's engine this way, so the target carries no builder.
+template <typename S>
+constexpr tsk::Status compile_tsk2(const Tsk2Model<S>& m, Tsk2Engine<S>& g) noexcept {
+  Tsk2RuleBase<S> rules{};
+  const tsk::Status s = build_tsk2(m, rules);
+  const tsk::Status compiled = g.compile(rules);  // invalid unless s is Ok
+  return s != tsk::Status::Ok ? s : compiled;
+}
+
 template <typename T, typename S, std::size_t I, std::size_t O, std::size_t A, std::size_t B>
 tsk::Status evaluate_consequents(const tsk::GridEngine<S, I, O, A, B>& engine,
                                  const ErrorSignals<T>& s, T e, T (&u)[kRotors]) noexcept {
