@@ -13,6 +13,7 @@ add_library(bicopter_report STATIC
   src/suite_run.cpp
   src/tuning_record.cpp
   src/tuning_ranking.cpp
+  src/goals_section.cpp
   src/report.cpp
   src/estimator_section.cpp
   src/forced_readings.cpp

@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "bicopter/report/goals_section.hpp"
 #include "bicopter/report/svg_chart.hpp"
 #include "bicopter/report/tuning_ranking.hpp"
 #include "sim/metric_fields.hpp"
@@ -330,6 +331,7 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
       "cost does not compare with theirs, so those controllers follow, unranked, with the "
       "reason:");
   doc.table({"rank", "controller", "tuning"}, tuning);
+  add_goals_section(doc, runs, tunings);
   doc.bullets(
       {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
        "the command mapping (samples under a forced-rotor disturbance left out); **chatter** = "

@@ -29,6 +29,7 @@ void add_law(Fields& f, const std::string& p, ObserverLawParams& l) {
   f.push_back(real_field(p + ".base_duty1_pct", l.base_duty_pct[0]));
   f.push_back(real_field(p + ".base_duty2_pct", l.base_duty_pct[1]));
   f.push_back(boolean_field(p + ".reference_rate_feedforward", l.reference_rate_feedforward));
+  f.push_back(real_field(p + ".reference_weight", l.reference_weight));
 }
 
 // A pole-placement design's poles and law (the state-feedback baseline, the PDC's near rule).

@@ -11,6 +11,7 @@ void validate(const ObserverLawParams& p, Issues& issues, const std::string& pre
   check_range(issues, k + "integral_limit_deg_s", p.integral_limit_deg_s, 0.0, 1e4, "deg·s");
   check_range(issues, k + "base_duty1_pct", p.base_duty_pct[0], 0.0, 100.0, "%");
   check_range(issues, k + "base_duty2_pct", p.base_duty_pct[1], 0.0, 100.0, "%");
+  check_range(issues, k + "reference_weight", p.reference_weight, 0.0, 1.0, "");
 }
 
 std::vector<std::complex<double>> observer_poles(const ObserverLawParams& p, int states) {
@@ -46,6 +47,7 @@ control::StateFeedbackParams<double> state_feedback_law(const LinearGains& g,
   q.base_duty_pct[0] = p.base_duty_pct[0];
   q.base_duty_pct[1] = p.base_duty_pct[1];
   q.reference_rate_feedforward = p.reference_rate_feedforward;
+  q.reference_weight = p.reference_weight;
   return q;
 }
 

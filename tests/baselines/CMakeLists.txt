@@ -10,7 +10,8 @@ endif()
 # GCC's -Wnull-dereference misfires in inlined Eigen code (see sim/CMakeLists.txt).
 set_source_files_properties(test_linear_design.cpp export_design.cpp test_pdc_design.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-null-dereference)
-add_executable(baseline_unit_tests test_pid_discrete.cpp test_linear_design.cpp)
+add_executable(baseline_unit_tests test_pid_discrete.cpp test_linear_design.cpp
+  test_set_point_weight.cpp)
 target_link_libraries(baseline_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
 bicopter_unit_tests(baseline_unit_tests TEST_PREFIX "baselines.")
 

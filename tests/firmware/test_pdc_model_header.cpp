@@ -51,7 +51,7 @@ std::string header(const sim::PdcController& c) {
   h << "},\n     " << list(p.gains.gamma, n) << ",\n     " << list(p.gains.l, n) << ",\n     {}},\n"
     << "    " << literal(p.limit_us) << ",\n    " << literal(p.integral_limit_deg_s) << ",\n    "
     << list(p.base_duty_pct, 2) << ",\n    " << (p.reference_rate_feedforward ? "true" : "false")
-    << "};\n\n"
+    << ",\n    " << literal(p.reference_weight) << "};\n\n"
     << "inline constexpr control::PdcRules<float> kPdcTskRules = {\n    " << r.terms << ",\n    "
     << r.gains << ",\n    {";
   for (std::size_t i = 0; i < r.terms; ++i) {
@@ -80,7 +80,8 @@ TEST(PdcModelHeader, SaysWhatTheProfileDesigns) {
   bool same = q.gains.states == p.gains.states && h.terms == r.terms && h.gains == r.gains &&
               h.fallback_rule == r.fallback_rule && q.limit_us == f(p.limit_us) &&
               q.integral_limit_deg_s == f(p.integral_limit_deg_s) &&
-              q.reference_rate_feedforward == p.reference_rate_feedforward;
+              q.reference_rate_feedforward == p.reference_rate_feedforward &&
+              q.reference_weight == f(p.reference_weight);
   for (int j = 0; j < 2; ++j) same = same && q.base_duty_pct[j] == f(p.base_duty_pct[j]);
   for (int i = 0; same && i < p.gains.states; ++i) {
     same = same && q.gains.gamma[i] == f(p.gains.gamma[i]) && q.gains.l[i] == f(p.gains.l[i]);

@@ -2,7 +2,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(report_unit_tests test_targets.cpp test_paper_results.cpp test_report_parts.cpp
                                  test_estimator_section.cpp test_reproduction_checks.cpp
-                                 test_tuning_ranking.cpp)
+                                 test_tuning_ranking.cpp test_goals_section.cpp)
 target_link_libraries(report_unit_tests PRIVATE bicopter::report project_warnings GTest::gtest_main)
 target_compile_definitions(report_unit_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bicopter_unit_tests(report_unit_tests TEST_PREFIX "report.")

@@ -6,7 +6,10 @@
 //   predict   x̄_k = Φ·x̂_{k−1} + Γ·u_{k−1}                 (x̂_0 = [y_0, 0, 0])
 //   correct   x̂_k = x̄_k + L·(y_k − x̄_k,0)                 current-estimator form: the error
 //                                                           decays as (I − L·C)·Φ, C = [1 0 0]
-//   law       v_k = −K·[x̂_k,0 − r_k, x̂_k,1 − ṙ_k, x̂_k,2, z_k],  u_k = sat(v_k)
+//   law       v_k = −K·[x̂_k,0 − b·r_k, x̂_k,1 − ṙ_k, x̂_k,2, z_k],  u_k = sat(v_k)
+//             b = reference_weight: set-point weighting of the angle term (Åström & Hägglund,
+//             Advanced PID Control, 2006, §3.4); the integral keeps the true error, so any b
+//             holds the reference without offset
 //             ṙ_k = (r_k − r_{k−1})/T when reference_rate_feedforward (0 at the first sample),
 //             else 0: the rate is then damped absolutely, as with a PID's derivative on y
 //   integral  z_{k+1} = z_k + T·(y_k − r_k), skipped while v_k is saturated and the step would
@@ -42,6 +45,7 @@ struct StateFeedbackParams {
   T integral_limit_deg_s = T(30);  ///< bound on |z|
   T base_duty_pct[kRotors] = {T(50), T(50)};
   bool reference_rate_feedforward = true;  ///< track ṙ as well as r
+  T reference_weight = T(1);               ///< b: the share of r in the angle term
 };
 
 template <typename T>
@@ -101,7 +105,7 @@ class StateFeedback {
     }
 
     previous_r_ = r;
-    T v = -k[0] * (x_[0] - r) - k[1] * (x_[1] - reference_rate) - k[n] * z_;
+    T v = -k[0] * (x_[0] - p_.reference_weight * r) - k[1] * (x_[1] - reference_rate) - k[n] * z_;
     for (int i = 2; i < n; ++i) v -= k[i] * x_[i];
     u_ = clamp(v, range_.lo_us, range_.hi_us);
     T dz = dt_s * (y - r);

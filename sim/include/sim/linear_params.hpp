@@ -32,6 +32,7 @@ struct ObserverLawParams {
   double integral_limit_deg_s = 30.0;  ///< bound on |z|
   double base_duty_pct[2] = {50.0, 50.0};
   bool reference_rate_feedforward = true;  ///< track ṙ as well as r
+  double reference_weight = 1.0;           ///< set-point weight b of the angle term, 0–1
 };
 
 void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix);
