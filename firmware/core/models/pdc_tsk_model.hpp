@@ -21,7 +21,8 @@ inline constexpr control::StateFeedbackParams<float> kPdcTskObserver = {
     300.0f,
     30.0f,
     {50.0f, 50.0f},
-    true};
+    true,
+    1.0f};
 
 inline constexpr control::PdcRules<float> kPdcTskRules = {
     3,
