@@ -549,6 +549,14 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
     }
     j["controllers"].push_back(c);
   }
+  const std::size_t best = best_tsk(runs, tunings);
+  j["best_tsk"] = best == runs.size() ? nlohmann::json() : nlohmann::json(runs[best].label);
+  j["best_tsk_goals"] = nlohmann::json::array();
+  if (best != runs.size()) {
+    for (const GoalCheck& g : check_goals(runs, tunings, best))
+      j["best_tsk_goals"].push_back(
+          {{"goal", g.goal}, {"verdict", g.verdict}, {"figures", g.figures}});
+  }
   return j;
 }
 

@@ -69,7 +69,8 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
 /// summary.json's "experiments" object for one controller's suite.
 nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper);
 /// The "comparison" object; each controller's `tuning_rank` (null when not ranked) and
-/// `not_ranked` (why) are from `tunings`.
+/// `not_ranked` (why) are from `tunings`; `best_tsk` and `best_tsk_goals` are check_goals()'s
+/// (bicopter/report/goals_section.hpp).
 nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t reference,
                                const std::vector<TuningRank>& tunings);
 
