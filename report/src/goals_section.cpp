@@ -28,7 +28,7 @@ double estimate(const ExperimentOutcome& o, const char* key) {
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i == 0 ? "" : separator) + v[i];
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i == 0 ? "" : ", ") + v[i];
   return s;
 }
 
