@@ -78,6 +78,11 @@ TEST(ScenarioErrors, WrongType) {
 TEST(ScenarioErrors, OutOfRangePointsAtTheValue) {
   EXPECT_EQ(first_error(std::string(kPid) + "\n[rotor2]\ntau_up_s = 3\n"),
             "s.toml:5:12: error: rotor2.tau_up_s must be in [0.005, 0.5] s, got 3");
+  // The set-point weight is a share of the reference: 0 to 1.
+  EXPECT_EQ(first_error("[controller]\nkind = \"state_feedback\"\n[controller.state_feedback]\n"
+                        "reference_weight = 1.5\n"),
+            "s.toml:4:20: error: controller.state_feedback.reference_weight must be in [0, 1], got "
+            "1.5");
 }
 
 TEST(ScenarioErrors, MalformedToml) {
