@@ -8,6 +8,7 @@
 #include <limits>
 #include <utility>
 
+#include "bicopter/report/goals_section.hpp"
 #include "bicopter/report/svg_chart.hpp"
 #include "bicopter/report/tuning_ranking.hpp"
 #include "sim/metric_fields.hpp"
@@ -330,6 +331,7 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
       "cost does not compare with theirs, so those controllers follow, unranked, with the "
       "reason:");
   doc.table({"rank", "controller", "tuning"}, tuning);
+  add_goals_section(doc, runs, tunings);
   doc.bullets(
       {"**Control effort** = Σ_k |u1_k − u1_{k−1}| + |u2_k − u2_{k−1}| over the trial, in % of "
        "the command mapping (samples under a forced-rotor disturbance left out); **chatter** = "
@@ -546,6 +548,14 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
       c["experiments"][o.spec.id] = e;
     }
     j["controllers"].push_back(c);
+  }
+  const std::size_t best = best_tsk(runs, tunings);
+  j["best_tsk"] = best == runs.size() ? nlohmann::json() : nlohmann::json(runs[best].label);
+  j["best_tsk_goals"] = nlohmann::json::array();
+  if (best != runs.size()) {
+    for (const GoalCheck& g : check_goals(runs, tunings, best))
+      j["best_tsk_goals"].push_back(
+          {{"goal", g.goal}, {"verdict", g.verdict}, {"figures", g.figures}});
   }
   return j;
 }
