@@ -60,6 +60,11 @@ fit::Stages Options::default_stages() {
   s.max_evals = 1500;
   s.scan_resolved = true;
   s.scan_jointly = true;  // the two ESC delays trade against each other (correlated −0.9)
+  // The delays' cost is multimodal (docs/identify.md): each pair has its own optimum of the
+  // bench and the start, and a scan at one pair's optimum ranks the others too high.
+  s.hold_resolved = true;
+  s.scan_starts = 4;
+  s.start_evals = 300;
   s.initial_step = 0.05;
   s.xtol_rel = 1e-6;
   return s;

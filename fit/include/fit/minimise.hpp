@@ -4,7 +4,8 @@
 // first, at the parameters' exact start values (its cost is the stated starting cost), then the
 // optional global stage (GN_*, from the start), then the local stage (LN_*, from the best point
 // so far, with the initial step and tolerance in units of each range), optionally preceded by a
-// scan of the parameters that have a resolution over their grid. The best point is tracked
+// scan of the parameters that have a resolution over their grid and a multi-start from the
+// scan's best basins. The best point is tracked
 // here, not taken from NLopt, so an early stop (roundoff, forced stop) still returns the best
 // cost seen. nlopt::srand(seed) makes the stochastic algorithms repeatable: with a
 // deterministic objective, the whole run is.
@@ -31,6 +32,17 @@ struct Stages {
   /// instead of one at a time: for resolved parameters that trade against each other, where
   /// moving one alone only raises the cost.
   bool scan_jointly = false;
+  /// A multi-start after the joint scan: a short local stage (`start_evals` evaluations) from
+  /// each of the `scan_starts` best basins of the scan (grid points no worse than any point one
+  /// step away), then the local stage from the best point found. For a cost that is multimodal
+  /// in the resolved parameters: each basin has its own optimum of the continuous ones, and a
+  /// scan taken at one basin's optimum ranks the others too high. 1: the scan's best only.
+  int scan_starts = 1;
+  int start_evals = 300;
+  /// The local stages (the multi-start's too) keep the resolved parameters at their grid point
+  /// and move the continuous ones only: the cost is flat between grid steps, so a local stage
+  /// that moves them jumps between basins blindly; the scan is what moves them.
+  bool hold_resolved = false;
   double initial_step = 0.1;  ///< local stage's first step, in units of each range
   double xtol_rel = 1e-4;     ///< stop when a step changes the normalised point less than this
   std::uint64_t seed = 1;     ///< nlopt::srand (stochastic algorithms)
@@ -39,7 +51,7 @@ struct Stages {
 /// One evaluation, as the observer sees it.
 struct Step {
   int eval = 0;       ///< 0: the start point
-  std::string stage;  ///< "start", "global" or "local"
+  std::string stage;  ///< "start", "global", "scan", "multistart" or "local"
   const std::vector<double>* x = nullptr;
   double cost = 0.0;
   double best = 0.0;  ///< best cost so far, this one included
