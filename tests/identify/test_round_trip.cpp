@@ -13,7 +13,7 @@ namespace {
 
 // Tolerances (relative). The full run checks the targets: inertia, stiffness and viscous
 // damping within 5 %, the rotor lag within 10 %. The short run's three rigs come out within
-// 1.4 % (damping) and 2.0 % (lag), so it checks tighter bounds, with half again as much room.
+// 1.7 % (damping) and 0.9 % (lag), so it checks tighter bounds, with half again as much room.
 // The figures of both runs are in docs/identify.md.
 struct Tolerances {
   double inertia, stiffness, viscous, lag;
