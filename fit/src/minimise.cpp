@@ -67,7 +67,10 @@ class Driver {
     std::vector<std::size_t> moving;
     for (std::size_t i = 0; i < p_.size(); ++i)
       if (global || !stages_.hold_resolved || !(p_[i].resolution > 0.0)) moving.push_back(i);
-    if (moving.empty()) return;
+    if (moving.empty()) {  // every parameter resolved and held: nothing for NLopt to move
+      m_.stop_reasons.push_back(name + " " + algorithm + ": nothing to move");
+      return;
+    }
     const std::size_t n = moving.size();
     nlopt::opt opt(algorithm_of(algorithm), static_cast<unsigned>(n));
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
