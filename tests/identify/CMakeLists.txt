@@ -6,7 +6,10 @@ target_link_libraries(identify_round_trip PUBLIC bicopter::identify bicopter::fw
 add_executable(identify_round_trip_tests test_round_trip.cpp)
 target_link_libraries(identify_round_trip_tests PRIVATE identify_round_trip project_warnings
   GTest::gtest_main)
-gtest_discover_tests(identify_round_trip_tests TEST_PREFIX "identify." PROPERTIES LABELS integration)
+# The short round trip is the suite's longest test (about a minute): COST starts it first, so it
+# does not become the tail of a parallel run on a clean build (no timing history yet).
+gtest_discover_tests(identify_round_trip_tests TEST_PREFIX "identify." PROPERTIES LABELS integration
+  COST 1000)
 # The full round trip (20 rigs, 60 s logs), on demand: cmake --build --preset ci --target
 # identify_round_trip_full
 add_custom_target(identify_round_trip_full
