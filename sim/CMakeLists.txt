@@ -26,6 +26,7 @@ add_library(bicopter_sim STATIC
   src/lqr_controller.cpp
   src/state_feedback_controller.cpp
   src/pdc_controller.cpp
+  src/shaped_controller.cpp
   src/tsk_controller.cpp
   src/tsk_feedforward.cpp
   src/tsk_tuning.cpp

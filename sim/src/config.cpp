@@ -62,6 +62,7 @@ Issues validate(const SimConfig& c) {
   validate(c.estimator, issues);
   validate(c.trajectory, issues);
   validate(c.disturbance, issues);
+  validate(c.controller.reference_shaper, issues);
   if (c.controller.kind == ControllerKind::Tsk || c.controller.kind == ControllerKind::AdaptiveTsk)
     validate(c.controller.tsk, issues);
   if (c.controller.kind == ControllerKind::Pid) validate(c.controller.pid, issues);

@@ -232,6 +232,10 @@ Fields config_fields(SimConfig& c) {
   f.push_back(real_field("controller.design.rotor_lag_s", d.rotor_lag_s));
   f.push_back(boolean_field("controller.design.model_rotor_lag", d.model_rotor_lag));
 
+  ReferenceShaperParams& rs = k.reference_shaper;
+  f.push_back(real_field("controller.reference_shaper.max_rate_deg_s", rs.max_rate_deg_s));
+  f.push_back(real_field("controller.reference_shaper.max_accel_deg_s2", rs.max_accel_deg_s2));
+
   f.push_back(real_field("metrics.eval_start_s", c.metrics.eval_start_s));
   f.push_back(real_field("metrics.steady_window_s", c.metrics.steady_window_s));
   f.push_back(integer_field("montecarlo.trials", c.montecarlo.trials));

@@ -417,7 +417,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     report_issues(d, issues, tsk ? s.model_places : s.places, tsk ? s.model_file : s.file);
     d.throw_if_any();
   }
-  return c;
+  return with_reference_shaper(std::move(c), spec.reference_shaper);
 }
 
 bicopter::interop::Model tuned_model(const Scenario& s) {

@@ -6,6 +6,7 @@ set(SIM_UNIT_TESTS
   test_command_mapping.cpp
   test_forced_rotors.cpp
   test_trajectory.cpp
+  test_reference_shaper.cpp
   test_metrics.cpp
   test_effort_metrics.cpp
   test_tsk_tuning.cpp

@@ -83,6 +83,11 @@ TEST(ScenarioErrors, OutOfRangePointsAtTheValue) {
                         "reference_weight = 1.5\n"),
             "s.toml:4:20: error: controller.state_feedback.reference_weight must be in [0, 1], got "
             "1.5");
+  // The shaper's limits are magnitudes: 0 turns one off, a negative one is an error.
+  EXPECT_EQ(first_error(std::string(kPid) + "[controller.reference_shaper]\n"
+                                            "max_accel_deg_s2 = -55.4\n"),
+            "s.toml:4:20: error: controller.reference_shaper.max_accel_deg_s2 must be in "
+            "[0, 100000] °/s², got -55.4");
 }
 
 TEST(ScenarioErrors, MalformedToml) {

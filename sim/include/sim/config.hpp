@@ -18,6 +18,7 @@
 #include "sim/pid_controller.hpp"
 #include "sim/plant.hpp"
 #include "sim/rotor.hpp"
+#include "sim/shaped_controller.hpp"
 #include "sim/trajectory.hpp"
 #include "sim/tsk2_controller.hpp"
 #include "sim/tsk_tuning.hpp"
@@ -50,6 +51,7 @@ struct ControllerSpec {
   StateFeedbackParams state_feedback;
   PdcParams pdc_tsk;         ///< the TSK of local state-feedback laws
   DesignPlantParams design;  ///< the nominal model lqr, state_feedback and pdc_tsk design on
+  ReferenceShaperParams reference_shaper;  ///< shapes the reference of every kind
 };
 
 struct MetricsParams {
