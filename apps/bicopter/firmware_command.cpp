@@ -139,6 +139,8 @@ std::vector<fw::ParamSetting> param_values(const sim::Scenario& s, const Law& la
     sim::tsk_feedforward(s.config, feedforward);  // what the simulator's controller flies
     fw::set_tsk_feedforward(p, feedforward);
   }
+  fw::set_reference_shaper(p, spec.reference_shaper.max_rate_deg_s,
+                           spec.reference_shaper.max_accel_deg_s2);
   if (spec.kind == sim::ControllerKind::Pid) fw::set_pid_params(p, spec.pid);
   if (spec.kind == sim::ControllerKind::Mamdani) fw::set_mamdani_params(p, spec.mamdani);
   if (spec.kind == sim::ControllerKind::Tsk2) {

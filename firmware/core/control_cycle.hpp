@@ -24,6 +24,7 @@
 #include "control/mamdani_law.hpp"
 #include "control/pdc_law.hpp"
 #include "control/pid.hpp"
+#include "control/reference_shaper.hpp"
 #include "control/rotor_command.hpp"
 #include "control/state_feedback.hpp"
 #include "control/trajectory.hpp"
@@ -148,6 +149,10 @@ class BasicControlCycle {
   tsk::Status set_mamdani(const control::MamdaniParams<T>& p) noexcept {
     return mamdani_.configure(p, map_.pct_per_us());
   }
+  /// The reference shaper's bounds [rad/s, rad/s²] (0 acceleration: off); its state carries on.
+  void set_reference_shaper(T max_rate_rad_s, T max_accel_rad_s2) noexcept {
+    shaper_.set_limits(max_rate_rad_s, max_accel_rad_s2);
+  }
   void select(ControllerKind kind) noexcept { kind_ = kind; }
   ControllerKind controller() const noexcept { return kind_; }
   bool controller_valid() const noexcept {
@@ -172,6 +177,7 @@ class BasicControlCycle {
     mamdani_.reset();
     tsk2_.reset();
     pdc_.reset();
+    shaper_.reset();
   }
   /// Forgets the estimate; the next sample restarts it from the accelerometer.
   void reset_estimator() noexcept { filter_.reset(); }
@@ -202,7 +208,7 @@ class BasicControlCycle {
     out.theta_rad = filter_.update(out.rate_rad_s, accel_angle_rad(s), dt_s);
     out.estimate_valid = filter_.valid();
 
-    out.ref_rad = move_.next(dt_s);
+    out.ref_rad = shaper_.next(move_.next(dt_s), dt_s);  // the law flies the shaped reference
     last_ref_rad_ = out.ref_rad;
 
     out.command = update_law(out.ref_rad, out.theta_rad, dt_s);
@@ -227,6 +233,7 @@ class BasicControlCycle {
 
   control::ComplementaryFilter<T> filter_{};
   control::Move<T> move_{};
+  control::ReferenceShaper<T> shaper_{};  // off until set_reference_shaper()
   control::TskLaw<T, Engine> tsk_{};
   Adaptation adaptation_{};  // over tsk_: the adaptive TSK shares the TSK's engine
   control::PulseMap<T> map_{};

@@ -71,6 +71,8 @@ void FlightComputer::apply_params() noexcept {
   pulse_map_.max_us = params_.pulse_max_us;
   cycle_.set_pulse_map(pulse_map_);
   cycle_.set_pid(pid_params(params_));
+  cycle_.set_reference_shaper(control::deg_to_rad(params_.shaper_rate_deg_s),
+                              control::deg_to_rad(params_.shaper_accel_deg_s2));
   cycle_.set_adaptation(adaptive_settings(params_));
   float feedforward[3];
   tsk_feedforward(params_, feedforward);

@@ -52,6 +52,9 @@ constexpr ParamInfo kParams[] = {
     {"tsk_ff_angle", &Params::tsk_ff_angle, -100.0f, 100.0f, false},
     {"tsk_ff_rate", &Params::tsk_ff_rate, -100.0f, 100.0f, false},
     {"tsk_ff_accel", &Params::tsk_ff_accel, -100.0f, 100.0f, false},
+    // The simulator's ranges (sim/src/shaped_controller.cpp).
+    {"shaper_accel_deg_s2", &Params::shaper_accel_deg_s2, 0.0f, 1e5f, false},
+    {"shaper_rate_deg_s", &Params::shaper_rate_deg_s, 0.0f, 1e4f, false},
     // The two-input TSK's signals (sim/src/tsk2_controller.cpp's ranges); its rules are the
     // generated engine's.
     {"t2_filter_s", &Params::t2_filter_s, 0.0f, 1.0f, true},

@@ -46,6 +46,9 @@ struct Params {
   // The TSK's reference feedforward weights (%/deg, %/(deg/s), %/(deg/s²); control/tsk_law.hpp),
   // which `bicopter firmware` resolves from a profile's controller.tsk.feedforward_* scales.
   float tsk_ff_angle = 0.0f, tsk_ff_rate = 0.0f, tsk_ff_accel = 0.0f;
+  // The reference shaper of every law (control/reference_shaper.hpp,
+  // [controller.reference_shaper]): acceleration and rate bounds [°/s², °/s], 0 = off / unbounded.
+  float shaper_accel_deg_s2 = 0.0f, shaper_rate_deg_s = 0.0f;
   // The two-input TSK's signals, with controllers/tsk2.toml's values ([controller.tsk2]).
   float t2_filter_s = 0.0f, t2_integral_limit = 20.0f, t2_integral_band = 1e9f;
   // The command mapping (control::PulseMap, the simulator's [command_mapping]): 50 % is a
@@ -99,6 +102,12 @@ control::TskSettings<float> tsk2_settings(const Params& p,
 // The inverses of the five above: the run-time parameters that give a law these settings (in
 // any scalar; a build for a simulator profile starts from them, `bicopter firmware`). They set
 // the fields as they are: set_param() checks the ranges.
+/// The reference shaper's bounds (in any scalar; degrees, as the profile's keys).
+template <typename T>
+void set_reference_shaper(Params& p, T max_rate_deg_s, T max_accel_deg_s2) noexcept {
+  p.shaper_rate_deg_s = static_cast<float>(max_rate_deg_s);
+  p.shaper_accel_deg_s2 = static_cast<float>(max_accel_deg_s2);
+}
 template <typename T>
 void set_pid_params(Params& p, const control::PidParams<T>& q) noexcept {
   p.kp = static_cast<float>(q.kp_us_per_deg);

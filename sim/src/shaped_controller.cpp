@@ -34,6 +34,11 @@ std::unique_ptr<Controller> ShapedController::clone() const {
   return c;
 }
 
+const Controller& unshaped(const Controller& c) noexcept {
+  const auto* shaped = dynamic_cast<const ShapedController*>(&c);
+  return shaped != nullptr ? shaped->inner() : c;
+}
+
 std::unique_ptr<Controller> with_reference_shaper(std::unique_ptr<Controller> c,
                                                   const ReferenceShaperParams& p) {
   if (c == nullptr || !(p.max_accel_deg_s2 > 0.0)) return c;

@@ -15,6 +15,7 @@
 #include "core/models/pdc_tsk_model.hpp"
 #include "sim/pdc_controller.hpp"
 #include "sim/scenario.hpp"
+#include "sim/shaped_controller.hpp"
 
 namespace {
 
@@ -71,7 +72,7 @@ TEST(PdcModelHeader, SaysWhatTheProfileDesigns) {
   const sim::Scenario s = sim::load_scenario((kRoot / "scenarios" / "track_10.toml").string(), {},
                                              {(kRoot / "controllers" / "pdc_tsk.toml").string()});
   const auto controller = sim::make_controller(s);
-  const auto& pdc = dynamic_cast<const sim::PdcController&>(*controller);
+  const auto& pdc = dynamic_cast<const sim::PdcController&>(sim::unshaped(*controller));
   const control::StateFeedbackParams<double>& p = pdc.law_params();
   const control::StateFeedbackParams<float>& q = fw::kPdcTskObserver;
   const control::PdcRules<double>& r = pdc.design().rules;

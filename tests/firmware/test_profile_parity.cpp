@@ -29,6 +29,7 @@
 #include "sim/pdc_controller.hpp"
 #include "sim/pid_controller.hpp"
 #include "sim/scenario.hpp"
+#include "sim/shaped_controller.hpp"
 #include "sim/state_feedback_controller.hpp"
 #include "sim/trajectory.hpp"
 #include "sim/tsk2_controller.hpp"
@@ -79,8 +80,11 @@ sim::ImuSample sim_sample(const fw::ImuSample& s) {
 }
 
 // The profile's law, given to the cycle as the firmware would get it.
-void configure(Cycle& cycle, const sim::Scenario& s, const sim::Controller& c) {
+void configure(Cycle& cycle, const sim::Scenario& s, const sim::Controller& shaped) {
   const sim::ControllerSpec& spec = s.config.controller;
+  cycle.set_reference_shaper(control::deg_to_rad(spec.reference_shaper.max_rate_deg_s),
+                             control::deg_to_rad(spec.reference_shaper.max_accel_deg_s2));
+  const sim::Controller& c = sim::unshaped(shaped);
   switch (spec.kind) {
     case sim::ControllerKind::Pid:
       cycle.set_pid(spec.pid);

@@ -27,12 +27,16 @@ class ShapedController : public Controller {
   RotorCommand update(double reference_rad, double measurement_rad, double dt_s) noexcept override;
   ControllerStatus status() const noexcept override { return inner_->status(); }
   std::unique_ptr<Controller> clone() const override;
+  const Controller& inner() const noexcept { return *inner_; }
 
  private:
   std::unique_ptr<Controller> inner_;
   ReferenceShaperParams params_;
   control::ReferenceShaper<double> shaper_;
 };
+
+/// The controller that runs the law: `c` itself, or the one behind its shaper.
+const Controller& unshaped(const Controller& c) noexcept;
 
 /// `c` behind the shaper when the parameters turn it on, else `c` itself.
 std::unique_ptr<Controller> with_reference_shaper(std::unique_ptr<Controller> c,
