@@ -94,8 +94,10 @@ tsk2_ticks=$(value tsk2_ticks)
 tsk2_stack=$(value tsk2_stack_bytes)
 pdc_ticks=$(value pdc_ticks)
 pdc_stack=$(value pdc_stack_bytes)
+shaped_ticks=$(value shaped_ticks)
+shaped_stack=$(value shaped_stack_bytes)
 for v in known_instr known_ticks cycles core_ticks base_ticks core_max ident_ticks adaptive_ticks stack \
-  tsk2_ticks tsk2_stack pdc_ticks pdc_stack; do
+  tsk2_ticks tsk2_stack pdc_ticks pdc_stack shaped_ticks shaped_stack; do
   [[ -n "${!v}" ]] || fail "no $v in the QEMU output"
 done
 [[ "$known_ticks" -gt 0 ]] || fail "SysTick did not count"
@@ -124,6 +126,11 @@ pdc_instructions=$(( ( (pdc_ticks - base_ticks) * known_instr + known_ticks * cy
 echo "with the TSK of state-feedback laws (ctrl 6): mean $pdc_instructions instructions," \
   "stack $pdc_stack bytes"
 (( pdc_stack > stack )) && stack=$pdc_stack
+shaped_instructions=$(( ( (shaped_ticks - base_ticks) * known_instr + known_ticks * cycles / 2 )
+                       / (known_ticks * cycles) ))
+echo "with the reference shaper shaping (ctrl 6): mean $shaped_instructions instructions" \
+  "($(( shaped_instructions - pdc_instructions )) more), stack $shaped_stack bytes"
+(( shaped_stack > stack )) && stack=$shaped_stack
 
 # ---- 3. sizes --------------------------------------------------------------------------------
 section() { arm-none-eabi-size -A measure.elf | awk -v s="$1" '$1 == s { print $2 }'; }
@@ -144,6 +151,7 @@ status=0
 (( adaptive_instructions <= 2000 )) || { echo "over budget: $adaptive_instructions > 2000 instructions with the adaptive TSK" >&2; status=1; }
 (( tsk2_instructions <= 2000 )) || { echo "over budget: $tsk2_instructions > 2000 instructions with the two-input TSK" >&2; status=1; }
 (( pdc_instructions <= 2000 )) || { echo "over budget: $pdc_instructions > 2000 instructions with the TSK of state-feedback laws" >&2; status=1; }
+(( shaped_instructions <= 2000 )) || { echo "over budget: $shaped_instructions > 2000 instructions with the reference shaper" >&2; status=1; }
 (( code_bytes <= 32768 )) || { echo "over budget: $code_bytes > 32768 code bytes" >&2; status=1; }
 (( ram_bytes <= 8192 )) || { echo "over budget: $ram_bytes > 8192 RAM bytes" >&2; status=1; }
 echo "cycle_instructions=$cycle_instructions code_bytes=$code_bytes ram_bytes=$ram_bytes"

@@ -49,6 +49,12 @@ extern "C" void core_select(int kind) {
   g_cycle.reset_law();
 }
 
+extern "C" void core_set_shaper(float max_rate_deg_s, float max_accel_deg_s2) {
+  g_cycle.set_reference_shaper(control::deg_to_rad(max_rate_deg_s),
+                               control::deg_to_rad(max_accel_deg_s2));
+  g_cycle.reset_law();
+}
+
 extern "C" void core_start_move() {
   g_cycle.start_move(control::deg_to_rad(-10.0f), control::deg_to_rad(10.0f), 1.7f);
 }

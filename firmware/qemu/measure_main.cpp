@@ -143,6 +143,12 @@ int main() {
   core_select(6);  // the TSK of state-feedback laws (core/models/pdc_tsk_model.hpp)
   const Timing pdc = time_cycles(core_step);
   const std::uint32_t pdc_stack = stack_bytes_of_one_cycle();
+  // The same law behind the reference shaper, its acceleration bound (1 °/s²) far below the
+  // move's 27.7 °/s², so that every cycle runs the filter rather than the pass-through.
+  core_set_shaper(47.1f, 1.0f);
+  const Timing shaped = time_cycles(core_step);
+  const std::uint32_t shaped_stack = stack_bytes_of_one_cycle();
+  core_set_shaper(0.0f, 0.0f);
   core_select(0);
   const std::uint32_t stack = adaptive_stack > tsk_stack ? adaptive_stack : tsk_stack;
 
@@ -166,6 +172,9 @@ int main() {
   std::printf("pdc_ticks=%lu pdc_max_ticks=%lu pdc_stack_bytes=%lu\n",
               static_cast<unsigned long>(pdc.total_ticks),
               static_cast<unsigned long>(pdc.max_ticks), static_cast<unsigned long>(pdc_stack));
+  std::printf("shaped_ticks=%lu shaped_stack_bytes=%lu\n",
+              static_cast<unsigned long>(shaped.total_ticks),
+              static_cast<unsigned long>(shaped_stack));
   std::printf("stack_bytes=%lu dwt_cyccnt=%s\n", static_cast<unsigned long>(stack),
               dwt_counts() ? "counts" : "absent");
   return 0;

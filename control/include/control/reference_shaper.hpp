@@ -23,7 +23,10 @@
 #ifndef CONTROL_REFERENCE_SHAPER_HPP
 #define CONTROL_REFERENCE_SHAPER_HPP
 
+#include <cmath>
+
 #include "control/units.hpp"
+#include "tsk/wide.hpp"  // TSK_NOINLINE
 
 namespace control {
 
@@ -40,8 +43,15 @@ class ReferenceShaper {
   void reset() noexcept { started_ = false; }
 
   /// The shaped reference this period.
-  T next(T r, T dt_s) noexcept {
-    if (!enabled() || !finite(r) || !(dt_s > T(0))) return r;
+  T next(T r, T dt_s) noexcept { return enabled() ? shape(r, dt_s) : r; }
+
+  T rate() const noexcept { return rate_; }    ///< q̇ after the last sample
+  T accel() const noexcept { return accel_; }  ///< q̈ over the last sample
+
+ private:
+  // Out of line, so that a cycle with the shaper off pays only the test above.
+  TSK_NOINLINE T shape(T r, T dt_s) noexcept {
+    if (!finite(r) || !(dt_s > T(0))) return r;
     if (!started_) {
       q_ = previous_r_ = r;
       rate_ = accel_ = T(0);
@@ -79,23 +89,17 @@ class ReferenceShaper {
     return q_;
   }
 
-  T rate() const noexcept { return rate_; }    ///< q̇ after the last sample
-  T accel() const noexcept { return accel_; }  ///< q̈ over the last sample
-
- private:
   static constexpr T magnitude(T x) noexcept { return x < T(0) ? -x : x; }
-  /// The largest integer m ≥ 1 with m(m − 1)/2 ≤ x, by bisection (no <cmath>, so any scalar
-  /// the library is built on works); m is capped at 2²⁰, far past any |z| of a bounded move.
+  /// The largest integer m ≥ 1 with m(m − 1)/2 ≤ x: ⌊(1 + √(1 + 8x))/2⌋, corrected by one
+  /// either way for the root's rounding; x is capped at 10¹² (m ≈ 1.4·10⁶), far past any |z| of
+  /// a bounded move, so the conversion is always defined.
   static T triangular_root(T x) noexcept {
-    long lo = 1, hi = 1L << 20;
-    while (lo < hi) {
-      const long mid = lo + (hi - lo + 1) / 2;
-      if (static_cast<T>(mid) * static_cast<T>(mid - 1) / T(2) <= x)
-        lo = mid;
-      else
-        hi = mid - 1;
-    }
-    return static_cast<T>(lo);
+    const T capped = x < T(1e12) ? x : T(1e12);
+    const T root = std::sqrt(T(1) + T(8) * capped);
+    T m = static_cast<T>(static_cast<long>((T(1) + root) / T(2)));
+    if (m > T(1) && m * (m - T(1)) / T(2) > capped) m -= T(1);
+    if ((m + T(1)) * m / T(2) <= capped) m += T(1);
+    return m;
   }
 
   T max_rate_ = T(0), max_accel_ = T(0);
