@@ -21,6 +21,7 @@ add_executable(firmware_unit_tests
   test_rule_degrees.cpp
   test_adaptive_tsk.cpp
   test_reference_feedforward.cpp
+  test_reference_shaper_cycle.cpp
   test_param_read.cpp
   test_motor_test.cpp
   test_excitation.cpp
