@@ -69,6 +69,12 @@ Command register_run(CLI::App& parent) {
                   "replaced only when the run is complete");
   cmd->add_option("--threads", run->threads, "worker threads for Monte Carlo (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--trial", run->trial,
+                  "fly trial N of the scenario's Monte Carlo batch alone: its drawn rig becomes "
+                  "the run's bench, so a controller designed from the bench (lqr, "
+                  "state_feedback, pdc_tsk, the TSK feedforward) is designed for that draw; the "
+                  "manifest records the drawn configuration")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag_callback(
       "--no-plots", [run] { run->plots = false; }, "do not run gnuplot");
   cmd->add_flag("--quiet", run->quiet, "no progress or summary");
@@ -83,6 +89,15 @@ int run_command(const RunOptions& o) {
   try {
     s = sim::load_scenario(o.scenario, o.overrides, o.profiles, o.bench);
     if (o.threads >= 0) s.config.montecarlo.threads = o.threads;
+    if (o.trial >= 0) {
+      if (o.trial >= s.config.montecarlo.trials) {
+        std::fprintf(stderr, "%s:1:1: error: --trial %d: the scenario's batch has %d trials\n",
+                     o.scenario.c_str(), o.trial, s.config.montecarlo.trials);
+        return 2;
+      }
+      s.config = sim::trial_config(s.config, o.trial);
+      s.config.montecarlo.trials = 0;
+    }
     controller = sim::make_controller(s);
   } catch (const bicopter::InputError& e) {
     bicopter::print_diagnostics(e);

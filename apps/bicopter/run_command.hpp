@@ -14,6 +14,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   std::string out_dir;  ///< "" → runs/<scenario name>
   int threads = -1;     ///< −1: the scenario's montecarlo.threads
+  int trial = -1;       ///< ≥ 0: fly that trial's drawn rig alone, the controller built for it
   bool plots = true;
   bool quiet = false;
 };

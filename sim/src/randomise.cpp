@@ -4,6 +4,11 @@
 // benches/reference.toml). A physical parameter's draw is the given bench's value times the factor
 // range/reference value, an offset or pulse its value plus range − reference value: the reference
 // bench draws exactly §10's ranges, any other bench the same relative spread around its own values.
+//
+// Only the rig's physics and what its calibration leaves behind are drawn. What the rig's builder
+// configures — the ESC frame rate and pulse resolution the firmware writes, the IMU's DLPF_CFG,
+// the complementary filter's α, the command mapping — is the bench file's, in every trial: a
+// rig does not change its settings between runs, and the bench states them.
 #include <algorithm>
 
 #include "sim/montecarlo.hpp"
@@ -95,21 +100,11 @@ void randomise(SimConfig& c, Rng& rng) {
       r1.tau_up_s * scaled(rng, b2.tau_up_s / b1.tau_up_s, ref2.tau_up_s / ref1.tau_up_s, 0.9, 1.1);
   r2.tau_down_s = r2.tau_up_s * (b2.tau_down_s / b2.tau_up_s);
 
-  // The ESC's frame rate and the IMU's DLPF are settings a bench's firmware picks from what the
-  // hardware offers, not properties of its parts: every bench draws from the whole choice.
-  c.esc.frame_rate_hz = rng.uniform(50.0, 490.0);
-  c.esc.pulse_quantum_us =
-      scaled(rng, bench.esc.pulse_quantum_us, ref.esc.pulse_quantum_us, 0.3, 4.0);
-
   ImuParams& i = c.imu;
-  i.dlpf_cfg = 1 + static_cast<int>(rng.uniform() * 6.0);  // 1..6
   i.gyro_bias_dps = signed_uniform(rng, kGyroZeroRateDps);
   i.accel_offset_deg = signed_uniform(rng, kAccelTiltDeg);
   i.vibration_g_rms = scaled(rng, bench.imu.vibration_g_rms, ref.imu.vibration_g_rms, 0.0, 0.1);
   i.lever_arm_m = shifted(rng, bench.imu.lever_arm_m, ref.imu.lever_arm_m, 0.0, 0.05);
-  // The complementary filter's α is the firmware's tuning (bench codes use 0.9–0.98), a setting
-  // like the DLPF: every bench draws from the whole range.
-  c.estimator.alpha = rng.uniform(0.9, 0.995);
   c.calibration.level_hold_deg = signed_uniform(rng, kLevelHoldDeg);
 }
 

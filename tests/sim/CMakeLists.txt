@@ -43,7 +43,8 @@ target_link_libraries(sim_unit_tests PRIVATE bicopter::sim project_warnings GTes
 target_compile_definitions(sim_unit_tests PRIVATE BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bicopter_unit_tests(sim_unit_tests TEST_PREFIX "sim.")
 
-add_executable(sim_integration_tests test_closed_loop.cpp test_cli.cpp test_bench_cli.cpp)
+add_executable(sim_integration_tests test_closed_loop.cpp test_cli.cpp test_cli_trial.cpp
+                                     test_bench_cli.cpp)
 target_link_libraries(sim_integration_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
 target_compile_definitions(sim_integration_tests PRIVATE
   BICOPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BICOPTER_EXE="$<TARGET_FILE:bicopter>")

@@ -3,7 +3,9 @@
 // fails here and has to be explained). Recorded again when the plant step changed to exact
 // rotor lags (its differences from RK4 are bounded in test_plant_step_accuracy.cpp), and again
 // when the ±20 µs command window became the command mapping with its 40 µs authority, and
-// when every trial began to run the calibration phase on a sensor with its true offsets.
+// when every trial began to run the calibration phase on a sensor with its true offsets, and
+// when the Monte Carlo stopped drawing the rig's configuration (ESC frame rate and pulse quantum,
+// DLPF_CFG, the complementary α) and took it from the bench.
 // Each row pins the RMSE on the true angle and on the estimate as hex floats, and 64-bit
 // FNV-1a fingerprints of all 26 metrics and of the whole trace (trial 0 for a batch).
 // A metrics-only trial (no full trace recorded) must give exactly the same metrics.
@@ -199,7 +201,7 @@ const std::vector<Case>& cases() {
        {"montecarlo.trials=6"},
        false,
        6,
-       {0x1.da63722b1055cp-2, 0x1.35902ac7ed33fp-1, 0x9587FD90F797DDA4ull, 0x47AC9D071E7499E8ull}},
+       {0x1.0610a24f98545p-1, 0x1.229d6f96cf095p-1, 0x12569992028428EAull, 0xB96F0EFAA1C92D8Aull}},
   };
   return k;
 }

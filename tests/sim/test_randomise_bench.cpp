@@ -1,14 +1,17 @@
 // The Monte Carlo draws around the bench it is given (docs/plant.md §10): on the reference bench
 // exactly §10's ranges, on any other bench the same relative spread around that bench's values.
+// It draws the rig's physics and what its calibration leaves behind, never its configuration.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "sim/config.hpp"
 #include "sim/montecarlo.hpp"
+#include "sim/scenario.hpp"
 
 namespace {
 
@@ -101,6 +104,66 @@ TEST(RandomiseBench, ReferenceBenchDrawsPlantMdRanges) {
   EXPECT_LT(ratio_lo, 0.91);
   EXPECT_LE(ratio_hi, 1.1 * (1.0 + 1e-12));
   EXPECT_GT(ratio_hi, 1.09);
+}
+
+// What the rig's builder configures: every trial flies the bench's setting, whatever it is.
+struct Setting {
+  std::string name;
+  std::function<void(sim::SimConfig&)> bench;  // a bench with a non-default setting
+  std::function<double(const sim::SimConfig&)> value;
+};
+
+const std::vector<Setting>& settings() {
+  static const std::vector<Setting> table = {
+      {"ESC frame rate", [](sim::SimConfig& c) { c.esc.frame_rate_hz = 400.0; },
+       [](const sim::SimConfig& c) { return c.esc.frame_rate_hz; }},
+      {"pulse quantum", [](sim::SimConfig& c) { c.esc.pulse_quantum_us = 0.305; },
+       [](const sim::SimConfig& c) { return c.esc.pulse_quantum_us; }},
+      {"DLPF_CFG", [](sim::SimConfig& c) { c.imu.dlpf_cfg = 5; },
+       [](const sim::SimConfig& c) { return static_cast<double>(c.imu.dlpf_cfg); }},
+      {"complementary alpha", [](sim::SimConfig& c) { c.estimator.alpha = 0.95; },
+       [](const sim::SimConfig& c) { return c.estimator.alpha; }},
+      {"base pulse", [](sim::SimConfig& c) { c.mapping.base_us[1] = 1290.0; },
+       [](const sim::SimConfig& c) { return c.mapping.base_us[1]; }},
+      {"authority", [](sim::SimConfig& c) { c.mapping.authority_us = 60.0; },
+       [](const sim::SimConfig& c) { return c.mapping.authority_us; }},
+  };
+  return table;
+}
+
+TEST(RandomiseBench, ConfigurationIsTheBenchsInEveryTrial) {
+  for (const Setting& s : settings()) {
+    const sim::SimConfig bench = randomised(s.bench);
+    const double set = s.value(bench);
+    ASSERT_NE(set, s.value(sim::SimConfig{})) << s.name << ": the test bench must differ";
+    for (int i = 0; i < kTrials; ++i) {
+      ASSERT_EQ(s.value(sim::trial_config(bench, i)), set) << s.name << ", trial " << i;
+    }
+  }
+}
+
+TEST(RandomiseBench, PhysicsIsDrawnInEveryTrial) {
+  const sim::SimConfig reference = randomised([](sim::SimConfig&) {});
+  for (const Draw& d : draws()) {
+    double lo = d.drawn(sim::trial_config(reference, 0)), hi = lo;
+    for (int i = 1; i < kTrials; ++i) {
+      const double v = d.drawn(sim::trial_config(reference, i));
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    EXPECT_LT(lo, hi) << d.name << " is never drawn";
+  }
+}
+
+// The whole resolved configuration, as text: NaN (an unset design value) compares equal there.
+std::string drawn(const sim::SimConfig& base, int trial) {
+  return sim::resolved_config(sim::trial_config(base, trial)).dump();
+}
+
+TEST(RandomiseBench, ATrialsDrawIsReproducible) {
+  const sim::SimConfig reference = randomised([](sim::SimConfig&) {});
+  for (int i : {0, 7, 49}) EXPECT_TRUE(drawn(reference, i) == drawn(reference, i)) << "trial " << i;
+  EXPECT_FALSE(drawn(reference, 0) == drawn(reference, 1));
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // Golden cost: one evaluation of the PID tuning spec (tuning/pid.toml: five tracking cases, the
 // forced-rotor case and a 12-trial Monte Carlo batch) at its start profile and at a point of its
 // search space, compared bit for bit with recorded values (recorded again when the plant step
-// changed to exact rotor lags, and when the command mapping's 40 µs authority replaced the
-// ±20 µs window).
+// changed to exact rotor lags, when the command mapping's 40 µs authority replaced the ±20 µs
+// window, and when the Monte Carlo took the rig's configuration from the bench instead of
+// drawing it).
 // The tuner runs its trials without recording traces, so this also checks that metrics-only
 // trials give exactly the numbers a recorded trace gives.
 #include <gtest/gtest.h>
@@ -51,11 +52,11 @@ TEST_P(GoldenCost, IsBitIdenticalToTheRecordedValue) {
 INSTANTIATE_TEST_SUITE_P(
     PidSpec, GoldenCost,
     testing::Values(
-        Point{"start", {}, 0x1.9cf22a2eea81dp+6, 0x1.4dfc0d46ca3e4p+5, 0x1.ebe847170ac56p+5},
+        Point{"start", {}, 0x1.8ef45cd621b19p+6, 0x1.32007295389dcp+5, 0x1.ebe847170ac56p+5},
         Point{"stiff",
               {20.0, 8.0, 2.5, 0.01},
-              0x1.376b222b042fdp+10,
-              0x1.1780f9ebd8125p+8,
+              0x1.395ba666495edp+10,
+              0x1.1f430ad8ecce6p+8,
               0x1.e315c7601c567p+9}),
     [](const testing::TestParamInfo<Point>& i) { return i.param.name; });
 
