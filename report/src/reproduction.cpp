@@ -183,12 +183,13 @@ void add_checks_section(Document& doc, const std::vector<ReproductionCheck>& che
 
 // Where the batches' parameters come from, said above their table.
 constexpr const char* kMonteCarloIntro =
-    "Each trial draws the bar's, the rotors', the ESC's and the sensor's parameters around "
+    "Each trial draws the bar's, the rotors' and the sensor's physical parameters around "
     "the bench: its own value times a factor (offsets and pulses: plus an offset) spanning "
     "docs/plant.md §10's range relative to the reference bench; the sensor's datasheet "
-    "offsets and the firmware's settings (ESC frame rate, DLPF, filter α) are drawn from the "
-    "same ranges on every bench. The drawn physical offsets of the sensor are calibrated away "
-    "before each trial, as the firmware does. Mean ± std over the trials.";
+    "offsets are drawn from the same ranges on every bench. The rig's configuration (ESC frame "
+    "rate and pulse resolution, DLPF, filter α, command mapping) is the bench's in every trial, "
+    "as a rig flies its firmware's settings. The drawn physical offsets of the sensor are "
+    "calibrated away before each trial, as the firmware does. Mean ± std over the trials.";
 
 void add_monte_carlo_section(Document& doc, const std::vector<BenchRun>& runs,
                              const PaperResults& paper) {
