@@ -30,6 +30,9 @@ void add_law(Fields& f, const std::string& p, ObserverLawParams& l) {
   f.push_back(real_field(p + ".base_duty2_pct", l.base_duty_pct[1]));
   f.push_back(boolean_field(p + ".reference_rate_feedforward", l.reference_rate_feedforward));
   f.push_back(real_field(p + ".reference_weight", l.reference_weight));
+  f.push_back(real_field(p + ".feedforward_stiffness_scale", l.feedforward_stiffness_scale));
+  f.push_back(real_field(p + ".feedforward_damping_scale", l.feedforward_damping_scale));
+  f.push_back(real_field(p + ".feedforward_inertia_scale", l.feedforward_inertia_scale));
 }
 
 // A pole-placement design's poles and law (the state-feedback baseline, the PDC's near rule).

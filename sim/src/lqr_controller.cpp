@@ -51,6 +51,7 @@ LqrDesign design_lqr(const LqrParams& p, const DesignPlant& plant, double ts_s, 
 
   d.gains.l =
       observer_gain(d.gains.plant, to_discrete(observer_poles(p.law, plant.states()), ts_s));
+  reference_feedforward(p.law, plant, d.gains);
   if (d.gains.l.size() == 0) {
     issues.push_back({"controller.lqr.observer_natural_freq_rad_s",
                       "design failed: the observer's poles cannot be placed (not observable)"});

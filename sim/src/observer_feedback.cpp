@@ -1,5 +1,7 @@
 #include "sim/observer_feedback.hpp"
 
+#include "sim/tsk_feedforward.hpp"
+
 namespace sim {
 
 void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix) {
@@ -12,6 +14,23 @@ void validate(const ObserverLawParams& p, Issues& issues, const std::string& pre
   check_range(issues, k + "base_duty1_pct", p.base_duty_pct[0], 0.0, 100.0, "%");
   check_range(issues, k + "base_duty2_pct", p.base_duty_pct[1], 0.0, 100.0, "%");
   check_range(issues, k + "reference_weight", p.reference_weight, 0.0, 1.0, "");
+  check_range(issues, k + "feedforward_stiffness_scale", p.feedforward_stiffness_scale, 0.0, 10.0,
+              "");
+  check_range(issues, k + "feedforward_damping_scale", p.feedforward_damping_scale, 0.0, 10.0, "");
+  check_range(issues, k + "feedforward_inertia_scale", p.feedforward_inertia_scale, 0.0, 10.0, "");
+}
+
+void reference_feedforward(const ObserverLawParams& p, const DesignPlant& plant, LinearGains& g) {
+  inverse_feedforward_us(plant, g.feedforward_us);
+  DesignPlant torque = plant;  // the lag state's reference: the torque the move needs
+  torque.model_rotor_lag = false;
+  inverse_feedforward_us(torque, g.lag_reference_us);
+  const double scale[3] = {p.feedforward_stiffness_scale, p.feedforward_damping_scale,
+                           p.feedforward_inertia_scale};
+  for (int i = 0; i < 3; ++i) {
+    g.feedforward_us[i] *= scale[i];
+    g.lag_reference_us[i] *= plant.model_rotor_lag ? scale[i] : 0.0;
+  }
 }
 
 std::vector<std::complex<double>> observer_poles(const ObserverLawParams& p, int states) {
@@ -48,6 +67,10 @@ control::StateFeedbackParams<double> state_feedback_law(const LinearGains& g,
   q.base_duty_pct[1] = p.base_duty_pct[1];
   q.reference_rate_feedforward = p.reference_rate_feedforward;
   q.reference_weight = p.reference_weight;
+  for (int i = 0; i < 3; ++i) {
+    q.feedforward_us[i] = g.feedforward_us[i];
+    q.lag_reference_us[i] = g.lag_reference_us[i];
+  }
   return q;
 }
 

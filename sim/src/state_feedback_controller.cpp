@@ -34,6 +34,7 @@ StateFeedbackDesign design_state_feedback(const StateFeedbackParams& p, const De
   }
   d.gains.l =
       observer_gain(d.gains.plant, to_discrete(observer_poles(p.law, plant.states()), ts_s));
+  reference_feedforward(p.law, plant, d.gains);
   if (d.gains.l.size() == 0 || !d.gains.l.allFinite()) {
     issues.push_back({"controller.state_feedback.observer_natural_freq_rad_s",
                       "design failed: the observer's poles cannot be placed (not observable)"});

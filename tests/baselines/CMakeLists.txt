@@ -11,7 +11,7 @@ endif()
 set_source_files_properties(test_linear_design.cpp export_design.cpp test_pdc_design.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-null-dereference)
 add_executable(baseline_unit_tests test_pid_discrete.cpp test_linear_design.cpp
-  test_set_point_weight.cpp)
+  test_set_point_weight.cpp test_state_feedback_feedforward.cpp)
 target_link_libraries(baseline_unit_tests PRIVATE bicopter::sim project_warnings GTest::gtest_main)
 bicopter_unit_tests(baseline_unit_tests TEST_PREFIX "baselines.")
 
@@ -22,7 +22,8 @@ add_test(NAME baselines.octave_design
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(baselines.octave_design PROPERTIES LABELS integration)
 
-add_executable(baseline_closed_loop_tests test_closed_loop_baselines.cpp test_pdc_design.cpp)
+add_executable(baseline_closed_loop_tests test_closed_loop_baselines.cpp test_pdc_design.cpp
+  test_two_dof_tracking.cpp)
 target_link_libraries(baseline_closed_loop_tests PRIVATE bicopter::sim project_warnings
   GTest::gtest_main)
 target_compile_definitions(baseline_closed_loop_tests PRIVATE

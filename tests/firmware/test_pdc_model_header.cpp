@@ -41,9 +41,9 @@ std::string header(const sim::PdcController& c) {
   std::ostringstream h;
   h << "// core/models/pdc_tsk_model.hpp — the TSK of state-feedback laws of\n"
        "// controllers/pdc_tsk.toml as the simulator designs it on the reference bench, in float:\n"
-       "// the observer (its model Φ, Γ and gain L; the gains K are the rules') and each rule's\n"
-       "// premise term and gains over [θ, θ', u_f, z]. Checked against the profile by\n"
-       "// tests/firmware/test_pdc_model_header.cpp. Do not edit.\n"
+       "// the observer (its model Φ, Γ and gain L; the gains K are the rules'), the reference\n"
+       "// feedforward and each rule's premise term and gains over [θ, θ', u_f, z]. Checked\n"
+       "// against the profile by tests/firmware/test_pdc_model_header.cpp. Do not edit.\n"
        "#ifndef FW_CORE_MODELS_PDC_TSK_MODEL_HPP\n#define FW_CORE_MODELS_PDC_TSK_MODEL_HPP\n\n"
        "#include \"control/pdc_law.hpp\"\n\nnamespace fw {\n\n"
        "inline constexpr control::StateFeedbackParams<float> kPdcTskObserver = {\n"
@@ -52,7 +52,8 @@ std::string header(const sim::PdcController& c) {
   h << "},\n     " << list(p.gains.gamma, n) << ",\n     " << list(p.gains.l, n) << ",\n     {}},\n"
     << "    " << literal(p.limit_us) << ",\n    " << literal(p.integral_limit_deg_s) << ",\n    "
     << list(p.base_duty_pct, 2) << ",\n    " << (p.reference_rate_feedforward ? "true" : "false")
-    << ",\n    " << literal(p.reference_weight) << "};\n\n"
+    << ",\n    " << literal(p.reference_weight) << ",\n    " << list(p.feedforward_us, 3)
+    << ",\n    " << list(p.lag_reference_us, 3) << "};\n\n"
     << "inline constexpr control::PdcRules<float> kPdcTskRules = {\n    " << r.terms << ",\n    "
     << r.gains << ",\n    {";
   for (std::size_t i = 0; i < r.terms; ++i) {
@@ -84,6 +85,9 @@ TEST(PdcModelHeader, SaysWhatTheProfileDesigns) {
               q.reference_rate_feedforward == p.reference_rate_feedforward &&
               q.reference_weight == f(p.reference_weight);
   for (int j = 0; j < 2; ++j) same = same && q.base_duty_pct[j] == f(p.base_duty_pct[j]);
+  for (int j = 0; j < 3; ++j)
+    same = same && q.feedforward_us[j] == f(p.feedforward_us[j]) &&
+           q.lag_reference_us[j] == f(p.lag_reference_us[j]);
   for (int i = 0; same && i < p.gains.states; ++i) {
     same = same && q.gains.gamma[i] == f(p.gains.gamma[i]) && q.gains.l[i] == f(p.gains.l[i]);
     for (int j = 0; j < p.gains.states; ++j)

@@ -12,6 +12,12 @@
 //             holds the reference without offset
 //             ṙ_k = (r_k − r_{k−1})/T when reference_rate_feedforward (0 at the first sample),
 //             else 0: the rate is then damped absolutely, as with a PID's derivative on y
+//             two degrees of freedom (Åström & Murray, Feedback Systems, 2nd ed., 2021, §8.5):
+//             v_k += w·φ_k, the reference feedforward (control/reference_feedforward.hpp, the
+//             TSK's: φ = (r, ṙ, r̈) clamped, w in µs per deg, deg/s, deg/s²; 0 = off), and the
+//             lag state's term acts on û_f − w_f·φ_k: with w the design model's inverse and w_f
+//             the torque it asks for (the inverse without the lag), x_ref = (r, ṙ, w_f·φ) is
+//             the state the model follows the move with, and the feedback does not undo w·φ
 //   integral  z_{k+1} = z_k + T·(y_k − r_k), skipped while v_k is saturated and the step would
 //             push further into it (conditional integration), |z| ≤ integral_limit.
 // The observer is fed the saturated u_k (what the rotors were asked for). The integral acts on
@@ -21,6 +27,7 @@
 #ifndef CONTROL_STATE_FEEDBACK_HPP
 #define CONTROL_STATE_FEEDBACK_HPP
 
+#include "control/reference_feedforward.hpp"
 #include "control/rotor_command.hpp"
 #include "control/units.hpp"
 
@@ -44,8 +51,10 @@ struct StateFeedbackParams {
   T limit_us = T(300);             ///< bound on the differential pulse
   T integral_limit_deg_s = T(30);  ///< bound on |z|
   T base_duty_pct[kRotors] = {T(50), T(50)};
-  bool reference_rate_feedforward = true;  ///< track ṙ as well as r
-  T reference_weight = T(1);               ///< b: the share of r in the angle term
+  bool reference_rate_feedforward = true;      ///< track ṙ as well as r
+  T reference_weight = T(1);                   ///< b: the share of r in the angle term
+  T feedforward_us[3] = {T(0), T(0), T(0)};    ///< w over (r, ṙ, r̈); 0 = off
+  T lag_reference_us[3] = {T(0), T(0), T(0)};  ///< w_f: the lag state's reference over φ
 };
 
 template <typename T>
@@ -69,6 +78,7 @@ class StateFeedback {
     for (T& x : x_) x = T(0);
     z_ = u_ = previous_r_ = T(0);
     started_ = false;
+    reference_.reset();
   }
 
   LawOutput<T> update(T reference_rad, T measurement_rad, T dt_s) noexcept {
@@ -105,8 +115,11 @@ class StateFeedback {
     }
 
     previous_r_ = r;
-    T v = -k[0] * (x_[0] - p_.reference_weight * r) - k[1] * (x_[1] - reference_rate) - k[n] * z_;
-    for (int i = 2; i < n; ++i) v -= k[i] * x_[i];
+    reference_.update(r, dt_s);
+    const T(&phi)[3] = reference_.regressor();
+    T v = -k[0] * (x_[0] - p_.reference_weight * r) - k[1] * (x_[1] - reference_rate) - k[n] * z_ +
+          feedforward(p_.feedforward_us, phi);
+    if (n == 3) v -= k[2] * (x_[2] - feedforward(p_.lag_reference_us, phi));
     u_ = clamp(v, range_.lo_us, range_.hi_us);
     T dz = dt_s * (y - r);
     if (v != u_ && -k[n] * dz * (v - u_) > T(0)) dz = T(0);  // would deepen the saturation
@@ -130,6 +143,7 @@ class StateFeedback {
   T z_ = T(0);
   T u_ = T(0);
   T previous_r_ = T(0);
+  ReferenceRegressor<T> reference_{};
   T error_deg_ = T(0);
   bool started_ = false;
 };

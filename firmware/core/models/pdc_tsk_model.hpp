@@ -1,8 +1,8 @@
 // core/models/pdc_tsk_model.hpp — the TSK of state-feedback laws of
 // controllers/pdc_tsk.toml as the simulator designs it on the reference bench, in float:
-// the observer (its model Φ, Γ and gain L; the gains K are the rules') and each rule's
-// premise term and gains over [θ, θ', u_f, z]. Checked against the profile by
-// tests/firmware/test_pdc_model_header.cpp. Do not edit.
+// the observer (its model Φ, Γ and gain L; the gains K are the rules'), the reference
+// feedforward and each rule's premise term and gains over [θ, θ', u_f, z]. Checked
+// against the profile by tests/firmware/test_pdc_model_header.cpp. Do not edit.
 #ifndef FW_CORE_MODELS_PDC_TSK_MODEL_HPP
 #define FW_CORE_MODELS_PDC_TSK_MODEL_HPP
 
@@ -22,7 +22,9 @@ inline constexpr control::StateFeedbackParams<float> kPdcTskObserver = {
     30.0f,
     {50.0f, 50.0f},
     true,
-    1.0f};
+    1.0f,
+    {0.0f, 0.0f, 0.0f},
+    {0.0f, 0.0f, 0.0f}};
 
 inline constexpr control::PdcRules<float> kPdcTskRules = {
     3,

@@ -33,6 +33,11 @@ struct ObserverLawParams {
   double base_duty_pct[2] = {50.0, 50.0};
   bool reference_rate_feedforward = true;  ///< track ṙ as well as r
   double reference_weight = 1.0;           ///< set-point weight b of the angle term, 0–1
+  /// The reference feedforward (sim/tsk_feedforward.hpp): scales of the design model's inverse
+  /// on k·r, (b + τk)·ṙ and (J + τb)·r̈, as controller.tsk's; 0, the default, is off.
+  double feedforward_stiffness_scale = 0.0;
+  double feedforward_damping_scale = 0.0;
+  double feedforward_inertia_scale = 0.0;
 };
 
 void validate(const ObserverLawParams& p, Issues& issues, const std::string& prefix);

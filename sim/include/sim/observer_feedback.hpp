@@ -16,12 +16,20 @@ namespace sim {
 /// Observer poles in s: the pair (ω_o, ζ_o), plus −ω_o when the lag state is modelled.
 std::vector<std::complex<double>> observer_poles(const ObserverLawParams& p, int states);
 
-/// Gains of one design: K over [θ, θ', (u_f,) z] and the observer gain L (current form).
+/// Gains of one design: K over [θ, θ', (u_f,) z], the observer gain L (current form), the
+/// reference feedforward's weights over (r, ṙ, r̈) [µs per deg, deg/s, deg/s²] and the lag
+/// state's reference over them (control/state_feedback.hpp).
 struct LinearGains {
   StateSpace plant;      ///< discrete Φ, Γ of the design model (without the integrator)
   Eigen::RowVectorXd k;  ///< n + 1 entries
   Eigen::VectorXd l;     ///< n entries
+  double feedforward_us[3] = {0.0, 0.0, 0.0};
+  double lag_reference_us[3] = {0.0, 0.0, 0.0};
 };
+
+/// g's feedforward: the design model's inverse (sim/tsk_feedforward.hpp) times p's scales, and
+/// the lag state's reference, the same inverse without the lag (0 when the design has none).
+void reference_feedforward(const ObserverLawParams& p, const DesignPlant& plant, LinearGains& g);
 
 /// L = (ackermann(Φᵀ, (CΦ)ᵀ, poles))ᵀ; empty when the pair is not observable.
 Eigen::VectorXd observer_gain(const StateSpace& plant, const std::vector<std::complex<double>>& z);

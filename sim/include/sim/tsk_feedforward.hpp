@@ -20,7 +20,10 @@ namespace sim {
 
 struct DesignPlant;
 
-/// The inverse's weights (%/deg, %/(deg/s), %/(deg/s²)) of `plant` under `mapping`, unscaled.
+/// The inverse's weights in differential pulse (µs/deg, µs/(deg/s), µs/(deg/s²)), unscaled:
+/// the observer-based laws' feedforward.
+void inverse_feedforward_us(const DesignPlant& plant, double (&w)[3]) noexcept;
+/// The same in differential duty (%/deg, %/(deg/s), %/(deg/s²)) under `mapping`: the TSK's.
 void inverse_feedforward(const DesignPlant& plant, const CommandMapping& mapping,
                          double (&w)[3]) noexcept;
 
