@@ -5,19 +5,24 @@
 
 namespace sim {
 
-void inverse_feedforward_us(const DesignPlant& p, double (&w)[3]) noexcept {
-  const double us_per_n_m_deg = 1.0 / p.torque_gain_n_m_per_us * kPi / 180.0;
+namespace {
+// The inverse in any unit of the command: `per_n_m_deg` of it per N·m and degree.
+void inverse(const DesignPlant& p, double per_n_m_deg, double (&w)[3]) noexcept {
   const double tau = p.model_rotor_lag ? p.rotor_lag_s : 0.0;
   const double k = p.restoring_n_m_per_rad, b = p.damping_n_m_s_per_rad, j = p.inertia_kg_m2;
-  w[0] = us_per_n_m_deg * k;
-  w[1] = us_per_n_m_deg * (b + tau * k);
-  w[2] = us_per_n_m_deg * (j + tau * b);
+  w[0] = per_n_m_deg * k;
+  w[1] = per_n_m_deg * (b + tau * k);
+  w[2] = per_n_m_deg * (j + tau * b);
+}
+}  // namespace
+
+void inverse_feedforward_us(const DesignPlant& p, double (&w)[3]) noexcept {
+  inverse(p, 1.0 / p.torque_gain_n_m_per_us * kPi / 180.0, w);
 }
 
 void inverse_feedforward(const DesignPlant& p, const CommandMapping& mapping,
                          double (&w)[3]) noexcept {
-  inverse_feedforward_us(p, w);
-  for (double& x : w) x *= mapping.pct_per_us();
+  inverse(p, mapping.pct_per_us() / p.torque_gain_n_m_per_us * kPi / 180.0, w);
 }
 
 void tsk_feedforward(const SimConfig& c, double (&w)[3]) {
