@@ -10,10 +10,12 @@
 //                profile itself, as `bicopter run --controller controllers/NAME.toml` does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/models/tsk2_model.hpp"
 #include "octave_tsk_model.hpp"
@@ -38,14 +40,14 @@ struct Tolerance {
 };
 // test_sil.cpp's (float firmware against the double simulator, docs/firmware.md).
 constexpr Tolerance kSil = {0.01, 0.06, 0.05};
-// The tuned TSK holds loosely: its curve is flat within ±0.5° (0.17 %/°), so where the bar sits
-// when the step comes is set by the noise history of the hold, which the firmware's float
-// arithmetic and its arming and positioning before the hold perturb. Measured SIL − simulation
-// with settle phases of 30, 31, 45 and 60 s: RMSE 0.017, 0.019, 0.009, 0.003°; IAE 0.125,
-// 0.007, 0.042, 0.081 deg·s; max |e| 0.089, 0.105, 0.053, 0.019°. The simulation alone moves
-// by 0.056°, 0.73 deg·s and 0.19° between the 30 s and the 31 s settle phase (another noise
-// draw at the step), so these bounds are a third of that: parity, not the same noise draw.
-constexpr Tolerance kLooseHold = {0.03, 0.25, 0.15};
+// The tuned TSK holds loosely: its curve is nearly flat within ±0.5° and its rate term barely
+// filtered, so where the bar sits when the step comes is set by the noise history of the hold,
+// which the firmware's float arithmetic and its arming before the hold perturb: one trial's
+// SIL − simulation (0.11° RMSE, 0.63° max |e|) is of the size by which the simulation alone moves
+// between a 30 s and a 31 s settle phase (0.08°, 0.42°). Its case compares the two as
+// distributions instead: kNoiseTrials noise draws (seeds) each, means within three standard
+// errors of their difference (and test_sil.cpp's tolerances, whichever is wider).
+constexpr int kNoiseTrials = 8;
 // The two-input TSK (the exported model is the shipped core/models/tsk2_model.hpp, constant for
 // constant) on the float grid engine: SIL − simulation with settle phases of 30, 31, 45, 60 s
 // measured RMSE 0.0076, 0.0006, 0.0005, 0.0006°; IAE 0.104, 0.011, 0.011, 0.002 deg·s; max |e|
@@ -61,11 +63,12 @@ struct Case {
   const char* profile;  ///< controllers/<profile>.toml, or nullptr: the Octave FIS
   ControllerKind law;   ///< what the firmware flies from power-up
   Tolerance tolerance;
+  int trials = 1;  ///< > 1: compared over that many noise draws (a hold set by the noise history)
 };
 
 const Case kCases[] = {
     {"octave_tsk", {&kOctaveTskModel, &kTsk2Model, nullptr, 0}, nullptr, ControllerKind::Tsk, kSil},
-    {"tsk_tuned", kTskTunedProfile, "tsk_tuned", ControllerKind::Tsk, kLooseHold},
+    {"tsk_tuned", kTskTunedProfile, "tsk_tuned", ControllerKind::Tsk, kSil, kNoiseTrials},
     {"improved_tsk", kImprovedTskProfile, "improved_tsk", ControllerKind::Tsk, kSil},
     {"adaptive_tsk", kAdaptiveTskProfile, "adaptive_tsk", ControllerKind::AdaptiveTsk, kSil},
     {"tsk2", kTsk2Profile, "tsk2", ControllerKind::Tsk2, kTsk2},
@@ -98,24 +101,59 @@ Source source_of(const Case& c) {
 
 class SilGenerated : public ::testing::TestWithParam<Case> {};
 
+// Mean and standard deviation of one metric over the trials.
+struct Spread {
+  double mean = 0.0, sd = 0.0;
+};
+Spread spread_of(const std::vector<double>& x) {
+  Spread s;
+  for (double v : x) s.mean += v;
+  s.mean /= static_cast<double>(x.size());
+  if (x.size() < 2) return s;
+  for (double v : x) s.sd += (v - s.mean) * (v - s.mean);
+  s.sd = std::sqrt(s.sd / static_cast<double>(x.size() - 1));
+  return s;
+}
+
+// SIL against simulation on one metric: the means of the trials within the tolerance or three
+// standard errors of their difference, whichever is wider.
+void expect_same(const char* metric, const std::vector<double>& sil, const std::vector<double>& sim,
+                 double tolerance) {
+  const Spread a = spread_of(sil), b = spread_of(sim);
+  const double n = static_cast<double>(sil.size());
+  const double bound = std::max(tolerance, 3.0 * std::sqrt((a.sd * a.sd + b.sd * b.sd) / n));
+  EXPECT_TRUE(std::isfinite(a.mean)) << metric;
+  EXPECT_NEAR(a.mean, b.mean, bound) << metric;
+  std::printf("    %s: SIL %.4f ± %.4f, sim %.4f ± %.4f over %zu trials (bound %.4f)\n", metric,
+              a.mean, a.sd, b.mean, b.sd, sil.size(), bound);
+}
+
 TEST_P(SilGenerated, FliesInTheFirmwareAsItsSourceInTheSimulator) {
   const Case& c = GetParam();
-  const Source src = source_of(c);
+  Source src = source_of(c);
   ASSERT_NE(src.controller, nullptr);
-  const SilTrial sil = run_sil_trial(src.scenario.config, c.firmware);
-  for (const std::string& p : sil.problems) ADD_FAILURE() << p;
-  const ::sim::TrialResult pure =
-      ::sim::run_trial(firmware_matched(src.scenario.config), *src.controller);
-  ASSERT_EQ(sil.records.size(), pure.trace.size());
-  ASSERT_FALSE(sil.records.empty());
-  EXPECT_EQ(sil.records.back().telemetry.controller, static_cast<std::uint8_t>(c.law));
-  EXPECT_TRUE(std::isfinite(sil.truth.rmse_deg));
-  EXPECT_NEAR(sil.truth.rmse_deg, pure.truth.rmse_deg, c.tolerance.rmse_deg);
-  EXPECT_NEAR(sil.truth.iae_deg_s, pure.truth.iae_deg_s, c.tolerance.iae_deg_s);
-  EXPECT_NEAR(sil.truth.max_abs_error_deg, pure.truth.max_abs_error_deg, c.tolerance.max_deg);
-  std::printf("  %s step_10: RMSE %.4f/%.4f  IAE %.4f/%.4f  max|e| %.4f/%.4f (SIL/sim)\n", c.name,
-              sil.truth.rmse_deg, pure.truth.rmse_deg, sil.truth.iae_deg_s, pure.truth.iae_deg_s,
-              sil.truth.max_abs_error_deg, pure.truth.max_abs_error_deg);
+  const std::uint64_t seed = src.scenario.config.seed;
+  std::vector<double> rmse[2], iae[2], max_err[2];  // [0] SIL, [1] simulation
+  for (int k = 0; k < c.trials; ++k) {
+    src.scenario.config.seed = seed + static_cast<std::uint64_t>(k);
+    const SilTrial sil = run_sil_trial(src.scenario.config, c.firmware);
+    for (const std::string& p : sil.problems) ADD_FAILURE() << p;
+    const ::sim::TrialResult pure =
+        ::sim::run_trial(firmware_matched(src.scenario.config), *src.controller);
+    ASSERT_EQ(sil.records.size(), pure.trace.size());
+    ASSERT_FALSE(sil.records.empty());
+    EXPECT_EQ(sil.records.back().telemetry.controller, static_cast<std::uint8_t>(c.law));
+    const ::sim::Metrics* m[2] = {&sil.truth, &pure.truth};
+    for (int i = 0; i < 2; ++i) {
+      rmse[i].push_back(m[i]->rmse_deg);
+      iae[i].push_back(m[i]->iae_deg_s);
+      max_err[i].push_back(m[i]->max_abs_error_deg);
+    }
+  }
+  std::printf("  %s step_10 (true angle):\n", c.name);
+  expect_same("RMSE [deg]", rmse[0], rmse[1], c.tolerance.rmse_deg);
+  expect_same("IAE [deg s]", iae[0], iae[1], c.tolerance.iae_deg_s);
+  expect_same("max |e| [deg]", max_err[0], max_err[1], c.tolerance.max_deg);
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, SilGenerated, ::testing::ValuesIn(kCases),

@@ -46,7 +46,10 @@ double column(const std::vector<std::pair<std::string, double>>& row, const std:
 class CliTrial : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "bicopter_cli_trial";
+    // One directory per test: ctest runs this fixture's tests as parallel processes.
+    dir_ = fs::temp_directory_path() /
+           ("bicopter_cli_trial_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

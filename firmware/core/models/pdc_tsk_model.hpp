@@ -16,7 +16,7 @@ inline constexpr control::StateFeedbackParams<float> kPdcTskObserver = {
       {-0.0790707436f, 0.976594264f, 0.182471632f},
       {0.0f, 0.0f, 0.765928338f}},
      {0.000174194886f, 0.0255189349f, 0.234071662f},
-     {-0.0227623226f, 1.43983276f, -1.56365702f},
+     {0.0426801313f, 1.26435655f, -1.14248282f},
      {}},
     300.0f,
     30.0f,
@@ -29,14 +29,12 @@ inline constexpr control::StateFeedbackParams<float> kPdcTskObserver = {
 inline constexpr control::PdcRules<float> kPdcTskRules = {
     3,
     4,
-    {{tsk::Shape::Trapezoid, -tsk::infinity<float>(), -tsk::infinity<float>(), -4.6221565f,
-      -4.1221565f, 1.0f},
-     {tsk::Shape::Trapezoid, -4.6221565f, -4.1221565f, 4.1221565f, 4.6221565f, 1.0f},
-     {tsk::Shape::Trapezoid, 4.1221565f, 4.6221565f, tsk::infinity<float>(), tsk::infinity<float>(),
-      1.0f}},
-    {{41.5989915f, 7.23152513f, 3.6525705f, 35.6842414f},
-     {154.744693f, 14.7521267f, 3.44069126f, 140.183186f},
-     {41.5989915f, 7.23152513f, 3.6525705f, 35.6842414f}},
+    {{tsk::Shape::Trapezoid, -tsk::infinity<float>(), -tsk::infinity<float>(), -3.38196608f, -2.02679429f, 1.0f},
+     {tsk::Shape::Trapezoid, -3.38196608f, -2.02679429f, 2.02679429f, 3.38196608f, 1.0f},
+     {tsk::Shape::Trapezoid, 2.02679429f, 3.38196608f, tsk::infinity<float>(), tsk::infinity<float>(), 1.0f}},
+    {{63.0200655f, 9.23005954f, 4.08847044f, 55.0869666f},
+     {101.807731f, 9.16331487f, 1.99267739f, 92.8067562f},
+     {63.0200655f, 9.23005954f, 4.08847044f, 55.0869666f}},
     1};
 
 }  // namespace fw
