@@ -13,26 +13,24 @@ namespace fw {
 
 inline std::uint16_t crc16(const std::uint8_t* data, std::size_t size,
                            std::uint16_t crc = 0xFFFF) noexcept {
+  // In unsigned arithmetic throughout: the shifts promote to int otherwise.
+  unsigned reg = crc;
   for (std::size_t i = 0; i < size; ++i) {
-    crc = static_cast<std::uint16_t>(crc ^ (data[i] << 8));
-    for (int b = 0; b < 8; ++b) {
-      crc = (crc & 0x8000u) ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021u)
-                            : static_cast<std::uint16_t>(crc << 1);
-    }
+    reg ^= static_cast<unsigned>(data[i]) << 8u;
+    for (int b = 0; b < 8; ++b)
+      reg = ((reg & 0x8000u) != 0u ? (reg << 1u) ^ 0x1021u : reg << 1u) & 0xFFFFu;
   }
-  return crc;
+  return static_cast<std::uint16_t>(reg);
 }
 
 inline std::uint8_t crc8(const char* data, std::size_t size) noexcept {
-  std::uint8_t crc = 0;
+  unsigned reg = 0u;
   for (std::size_t i = 0; i < size; ++i) {
-    crc = static_cast<std::uint8_t>(crc ^ static_cast<std::uint8_t>(data[i]));
-    for (int b = 0; b < 8; ++b) {
-      crc = (crc & 0x80u) ? static_cast<std::uint8_t>((crc << 1) ^ 0x07u)
-                          : static_cast<std::uint8_t>(crc << 1);
-    }
+    reg ^= static_cast<unsigned char>(data[i]);
+    for (int b = 0; b < 8; ++b)
+      reg = ((reg & 0x80u) != 0u ? (reg << 1u) ^ 0x07u : reg << 1u) & 0xFFu;
   }
-  return crc;
+  return static_cast<std::uint8_t>(reg);
 }
 
 }  // namespace fw

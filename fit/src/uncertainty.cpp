@@ -47,15 +47,16 @@ Uncertainty uncertainty(const std::vector<Parameter>& parameters, const std::vec
   Eigen::MatrixXd js(m, p);
   Eigen::VectorXd range(p);
   for (Eigen::Index j = 0; j < p; ++j) {
-    const Parameter& q = parameters[static_cast<std::size_t>(j)];
+    const auto k = static_cast<std::size_t>(j);
+    const Parameter& q = parameters[k];
     range(j) = q.upper - q.lower;
     const double h = std::max(options.step * range(j), 2.0 * q.resolution);
     std::vector<double> lo = x, hi = x;
-    hi[j] = std::min(x[j] + h, q.upper);
-    lo[j] = std::max(x[j] - h, q.lower);
-    const Eigen::VectorXd rh = hi[j] > x[j] ? evaluate(residuals, hi, m) : r0;
-    const Eigen::VectorXd rl = lo[j] < x[j] ? evaluate(residuals, lo, m) : r0;
-    js.col(j) = (rh - rl) / ((hi[j] - lo[j]) / range(j));
+    hi[k] = std::min(x[k] + h, q.upper);
+    lo[k] = std::max(x[k] - h, q.lower);
+    const Eigen::VectorXd rh = hi[k] > x[k] ? evaluate(residuals, hi, m) : r0;
+    const Eigen::VectorXd rl = lo[k] < x[k] ? evaluate(residuals, lo, m) : r0;
+    js.col(j) = (rh - rl) / ((hi[k] - lo[k]) / range(j));
   }
 
   Uncertainty u;

@@ -53,7 +53,7 @@ class ReferenceFeedforward : public ::testing::Test {
   }
 };
 using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ReferenceFeedforward, Scalars);
+TYPED_TEST_SUITE(ReferenceFeedforward, Scalars, );  // the empty name generator: clang -Wpedantic
 
 // r = 2·Δ·(t/tf)² on the move's first half: the backward differences give ṙ = (r_k − r_{k−1})/dt
 // and r̈ = 4Δ/tf² once two samples lie inside the parabola; the first sample after a reset

@@ -77,8 +77,9 @@ TEST(LeastSquares, ReportedSigmaCoversTheTruthUnderNoise) {
   double mean_z[3] = {0.0, 0.0, 0.0};
   const int runs = 20;
   for (int seed = 1; seed <= runs; ++seed) {
-    const fit::LeastSquares f =
-        fit::least_squares(priors(), stages(), residuals_for(samples(truth, noise, seed), noise));
+    const fit::LeastSquares f = fit::least_squares(
+        priors(), stages(),
+        residuals_for(samples(truth, noise, static_cast<unsigned>(seed)), noise));
     // residuals scaled by the noise: σ² estimates 1
     EXPECT_NEAR(f.uncertainty.sigma2, 1.0, 0.35) << "seed " << seed;
     for (int i = 0; i < 3; ++i) {
