@@ -1,7 +1,8 @@
-# libFuzzer targets for the FLL, FIS and FLD readers and the scenario loader (clang only):
-#   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DBICOPTER_FUZZ=ON
+# libFuzzer targets for the FLL, FIS and FLD readers and the scenario loader (clang, with the
+# sanitizers; the sanitize preset builds them beside the unit tests):
+#   cmake --preset sanitize && cmake --build --preset fuzz && ctest --preset fuzz
 # Each target is registered as a short CTest run (label fuzz, ~15 s each); run longer by hand:
-#   build/fuzz/fuzz/fuzz_fll -max_total_time=600 -dict=fuzz/fll.dict CORPUS_DIR fuzz/corpus/fll
+#   build/sanitize/fuzz/fuzz_fll -max_total_time=600 -dict=fuzz/fll.dict CORPUS_DIR fuzz/corpus/fll
 # A crash found becomes a regression input under tests/interop/data/regressions/.
 option(BICOPTER_FUZZ "Build the libFuzzer targets (needs clang++)" OFF)
 if(NOT BICOPTER_FUZZ)
@@ -12,44 +13,32 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                       "-DCMAKE_CXX_COMPILER=clang++")
 endif()
 
+if(NOT BICOPTER_SANITIZE)
+  message(FATAL_ERROR "BICOPTER_FUZZ needs BICOPTER_SANITIZE=ON (the sanitize preset sets both)")
+endif()
+
 set(BICOPTER_FUZZ_SECONDS 15 CACHE STRING "Length of each CTest fuzz run, in seconds")
-set(_san -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-# A library again, instrumented for coverage and sanitizers: the same sources, include root,
-# definitions and links as the original, so a new source or dependency cannot be forgotten.
-function(bicopter_instrumented_copy original copy)
-  get_target_property(_sources ${original} SOURCES)
-  get_target_property(_dir ${original} SOURCE_DIR)
-  list(TRANSFORM _sources PREPEND "${_dir}/")
-  add_library(${copy} STATIC ${_sources})
-  target_include_directories(${copy} PUBLIC ${_dir}/include)
-  get_target_property(_public ${original} INTERFACE_LINK_LIBRARIES)
-  get_target_property(_all ${original} LINK_LIBRARIES)
-  target_link_libraries(${copy} PUBLIC ${_public} PRIVATE ${_all})
-  get_target_property(_definitions ${original} COMPILE_DEFINITIONS)
-  if(_definitions)
-    target_compile_definitions(${copy} PRIVATE ${_definitions})
-  endif()
-  target_compile_options(${copy} PRIVATE -fsanitize=fuzzer-no-link ${_san})
-endfunction()
+# The fuzzed libraries themselves carry libFuzzer's coverage instrumentation, so the build that
+# runs the unit tests under the sanitizers also fuzzes: nothing is compiled twice. Without
+# libFuzzer linked (the unit tests), the sanitizer runtime's no-op hooks receive the coverage.
+# They and the fuzzers are optimised (the rest of that build is not): at -O0 a fuzzer runs 8 to
+# 11 times fewer inputs in its 15 s.
+set(_fuzzed -O2 -fsanitize=fuzzer-no-link)
+target_compile_options(bicopter_interop PRIVATE ${_fuzzed})
+target_compile_options(bicopter_sim PRIVATE ${_fuzzed})  # the scenario loader
 
-# The originals' imported dependencies are visible only in their own folders: find them here too.
-find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(Threads REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-bicopter_instrumented_copy(bicopter_interop bicopter_interop_fuzzing)
-bicopter_instrumented_copy(bicopter_sim bicopter_sim_fuzzing)  # for the scenario loader
-
-set(_fuzz_lib_fll bicopter_interop_fuzzing)
-set(_fuzz_lib_fis bicopter_interop_fuzzing)
-set(_fuzz_lib_fld bicopter_interop_fuzzing)
-set(_fuzz_lib_scenario bicopter_sim_fuzzing)
+set(_fuzz_lib_fll bicopter_interop)
+set(_fuzz_lib_fis bicopter_interop)
+set(_fuzz_lib_fld bicopter_interop)
+set(_fuzz_lib_scenario bicopter_sim)
+add_custom_target(fuzz_targets)
 foreach(_t fll fis fld scenario)
   add_executable(fuzz_${_t} fuzz_${_t}.cpp)
   target_link_libraries(fuzz_${_t} PRIVATE ${_fuzz_lib_${_t}} project_warnings)
-  target_compile_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer ${_san})
-  target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer ${_san})
+  target_compile_options(fuzz_${_t} PRIVATE -O2 -fsanitize=fuzzer)
+  target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzz_targets fuzz_${_t})
   set(_work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${_t})
   add_test(NAME fuzz.${_t}
     COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

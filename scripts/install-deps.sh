@@ -5,6 +5,8 @@ set -euo pipefail
 packages=(
   # build
   cmake ninja-build g++ pkg-config clang-format
+  # a faster linker (cmake/Linker.cmake uses it when it is there)
+  mold
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev valgrind
   # cross-checks against independent tools, and fuzzing

@@ -24,13 +24,11 @@ stage format scripts/check-format.sh
 stage ci-build configure_and_build ci
 stage ci-test ctest --preset ci -j "$jobs"
 
-# Short libFuzzer runs of the file readers (clang, sanitizers on).
-stage fuzz-build configure_and_build fuzz
-stage fuzz-test ctest --preset fuzz -j "$jobs"
-
-# The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer: the preset builds
-# only their executables (target unit_tests); the header they compile from `fis codegen` comes
-# from the ci stage's program, which therefore is not built a second time.
-stage asan-build configure_and_build asan \
+# One clang build with AddressSanitizer + UndefinedBehaviorSanitizer (sanitize preset) runs the
+# unit tests again and, for 15 s each, the libFuzzer targets of the file readers: the preset
+# builds only their executables (targets unit_tests and fuzz_targets). The header the unit tests
+# compile from `fis codegen` comes from the ci stage's program, which therefore is not built a
+# second time.
+stage sanitize-build configure_and_build sanitize \
   -DBICOPTER_CODEGEN_PROGRAM="$PWD/build/ci/apps/bicopter/bicopter"
-stage asan-test ctest --preset asan -j "$jobs" -L unit
+stage sanitize-test ctest --preset sanitize -j "$jobs"

@@ -12,7 +12,7 @@ function(bicopter_unit_tests target)
 endfunction()
 
 # The bicopter program that writes firmware data at build time (`fis codegen`, `bicopter
-# firmware`); empty: this build's own. The asan stage of scripts/test.sh names the ci stage's
+# firmware`); empty: this build's own. The sanitizer stage of scripts/test.sh names the ci stage's
 # program, so that its unit tests do not need the whole program built under the sanitizers for
 # a few generated headers.
 set(BICOPTER_CODEGEN_PROGRAM "" CACHE FILEPATH

@@ -1,5 +1,5 @@
 # Every unit-labelled test runs an executable of the target unit_tests (tests/CMakeLists.txt) or
-# cmake itself: the asan stage builds only unit_tests, so an executable registered without
+# cmake itself: the sanitizer stage builds only unit_tests, so an executable registered without
 # bicopter_unit_tests() would silently lose its sanitizer run.
 #   cmake -DBUILD_DIR=build/ci -DEXECUTABLES=unit_test_executables.txt -DCMAKE=cmake \
 #         -P check_unit_tests.cmake

@@ -3,6 +3,7 @@
 // and the local stage from there stays in it (the cost is flat between grid steps); short local
 // stages from the scan's best basins find the basin whose optimum is lowest.
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -53,7 +54,7 @@ TEST(MultiStart, LeavesTheScansWrongBasinForTheTrueOne) {
     stages.max_evals = 200;
     stages.xtol_rel = 1e-10;
     int scan_best = -1, multistarts = 0;
-    double scan_cost = INFINITY;
+    double scan_cost = std::numeric_limits<double>::infinity();
     const fit::LeastSquares f = fit::least_squares(
         priors, stages,
         [&](const std::vector<double>& x) {
