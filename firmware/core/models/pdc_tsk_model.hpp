@@ -29,9 +29,11 @@ inline constexpr control::StateFeedbackParams<float> kPdcTskObserver = {
 inline constexpr control::PdcRules<float> kPdcTskRules = {
     3,
     4,
-    {{tsk::Shape::Trapezoid, -tsk::infinity<float>(), -tsk::infinity<float>(), -3.38196608f, -2.02679429f, 1.0f},
+    {{tsk::Shape::Trapezoid, -tsk::infinity<float>(), -tsk::infinity<float>(), -3.38196608f,
+      -2.02679429f, 1.0f},
      {tsk::Shape::Trapezoid, -3.38196608f, -2.02679429f, 2.02679429f, 3.38196608f, 1.0f},
-     {tsk::Shape::Trapezoid, 2.02679429f, 3.38196608f, tsk::infinity<float>(), tsk::infinity<float>(), 1.0f}},
+     {tsk::Shape::Trapezoid, 2.02679429f, 3.38196608f, tsk::infinity<float>(),
+      tsk::infinity<float>(), 1.0f}},
     {{63.0200655f, 9.23005954f, 4.08847044f, 55.0869666f},
      {101.807731f, 9.16331487f, 1.99267739f, 92.8067562f},
      {63.0200655f, 9.23005954f, 4.08847044f, 55.0869666f}},
