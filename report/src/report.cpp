@@ -145,16 +145,17 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
     }
     if (o.stability) {
       const StabilityCount& s = *o.stability;
-      doc.paragraph("Stable trials: " + std::to_string(s.stable) + "/" + std::to_string(s.trials) +
-                    " (hard-stop contact in " + std::to_string(s.stop_contacts) + ", final |e| ≥ " +
-                    format_number("%g", paper.targets.mc_final_error_deg) + "° in " +
-                    std::to_string(s.final_error_misses) +
-                    "). On the estimate (what the rig's IMU would show) the final |e| is below " +
-                    format_number("%g", paper.targets.mc_final_error_deg) + "° in " +
-                    std::to_string(o.estimate_final_within) + "/" + std::to_string(s.trials) +
-                    " trials; the difference between the two counts is the estimate's own error "
-                    "(randomised accelerometer offset, gyro bias), which no controller fed by "
-                    "the estimate can remove.");
+      const std::string limit = format_number("%g", paper.targets.mc_final_error_deg) + "°";
+      doc.paragraph(
+          "Converged trials: " + std::to_string(s.converged) + "/" + std::to_string(s.trials) +
+          " — no hard-stop contact, and |e| < " + limit + " at every sample of the trial's last " +
+          format_number("%g", s.window_s) + " s (the steady window) on the true angle and on " +
+          "the estimate. Hard-stop contact in " + std::to_string(s.stop_contacts) + ", |e| ≥ " +
+          limit + " in that window on the true angle in " + std::to_string(s.true_misses) +
+          " and on the estimate (what the rig's IMU would show) " + "in " +
+          std::to_string(s.estimate_misses) +
+          "; the true angle also carries the estimate's own error (calibration residuals), "
+          "which no controller fed by the estimate can remove.");
     }
     const auto e = paper.experiments.find(id);
     if (e != paper.experiments.end() && !e->second.notes.empty()) {
@@ -210,9 +211,10 @@ struct Scored {
 };
 
 double from_metrics(const ExperimentOutcome& o, const char* key) { return metric(o, key); }
-double stable_pct(const ExperimentOutcome& o, const char*) {
-  return o.stability && o.stability->trials > 0 ? 100.0 * o.stability->stable / o.stability->trials
-                                                : kNaN;
+double converged_pct(const ExperimentOutcome& o, const char*) {
+  return o.stability && o.stability->trials > 0
+             ? 100.0 * o.stability->converged / o.stability->trials
+             : kNaN;
 }
 
 // The paper's metrics (kPaperMetrics) and the control effort.
@@ -271,8 +273,8 @@ std::string wins_and_losses(const std::vector<SuiteRun>& runs, std::size_t ref,
   };
   if (mine->spec.kind == ExperimentKind::MonteCarlo) {
     judge(
-        "stable trials", "%", "%.0f", stable_pct(*mine, ""),
-        [](const ExperimentOutcome& o) { return stable_pct(o, ""); }, true);
+        "converged trials", "%", "%.0f", converged_pct(*mine, ""),
+        [](const ExperimentOutcome& o) { return converged_pct(o, ""); }, true);
     judge(
         "mean RMSE", "°", "%.4f", metric(*mine, "rmse_deg"),
         [](const ExperimentOutcome& o) { return metric(o, "rmse_deg"); }, false);
@@ -385,20 +387,23 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
     if (!sentence.empty()) doc.paragraph(sentence);
   }
 
-  // Monte Carlo stability.
-  doc.heading(3, "Comparison: Monte Carlo stability");
+  // Monte Carlo convergence.
+  doc.heading(3, "Comparison: Monte Carlo convergence");
   std::vector<std::vector<std::string>> mc;
   std::vector<std::string> mc_sentences;
+  double window_s = kNaN;
   for (const ExperimentOutcome& ro : runs[reference].outcomes) {
     if (ro.spec.kind != ExperimentKind::MonteCarlo) continue;
     for (const SuiteRun& r : runs) {
       const ExperimentOutcome* o = r.find(ro.spec.id);
       if (o == nullptr || !o->stability) continue;
       const StabilityCount& s = *o->stability;
+      window_s = s.window_s;
       mc.push_back({ro.spec.id, r.label,
-                    std::to_string(s.stable) + "/" + std::to_string(s.trials) + " (" +
-                        format_number("%.0f", stable_pct(*o, "")) + " %)",
-                    std::to_string(s.stop_contacts), std::to_string(s.final_error_misses),
+                    std::to_string(s.converged) + "/" + std::to_string(s.trials) + " (" +
+                        format_number("%.0f", converged_pct(*o, "")) + " %)",
+                    std::to_string(s.stop_contacts), std::to_string(s.true_misses),
+                    std::to_string(s.estimate_misses),
                     value_cell(o->result, kPaperMetrics[0], false),
                     value_cell(o->result, kPaperMetrics[1], false)});
     }
@@ -408,9 +413,15 @@ void add_comparison_sections(Document& doc, const std::vector<SuiteRun>& runs,
   if (mc.empty()) {
     doc.paragraph("No Monte Carlo batch was run.");
   } else {
-    doc.table({"batch", "controller", "stable", "hard-stop contacts",
-               "final |e| ≥ " + format_number("%g", paper.targets.mc_final_error_deg) + "°",
-               "RMSE [°]", "IAE [°·s]"},
+    const std::string limit = format_number("%g", paper.targets.mc_final_error_deg) + "°";
+    const std::string window = format_number("%g", window_s) + " s";
+    doc.paragraph("A trial converged when it touched no hard stop and |e| stayed below " + limit +
+                  " over its whole last " + window +
+                  " (the steady window), on the true angle and on the estimate: a limit cycle "
+                  "that crosses zero at the last sample is not converged.");
+    doc.table({"batch", "controller", "converged", "hard-stop contacts",
+               "true |e| ≥ " + limit + " (last " + window + ")",
+               "estimate |e| ≥ " + limit + " (last " + window + ")", "RMSE [°]", "IAE [°·s]"},
               mc);
     for (const std::string& s : mc_sentences) doc.paragraph(s);
   }
@@ -484,11 +495,12 @@ nlohmann::json experiments_json(const SuiteRun& run, const PaperResults& paper) 
       }
     }
     if (o.stability) {
-      e["stability"] = {{"stable", o.stability->stable},
+      e["stability"] = {{"converged", o.stability->converged},
                         {"trials", o.stability->trials},
                         {"stop_contacts", o.stability->stop_contacts},
-                        {"final_error_misses", o.stability->final_error_misses},
-                        {"estimate_final_error_within", o.estimate_final_within}};
+                        {"true_final_misses", o.stability->true_misses},
+                        {"estimate_final_misses", o.stability->estimate_misses},
+                        {"window_s", o.stability->window_s}};
     }
     nlohmann::json p = nlohmann::json::object();
     const auto pe = paper.experiments.find(o.spec.id);
@@ -542,7 +554,7 @@ nlohmann::json comparison_json(const std::vector<SuiteRun>& runs, std::size_t re
       }
       e["effort"] = effort_json(o);
       if (o.stability) {
-        e["stable"] = o.stability->stable;
+        e["converged"] = o.stability->converged;
         e["trials"] = o.stability->trials;
       }
       c["experiments"][o.spec.id] = e;

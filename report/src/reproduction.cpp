@@ -48,31 +48,44 @@ std::string criteria_cell(const Verdict& v) {
 }
 
 // The Monte Carlo batches of one suite, as one convergence verdict over all their trials.
-Verdict convergence(const SuiteRun& run, const Targets& t) {
-  int trials = 0, contacts = 0, true_within = 0, estimate_within = 0;
+struct BatchTotals {
+  int trials = 0, contacts = 0, true_within = 0, estimate_within = 0, converged = 0;
+  double window_s = 0.0;  ///< the batches' steady window (the last one's: the suite's share one)
+};
+
+BatchTotals batch_totals(const SuiteRun& run) {
+  BatchTotals n;
   for (const ExperimentOutcome& o : run.outcomes) {
     if (!o.stability) continue;
-    trials += o.stability->trials;
-    contacts += o.stability->stop_contacts;
-    true_within += o.stability->trials - o.stability->final_error_misses;
-    estimate_within += o.estimate_final_within;
+    const StabilityCount& s = *o.stability;
+    n.trials += s.trials;
+    n.contacts += s.stop_contacts;
+    n.true_within += s.trials - s.true_misses;
+    n.estimate_within += s.trials - s.estimate_misses;
+    n.converged += s.converged;
+    n.window_s = s.window_s;
   }
-  Verdict v;
-  if (trials == 0) return v;
-  const std::string n = std::to_string(trials);
-  const std::string limit = format_number("%g", t.mc_final_error_deg);
-  v.checks.push_back({"trials touching a stop = 0", static_cast<double>(contacts), contacts == 0});
-  v.checks.push_back({"trials with final estimate |e| < " + limit + "° = " + n,
-                      static_cast<double>(estimate_within), estimate_within == trials});
-  v.checks.push_back({"trials with final true |e| < " + limit + "° = " + n,
-                      static_cast<double>(true_within), true_within == trials});
-  return v;
+  return n;
 }
 
-int batch_trials(const SuiteRun& run) {
-  int n = 0;
-  for (const ExperimentOutcome& o : run.outcomes) n += o.stability ? o.stability->trials : 0;
-  return n;
+// "|e| < 1° over the last 1 s"
+std::string window_criterion(const Targets& t, double window_s) {
+  return "|e| < " + format_number("%g", t.mc_final_error_deg) + "° over the last " +
+         format_number("%g", window_s) + " s";
+}
+
+Verdict convergence(const BatchTotals& n, const Targets& t) {
+  Verdict v;
+  if (n.trials == 0) return v;
+  const std::string all = " = " + std::to_string(n.trials);
+  const std::string within = window_criterion(t, n.window_s);
+  v.checks.push_back(
+      {"trials touching a stop = 0", static_cast<double>(n.contacts), n.contacts == 0});
+  v.checks.push_back({"trials with estimate " + within + all,
+                      static_cast<double>(n.estimate_within), n.estimate_within == n.trials});
+  v.checks.push_back({"trials with true " + within + all, static_cast<double>(n.true_within),
+                      n.true_within == n.trials});
+  return v;
 }
 
 }  // namespace
@@ -110,15 +123,16 @@ std::vector<ReproductionCheck> reproduction_checks(const std::vector<BenchRun>& 
            "every tracking case at least as good as the paper (estimate)", all_cases,
            std::to_string(met) + " of " + std::to_string(all_cases.checks.size()) + " cases met"});
     }
-    const Verdict mc = convergence(b.run, paper.targets);
+    const BatchTotals n = batch_totals(b.run);
+    const Verdict mc = convergence(n, paper.targets);
     if (!mc.checks.empty()) {
-      const std::string n = "/" + std::to_string(batch_trials(b.run));
+      const std::string of = "/" + std::to_string(n.trials);
       out.push_back({b.bench_label, b.run.label,
-                     "all " + std::to_string(batch_trials(b.run)) + " Monte Carlo trials converged",
-                     mc,
-                     "stop contacts " + format_number("%.0f", mc.checks[0].value) +
-                         "; final estimate |e| " + format_number("%.0f", mc.checks[1].value) + n +
-                         "; final true |e| " + format_number("%.0f", mc.checks[2].value) + n});
+                     "all " + std::to_string(n.trials) + " Monte Carlo trials converged", mc,
+                     "converged " + std::to_string(n.converged) + of + ": stop contacts " +
+                         std::to_string(n.contacts) + "; estimate within " +
+                         std::to_string(n.estimate_within) + of + "; true within " +
+                         std::to_string(n.true_within) + of});
     }
   }
   return out;
@@ -165,9 +179,11 @@ constexpr const char* kChecksIntro =
     "Computed from the numbers above. Tracking: each case on the estimate against the paper's "
     "figure for that case (RMSE, overshoot, steady error, max |e|; where the paper gives no "
     "figure for a case, the project's target from data/paper_results.toml). Monte Carlo: every "
-    "trial of every batch converged — no contact with a stop, and the final |e| below the limit "
-    "on the estimate and on the true angle (the true angle carries the calibration's residuals, "
-    "which no controller fed by the estimate can remove).";
+    "trial of every batch converged — no contact with a stop, and |e| below the limit at every "
+    "sample of the trial's steady window (its last metrics.steady_window_s), on the estimate and "
+    "on the true angle, so a limit cycle that crosses zero at the last sample does not pass (the "
+    "true angle carries the calibration's residuals, which no controller fed by the estimate can "
+    "remove).";
 
 void add_checks_section(Document& doc, const std::vector<ReproductionCheck>& checks) {
   if (checks.empty()) return;
@@ -194,28 +210,30 @@ constexpr const char* kMonteCarloIntro =
 void add_monte_carlo_section(Document& doc, const std::vector<BenchRun>& runs,
                              const PaperResults& paper) {
   std::vector<std::vector<std::string>> rows;
-  const std::string limit = format_number("%g", paper.targets.mc_final_error_deg);
+  double window_s = 0.0;
   for (const BenchRun& b : runs) {
     for (const ExperimentOutcome& o : b.run.outcomes) {
       if (!o.stability) continue;
       const StabilityCount& s = *o.stability;
+      window_s = s.window_s;
       const std::string n = "/" + std::to_string(s.trials);
       const PaperValue* se = paper.find(o.spec.id, "steady_state_error_deg");
-      rows.push_back({b.bench_label, b.run.label, o.spec.id,
-                      value_cell(o.result, row_of("rmse_deg"), true),
-                      value_cell(o.result, row_of("rmse_deg"), false),
-                      value_cell(o.result, row_of("steady_state_error_deg"), true) + " (" +
-                          (se ? se->display() : "—") + ")",
-                      std::to_string(s.stop_contacts), std::to_string(o.estimate_final_within) + n,
-                      std::to_string(s.trials - s.final_error_misses) + n});
+      rows.push_back(
+          {b.bench_label, b.run.label, o.spec.id, value_cell(o.result, row_of("rmse_deg"), true),
+           value_cell(o.result, row_of("rmse_deg"), false),
+           value_cell(o.result, row_of("steady_state_error_deg"), true) + " (" +
+               (se ? se->display() : "—") + ")",
+           std::to_string(s.stop_contacts), std::to_string(s.trials - s.estimate_misses) + n,
+           std::to_string(s.trials - s.true_misses) + n, std::to_string(s.converged) + n});
     }
   }
   if (rows.empty()) return;
+  const std::string within = window_criterion(paper.targets, window_s);
   doc.heading(2, "Monte Carlo statistics");
   doc.paragraph(kMonteCarloIntro);
   doc.table({"bench", "controller", "batch", "RMSE estimate [°]", "RMSE true [°]",
-             "SE estimate [°] (paper)", "stop contacts", "final estimate |e| < " + limit + "°",
-             "final true |e| < " + limit + "°"},
+             "SE estimate [°] (paper)", "stop contacts", "estimate " + within, "true " + within,
+             "converged"},
             rows);
 }
 

@@ -82,9 +82,8 @@ ExperimentOutcome judge(const ExperimentSpec& spec, const sim::Scenario& s, Expe
       std::vector<double> stops;
       for (const sim::SimConfig& c : r.batch.configs)
         stops.push_back(c.plant.stop_angle_rad * 180.0 / 3.14159265358979323846);
-      o.stability = count_stable(r.batch.truth, stops, t);
-      for (const sim::Metrics& m : r.batch.estimate)
-        o.estimate_final_within += m.final_abs_error_deg < t.mc_final_error_deg ? 1 : 0;
+      o.stability = count_converged(r.batch.truth, r.batch.estimate, stops,
+                                    s.config.metrics.steady_window_s, t);
       o.verdict = check_monte_carlo(*o.stability);
       break;
     }

@@ -107,24 +107,29 @@ Verdict check_robustness(const sim::Trace& tr, const std::vector<Event>& events,
   return v;
 }
 
-StabilityCount count_stable(const std::vector<sim::Metrics>& truth,
-                            const std::vector<double>& stop_angle_deg, const Targets& t) {
+StabilityCount count_converged(const std::vector<sim::Metrics>& truth,
+                               const std::vector<sim::Metrics>& estimate,
+                               const std::vector<double>& stop_angle_deg, double window_s,
+                               const Targets& t) {
   StabilityCount c;
   c.trials = static_cast<int>(truth.size());
+  c.window_s = window_s;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const bool contact = !(truth[i].max_abs_angle_deg < stop_angle_deg[i]);
-    const bool far = !(truth[i].final_abs_error_deg < t.mc_final_error_deg);
+    const bool true_far = !(truth[i].final_max_abs_error_deg < t.mc_final_error_deg);
+    const bool estimate_far = !(estimate[i].final_max_abs_error_deg < t.mc_final_error_deg);
     c.stop_contacts += contact ? 1 : 0;
-    c.final_error_misses += far ? 1 : 0;
-    c.stable += !contact && !far ? 1 : 0;
+    c.true_misses += true_far ? 1 : 0;
+    c.estimate_misses += estimate_far ? 1 : 0;
+    c.converged += !contact && !true_far && !estimate_far ? 1 : 0;
   }
   return c;
 }
 
 Verdict check_monte_carlo(const StabilityCount& c) {
   Verdict v;
-  const double pct = c.trials > 0 ? 100.0 * c.stable / c.trials : kNaN;
-  v.checks.push_back({"100 % of trials stable", pct, c.trials > 0 && c.stable == c.trials});
+  const double pct = c.trials > 0 ? 100.0 * c.converged / c.trials : kNaN;
+  v.checks.push_back({"100 % of trials converged", pct, c.trials > 0 && c.converged == c.trials});
   return v;
 }
 

@@ -174,16 +174,21 @@ Metrics compute_metrics(const std::vector<double>& t, const std::vector<double>&
   m.final_abs_error_deg = t.empty() ? kNaN : std::fabs(r.back() - y.back());
 
   const double t_end = t.empty() ? 0.0 : t.back();
-  double sum_y = 0.0;
+  double sum_y = 0.0, e_min = kNaN, e_max = kNaN;
   std::size_t count = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (t[k] + slack < t_end - w.steady_window_s + ts) continue;  // the last W/Ts samples
     sum_y += y[k];
     ++count;
+    const double e = r[k] - y[k];
+    e_min = std::fmin(e_min, e);  // fmin/fmax skip the NaN start
+    e_max = std::fmax(e_max, e);
   }
   m.steady_state_error_signed_deg =
       count > 0 ? w.move_to_deg - sum_y / static_cast<double>(count) : kNaN;
   m.steady_state_error_deg = std::fabs(m.steady_state_error_signed_deg);
+  m.final_max_abs_error_deg = count > 0 ? std::fmax(std::fabs(e_min), std::fabs(e_max)) : kNaN;
+  m.final_peak_to_peak_deg = count > 0 ? e_max - e_min : kNaN;
 
   const double delta = w.move_to_deg - w.move_from_deg;
   if (delta == 0.0 || t.empty()) {

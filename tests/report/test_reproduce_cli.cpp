@@ -2,13 +2,16 @@
 // summary.json, pass/miss consistent with the numbers, bad input → exit 2 and no output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -39,6 +42,42 @@ class Reproduce : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+// A batch's trials.csv counted by how its trials end: no stop (45° on every bench here) and
+// |e| < 1° over the steady window on the true angle and on the estimate.
+struct EndCounts {
+  int trials = 0, converged = 0, true_misses = 0, estimate_misses = 0;
+};
+EndCounts end_counts(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> v;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(c);
+    return v;
+  };
+  std::getline(in, line);
+  const std::vector<std::string> header = cells(line);
+  auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t angle = column("max_abs_angle_deg"), truth = column("final_max_abs_error_deg"),
+                    estimate = column("estimate_final_max_abs_error_deg");
+  EndCounts n;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> row = cells(line);
+    if (row.size() != header.size()) continue;
+    const bool contact = !(std::stod(row[angle]) < 45.0);
+    const bool true_miss = !(std::stod(row[truth]) < 1.0);
+    const bool estimate_miss = !(std::stod(row[estimate]) < 1.0);
+    ++n.trials;
+    n.true_misses += true_miss ? 1 : 0;
+    n.estimate_misses += estimate_miss ? 1 : 0;
+    n.converged += !contact && !true_miss && !estimate_miss ? 1 : 0;
+  }
+  return n;
+}
 
 TEST_F(Reproduce, EveryBenchAndControllerHasEveryExperimentItsMetricsAndComputedChecks) {
   const fs::path out = dir_ / "out";
@@ -102,7 +141,14 @@ TEST_F(Reproduce, EveryBenchAndControllerHasEveryExperimentItsMetricsAndComputed
           EXPECT_EQ(e["trials"], 50) << id;
           EXPECT_TRUE(e["metrics"]["std"].contains("rmse_deg")) << id;
           EXPECT_EQ(e["stability"]["trials"], 50) << id;
-          EXPECT_EQ(e["pass"], e["stability"]["stable"] == 50) << id;
+          EXPECT_EQ(e["pass"], e["stability"]["converged"] == 50) << id;
+          // The counts, recomputed from each trial's row: the whole last second on both signals.
+          const EndCounts n = end_counts(dir / id / "trials.csv");
+          EXPECT_EQ(n.trials, 50) << id;
+          EXPECT_EQ(e["stability"]["converged"], n.converged) << dir << " " << id;
+          EXPECT_EQ(e["stability"]["true_final_misses"], n.true_misses) << dir << " " << id;
+          EXPECT_EQ(e["stability"]["estimate_final_misses"], n.estimate_misses) << dir << id;
+          EXPECT_EQ(e["stability"]["window_s"], 1.0) << id;
         }
         if (e["kind"] == "tracking") {
           const nlohmann::json& t = e["metrics"];

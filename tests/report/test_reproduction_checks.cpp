@@ -32,11 +32,17 @@ ExperimentOutcome tracking(const std::string& id, double rmse_est, double max_es
   return o;
 }
 
+// Misses on different trials: converged = trials − contacts − misses.
 ExperimentOutcome batch(int trials, int contacts, int true_misses, int estimate_within) {
   ExperimentOutcome o;
   o.spec = {"mc_x", ExperimentKind::MonteCarlo, "mc_x"};
-  o.stability = StabilityCount{trials - true_misses, trials, contacts, true_misses};
-  o.estimate_final_within = estimate_within;
+  const int estimate_misses = trials - estimate_within;
+  o.stability = StabilityCount{trials - contacts - true_misses - estimate_misses,
+                               trials,
+                               contacts,
+                               true_misses,
+                               estimate_misses,
+                               1.0};
   o.result.trials = trials;
   return o;
 }
@@ -71,8 +77,8 @@ TEST(ReproductionChecks, TrackingOnTheEstimateEveryCaseAndConvergence) {
            Case{0.2, 0.61, 0.2, 0, 0, 50, false, true, false, true},       // max |e| above
            Case{0.2, 0.5, 0.87, 0, 0, 50, true, false, false, true},       // track_12 RMSE
            Case{0.2, 0.5, 0.2, 1, 0, 50, true, true, true, false},         // a stop contact
-           Case{0.2, 0.5, 0.2, 0, 1, 50, true, true, true, false},         // final true |e|
-           Case{0.2, 0.5, 0.2, 0, 0, 49, true, true, true, false},         // final estimate |e|
+           Case{0.2, 0.5, 0.2, 0, 1, 50, true, true, true, false},         // true |e| in the window
+           Case{0.2, 0.5, 0.2, 0, 0, 49, true, true, true, false},  // estimate |e| in the window
        }) {
     const std::vector<BenchRun> runs = {bench_run(
         {tracking("track_10", c.rmse10, c.max10), tracking("track_12", c.rmse12, 0.5),
@@ -101,8 +107,8 @@ TEST(ReproductionChecks, TablesPrintMetOrNotMetAndLinkTheExperiments) {
               "| **not met**: RMSE ≤ 0.2049° |"),
       std::string::npos)
       << md;
-  EXPECT_NE(md.find("stop contacts 0; final estimate \\|e\\| 50/50; final true \\|e\\| 48/50 | "
-                    "**not met**: trials with final true \\|e\\| < 1° = 50 |"),
+  EXPECT_NE(md.find("| converged 48/50: stop contacts 0; estimate within 50/50; true within 48/50 "
+                    "| **not met**: trials with true \\|e\\| < 1° over the last 1 s = 50 |"),
             std::string::npos)
       << md;
   // Headline: estimate (paper) / true, linked to the experiment's section.

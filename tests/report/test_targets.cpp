@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "bicopter/report/targets.hpp"
 
@@ -99,25 +100,70 @@ TEST(Targets, RobustnessChecksDeviationAndReturnAfterEveryEvent) {
   EXPECT_FALSE(bicopter::check_robustness(held(0.0, false), {}, t).pass());  // nothing to judge
 }
 
-TEST(Targets, MonteCarloStabilityCountsStopContactAndFinalError) {
-  std::vector<sim::Metrics> m(4);
-  m[0].max_abs_angle_deg = 20.0, m[0].final_abs_error_deg = 0.2;  // stable
-  m[1].max_abs_angle_deg = 45.0, m[1].final_abs_error_deg = 0.2;  // at the stop
-  m[2].max_abs_angle_deg = 20.0, m[2].final_abs_error_deg = 1.0;  // not within 1°
-  m[3].max_abs_angle_deg = 20.0, m[3].final_abs_error_deg = std::nan("");
-  const std::vector<double> stops(4, 45.0);
-  const bicopter::StabilityCount c = bicopter::count_stable(m, stops, Targets{});
-  EXPECT_EQ(c.trials, 4);
-  EXPECT_EQ(c.stable, 1);
-  EXPECT_EQ(c.stop_contacts, 1);
-  EXPECT_EQ(c.final_error_misses, 2);
+// A trial's last 3 s at 50 Hz holding 0°: a constant offset plus a sine of amplitude `swing`
+// (period 0.5 s) that crosses zero at the last sample, through compute_metrics with the
+// batches' 1 s steady window.
+sim::Metrics ending(double offset_deg, double swing_deg, double max_angle_deg = 20.0) {
+  constexpr double kTs = 0.02, kPi = 3.14159265358979323846;
+  std::vector<double> t, r, y;
+  for (int k = 0; k <= 150; ++k) {
+    t.push_back(k * kTs);
+    r.push_back(0.0);
+    y.push_back(offset_deg + swing_deg * std::sin(2.0 * kPi * (150 - k) * kTs / 0.5));
+  }
+  sim::MetricsWindow w;
+  w.sample_period_s = kTs;
+  w.steady_window_s = 1.0;
+  sim::Metrics m = sim::compute_metrics(t, r, y, w);
+  m.max_abs_angle_deg = max_angle_deg;
+  return m;
+}
+
+TEST(Targets, MonteCarloConvergenceJudgesTheWholeSteadyWindowOnBothSignals) {
+  struct Case {
+    const char* what;
+    sim::Metrics truth, estimate;
+    int contacts, true_misses, estimate_misses;
+  };
+  const sim::Metrics settled = ending(0.3, 0.1);
+  const sim::Metrics cycle = ending(0.0, 1.5);  // 3° p-p, |e| = 0 at the last sample
+  sim::Metrics undefined = settled;
+  undefined.final_max_abs_error_deg = std::nan("");  // a miss, never a pass
+  const Case cases[] = {
+      {"settled", settled, settled, 0, 0, 0},
+      {"limit cycle through zero at the end", cycle, cycle, 0, 1, 1},
+      {"cycle on the true angle only", cycle, settled, 0, 1, 0},
+      {"cycle on the estimate only", settled, cycle, 0, 0, 1},
+      {"steady offset of 1°", ending(1.0, 0.0), settled, 0, 1, 0},
+      {"at the stop", ending(0.3, 0.1, 45.0), settled, 1, 0, 0},
+      {"undefined", undefined, settled, 0, 1, 0},
+  };
+  for (const Case& c : cases) {
+    const bicopter::StabilityCount n =
+        bicopter::count_converged({c.truth}, {c.estimate}, {45.0}, 1.0, Targets{});
+    EXPECT_EQ(n.trials, 1) << c.what;
+    EXPECT_EQ(n.stop_contacts, c.contacts) << c.what;
+    EXPECT_EQ(n.true_misses, c.true_misses) << c.what;
+    EXPECT_EQ(n.estimate_misses, c.estimate_misses) << c.what;
+    const bool converged = c.contacts + c.true_misses + c.estimate_misses == 0;
+    EXPECT_EQ(n.converged, converged ? 1 : 0) << c.what;
+    EXPECT_EQ(bicopter::check_monte_carlo(n).pass(), converged) << c.what;
+  }
+  // The last sample alone would have passed the cycle: that is what the window is for.
+  EXPECT_LT(cycle.final_abs_error_deg, 1e-9);
+}
+
+TEST(Targets, MonteCarloVerdictIsTheShareOfConvergedTrials) {
+  const sim::Metrics settled = ending(0.3, 0.1), cycle = ending(0.0, 1.5);
+  const std::vector<sim::Metrics> truth = {settled, cycle, settled, settled};
+  const bicopter::StabilityCount c =
+      bicopter::count_converged(truth, truth, std::vector<double>(4, 45.0), 1.0, Targets{});
+  EXPECT_EQ(c.converged, 3);
+  EXPECT_DOUBLE_EQ(c.window_s, 1.0);
   const bicopter::Verdict v = bicopter::check_monte_carlo(c);
   EXPECT_FALSE(v.pass());
-  EXPECT_DOUBLE_EQ(v.checks[0].value, 25.0);
-  const std::vector<sim::Metrics> good(3, m[0]);
-  EXPECT_TRUE(bicopter::check_monte_carlo(
-                  bicopter::count_stable(good, std::vector<double>(3, 45.0), Targets{}))
-                  .pass());
+  EXPECT_DOUBLE_EQ(v.checks[0].value, 75.0);
+  EXPECT_EQ(v.checks[0].criterion, "100 % of trials converged");
 }
 
 }  // namespace

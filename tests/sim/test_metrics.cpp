@@ -94,4 +94,20 @@ TEST(Metrics, EvaluationWindowStartShiftsTheIntegrals) {
   EXPECT_NEAR(m.max_abs_error_deg, 0.5, 1e-12);
 }
 
+TEST(Metrics, FinalWindowMaxAndSwingOverTheSteadyWindow) {
+  StepCase c;  // last three samples: e = −0.01 0 0
+  sim::Metrics m = c.metrics();
+  EXPECT_NEAR(m.final_max_abs_error_deg, 0.01, 1e-12);
+  EXPECT_NEAR(m.final_peak_to_peak_deg, 0.01, 1e-12);
+  // A swing through zero at the last sample: the last sample says 0, the window 0.8 and 1.3.
+  c.y = {0, 0, 0, 0.5, 1.2, 1.04, 0.985, 1.5, 0.2, 1.0};  // e = … −0.5 0.8 0
+  m = c.metrics();
+  EXPECT_DOUBLE_EQ(m.final_abs_error_deg, 0.0);
+  EXPECT_NEAR(m.final_max_abs_error_deg, 0.8, 1e-12);
+  EXPECT_NEAR(m.final_peak_to_peak_deg, 1.3, 1e-12);
+  c.w.steady_window_s = 0.1;  // the last sample alone
+  EXPECT_DOUBLE_EQ(c.metrics().final_max_abs_error_deg, 0.0);
+  EXPECT_TRUE(std::isnan(sim::compute_metrics({}, {}, {}, c.w).final_max_abs_error_deg));
+}
+
 }  // namespace

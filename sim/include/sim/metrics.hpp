@@ -16,6 +16,9 @@
 //                    (both searched from t0); NaN if not reached
 //   max |y|          max_k |y_k| over all samples (hard-stop contact checks)   [deg]
 //   final |e|        |e| of the last sample                                      [deg]
+//   final max |e|    max_k |e_k| over the last steady_window_s (SE's samples): how the trial
+//                    ends — a limit cycle that crosses zero at the last sample still shows [deg]
+//   final p-p        max_k e_k − min_k e_k over the same samples: the swing there  [deg]
 // Metrics that need a move (overshoot, settling, rise) are NaN when Δ = 0.
 //
 // Control effort (compute_effort), from the rotor duties u1, u2 [% of the command window] on
@@ -59,6 +62,8 @@ struct Metrics {
   double rise_time_s = 0;
   double max_abs_angle_deg = 0;
   double final_abs_error_deg = 0;
+  double final_max_abs_error_deg = 0;
+  double final_peak_to_peak_deg = 0;
   double effort_variation_pct = 0;
   double effort_rms_pct = 0;
   double effort_delta_rms_pct = 0;

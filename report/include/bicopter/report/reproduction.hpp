@@ -41,8 +41,9 @@ struct ReproductionCheck {
 
 /// Per bench and controller: every tracking case on the estimate against paper_limits() (RMSE,
 /// overshoot, steady error, max |e|), one line that says whether all of them were met, and one
-/// line for the Monte Carlo batches: no trial touched a stop, and every trial's final |e| is below
-/// paper.targets.mc_final_error_deg on the estimate and on the true angle.
+/// line for the Monte Carlo batches: no trial touched a stop, and every trial's
+/// final_max_abs_error_deg (|e| over its steady window) is below paper.targets.mc_final_error_deg
+/// on the estimate and on the true angle.
 std::vector<ReproductionCheck> reproduction_checks(const std::vector<BenchRun>& runs,
                                                    const PaperResults& paper);
 

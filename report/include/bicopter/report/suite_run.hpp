@@ -44,7 +44,6 @@ struct ExperimentOutcome {
   ExperimentResult result;
   Verdict verdict;                          ///< empty for experiments without a target (the step)
   std::optional<StabilityCount> stability;  ///< Monte Carlo batches
-  int estimate_final_within = 0;  ///< batches: trials whose final |e| on the estimate is in range
 };
 
 struct SuiteRun {

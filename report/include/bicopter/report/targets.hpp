@@ -5,7 +5,9 @@
 //   robustness   max |θd − θ| from the first disturbance on at most the target, and after every
 //                disturbance the bar is back: |θd − θ| ≤ return_band over the last return_hold
 //                before the next disturbance (or the end of the run)
-//   Monte Carlo  every trial stable: |θ| stayed below the hard stop and the final |e| < limit
+//   Monte Carlo  every trial converged: |θ| stayed below the hard stop, and |e| < limit over the
+//                trial's whole steady window (final_max_abs_error_deg, the last
+//                metrics.steady_window_s) on the true angle and on the estimate
 // A missing (null/NaN) metric is a miss, never a pass.
 #ifndef BICOPTER_REPORT_TARGETS_HPP
 #define BICOPTER_REPORT_TARGETS_HPP
@@ -54,12 +56,18 @@ std::vector<Event> disturbance_events(const sim::DisturbanceSpec& d, double end_
 Verdict check_robustness(const sim::Trace& trace, const std::vector<Event>& events,
                          const Targets& t);
 
-/// Per-trial metrics (true angle) and each trial's hard-stop angle in degrees.
+/// A batch's trials by how they end. A trial converged when it touched no stop and both misses
+/// are absent; a miss is final_max_abs_error_deg ≥ limit (or undefined) on that signal.
 struct StabilityCount {
-  int stable = 0, trials = 0, stop_contacts = 0, final_error_misses = 0;
+  int converged = 0, trials = 0, stop_contacts = 0, true_misses = 0, estimate_misses = 0;
+  double window_s = 0.0;  ///< the steady window the misses were judged over
 };
-StabilityCount count_stable(const std::vector<sim::Metrics>& truth,
-                            const std::vector<double>& stop_angle_deg, const Targets& t);
+/// Per-trial metrics on the true angle and on the estimate (equal length), each trial's hard-stop
+/// angle in degrees, and the batch's steady window (metrics.steady_window_s, for the texts).
+StabilityCount count_converged(const std::vector<sim::Metrics>& truth,
+                               const std::vector<sim::Metrics>& estimate,
+                               const std::vector<double>& stop_angle_deg, double window_s,
+                               const Targets& t);
 Verdict check_monte_carlo(const StabilityCount& c);
 
 }  // namespace bicopter
