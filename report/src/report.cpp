@@ -154,7 +154,8 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
           limit + " in that window on the true angle in " + std::to_string(s.true_misses) +
           " and on the estimate (what the rig's IMU would show) " + "in " +
           std::to_string(s.estimate_misses) +
-          "; the true angle also carries the estimate's own error (calibration residuals), "
+          "; the true angle also carries the estimate's own error (calibration residuals, "
+          "vibration), "
           "which no controller fed by the estimate can remove.");
     }
     const auto e = paper.experiments.find(id);
