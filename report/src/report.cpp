@@ -152,7 +152,7 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
           format_number("%g", s.window_s) + " s (the steady window) on the true angle and on " +
           "the estimate. Hard-stop contact in " + std::to_string(s.stop_contacts) + ", |e| ≥ " +
           limit + " in that window on the true angle in " + std::to_string(s.true_misses) +
-          " and on the estimate (what the rig's IMU would show) " + "in " +
+          " and on the estimate (what the rig's IMU would show) in " +
           std::to_string(s.estimate_misses) +
           "; the true angle also carries the estimate's own error (calibration residuals, "
           "vibration), "
