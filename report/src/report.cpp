@@ -149,14 +149,15 @@ void add_reproduce_sections(Document& doc, const SuiteRun& run, const PaperResul
       doc.paragraph(
           "Converged trials: " + std::to_string(s.converged) + "/" + std::to_string(s.trials) +
           " — no hard-stop contact, and |e| < " + limit + " at every sample of the trial's last " +
-          format_number("%g", s.window_s) + " s (the steady window) on the true angle and on " +
-          "the estimate. Hard-stop contact in " + std::to_string(s.stop_contacts) + ", |e| ≥ " +
-          limit + " in that window on the true angle in " + std::to_string(s.true_misses) +
+          format_number("%g", s.window_s) +
+          " s (the steady window) on the true angle and on "
+          "the estimate. Hard-stop contact in " +
+          std::to_string(s.stop_contacts) + ", |e| ≥ " + limit +
+          " in that window on the true angle in " + std::to_string(s.true_misses) +
           " and on the estimate (what the rig's IMU would show) in " +
           std::to_string(s.estimate_misses) +
           "; the true angle also carries the estimate's own error (calibration residuals, "
-          "vibration), "
-          "which no controller fed by the estimate can remove.");
+          "vibration), which no controller fed by the estimate can remove.");
     }
     const auto e = paper.experiments.find(id);
     if (e != paper.experiments.end() && !e->second.notes.empty()) {
