@@ -2,7 +2,6 @@
 // against the fixed TSK on the drifted benches (benches/drift/*.toml, docs/adaptive.md).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -35,26 +34,12 @@ Scenario scenario(const std::string& name, const std::string& profile,
 
 // mc_track_10's 50 randomised trials (docs/plant.md §10 ranges), with the shipped settings and
 // with the reference regressor off: in every trial each consequent and each feedforward weight
-// ends inside its box and the errors stay finite; where the fixed TSK holds the draw (no limit
-// cycle in the last 2 s), the adaptive law tracks within 20 % (+0.05°) of it on the same trial —
-// no divergence, no drift. A draw on which the fixed TSK itself limit-cycles (docs/reproduce.md)
-// is held to the box and to the true angle's bound: the cycle's amplitude at the trial's end is
-// the cycle's, not the adaptation's.
-
-// The true angle's error swings by more than 1° peak to peak in the trial's last 2 s: the
-// classification docs/reproduce.md uses for the Monte Carlo's failing trials.
-bool limit_cycles(const Trace& t) {
-  double lo = 0.0, hi = 0.0;
-  bool any = false;
-  for (std::size_t k = 0; k < t.t_s.size(); ++k) {
-    if (t.t_s[k] < t.t_s.back() - 2.0) continue;
-    const double e = t.reference_deg[k] - t.theta_deg[k];
-    lo = any ? std::min(lo, e) : e;
-    hi = any ? std::max(hi, e) : e;
-    any = true;
-  }
-  return hi - lo > 1.0;
-}
+// ends inside its box, the errors stay finite and the true max error stays within 20 % (+0.05°)
+// of the fixed TSK's. Where the fixed TSK holds the draw (its true error swings by at most 1°
+// peak to peak over the final window), the adaptive law also tracks within 20 % (+0.05°) of it
+// on the estimate — no divergence, no drift. On a draw where the fixed TSK itself limit-cycles
+// (docs/reproduce.md) the estimate's figures at the trial's end are the cycle's phase, not the
+// adaptation's.
 class NominalMonteCarlo : public ::testing::TestWithParam<bool> {};
 
 TEST_P(NominalMonteCarlo, TheAdaptiveTskStaysBounded) {
@@ -88,7 +73,7 @@ TEST_P(NominalMonteCarlo, TheAdaptiveTskStaysBounded) {
     adapted += moved;
     ASSERT_TRUE(std::isfinite(ra.estimate.rmse_deg)) << i;
     EXPECT_LE(ra.truth.max_abs_error_deg, 1.2 * rf.truth.max_abs_error_deg + 0.05) << i;
-    if (limit_cycles(rf.trace)) {
+    if (rf.truth.final_peak_to_peak_deg > 1.0) {
       ++cycling;
       continue;
     }
@@ -96,7 +81,7 @@ TEST_P(NominalMonteCarlo, TheAdaptiveTskStaysBounded) {
     EXPECT_LE(ra.estimate.rmse_deg, 1.2 * rf.estimate.rmse_deg + 0.05) << i;
   }
   EXPECT_GE(adapted, 40);  // the adaptation did run in (nearly) every trial
-  EXPECT_LE(cycling, 25);  // and the estimate's comparison in at least half of them (31 of 50)
+  EXPECT_LE(cycling, 25);  // and the estimate's comparison in at least half of them (37 of 50)
 }
 
 INSTANTIATE_TEST_SUITE_P(Settings, NominalMonteCarlo, ::testing::Bool(),
