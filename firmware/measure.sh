@@ -11,7 +11,9 @@
 #      minus the same loop with an empty step) and the stack depth of a cycle;
 #   3. takes the core's code (.core_text + .core_data initialisers) and static RAM (.core_data
 #      + .core_bss) from the linker's dedicated sections; RAM = static + measured stack;
-#   4. fails if a budget is exceeded: 2000 instructions per cycle (the TSK, with the chirp, the
+#   4. runs the pulse fingerprint image (qemu/pulse_hash_main.cpp): a hash of every law's pulses
+#      over the same cycles, to compare bit for bit between two trees;
+#   5. fails if a budget is exceeded: 2000 instructions per cycle (the TSK, with the chirp, the
 #      adaptive TSK, the two-input TSK and the TSK of state-feedback laws), 32 KiB code, 8 KiB
 #      RAM; the stack is the deepest of the measured laws'.
 # The last line is   cycle_instructions=<n> code_bytes=<n> ram_bytes=<n>
@@ -51,6 +53,8 @@ arm-none-eabi-ar rcs libfwcore.a control_cycle.o core_instance.o
 arm-none-eabi-g++ "${arch[@]}" -c "$here/qemu/startup.S" -o startup.o
 arm-none-eabi-g++ "${cxxflags[@]}" -c "$here/qemu/core_only_main.cpp" -o core_only_main.o
 arm-none-eabi-g++ "${cxxflags[@]}" -c "$here/qemu/measure_main.cpp" -o measure_main.o
+arm-none-eabi-g++ "${cxxflags[@]}" -c "$here/qemu/pulse_hash_main.cpp" -o pulse_hash_main.o
+arm-none-eabi-g++ "${cxxflags[@]}" -c "$here/core/params.cpp" -o params.o
 
 ldflags=("${arch[@]}" -nostartfiles -T "$here/qemu/mps2_an386.ld" -Wl,--gc-sections)
 arm-none-eabi-g++ "${ldflags[@]}" --specs=nano.specs --specs=nosys.specs \
@@ -59,6 +63,9 @@ arm-none-eabi-g++ "${ldflags[@]}" --specs=nano.specs --specs=nosys.specs \
 arm-none-eabi-g++ "${ldflags[@]}" --specs=nano.specs --specs=rdimon.specs \
   -Wl,-Map=measure.map startup.o measure_main.o libfwcore.a -o measure.elf ||
   fail "linking the measurement image"
+arm-none-eabi-g++ "${ldflags[@]}" --specs=nano.specs --specs=rdimon.specs \
+  startup.o pulse_hash_main.o params.o control_cycle.o -o pulse_hash.elf ||
+  fail "linking the pulse fingerprint image"
 
 # ---- 1. forbidden symbols in the core linked alone -------------------------------------------
 forbidden='^(malloc|free|calloc|realloc|_malloc_r|_free_r|_calloc_r|_realloc_r|_sbrk|_sbrk_r'
@@ -144,7 +151,14 @@ echo "core sections: .core_text=$core_text .core_data=$core_data .core_bss=$core
   "stack of one cycle=$stack"
 echo "(core = libfwcore.a + the libm functions it calls; compiled -O2 for Cortex-M4F hard float)"
 
-# ---- 4. budgets ------------------------------------------------------------------------------
+# ---- 4. the pulses' fingerprint ------------------------------------------------------------
+hashes=$(timeout 120 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none \
+  -semihosting-config enable=on,target=native -icount shift=0 -kernel pulse_hash.elf 2>&1) ||
+  { echo "$hashes" >&2; fail "the pulse fingerprint image failed"; }
+[[ $(grep -c '^pulse_hash ' <<<"$hashes") -eq 9 ]] || { echo "$hashes" >&2; fail "no pulse hashes"; }
+echo "$hashes"
+
+# ---- 5. budgets ------------------------------------------------------------------------------
 status=0
 (( cycle_instructions <= 2000 )) || { echo "over budget: $cycle_instructions > 2000 instructions" >&2; status=1; }
 (( ident_instructions <= 2000 )) || { echo "over budget: $ident_instructions > 2000 instructions with the chirp" >&2; status=1; }

@@ -31,6 +31,7 @@
 #include "control/tsk2_law.hpp"
 #include "control/tsk_law.hpp"
 #include "core/controller_kind.hpp"
+#include "core/engine_ref.hpp"
 #include "core/tsk_model.hpp"
 #include "drivers/imu_sample.hpp"
 
@@ -75,16 +76,24 @@ class BasicControlCycle {
  public:
   using Adaptation = control::Adaptation<T, control::RuleCapacity<Engine>::value>;
 
-  /// Configures the TSK law from a firmware model. Returns the build status.
-  tsk::Status configure(const BasicTskModel<S>& model) noexcept {
-    return fw::configure(tsk_, model);
+  /// The laws as the cycle holds them: the TSK engines are read in place (core/engine_ref.hpp).
+  using TskLaw = control::TskLaw<T, EngineRef<Engine>>;
+  using Tsk2Law = control::TskLaw<T, EngineRef<control::Tsk2Engine<S>>>;
+
+  /// Builds the TSK law's engine from a firmware model into `storage` (the caller's, which must
+  /// outlive the cycle) and flies it. Returns the build status.
+  tsk::Status configure(const BasicTskModel<S>& model, Engine& storage) noexcept {
+    const tsk::Status s = build_engine(model, storage);
+    configure(storage, tsk_settings<T>(model));
+    return s;
   }
-  /// Configures the TSK law with an engine built elsewhere (any layout control::TskLaw takes).
+  /// Configures the TSK law with an engine built elsewhere (any layout control::TskLaw takes),
+  /// read in place: it must outlive the cycle (kDefaultEngines lie in flash).
   void configure(const Engine& engine, const control::TskSettings<T>& settings) noexcept {
     tsk_.configure(settings);
-    tsk_.engine() = engine;
+    tsk_.engine() = EngineRef<Engine>(engine);
   }
-  const control::TskLaw<T, Engine>& tsk_law() const noexcept { return tsk_; }
+  const TskLaw& tsk_law() const noexcept { return tsk_; }
   /// The TSK's reference feedforward weights (the adaptive TSK's too); its signals carry on.
   void set_tsk_feedforward(const T (&w)[3]) noexcept { tsk_.set_feedforward(w); }
   /// The adaptive TSK's settings; its consequents carry on, projected into the new box.
@@ -92,26 +101,29 @@ class BasicControlCycle {
     adaptation_.set_settings(a);
   }
   const Adaptation& adaptation() const noexcept { return adaptation_; }
-  /// The two-input TSK's engine (built on the desktop or from a generated header); the law
-  /// stays invalid until one is given.
+  /// The two-input TSK's engine (built on the desktop or from a generated header), read in
+  /// place as the TSK's; the law stays invalid until one is given.
   void configure_tsk2(const control::Tsk2Engine<S>& engine,
                       const control::TskSettings<T>& settings) noexcept {
     tsk2_.configure(settings);
-    tsk2_.engine() = engine;
+    tsk2_.engine() = EngineRef<control::Tsk2Engine<S>>(engine);
   }
   /// Builds the two-input TSK's rule base from a model (core/models/tsk2_model.hpp) and
-  /// compiles it into the law's grid engine; anything but Ok leaves that law invalid. The rule
-  /// base is a temporary (on the stack, once, at start-up).
+  /// compiles it into `storage` (the caller's, which must outlive the cycle), which the law
+  /// then flies; anything but Ok leaves that law invalid. The rule base is a temporary (on the
+  /// stack, once).
   tsk::Status configure_tsk2(const control::Tsk2Model<S>& model,
-                             const control::TskSettings<T>& settings) noexcept {
-    tsk2_.configure(settings);
-    return control::compile_tsk2(model, tsk2_.engine());
+                             const control::TskSettings<T>& settings,
+                             control::Tsk2Engine<S>& storage) noexcept {
+    const tsk::Status s = control::compile_tsk2(model, storage);
+    configure_tsk2(storage, settings);
+    return s;
   }
   /// New signal settings for the two-input TSK (its memory restarts).
   void set_tsk2_settings(const control::TskSettings<T>& settings) noexcept {
     tsk2_.configure(settings);
   }
-  const control::Tsk2Law<T, S>& tsk2_law() const noexcept { return tsk2_; }
+  const Tsk2Law& tsk2_law() const noexcept { return tsk2_; }
 
   void set_mounting(const ImuMounting& m) noexcept { mounting_ = m; }
   void set_level_offset_rad(T offset) noexcept { level_offset_rad_ = offset; }
@@ -121,14 +133,13 @@ class BasicControlCycle {
   void set_pulse_map(const control::PulseMap<T>& map) noexcept {
     map_ = map;
     pid_.set_params(pid_.params(), map_.pct_per_us());
-    state_feedback_.set_params(state_feedback_params_, map_.pct_per_us());
+    state_feedback_.set_params(state_feedback_.params(), map_.pct_per_us());
     pdc_.set_pct_per_us(map_.pct_per_us());
     mamdani_.set_pct_per_us(map_.pct_per_us());
   }
   void set_pid(const control::PidParams<T>& p) noexcept { pid_.set_params(p, map_.pct_per_us()); }
   /// Gains designed on the desktop (the simulator's LQR or pole placement).
   void set_state_feedback(const control::StateFeedbackParams<T>& p) noexcept {
-    state_feedback_params_ = p;
     state_feedback_.set_params(p, map_.pct_per_us());
   }
   /// The TSK of state-feedback laws: the observer (p, whose own gains are not read) and the
@@ -234,14 +245,13 @@ class BasicControlCycle {
   control::ComplementaryFilter<T> filter_{};
   control::Move<T> move_{};
   control::ReferenceShaper<T> shaper_{};  // off until set_reference_shaper()
-  control::TskLaw<T, Engine> tsk_{};
+  TskLaw tsk_{};
   Adaptation adaptation_{};  // over tsk_: the adaptive TSK shares the TSK's engine
   control::PulseMap<T> map_{};
   control::Pid<T> pid_{control::PidParams<T>{}, control::PulseMap<T>{}.pct_per_us()};
-  control::StateFeedbackParams<T> state_feedback_params_{};
   control::StateFeedback<T> state_feedback_{};
   control::MamdaniLaw<T> mamdani_{};  // invalid until set_mamdani()
-  control::Tsk2Law<T, S> tsk2_{};     // invalid until configure_tsk2()
+  Tsk2Law tsk2_{};                    // invalid until configure_tsk2()
   control::PdcLaw<T> pdc_{};          // invalid until set_pdc(); the gains' blend runs in T
   ImuMounting mounting_{};
   ControllerKind kind_ = ControllerKind::Tsk;

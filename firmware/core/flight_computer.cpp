@@ -12,22 +12,16 @@ namespace {
 static_assert(kTskTerms <= kMaxRules, "the rule-degrees frame holds every rule of the law");
 
 // Each rule's firing degree at the law's input e (control/rule_degrees.hpp).
-void rule_degrees(const TskEngine& engine, float e_deg, RuleDegrees& r) noexcept {
-  r.count = static_cast<std::uint8_t>(control::rule_degrees(engine, e_deg, r.degree));
+void rule_degrees(const TskEngine* engine, float e_deg, RuleDegrees& r) noexcept {
+  r.count = engine != nullptr
+                ? static_cast<std::uint8_t>(control::rule_degrees(*engine, e_deg, r.degree))
+                : std::uint8_t{0};
 }
 
 }  // namespace
 
 FlightComputer::FlightComputer(const Ports& ports) noexcept
     : ports_(ports), esc_calibration_(ports.esc1, ports.esc2) {}
-
-bool FlightComputer::begin(const FlightConfig& config, const TskModel& model) noexcept {
-  return begin(config, FirmwareProfile{&model, &kTsk2Model, nullptr, 0});
-}
-
-bool FlightComputer::begin(const FlightConfig& config, const FirmwareProfile& profile) noexcept {
-  return begin(config, profile, build_engines(profile));
-}
 
 bool FlightComputer::begin(const FlightConfig& config, const FirmwareProfile& profile,
                            const ProfileEngines& engines) noexcept {
@@ -83,7 +77,7 @@ void FlightComputer::apply_params() noexcept {
     mamdani_built_from_ = mamdani;
     mamdani_built_ = true;
   }
-  const control::TskSettings<float> tsk2 = tsk2_settings(params_, cycle_.tsk2_law().engine());
+  const control::TskSettings<float> tsk2 = tsk2_settings(params_, cycle_.tsk2_law().engine().get());
   if (!tsk2_applied_ || std::memcmp(&tsk2, &tsk2_applied_from_, sizeof tsk2) != 0) {
     cycle_.set_tsk2_settings(tsk2);  // restarts its memory: only on a change
     tsk2_applied_from_ = tsk2;
@@ -291,7 +285,8 @@ void FlightComputer::send_telemetry(const CycleOutput& out) noexcept {
 void FlightComputer::send_rule_degrees(const CycleOutput& out) noexcept {
   RuleDegrees r;
   r.seq = telemetry_.seq;
-  rule_degrees(cycle_.tsk_law().engine(), control::rad_to_deg(out.ref_rad - out.theta_rad), r);
+  rule_degrees(cycle_.tsk_law().engine().get(), control::rad_to_deg(out.ref_rad - out.theta_rad),
+               r);
   std::uint8_t frame[kRuleDegreesFrameSize];
   ports_.link.write(frame, encode_rule_degrees(r, frame));
 }

@@ -60,15 +60,13 @@ class FlightComputer {
  public:
   explicit FlightComputer(const Ports& ports) noexcept;
 
-  /// Starts the ESCs at idle, the IMU and the TSK law, loads the calibration. Returns false if
-  /// a part failed; the loop still runs (disarmed, reporting the fault) so the link stays up.
-  bool begin(const FlightConfig& config, const TskModel& model) noexcept;
-  /// The same with a whole controller profile: its models, then its parameter values (each
-  /// through set_param(); a refused one makes begin() return false and leaves that parameter
-  /// at its default).
-  bool begin(const FlightConfig& config, const FirmwareProfile& profile) noexcept;
-  /// The same with the profile's engines already built (kDefaultEngines: by the compiler, so
-  /// the target carries no builder); `engines` must be build_engines(profile).
+  /// Starts the ESCs at idle, the IMU and the laws of a controller profile, then sets its
+  /// parameter values (each through set_param(); a refused one makes begin() return false and
+  /// leaves that parameter at its default), loads the calibration. Returns false if a part
+  /// failed; the loop still runs (disarmed, reporting the fault) so the link stays up.
+  /// `engines` must be build_engines(profile); the laws read them in place, so they must
+  /// outlive the flight computer: kDefaultEngines, built by the compiler, lie in flash (the
+  /// target carries no builder); a profile given at run time needs its builder's storage.
   bool begin(const FlightConfig& config, const FirmwareProfile& profile,
              const ProfileEngines& engines) noexcept;
 

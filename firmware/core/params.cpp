@@ -171,13 +171,14 @@ void tsk_feedforward(const Params& p, float (&w)[3]) noexcept {
 }
 
 control::TskSettings<float> tsk2_settings(const Params& p,
-                                          const control::Tsk2Engine<float>& engine) noexcept {
+                                          const control::Tsk2Engine<float>* engine) noexcept {
   control::TskSettings<float> s;
   s.rate_filter_s = p.t2_filter_s;
   s.integral_limit_deg_s = p.t2_integral_limit;
   s.integral_band_deg = p.t2_integral_band;
-  for (std::size_t j = 0; j < control::kRotors && j < engine.num_outputs(); ++j)
-    s.fallback_pct[j] = engine.output(static_cast<tsk::Index>(j)).fallback;
+  for (std::size_t j = 0; engine != nullptr && j < control::kRotors && j < engine->num_outputs();
+       ++j)
+    s.fallback_pct[j] = engine->output(static_cast<tsk::Index>(j)).fallback;
   return s;
 }
 

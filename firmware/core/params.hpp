@@ -95,9 +95,10 @@ control::AdaptiveSettings<float> adaptive_settings(const Params& p) noexcept;
 /// The TSK's reference feedforward weights from the run-time ones.
 void tsk_feedforward(const Params& p, float (&w)[3]) noexcept;
 
-/// The two-input TSK's signal settings from the run-time ones, its fallback the engine's.
+/// The two-input TSK's signal settings from the run-time ones, its fallback the engine's (the
+/// default's without one).
 control::TskSettings<float> tsk2_settings(const Params& p,
-                                          const control::Tsk2Engine<float>& engine) noexcept;
+                                          const control::Tsk2Engine<float>* engine) noexcept;
 
 // The inverses of the five above: the run-time parameters that give a law these settings (in
 // any scalar; a build for a simulator profile starts from them, `bicopter firmware`). They set

@@ -4,33 +4,12 @@
 #include "core/ident_mode.hpp"
 #include "core/models/pdc_tsk_model.hpp"
 #include "core_api.hpp"
+#include "measured_flight.hpp"
 
 namespace {
 fw::ControlCycle g_cycle;
 fw::IdentMode g_ident;
 constexpr float kTs = 0.02f;
-
-// The dearest excitation (the chirp: a floor and a sine a cycle), with bounds the measurement's
-// swinging bar never reaches, so it runs on every measured cycle.
-void start_ident() {
-  fw::IdentRequest r;
-  r.signal = fw::IdentSignal::Chirp;
-  r.amplitude_pct = 5.0f;
-  r.duration_s = fw::kIdentMaxDurationS;
-  r.f0_hz = 0.1f;
-  r.f1_hz = fw::kIdentMaxFrequencyHz;
-  r.angle_band_deg = 90.0f;
-  r.rate_limit_dps = 1000.0f;
-  g_ident.start(r, 0.0f, kTs);
-}
-
-// The TSK of state-feedback laws' engine, built by the compiler as the profile's are.
-constexpr control::PdcEngine<float> pdc_engine() {
-  control::PdcEngine<float> e{};
-  control::build_pdc(fw::kPdcTskRules, e);
-  return e;
-}
-constexpr control::PdcEngine<float> kPdcEngine = pdc_engine();
 }  // namespace
 
 // As the firmware's begin() with the default profile: the engines the compiler built.
@@ -61,7 +40,7 @@ extern "C" void core_start_move() {
 
 extern "C" void core_ident_step(const fw::ImuSample* sample, float* pulses_us) {
   fw::CycleOutput out = g_cycle.run(*sample, kTs);
-  if (!g_ident.running()) start_ident();
+  if (!g_ident.running()) g_ident.start(measured_chirp(), 0.0f, kTs);
   const float e =
       g_ident.step(control::rad_to_deg(out.theta_rad), control::rad_to_deg(out.rate_rad_s));
   fw::add_excitation(e, control::PulseMap<float>{}, out.command, out.pulse_us);

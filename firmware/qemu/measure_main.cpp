@@ -12,6 +12,7 @@
 
 #include "control/units.hpp"
 #include "core_api.hpp"
+#include "measured_flight.hpp"
 
 extern "C" void initialise_monitor_handles();
 
@@ -24,32 +25,12 @@ volatile std::uint32_t& kSystCsr = reg(0xE000E010);
 volatile std::uint32_t& kSystRvr = reg(0xE000E014);
 volatile std::uint32_t& kSystCvr = reg(0xE000E018);
 
-constexpr int kSamples = 256;
-constexpr int kMoveCycles = 85;    // 1.7 s at 50 Hz: the move is restarted as it ends
-constexpr int kCycles = 85 * 120;  // 10200 control cycles
 fw::ImuSample g_samples[kSamples];
 volatile float g_sink;
 
 inline std::uint32_t systick() { return kSystCvr; }
 inline std::uint32_t elapsed(std::uint32_t from, std::uint32_t to) {
   return (from - to) & 0x00FFFFFFu;  // 24-bit down-counter
-}
-
-// The bar swinging ±25° at 0.5 Hz (256 samples at 50 Hz), as the sensor would report it.
-void make_samples() {
-  float s = 0.0f, c = 1.0f;  // rotate by 2π/256 per sample, float only
-  const float ds = 0.0245412285f, dc = 0.999698819f;
-  for (int k = 0; k < kSamples; ++k) {
-    const float th = control::deg_to_rad(25.0f) * s;
-    const float rate = control::deg_to_rad(25.0f) * c * 3.14159265f;  // d/dt at 0.5 Hz
-    // Small-angle pair is enough for a realistic tilt vector (the core takes atan2).
-    g_samples[k].accel_m_s2[0] = th * control::kGravity_m_s2<float>;
-    g_samples[k].accel_m_s2[2] = (1.0f - 0.5f * th * th) * control::kGravity_m_s2<float>;
-    g_samples[k].gyro_rad_s[1] = -rate;  // default mounting: θ' = -g_y
-    const float ns = s * dc + c * ds, nc = c * dc - s * ds;
-    s = ns;
-    c = nc;
-  }
 }
 
 __attribute__((noinline)) void empty_step(const fw::ImuSample* sample, float* pulses_us) {
@@ -126,7 +107,7 @@ int main() {
     std::printf("error: core_init failed\n");
     return 1;
   }
-  make_samples();
+  make_swing_samples(g_samples);
 
   const std::uint32_t loop_iterations = 1000000;
   const std::uint32_t loop_ticks = ticks_for_known_loop(loop_iterations);

@@ -22,7 +22,13 @@ Bench::Bench(const ::sim::SimConfig& config, const WorldStart& start, ByteSink& 
 void Bench::reset() noexcept {
   stalled_ = 0;  // a reset ends whatever hung the loop
   fc_.emplace(Ports{imu_, esc1_, esc2_, storage_, link_, world_.clock()});
-  if (profile_) fc_->begin(firmware_, *profile_);
+  if (profile_) fc_->begin(firmware_, *profile_, engines_);
+}
+
+bool Bench::begin(const FirmwareProfile& profile) noexcept {
+  profile_ = profile;
+  engines_ = build_engines(profile);
+  return fc_->begin(firmware_, profile, engines_);
 }
 
 bool Bench::begin(const TskModel& model) noexcept {

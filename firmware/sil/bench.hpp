@@ -43,10 +43,7 @@ class Bench {
   /// a part failed (the loop still runs, disarmed).
   bool begin(const TskModel& model) noexcept;
   /// The firmware's begin() with a whole controller profile (core/profile.hpp).
-  bool begin(const FirmwareProfile& profile) noexcept {
-    profile_ = profile;
-    return fc_->begin(firmware_, profile);
-  }
+  bool begin(const FirmwareProfile& profile) noexcept;
   /// One control period; false if the firmware's scheduler did not run a cycle (a bug).
   bool cycle();
   /// Frames `body` as a command line (BODY*HH\n) and feeds it byte by byte; false if the body
@@ -82,6 +79,7 @@ class Bench {
   ByteSink& link_;
   std::optional<FlightComputer> fc_;
   std::optional<FirmwareProfile> profile_;
+  ProfileEngines engines_{};  // the profile's, built at run time; the firmware reads them here
   CycleRecord last_{};
   int stalled_ = 0;
   int watchdog_resets_ = 0;

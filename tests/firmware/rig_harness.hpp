@@ -43,7 +43,7 @@ struct Rig {
     clock.set_us(1000000);
     if (start) begin_ok();
   }
-  void begin_ok() { began = fc.begin(config, kDefaultProfile); }
+  void begin_ok() { began = fc.begin(config, kDefaultProfile, kDefaultEngines); }
   bool began = false;
 
   void write_pose() {

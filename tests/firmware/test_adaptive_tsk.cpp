@@ -351,7 +351,8 @@ TEST(AdaptiveTskCycle, TheParametersDefaultsAreTheLawsDefaults) {
 
 TEST(AdaptiveTskCycle, KindFiveFliesTheAdaptiveLawAndAnInvalidOneCannotArm) {
   ControlCycle cycle;
-  ASSERT_EQ(cycle.configure(kDefaultModel), tsk::Status::Ok);
+  TskEngine engine;
+  ASSERT_EQ(cycle.configure(kDefaultModel, engine), tsk::Status::Ok);
   Params p;
   ASSERT_EQ(set_param(p, "ctrl", 5.0f, false), Result::Ok);
   cycle.select(static_cast<ControllerKind>(static_cast<int>(p.controller)));
@@ -374,7 +375,8 @@ TEST(AdaptiveTskCycle, AdaptsOnACycleWhileTheTskKindDoesNot) {
   level.accel_m_s2[2] = control::kGravity_m_s2<float>;
   for (const ControllerKind kind : {ControllerKind::Tsk, ControllerKind::AdaptiveTsk}) {
     ControlCycle cycle;
-    ASSERT_EQ(cycle.configure(kDefaultModel), tsk::Status::Ok);
+    TskEngine engine;
+    ASSERT_EQ(cycle.configure(kDefaultModel, engine), tsk::Status::Ok);
     cycle.set_adaptation(adaptive_settings(Params{}));
     cycle.select(kind);
     // Bar level, reference 3°: e = +3°, s = λ·e = 6 deg/s, beyond the default dead zone.

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/models/tsk2_model.hpp"
 #include "rig_harness.hpp"
 
 namespace fw {
@@ -161,7 +162,9 @@ TEST(Arming, AnInvalidControllerCannotArm) {
   Rig r(false);
   TskModel broken = kDefaultModel;
   broken.rule[4][0].error_pct_per_deg = std::nanf("");
-  r.began = r.fc.begin(r.config, broken);
+  const FirmwareProfile profile{&broken, &kTsk2Model, nullptr, 0};
+  const ProfileEngines engines = build_engines(profile);
+  r.began = r.fc.begin(r.config, profile, engines);
   EXPECT_FALSE(r.began);
   r.cycles(3);
   r.send("arm");

@@ -198,7 +198,8 @@ TEST(ControlCycle, PidParametersMapKeyForKey) {
 
 TEST(ControlCycle, RunsEstimatorReferenceLawAndPulses) {
   ControlCycle cycle;
-  ASSERT_EQ(cycle.configure(kDefaultModel), tsk::Status::Ok);
+  TskEngine engine;
+  ASSERT_EQ(cycle.configure(kDefaultModel, engine), tsk::Status::Ok);
   ImuSample s;
   s.accel_m_s2[2] = kStandardGravity;  // level
   CycleOutput out = cycle.run(s, 0.02f);

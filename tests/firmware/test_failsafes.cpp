@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/models/tsk2_model.hpp"
 #include "rig_harness.hpp"
 
 namespace fw {
@@ -202,7 +203,9 @@ TEST(Failsafe, ControllerFault) {
   Rig r(false);
   TskModel hot = kDefaultModel;
   for (auto& rule : hot.rule) rule[0].error_pct_per_deg = 3e38f;
-  ASSERT_TRUE(r.fc.begin(r.config, hot));
+  const FirmwareProfile profile{&hot, &kTsk2Model, nullptr, 0};
+  const ProfileEngines engines = build_engines(profile);
+  ASSERT_TRUE(r.fc.begin(r.config, profile, engines));
   fly(r);                 // near zero error the outputs are still finite
   r.send("traj 0 10 0");  // a step: e = 10 degrees
   ASSERT_EQ(r.last_ack_result(), Result::Ok);

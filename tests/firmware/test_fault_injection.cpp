@@ -77,7 +77,7 @@ TEST(FaultInjection, NonFiniteEstimateWhileArmedCutsTheMotors) {
 // again, as after a brown-out or a watchdog reset.
 void reset(Rig& r, std::optional<FlightComputer>& fc) {
   fc.emplace(Ports{r.imu, r.esc1, r.esc2, r.storage, r.sink, r.clock});
-  ASSERT_TRUE(fc->begin(r.config, kDefaultModel));
+  ASSERT_TRUE(fc->begin(r.config, kDefaultProfile, kDefaultEngines));
 }
 
 TEST(FaultInjection, ResetWhileArmedComesBackDisarmedAtIdle) {

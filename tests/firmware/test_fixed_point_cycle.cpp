@@ -73,8 +73,10 @@ TEST(FixedPointCycle, EngineWithinDerivedBoundOnThePaperDesign) {
 TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
   BasicControlCycle<tsk::q16_16> fixed;
   BasicControlCycle<double> exact;
-  ASSERT_EQ(fixed.configure(kPaperTskQ16Model), tsk::Status::Ok);
-  ASSERT_EQ(exact.configure(convert_model<double>(kPaperTskModel)), tsk::Status::Ok);
+  BasicTskEngine<tsk::q16_16> fixed_engine;
+  BasicTskEngine<double> exact_engine;
+  ASSERT_EQ(fixed.configure(kPaperTskQ16Model, fixed_engine), tsk::Status::Ok);
+  ASSERT_EQ(exact.configure(convert_model<double>(kPaperTskModel), exact_engine), tsk::Status::Ok);
   double worst = 0.0;
   int compared = 0;
   for (int k = 0; k < 850; ++k) {  // 17 s: ten moves of 1.7 s
@@ -102,7 +104,8 @@ TEST(FixedPointCycle, CommandsTrackTheDoubleCycle) {
 // says so (the supervisor trips on it); the law itself falls back on a non-finite angle.
 TEST(FixedPointCycle, NonFiniteSampleStopsAtTheEstimatorAndTheLawFallsBack) {
   BasicControlCycle<tsk::q16_16> fixed;
-  ASSERT_EQ(fixed.configure(kPaperTskQ16Model), tsk::Status::Ok);
+  BasicTskEngine<tsk::q16_16> engine;
+  ASSERT_EQ(fixed.configure(kPaperTskQ16Model, engine), tsk::Status::Ok);
   ImuSample s;
   s.accel_m_s2[0] = std::nanf("");
   s.accel_m_s2[2] = control::kGravity_m_s2<float>;

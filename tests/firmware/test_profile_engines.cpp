@@ -54,8 +54,9 @@ TEST(ProfileEngines, CycleFliesTheBuiltEnginesAsItsOwn) {
   for (const ControllerKind kind :
        {ControllerKind::Tsk, ControllerKind::AdaptiveTsk, ControllerKind::Tsk2}) {
     fw::ControlCycle own, given;
-    ASSERT_EQ(own.configure(*fw::kDefaultProfile.tsk), tsk::Status::Ok);
-    ASSERT_EQ(own.configure_tsk2(*fw::kDefaultProfile.tsk2, {}), tsk::Status::Ok);
+    fw::ProfileEngines own_engines;  // built at run time, by the cycle
+    ASSERT_EQ(own.configure(*fw::kDefaultProfile.tsk, own_engines.tsk), tsk::Status::Ok);
+    ASSERT_EQ(own.configure_tsk2(*fw::kDefaultProfile.tsk2, {}, own_engines.tsk2), tsk::Status::Ok);
     given.configure(e.tsk, fw::tsk_settings<float>(*fw::kDefaultProfile.tsk));
     given.configure_tsk2(e.tsk2, {});
     own.select(kind);
@@ -84,6 +85,55 @@ TEST(ProfileEngines, CycleFliesTheBuiltEnginesAsItsOwn) {
   }
 }
 
+// The cycle holds no copy of an engine: it reads the one it was given (kDefaultEngines lie in
+// flash on the target), so its static RAM is its laws' state, not their tables.
+TEST(ProfileEngines, TheCycleReadsTheEnginesInPlace) {
+  static_assert(sizeof(fw::ControlCycle::TskLaw) < sizeof(fw::TskEngine) / 8,
+                "the TSK law holds its engine by reference");
+  static_assert(sizeof(fw::ControlCycle::Tsk2Law) < sizeof(control::Tsk2Engine<float>) / 8,
+                "the two-input TSK law holds its engine by reference");
+  fw::ControlCycle cycle;
+  EXPECT_EQ(cycle.tsk_law().engine().get(), nullptr);
+  EXPECT_EQ(cycle.tsk2_law().engine().get(), nullptr);
+  const fw::ProfileEngines& e = fw::kDefaultEngines;
+  cycle.configure(e.tsk, fw::tsk_settings<float>(*fw::kDefaultProfile.tsk));
+  cycle.configure_tsk2(e.tsk2, {});
+  EXPECT_EQ(cycle.tsk_law().engine().get(), &e.tsk);
+  EXPECT_EQ(cycle.tsk2_law().engine().get(), &e.tsk2);
+}
+
+// Before an engine is given, each TSK law is what an empty engine made it: invalid (so it
+// cannot arm), status NotValidated and the fallback flagged, zero raw duties.
+TEST(ProfileEngines, WithoutAnEngineATskLawIsInvalidAndFallsBack) {
+  const fw::ProfileEngines none{};  // engines never built: what the cycle held before
+  for (const ControllerKind kind :
+       {ControllerKind::Tsk, ControllerKind::AdaptiveTsk, ControllerKind::Tsk2}) {
+    fw::ControlCycle without, empty;
+    empty.configure(none.tsk, {});
+    empty.configure_tsk2(none.tsk2, {});
+    without.select(kind);
+    empty.select(kind);
+    EXPECT_FALSE(without.controller_valid()) << static_cast<int>(kind);
+    fw::ImuSample s;
+    s.accel_m_s2[2] = 9.81f;
+    s.gyro_rad_s[1] = 0.05f;
+    without.hold(0.1f);
+    empty.hold(0.1f);
+    for (int k = 0; k < 5; ++k) {
+      const fw::CycleOutput a = without.run(s, 0.02f);
+      const fw::CycleOutput b = empty.run(s, 0.02f);
+      EXPECT_EQ(a.command.status, static_cast<std::uint8_t>(tsk::Status::NotValidated));
+      EXPECT_TRUE(a.command.fallback);
+      EXPECT_EQ(a.command.status, b.command.status);
+      for (int j = 0; j < 2; ++j) {
+        EXPECT_EQ(bits(a.command.duty_pct[j]), bits(b.command.duty_pct[j])) << k;
+        EXPECT_EQ(bits(a.command.raw_duty_pct[j]), bits(b.command.raw_duty_pct[j])) << k;
+        EXPECT_EQ(bits(a.pulse_us[j]), bits(b.pulse_us[j])) << k;
+      }
+    }
+  }
+}
+
 // A model that does not build: build_engines() reports what the cycle's own build reports.
 TEST(ProfileEngines, FailedBuildsKeepTheirStatus) {
   fw::TskModel no_range = *fw::kDefaultProfile.tsk;
@@ -107,8 +157,9 @@ TEST(ProfileEngines, FailedBuildsKeepTheirStatus) {
   for (const auto& c : cases) {
     const fw::ProfileEngines e = built_at_run_time(c.profile);
     fw::ControlCycle own;
-    EXPECT_EQ(e.tsk_status, own.configure(*c.profile.tsk)) << c.what;
-    EXPECT_EQ(e.tsk2_status, own.configure_tsk2(*c.profile.tsk2, {})) << c.what;
+    fw::ProfileEngines own_engines;
+    EXPECT_EQ(e.tsk_status, own.configure(*c.profile.tsk, own_engines.tsk)) << c.what;
+    EXPECT_EQ(e.tsk2_status, own.configure_tsk2(*c.profile.tsk2, {}, own_engines.tsk2)) << c.what;
     EXPECT_EQ(e.tsk_status != tsk::Status::Ok, c.tsk_fails) << c.what;
     EXPECT_EQ(e.tsk2_status != tsk::Status::Ok, c.tsk2_fails) << c.what;
     EXPECT_EQ(e.tsk.valid(), !c.tsk_fails) << c.what;

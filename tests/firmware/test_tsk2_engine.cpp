@@ -35,8 +35,10 @@ TEST(Tsk2Engine, GeneratedHeaderIsTheShippedModelInFloat) {
   ASSERT_EQ(bicopter::interop::build_engine(*spec.value, from_file), tsk::Status::Ok);
 
   fw::ControlCycle cycle;
-  ASSERT_EQ(cycle.configure_tsk2(fw::kTsk2Model, {}), tsk::Status::Ok);
-  const control::Tsk2Engine<float>& shipped = cycle.tsk2_law().engine();  // the grid fast path
+  control::Tsk2Engine<float> engine;
+  ASSERT_EQ(cycle.configure_tsk2(fw::kTsk2Model, {}, engine), tsk::Status::Ok);
+  ASSERT_EQ(cycle.tsk2_law().engine().get(), &engine);  // read in place
+  const control::Tsk2Engine<float>& shipped = engine;   // the grid fast path
   int compared = 0;
   for (float e = -35.0f; e <= 35.0f; e += 0.35f) {
     for (float de = -120.0f; de <= 120.0f; de += 3.7f) {
@@ -62,7 +64,8 @@ TEST(Tsk2Engine, TheCycleFliesItAsControllerKindFour) {
   cycle.select(fw::ControllerKind::Tsk2);
   EXPECT_EQ(static_cast<int>(fw::ControllerKind::Tsk2), 4);
   EXPECT_FALSE(cycle.controller_valid());  // no engine yet
-  ASSERT_EQ(cycle.configure_tsk2(fw::kTsk2Model, {}), tsk::Status::Ok);
+  control::Tsk2Engine<float> engine;
+  ASSERT_EQ(cycle.configure_tsk2(fw::kTsk2Model, {}, engine), tsk::Status::Ok);
   EXPECT_TRUE(cycle.controller_valid());
   // Level bar, reference 5°: e = 5°, so rotor 1 speeds up and rotor 2 slows down.
   cycle.hold(control::deg_to_rad(5.0f));
