@@ -1,7 +1,7 @@
 // pulse_hash_main.cpp — a fingerprint of every law's pulses on the emulated Cortex-M4F.
 //
 // Flies each law of the control cycle over the measurement's 10,200 cycles (the bar swinging
-// ±25°, the −10 → 10° move restarted every 1.7 s; swing_samples.hpp), with the default
+// ±25°, the −10 → 10° move restarted every 1.7 s; measured_flight.hpp), with the default
 // profile's engines, the state-feedback TSK's design (core/models/pdc_tsk_model.hpp; the
 // state-feedback law flies that observer with the middle rule's gains) and every parameter at
 // its default, and prints a 64-bit FNV-1a hash of the bits of both pulses and both duties of
