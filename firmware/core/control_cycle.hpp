@@ -93,6 +93,7 @@ class BasicControlCycle {
     tsk_.configure(settings);
     tsk_.engine() = EngineRef<Engine>(engine);
   }
+  void configure(const Engine&&, const control::TskSettings<T>&) = delete;  // would dangle
   const TskLaw& tsk_law() const noexcept { return tsk_; }
   /// The TSK's reference feedforward weights (the adaptive TSK's too); its signals carry on.
   void set_tsk_feedforward(const T (&w)[3]) noexcept { tsk_.set_feedforward(w); }
@@ -108,6 +109,8 @@ class BasicControlCycle {
     tsk2_.configure(settings);
     tsk2_.engine() = EngineRef<control::Tsk2Engine<S>>(engine);
   }
+  void configure_tsk2(const control::Tsk2Engine<S>&&,
+                      const control::TskSettings<T>&) = delete;  // would dangle
   /// Builds the two-input TSK's rule base from a model (core/models/tsk2_model.hpp) and
   /// compiles it into `storage` (the caller's, which must outlive the cycle), which the law
   /// then flies; anything but Ok leaves that law invalid. The rule base is a temporary (on the

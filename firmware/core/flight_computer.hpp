@@ -69,6 +69,8 @@ class FlightComputer {
   /// target carries no builder); a profile given at run time needs its builder's storage.
   bool begin(const FlightConfig& config, const FirmwareProfile& profile,
              const ProfileEngines& engines) noexcept;
+  bool begin(const FlightConfig&, const FirmwareProfile&,
+             const ProfileEngines&&) noexcept = delete;  // would dangle
 
   /// Runs a cycle if one is due (call as often as possible); true if it ran.
   bool poll() noexcept;
