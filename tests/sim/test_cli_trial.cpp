@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "run_bicopter.hpp"
+#include "test_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -43,23 +44,13 @@ double column(const std::vector<std::pair<std::string, double>>& row, const std:
   return 0.0;
 }
 
-class CliTrial : public ::testing::Test {
+class CliTrial : public TestDir {
  protected:
-  void SetUp() override {
-    // One directory per test: ctest runs this fixture's tests as parallel processes.
-    dir_ = fs::temp_directory_path() /
-           ("bicopter_cli_trial_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string run_mc(const std::string& extra, const std::string& out) {
     return "run " + kRoot + "scenarios/mc_track_10.toml --controller " + kRoot +
            "controllers/pid.toml --set montecarlo.trials=3 --no-plots --quiet --out " +
            (dir_ / out).string() + extra;
   }
-  fs::path dir_;
 };
 
 TEST_F(CliTrial, FliesTheBatchsTrialAloneOnItsDrawnRig) {
